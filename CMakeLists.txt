@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(mrm_suite VERSION 0.1.0 LANGUAGES C CXX)
+
+# Reflected-mass safety suite: metrics core (src/), simulation layer (sim/), tools and tests.
+
+option(MRMS_BUILD_TESTS "Build the unit tests" ON)
+option(MRMS_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# project-wide warnings and language level, applied per target
+add_library(mrms_options INTERFACE)
+target_compile_features(mrms_options INTERFACE cxx_std_20)
+target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic)
+
+# where the shipped model and experiment files live (tools also accept other paths)
+set(MRMS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(mrms_options INTERFACE
+  MRMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MRMS_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(src)
+add_subdirectory(sim)
+
+if(MRMS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MRMS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/benchmarks)
+endif()

@@ -1,0 +1,2 @@
+# Simulation layer (scenes, controller, contact, logging, rendering) and the thin tools.
+add_subdirectory(tools)

@@ -1,0 +1,59 @@
+#ifndef MRMS_SIM_RENDER_OFFSCREEN_CONTEXT_H_
+#define MRMS_SIM_RENDER_OFFSCREEN_CONTEXT_H_
+
+// A software OpenGL context (Mesa OSMesa: no display, no GPU) together with MuJoCo's
+// renderer state (mjrContext) for one model, drawing into MuJoCo's offscreen framebuffer.
+
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+struct osmesa_context;  // from GL/osmesa.h, kept out of this header
+
+namespace mrms::render {
+
+// RAII owner of an OSMesa context and an mjrContext made for model m.
+//
+// Threading: an OpenGL context is current on one thread at a time. Create, use and
+// destroy an OffscreenContext on one thread; for parallel rendering create one per
+// thread. Instances are not safe to share between threads. Several instances may live on
+// one thread: every entry point of the render layer calls make_current() first.
+//
+// The binary must not also link libGL (glvnd): MuJoCo's GL loader and our own GL calls
+// must resolve to OSMesa's entry points.
+class OffscreenContext {
+ public:
+  // Creates a context for frames of width_px x height_px for model m (m must outlive it).
+  // Throws std::invalid_argument if the size exceeds the model's offscreen buffer, which
+  // MuJoCo sizes from <visual><global offwidth=".." offheight=".."/> (default 640x480):
+  // scenes that want larger frames must set those attributes. Throws std::runtime_error if
+  // OSMesa or MuJoCo cannot create the context. font_scale is an mjtFontScale value.
+  OffscreenContext(const mjModel* m, int width_px, int height_px,
+                   int font_scale = mjFONTSCALE_150);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // Makes this context current on the calling thread and selects the offscreen buffer.
+  void make_current();
+
+  // MuJoCo's render context, valid while this object lives.
+  mjrContext* mjr_context() { return &mjr_context_; }
+  const mjrContext* mjr_context() const { return &mjr_context_; }
+
+  const mjModel* model() const { return m_; }
+  int width_px() const { return width_px_; }
+  int height_px() const { return height_px_; }
+
+ private:
+  const mjModel* m_;
+  int width_px_;
+  int height_px_;
+  osmesa_context* osmesa_{nullptr};
+  std::vector<unsigned char> window_rgba_;  // OSMesa's default framebuffer (unused by us)
+  mjrContext mjr_context_;
+};
+
+}  // namespace mrms::render
+
+#endif  // MRMS_SIM_RENDER_OFFSCREEN_CONTEXT_H_

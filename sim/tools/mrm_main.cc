@@ -1,0 +1,173 @@
+// mrm: reflected-mass metrics of a robot posture at a point of interest.
+//
+//   mrm --q 1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27 --point tcp --json
+//   mrm --posture q_max --direction 1,0,0 --region chest --velocity 0.3
+//
+// Exit status: 0 ok, 2 bad input (message on stderr, nothing on stdout), 3 MuJoCo error.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "sim/tools/tool_common.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/metrics/collision_force.h"
+#include "src/metrics/iso15066.h"
+#include "src/robot/posture_metrics.h"
+
+namespace {
+
+using mrms::InputError;
+using nlohmann::json;
+
+struct Args {
+  std::string q_text, posture, postures_file, point{"tcp"}, direction_text, region;
+  std::string velocity_text;
+  bool json_out{false}, allow_outside_limits{false};
+  mrms::tools::RobotArgs robot;
+};
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+int run(const Args& a) {
+  const mrms::Robot robot(mrms::tools::robot_options(a.robot));
+  if (a.q_text.empty() == a.posture.empty()) throw InputError("give exactly one of --q and --posture");
+  Eigen::VectorXd q;
+  std::string q_source;
+  if (!a.q_text.empty()) {
+    const auto v = mrms::parse_number_list(a.q_text, "--q");
+    q = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    q_source = "--q";
+  } else {
+    const std::string file = a.postures_file.empty() ? mrms::tools::default_experiment_path() : a.postures_file;
+    q = mrms::tools::load_named_posture(file, a.posture);
+    q_source = a.posture + " (" + file + ")";
+  }
+  robot.check_posture(q, a.allow_outside_limits);
+  const mrms::PointOfInterest poi = robot.point(a.point);
+
+  std::optional<Eigen::Vector3d> u_W;
+  if (!a.direction_text.empty()) {
+    const auto v = mrms::parse_number_list(a.direction_text, "--direction");
+    if (v.size() != 3) throw InputError("--direction: expected 3 comma-separated numbers (x,y,z), got " + std::to_string(v.size()));
+    const Eigen::Vector3d u(v[0], v[1], v[2]);
+    if (!(u.norm() > 0.0)) throw InputError("--direction: expected a non-zero vector, got 0,0,0");
+    u_W = u.normalized();
+  }
+  const mrms::BodyRegion* region = a.region.empty() ? nullptr : &mrms::iso15066_body_region(a.region);
+  std::optional<double> velocity_mps;
+  if (!a.velocity_text.empty()) {
+    velocity_mps = mrms::parse_number(a.velocity_text, "--velocity");
+    if (*velocity_mps < 0.0) throw InputError("--velocity: expected a speed >= 0 in m/s, got " + a.velocity_text);
+    if (!region) throw InputError("--velocity needs --region (the body part struck)");
+  }
+
+  mrms::RobotKinematics kin(robot);
+  const mrms::PostureMetrics pm = mrms::posture_metrics(kin, q, poi);
+  const bool singular = pm.status == mrms::MetricsStatus::kSingular;
+  const double m_u = u_W ? mrms::reflected_mass(pm.Lambda_v_inv, *u_W) : std::nan("");
+
+  json j;
+  j["posture"] = {{"source", q_source}, {"q_rad", std::vector<double>(q.data(), q.data() + q.size())}};
+  j["point"] = {{"name", poi.label},
+                {"body", robot.mjcf().body_names[poi.body_id - 1]},
+                {"offset_m", {poi.p_B[0], poi.p_B[1], poi.p_B[2]}},
+                {"position_m", {pm.p_W[0], pm.p_W[1], pm.p_W[2]}}};
+  j["robot"] = mrms::tools::robot_json(robot);
+  j["status"] = mrms::to_string(pm.status);
+  j["mrm_kg"] = number_or_null(pm.mrm_kg);
+  j["principal_masses_kg"] = {number_or_null(pm.principal.masses_kg[0]), number_or_null(pm.principal.masses_kg[1]),
+                              number_or_null(pm.principal.masses_kg[2])};
+  json axes = json::array();
+  for (int i = 0; i < 3; ++i) axes.push_back({pm.principal.axes(0, i), pm.principal.axes(1, i), pm.principal.axes(2, i)});
+  j["principal_axes"] = axes;
+  j["gim"] = number_or_null(pm.gim_kg32);
+  j["manipulability"] = pm.manipulability;
+  j["coupled_manipulability"] = pm.coupled_manipulability;
+  if (u_W) {
+    j["direction"] = {(*u_W)[0], (*u_W)[1], (*u_W)[2]};
+    j["reflected_mass_kg"] = number_or_null(m_u);
+  }
+  if (region) {
+    json r = {{"key", region->key}, {"name", region->name}, {"k_N_per_m", region->k_N_per_m},
+              {"m_kg", region->m_kg}, {"f_transient_N", region->f_transient_N()},
+              {"transient_permitted", region->transient_permitted}};
+    const double m_ref = u_W ? m_u : pm.mrm_kg;
+    const auto vmax = mrms::transient_speed_limit_mps(*region, m_ref);
+    r["speed_limit_basis"] = u_W ? "reflected_mass" : "mrm";
+    r["transient_speed_limit_mps"] = vmax ? json(*vmax) : json(nullptr);
+    if (velocity_mps) {
+      const double v = *velocity_mps;
+      r["velocity_mps"] = v;
+      if (!singular) {
+        r["mean_collision_force_N"] =
+            mrms::mean_collision_force_N(pm.principal.masses_kg, region->m_kg, region->k_N_per_m, v);
+        r["collision_force_mrm_N"] = mrms::collision_force_N(pm.mrm_kg, region->m_kg, region->k_N_per_m, v);
+      }
+      if (u_W) r["collision_force_N"] = mrms::collision_force_N(m_u, region->m_kg, region->k_N_per_m, v);
+    }
+    j["region"] = r;
+  }
+
+  if (a.json_out) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("posture          %s\n", q_source.c_str());
+    std::printf("point            %s at (%.5f, %.5f, %.5f) m in the base frame\n", poi.label.c_str(), pm.p_W[0],
+                pm.p_W[1], pm.p_W[2]);
+    std::printf("status           %s\n", mrms::to_string(pm.status));
+    std::printf("MRM              %.6g kg\n", pm.mrm_kg);
+    std::printf("principal masses %.6g, %.6g, %.6g kg\n", pm.principal.masses_kg[0], pm.principal.masses_kg[1],
+                pm.principal.masses_kg[2]);
+    for (int i = 0; i < 3; ++i) {
+      std::printf("  axis %d         (%+.4f, %+.4f, %+.4f)\n", i + 1, pm.principal.axes(0, i), pm.principal.axes(1, i),
+                  pm.principal.axes(2, i));
+    }
+    std::printf("GIM              %.6g kg^1.5\n", pm.gim_kg32);
+    std::printf("manipulability   %.6g (eq. 14), %.6g (eq. 15)\n", pm.manipulability, pm.coupled_manipulability);
+    if (u_W) std::printf("reflected mass   %.6g kg along (%.4f, %.4f, %.4f)\n", m_u, (*u_W)[0], (*u_W)[1], (*u_W)[2]);
+    if (region) {
+      const json& r = j["region"];
+      std::printf("body region      %s (ISO/TS 15066: k = %.0f N/mm, m = %.1f kg, F_transient = %.0f N)\n",
+                  std::string(region->name).c_str(), region->k_N_per_m / 1e3, region->m_kg, region->f_transient_N());
+      if (r["transient_speed_limit_mps"].is_null()) {
+        std::printf("speed limit      transient contact not permitted for this region\n");
+      } else {
+        std::printf("speed limit      %.4g m/s (from the %s)\n", r["transient_speed_limit_mps"].get<double>(),
+                    u_W ? "reflected mass along the direction" : "MRM");
+      }
+      if (r.contains("mean_collision_force_N"))
+        std::printf("mean coll. force %.4g N at %.3g m/s (F at MRM: %.4g N)\n", r["mean_collision_force_N"].get<double>(),
+                    *velocity_mps, r["collision_force_mrm_N"].get<double>());
+      if (r.contains("collision_force_N"))
+        std::printf("collision force  %.4g N along the direction\n", r["collision_force_N"].get<double>());
+    }
+    if (pm.status != mrms::MetricsStatus::kOk) {
+      std::printf("warning          posture is %s: principal-mass ratio %.3g\n", mrms::to_string(pm.status),
+                  pm.principal.mass_ratio);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrm: reflected-mass metrics (MRM, principal masses, GIM, manipulability) of a robot posture"};
+  Args a;
+  app.add_option("--q", a.q_text, "joint angles, comma-separated [rad] (e.g. --q=-1.8,0.3,...)");
+  app.add_option("--posture", a.posture, "a named posture from --postures (e.g. q_min, q_max)");
+  app.add_option("--postures", a.postures_file, "YAML file with a 'postures' mapping (default: experiments/table1.yaml)");
+  app.add_option("--point", a.point, "point of interest: tcp, flange, BODY or BODY:x,y,z (offset in the body frame, m)");
+  app.add_option("--direction", a.direction_text, "direction x,y,z in the base frame for the reflected mass");
+  app.add_option("--region", a.region, "ISO/TS 15066 body region struck: " + mrms::iso15066_region_keys());
+  app.add_option("--velocity", a.velocity_text, "relative speed for the collision force [m/s] (needs --region)");
+  app.add_flag("--json", a.json_out, "print one JSON object");
+  app.add_flag("--allow-outside-limits", a.allow_outside_limits, "evaluate postures outside the joint limits");
+  mrms::tools::add_robot_options(app, &a.robot);
+  return mrms::tools::run_tool(app, argc, argv, [&] { return run(a); });
+}

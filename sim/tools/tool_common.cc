@@ -1,0 +1,99 @@
+#include "sim/tools/tool_common.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+
+namespace mrms::tools {
+
+void add_robot_options(CLI::App& app, RobotArgs* a) {
+  app.add_option("--robot", a->urdf, "robot URDF file (default: the shipped Panda, models/panda/panda.urdf)");
+  app.add_flag("--no-hand", a->no_hand, "drop the Franka Hand (the subtree of link panda_hand)");
+  app.add_option("--armature", a->armature, "rotor inertia added to every joint [kg m^2] (default 0; Menagerie uses 0.1)");
+  app.add_option("--tcp-offset", a->tcp_offset, "TCP in the flange frame x,y,z [m] (default 0,0,0.1034)");
+  app.add_option("--flange", a->flange, "flange link of the robot (default panda_link8)");
+}
+
+RobotOptions robot_options(const RobotArgs& a) {
+  RobotOptions o;
+  o.urdf_path = a.urdf;
+  o.hand = !a.no_hand;
+  if (!a.armature.empty()) {
+    o.armature_kgm2 = parse_number(a.armature, "--armature");
+    if (o.armature_kgm2 < 0.0) throw InputError("--armature: expected a value >= 0 kg m^2, got " + a.armature);
+  }
+  if (!a.tcp_offset.empty()) {
+    const auto v = parse_number_list(a.tcp_offset, "--tcp-offset");
+    if (v.size() != 3) throw InputError("--tcp-offset: expected 3 comma-separated numbers (x,y,z in m), got " + std::to_string(v.size()));
+    o.tcp_offset_F = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (!a.flange.empty()) o.flange_link = a.flange;
+  return o;
+}
+
+nlohmann::json robot_json(const Robot& robot) {
+  const RobotOptions& o = robot.options();
+  return {{"urdf", std::filesystem::path(o.urdf_path).filename().string()},
+          {"hand", o.hand},
+          {"armature_kgm2", o.armature_kgm2},
+          {"flange_link", o.flange_link},
+          {"tcp_offset_m", {o.tcp_offset_F[0], o.tcp_offset_F[1], o.tcp_offset_F[2]}},
+          {"dof", robot.dof()}};
+}
+
+std::string default_experiment_path() {
+  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/table1.yaml";
+  return std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml";
+}
+
+Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError("cannot read postures file '" + path + "' (missing or unreadable)");
+  } catch (const YAML::Exception& e) {
+    throw InputError("postures file '" + path + "' is not valid YAML: " + e.what());
+  }
+  const YAML::Node postures = root["postures"];
+  if (!postures || !postures.IsMap()) throw InputError("postures file '" + path + "': expected a mapping 'postures'");
+  std::string names;
+  for (const auto& kv : postures) names += (names.empty() ? "" : ", ") + kv.first.as<std::string>();
+  const YAML::Node p = postures[name];
+  if (!p) throw InputError("unknown posture '" + name + "' in '" + path + "'; expected one of: " + names);
+  if (!p.IsSequence()) throw InputError("posture '" + name + "' in '" + path + "': expected a list of joint angles [rad]");
+  Eigen::VectorXd q(static_cast<Eigen::Index>(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) {
+    const std::string what = "posture '" + name + "' item " + std::to_string(i + 1);
+    if (!p[i].IsScalar()) throw InputError(what + ": expected a number");
+    q[static_cast<Eigen::Index>(i)] = parse_number(p[i].Scalar(), what);
+  }
+  return q;
+}
+
+int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  const std::string name = app.get_name().empty() ? std::filesystem::path(argv[0]).filename().string() : app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", name.c_str(), e.what());
+    return 2;
+  }
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace mrms::tools

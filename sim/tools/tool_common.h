@@ -1,0 +1,42 @@
+#pragma once
+// What the command-line tools share: robot options, named postures, and the error policy
+// (bad input: message on stderr, exit status 2, nothing written).
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "src/robot/robot.h"
+
+namespace mrms::tools {
+
+struct RobotArgs {
+  std::string urdf;         // --robot
+  bool no_hand{false};      // --no-hand
+  std::string armature;     // --armature (kg m^2)
+  std::string tcp_offset;   // --tcp-offset x,y,z (m, flange frame)
+  std::string flange;       // --flange LINK
+};
+
+void add_robot_options(CLI::App& app, RobotArgs* args);
+
+// Validated RobotOptions from the parsed arguments (throws InputError).
+RobotOptions robot_options(const RobotArgs& args);
+
+// Description of the robot model options, for result files.
+nlohmann::json robot_json(const Robot& robot);
+
+// experiments/table1.yaml of the source tree (MRMS_EXPERIMENTS_DIR overrides the folder).
+std::string default_experiment_path();
+
+// Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the
+// file, the key and the valid posture names.
+Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::string& name);
+
+// Parses the command line and runs body(), mapping errors to exit codes: CLI and input
+// errors print "NAME: error: ..." and return 2; --help returns 0.
+int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+}  // namespace mrms::tools

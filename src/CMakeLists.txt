@@ -1,0 +1,23 @@
+# Metrics core: reflected mass, MRM, GIM, forces (metrics/, Eigen only) and the robot
+# model behind a thin MuJoCo adapter (robot/). No simulation loop, rig or output format.
+
+add_library(mrms_metrics STATIC
+  common/errors.cc
+  common/parse.cc
+  metrics/carlson.cc
+  metrics/quadrature.cc
+  metrics/reflected_mass.cc
+  metrics/collision_force.cc
+  metrics/iso15066.cc
+)
+target_include_directories(mrms_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen mrms_options)
+
+add_library(mrms_robot STATIC
+  robot/mujoco_adapter.cc
+  robot/urdf_to_mjcf.cc
+  robot/robot.cc
+  robot/posture_metrics.cc
+)
+target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES})

@@ -1,0 +1,153 @@
+#include "src/metrics/reflected_mass.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "src/metrics/carlson.h"
+#include "src/metrics/quadrature.h"
+
+namespace mrms {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+void check_masses(double m1, double m2, double m3, const char* who) {
+  for (double m : {m1, m2, m3}) {
+    if (!(m > 0.0) || !std::isfinite(m)) {
+      throw std::domain_error(std::string(who) + ": principal masses must be finite and > 0, got " +
+                              std::to_string(m));
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(MetricsStatus status) {
+  switch (status) {
+    case MetricsStatus::kOk: return "ok";
+    case MetricsStatus::kNearSingular: return "near_singular";
+    case MetricsStatus::kSingular: return "singular";
+  }
+  return "unknown";
+}
+
+Eigen::Matrix3d lambda_v_inv(const Eigen::MatrixXd& M, const Matrix3Xd& J_v) {
+  if (M.rows() != M.cols() || M.rows() != J_v.cols()) {
+    throw std::invalid_argument("lambda_v_inv: expected M of size n x n and J_v of size 3 x n, got M " +
+                                std::to_string(M.rows()) + " x " + std::to_string(M.cols()) +
+                                " and J_v 3 x " + std::to_string(J_v.cols()));
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  if (llt.info() != Eigen::Success) {
+    throw std::invalid_argument("lambda_v_inv: M is not symmetric positive definite");
+  }
+  // J_v M^-1 J_v^T = (L^-1 J_v^T)^T (L^-1 J_v^T) is symmetric by construction
+  const Eigen::MatrixXd X = llt.matrixL().solve(J_v.transpose());
+  return X.transpose() * X;
+}
+
+PrincipalMasses principal_masses(const Eigen::Matrix3d& Lambda_v_inv) {
+  // the closed-form 3x3 solver is accurate to ~1e-15 relative to the largest eigenvalue,
+  // which is all the singularity test below needs; iterate only for the ill-conditioned
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(Lambda_v_inv);
+  Eigen::Vector3d mu = eig.eigenvalues();  // ascending eigenvalues of Lambda_v_inv [1/kg]
+  Eigen::Matrix3d V = eig.eigenvectors();
+  if (!(mu[0] > 1e-6 * mu[2])) {
+    eig.compute(Lambda_v_inv);
+    mu = eig.eigenvalues();
+    V = eig.eigenvectors();
+  }
+  PrincipalMasses out;
+  // masses ascend where eigenvalues descend: reverse the order
+  for (int i = 0; i < 3; ++i) out.axes.col(i) = V.col(2 - i);
+  if (!(mu[2] > 0.0) || !std::isfinite(mu[2])) {
+    out.masses_kg.setConstant(kInf);
+    out.mass_ratio = kInf;
+    out.status = MetricsStatus::kSingular;
+    return out;
+  }
+  const double ratio = mu[0] > 0.0 ? mu[2] / mu[0] : kInf;
+  for (int i = 0; i < 3; ++i) {
+    const double m = 1.0 / mu[2 - i];
+    out.masses_kg[i] = (mu[2 - i] > 0.0 && mu[2] / mu[2 - i] <= kSingularRatio) ? m : kInf;
+  }
+  out.mass_ratio = ratio;
+  out.status = ratio > kSingularRatio     ? MetricsStatus::kSingular
+               : ratio > kNearSingularRatio ? MetricsStatus::kNearSingular
+                                            : MetricsStatus::kOk;
+  return out;
+}
+
+double reflected_mass(const Eigen::Matrix3d& Lambda_v_inv, const Eigen::Vector3d& u) {
+  const double norm = u.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) {
+    throw std::invalid_argument("reflected_mass: direction must be finite and non-zero");
+  }
+  const Eigen::Vector3d n = u / norm;
+  const double q = n.dot(Lambda_v_inv * n);
+  return q > 0.0 ? 1.0 / q : kInf;
+}
+
+double mrm_closed_form(double m1, double m2, double m3) {
+  check_masses(m1, m2, m3, "mrm_closed_form");
+  return std::sqrt(m1 * m2 * m3) * carlson_rf(m1, m2, m3);
+}
+
+Eigen::Vector3d mrm_closed_form_gradient(const Eigen::Vector3d& m) {
+  check_masses(m[0], m[1], m[2], "mrm_closed_form_gradient");
+  // MRM = sqrt(m1 m2 m3) R_F(m1, m2, m3) and dR_F/dz = -R_D(x, y, z) / 6
+  const double root = std::sqrt(m[0] * m[1] * m[2]);
+  const double mrm = root * carlson_rf(m[0], m[1], m[2]);
+  Eigen::Vector3d g;
+  g[0] = 0.5 * mrm / m[0] - root * carlson_rd(m[1], m[2], m[0]) / 6.0;
+  g[1] = 0.5 * mrm / m[1] - root * carlson_rd(m[0], m[2], m[1]) / 6.0;
+  g[2] = 0.5 * mrm / m[2] - root * carlson_rd(m[0], m[1], m[2]) / 6.0;
+  return g;
+}
+
+double mrm_quadrature(double m1, double m2, double m3, double rel_tol) {
+  check_masses(m1, m2, m3, "mrm_quadrature");
+  // eq. (12): a^2, b^2, c^2 are the principal masses
+  const double a2 = m1, b2 = m2, c2 = m3;
+  const double abc2 = a2 * b2 * c2;
+  auto r2 = [&](double lambda, double gamma) {
+    const double cl = std::cos(lambda), sl = std::sin(lambda);
+    const double cg = std::cos(gamma), sg = std::sin(gamma);
+    return abc2 / (c2 * (b2 * cl * cl + a2 * sl * sl) * cg * cg + a2 * b2 * sg * sg);
+  };
+  // inner tolerance tighter than the outer one so that inner errors do not dominate
+  const double inner_tol = 0.1 * rel_tol;
+  auto inner = [&](double gamma) {
+    const double cg = std::cos(gamma);
+    return cg * integrate_gk15([&](double lambda) { return r2(lambda, gamma); }, 0.0, 0.5 * kPi, inner_tol)
+                    .value;
+  };
+  return (2.0 / kPi) * integrate_gk15(inner, 0.0, 0.5 * kPi, rel_tol).value;
+}
+
+double gim(const Eigen::Matrix3d& Lambda_v_inv) {
+  const double det = Lambda_v_inv.determinant();
+  return det > 0.0 ? 1.0 / std::sqrt(det) : kInf;
+}
+
+double manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, J_v.cols());
+  J << J_v, J_w;
+  const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
+  const double det = JJt.determinant();
+  return det > 0.0 ? std::sqrt(det) : 0.0;
+}
+
+double coupled_manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w) {
+  const Eigen::Matrix3d A = J_v * J_v.transpose() - J_v * J_w.transpose();
+  const double det = A.determinant();
+  return std::copysign(std::sqrt(std::abs(det)), det);
+}
+
+}  // namespace mrms

@@ -1,0 +1,164 @@
+#include "src/robot/robot.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+
+namespace mrms {
+namespace {
+
+std::string read_text_file(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(std::string("cannot read ") + what + " '" + path + "' (missing or unreadable)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string default_panda_urdf_path() {
+  if (const char* dir = std::getenv("MRMS_MODELS_DIR"); dir && *dir) return std::string(dir) + "/panda/panda.urdf";
+  return std::string(MRMS_SOURCE_DIR) + "/models/panda/panda.urdf";
+}
+
+Robot::Robot(const RobotOptions& options) : options_(options) {
+  if (options_.urdf_path.empty()) options_.urdf_path = default_panda_urdf_path();
+  if (!options_.tcp_offset_F.allFinite()) throw InputError("TCP offset must be three finite numbers");
+  MjcfOptions mo;
+  mo.armature = options_.armature_kgm2;
+  if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
+  mjcf_ = urdf_to_mjcf(read_text_file(options_.urdf_path, "robot URDF"), mo);
+  mjcf_text_ = standalone_mjcf(mjcf_);
+  model_ = load_model_from_xml(mjcf_text_);
+  if (model_->nq != model_->nv) throw InputError("robot has joints with nq != nv; expected 1-DoF joints only");
+  if (model_->nv == 0) throw InputError("robot URDF '" + options_.urdf_path + "' has no movable joint");
+  flange_body_ = mj_name2id(model_.get(), mjOBJ_BODY, options_.flange_link.c_str());
+}
+
+std::string Robot::body_list() const {
+  std::string s;
+  for (const auto& b : mjcf_.body_names) s += (s.empty() ? "" : ", ") + b;
+  return s;
+}
+
+PointOfInterest Robot::point(std::string_view spec) const {
+  PointOfInterest poi;
+  poi.label = std::string(spec);
+  if (spec == "tcp" || spec == "flange") {
+    if (flange_body_ < 0) {
+      throw InputError("point '" + poi.label + "' needs the flange link '" + options_.flange_link +
+                       "', which this robot does not have (set the flange link, or name a body: " + body_list() + ")");
+    }
+    poi.body_id = flange_body_;
+    if (spec == "tcp") poi.p_B = options_.tcp_offset_F;
+    return poi;
+  }
+  const auto colon = spec.find(':');
+  const std::string body(spec.substr(0, colon));
+  poi.body_id = mj_name2id(model_.get(), mjOBJ_BODY, body.c_str());
+  if (body.empty() || poi.body_id < 0) {
+    throw InputError("unknown point '" + poi.label + "'; expected tcp, flange, BODY or BODY:x,y,z with BODY one of: " +
+                     body_list());
+  }
+  if (colon != std::string_view::npos) {
+    const auto v = parse_number_list(spec.substr(colon + 1), "point offset of '" + poi.label + "'");
+    if (v.size() != 3) {
+      throw InputError("point offset of '" + poi.label + "': expected 3 comma-separated numbers (x,y,z in m), got " +
+                       std::to_string(v.size()));
+    }
+    poi.p_B = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  return poi;
+}
+
+void Robot::check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) const {
+  if (q.size() != dof()) {
+    throw InputError("posture: expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+  }
+  for (int i = 0; i < dof(); ++i) {
+    const JointInfo& j = mjcf_.joints[i];
+    if (!std::isfinite(q[i])) throw InputError("posture: joint " + j.name + " is not a finite number");
+    // a 1e-9 rad margin accepts limits that were printed and read back in decimal
+    constexpr double kLimitSlack = 1e-9;
+    if (!allow_outside_limits && j.limited && (q[i] < j.lower - kLimitSlack || q[i] > j.upper + kLimitSlack)) {
+      std::ostringstream s;
+      s << "posture: joint " << j.name << " = " << q[i] << " is outside its limits [" << j.lower << ", " << j.upper
+        << "] (use --allow-outside-limits to evaluate anyway)";
+      throw InputError(s.str());
+    }
+  }
+}
+
+RobotKinematics::RobotKinematics(const Robot& robot)
+    : robot_(&robot),
+      data_(make_data(robot.model())),
+      jacp_(3 * robot.dof()),
+      jacr_(3 * robot.dof()),
+      solved_(3 * robot.dof()) {}
+
+void RobotKinematics::set_posture(const Eigen::VectorXd& q) {
+  const mjModel* m = robot_->model();
+  MRMS_CHECK(q.size() == m->nq, "posture size does not match the model");
+  mjData* d = data_.get();
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = q[i];
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_crb(m, d);
+  mj_factorM(m, d);
+}
+
+Eigen::MatrixXd RobotKinematics::mass_matrix() const {
+  const mjModel* m = robot_->model();
+  Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(m->nv, m->nv);
+  mj_fullM(m, M.data(), data_->qM);
+  return M;
+}
+
+void RobotKinematics::point_jacobian(const PointOfInterest& poi, Matrix3Xd* J_v, Matrix3Xd* J_w) const {
+  const mjModel* m = robot_->model();
+  const Eigen::Vector3d p_W = point_position_W(poi);
+  // mj_jac only reads data; the buffers are scratch owned by this workspace
+  auto* self = const_cast<RobotKinematics*>(this);
+  mj_jac(m, data_.get(), self->jacp_.data(), self->jacr_.data(), p_W.data(), poi.body_id);
+  const int n = m->nv;
+  using RowMajor3X = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  if (J_v) *J_v = Eigen::Map<const RowMajor3X>(jacp_.data(), 3, n);
+  if (J_w) *J_w = Eigen::Map<const RowMajor3X>(jacr_.data(), 3, n);
+}
+
+Eigen::Matrix3d RobotKinematics::lambda_v_inv(const Matrix3Xd& J_v) {
+  const mjModel* m = robot_->model();
+  const int n = m->nv;
+  MRMS_CHECK(J_v.cols() == n, "Jacobian size does not match the model");
+  // rows of J_v as three right-hand sides of M x = J_v^T
+  using RowMajor3X = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<RowMajor3X> rhs(jacp_.data(), 3, n);
+  rhs = J_v;
+  mj_solveM(m, data_.get(), solved_.data(), jacp_.data(), 3);
+  const Eigen::Map<const RowMajor3X> X(solved_.data(), 3, n);
+  const Eigen::Matrix3d L = J_v * X.transpose();
+  return 0.5 * (L + L.transpose());  // symmetric up to round-off; make it exact
+}
+
+Eigen::Vector3d RobotKinematics::point_position_W(const PointOfInterest& poi) const {
+  const mjData* d = data_.get();
+  const int b = poi.body_id;
+  const Eigen::Map<const Eigen::Vector3d> x(d->xpos + 3 * b);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
+  return x + R * poi.p_B;
+}
+
+Eigen::Isometry3d RobotKinematics::body_pose_W(int body_id) const {
+  const mjData* d = data_.get();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body_id);
+  T.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body_id);
+  return T;
+}
+
+}  // namespace mrms

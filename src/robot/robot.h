@@ -1,0 +1,103 @@
+#pragma once
+// A robot loaded from URDF into MuJoCo, and the per-thread kinematics workspace that
+// evaluates it at a posture: joint-space inertia M(q), point Jacobians, poses.
+//
+// Frames: W is the robot base frame (URDF root link at the MuJoCo world origin); B a body
+// (link) frame; F the flange frame.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "src/metrics/reflected_mass.h"
+#include "src/robot/mujoco_adapter.h"
+#include "src/robot/urdf_to_mjcf.h"
+
+namespace mrms {
+
+// Robot model options; the defaults describe the shipped Panda as in Gaz et al. 2019 and
+// franka_description (see models/panda/README.md).
+struct RobotOptions {
+  std::string urdf_path;                  // empty: the shipped models/panda/panda.urdf
+  bool hand{true};                        // false drops the subtree rooted at hand_link
+  std::string hand_link{"panda_hand"};
+  double armature_kgm2{0.0};              // rotor inertia per joint; 0 as Gaz et al. (Menagerie: 0.1)
+  std::string flange_link{"panda_link8"}; // frame F of the "flange" and "tcp" points
+  Eigen::Vector3d tcp_offset_F{0.0, 0.0, 0.1034};  // TCP in F [m] (franka_description hand_tcp)
+};
+
+// Path of the shipped Panda URDF (MRMS_MODELS_DIR overrides the source-tree default).
+std::string default_panda_urdf_path();
+
+// A point of interest: a point fixed in a body, given in that body's frame.
+struct PointOfInterest {
+  std::string label;                          // as the user named it, e.g. "tcp"
+  int body_id{-1};                            // MuJoCo body id
+  Eigen::Vector3d p_B{Eigen::Vector3d::Zero()};  // offset in the body frame [m]
+};
+
+class Robot {
+ public:
+  // Reads the URDF, converts it and compiles it. Throws InputError for a missing or bad
+  // file, a bad option, or a model MuJoCo rejects.
+  explicit Robot(const RobotOptions& options);
+
+  const mjModel* model() const { return model_.get(); }
+  const RobotOptions& options() const { return options_; }
+  const RobotMjcf& mjcf() const { return mjcf_; }       // body tree, for scenes
+  const std::string& mjcf_text() const { return mjcf_text_; }  // the standalone document
+  int dof() const { return model_->nv; }
+  const std::vector<JointInfo>& joints() const { return mjcf_.joints; }
+
+  // Resolves "tcp", "flange", "BODY" or "BODY:x,y,z" (offset in the body frame, metres).
+  // Throws InputError naming the valid choices.
+  PointOfInterest point(std::string_view spec) const;
+
+  // Checks a posture: n finite values, inside the joint limits unless allowed. Throws
+  // InputError naming the joint, its value and its range.
+  void check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) const;
+
+  // Names of all bodies (for messages).
+  std::string body_list() const;
+
+ private:
+  RobotOptions options_;
+  RobotMjcf mjcf_;
+  std::string mjcf_text_;
+  MjModelPtr model_;
+  int flange_body_{-1};
+};
+
+// Per-thread evaluation workspace (owns an mjData). Not thread-safe; make one per thread.
+class RobotKinematics {
+ public:
+  explicit RobotKinematics(const Robot& robot);
+
+  const Robot& robot() const { return *robot_; }
+  const mjData* data() const { return data_.get(); }
+
+  // Position kinematics and the factorised inertia at q (mj_kinematics, mj_comPos, mj_crb,
+  // mj_factorM). q must have dof() entries (checked: MRMS_CHECK).
+  void set_posture(const Eigen::VectorXd& q);
+
+  // Dense joint-space inertia M(q) (n x n) [kg m^2, kg], armature included.
+  Eigen::MatrixXd mass_matrix() const;
+
+  // Point Jacobian: v_W = J_v qdot, omega_W = J_w qdot (3 x n each, world frame).
+  void point_jacobian(const PointOfInterest& poi, Matrix3Xd* J_v, Matrix3Xd* J_w) const;
+
+  // Lambda_v_inv = J_v M^-1 J_v^T [1/kg] from MuJoCo's sparse factorisation of M.
+  Eigen::Matrix3d lambda_v_inv(const Matrix3Xd& J_v);
+
+  Eigen::Vector3d point_position_W(const PointOfInterest& poi) const;
+  Eigen::Isometry3d body_pose_W(int body_id) const;
+
+ private:
+  const Robot* robot_;
+  MjDataPtr data_;
+  std::vector<mjtNum> jacp_, jacr_, solved_;  // 3 x nv row-major buffers, allocated once
+};
+
+}  // namespace mrms

@@ -1,0 +1,1 @@
+# tests mirror src/ and sim/
