@@ -9,6 +9,8 @@ add_library(mrms_metrics STATIC
   metrics/reflected_mass.cc
   metrics/collision_force.cc
   metrics/iso15066.cc
+  metrics/chain_dynamics.cc
+  metrics/symmetric_eigen3.cc
 )
 target_include_directories(mrms_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen mrms_options)
@@ -18,6 +20,7 @@ add_library(mrms_robot STATIC
   robot/urdf_to_mjcf.cc
   robot/robot.cc
   robot/posture_metrics.cc
+  robot/mrm_gradient.cc
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES})

@@ -1,1 +1,19 @@
-# tests mirror src/ and sim/
+# Tests mirror src/ and sim/: tests/src/metrics/reflected_mass_test.cc tests
+# src/metrics/reflected_mass.h, and so on. Every test file is one executable.
+include(GoogleTest)
+
+# mrms_add_test(NAME SOURCES... LIBS lib...): one GoogleTest executable, registered with ctest.
+function(mrms_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mrms_options ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+endfunction()
+
+foreach(dir src sim/tools sim/render sim/collide sim/report sim/workspace)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -52,14 +52,14 @@
       <geometry><cylinder radius="0.06" length="0.12"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.1 0" rpy="1.570796327 0 0"/>
+      <origin xyz="0 -0.1 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.06" length="0.2"/></geometry>
     </collision>
   </link>
   <joint name="panda_joint2" type="revolute">
     <parent link="panda_link1"/>
     <child link="panda_link2"/>
-    <origin xyz="0 0 0" rpy="-1.570796327 0 0"/>
+    <origin xyz="0 0 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.7628" upper="1.7628" velocity="2.175" effort="87"/>
   </joint>
@@ -74,14 +74,14 @@
       <geometry><cylinder radius="0.06" length="0.12"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.04125 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0.04125 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.055" length="0.0825"/></geometry>
     </collision>
   </link>
   <joint name="panda_joint3" type="revolute">
     <parent link="panda_link2"/>
     <child link="panda_link3"/>
-    <origin xyz="0 -0.316 0" rpy="1.570796327 0 0"/>
+    <origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.175" effort="87"/>
   </joint>
@@ -96,18 +96,18 @@
       <geometry><cylinder radius="0.06" length="0.13"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0825 0.06 0" rpy="-1.570796327 0 0"/>
+      <origin xyz="-0.0825 0.06 0" rpy="-1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.055" length="0.12"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.04125 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="-0.04125 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.055" length="0.0825"/></geometry>
     </collision>
   </link>
   <joint name="panda_joint4" type="revolute">
     <parent link="panda_link3"/>
     <child link="panda_link4"/>
-    <origin xyz="0.0825 0 0" rpy="1.570796327 0 0"/>
+    <origin xyz="0.0825 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.0718" upper="-0.0698" velocity="2.175" effort="87"/>
   </joint>
@@ -125,7 +125,7 @@
   <joint name="panda_joint5" type="revolute">
     <parent link="panda_link4"/>
     <child link="panda_link5"/>
-    <origin xyz="-0.0825 0.384 0" rpy="-1.570796327 0 0"/>
+    <origin xyz="-0.0825 0.384 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.61" effort="12"/>
   </joint>
@@ -140,14 +140,14 @@
       <geometry><cylinder radius="0.05" length="0.12"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.044 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0.044 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.045" length="0.088"/></geometry>
     </collision>
   </link>
   <joint name="panda_joint6" type="revolute">
     <parent link="panda_link5"/>
     <child link="panda_link6"/>
-    <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
+    <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.0175" upper="3.7525" velocity="2.61" effort="12"/>
   </joint>
@@ -165,7 +165,7 @@
   <joint name="panda_joint7" type="revolute">
     <parent link="panda_link6"/>
     <child link="panda_link7"/>
-    <origin xyz="0.088 0 0" rpy="1.570796327 0 0"/>
+    <origin xyz="0.088 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.61" effort="12"/>
   </joint>
@@ -223,6 +223,6 @@
   <joint name="panda_finger_joint_right" type="fixed">
     <parent link="panda_hand"/>
     <child link="panda_rightfinger"/>
-    <origin xyz="0 0 0.0584" rpy="0 0 3.141592654"/>
+    <origin xyz="0 0 0.0584" rpy="0 0 3.141592653589793"/>
   </joint>
 </robot>

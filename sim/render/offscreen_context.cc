@@ -15,7 +15,56 @@ constexpr GLint kOsmesaDepthBits = 24;
 constexpr GLint kOsmesaStencilBits = 8;
 constexpr GLint kOsmesaAccumBits = 0;
 
+// Resolves a GL entry point of the current OSMesa context; throws if it is missing.
+template <typename Function>
+void resolve(Function& function, const char* name) {
+  function = reinterpret_cast<Function>(OSMesaGetProcAddress(name));
+  if (function == nullptr) {
+    throw std::runtime_error(std::string("OffscreenContext: OSMesa lacks ") + name);
+  }
+}
+
 }  // namespace
+
+// The fixed-function calls paint_background needs (MuJoCo 2.2 renders with the
+// compatibility profile, so they are available).
+struct OffscreenContext::GlFunctions {
+  void (*PushAttrib)(GLbitfield);
+  void (*PopAttrib)();
+  void (*MatrixMode)(GLenum);
+  void (*PushMatrix)();
+  void (*PopMatrix)();
+  void (*LoadIdentity)();
+  void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
+  void (*Disable)(GLenum);
+  void (*Enable)(GLenum);
+  void (*DepthFunc)(GLenum);
+  void (*DepthMask)(GLboolean);
+  void (*ShadeModel)(GLenum);
+  void (*Begin)(GLenum);
+  void (*End)();
+  void (*Color3fv)(const GLfloat*);
+  void (*Vertex3f)(GLfloat, GLfloat, GLfloat);
+
+  GlFunctions() {
+    resolve(PushAttrib, "glPushAttrib");
+    resolve(PopAttrib, "glPopAttrib");
+    resolve(MatrixMode, "glMatrixMode");
+    resolve(PushMatrix, "glPushMatrix");
+    resolve(PopMatrix, "glPopMatrix");
+    resolve(LoadIdentity, "glLoadIdentity");
+    resolve(Viewport, "glViewport");
+    resolve(Disable, "glDisable");
+    resolve(Enable, "glEnable");
+    resolve(DepthFunc, "glDepthFunc");
+    resolve(DepthMask, "glDepthMask");
+    resolve(ShadeModel, "glShadeModel");
+    resolve(Begin, "glBegin");
+    resolve(End, "glEnd");
+    resolve(Color3fv, "glColor3fv");
+    resolve(Vertex3f, "glVertex3f");
+  }
+};
 
 OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px, int font_scale)
     : m_(m), width_px_(width_px), height_px_(height_px) {
@@ -48,6 +97,13 @@ OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px
                              std::to_string(width_px) + "x" + std::to_string(height_px) + " px");
   }
 
+  try {
+    gl_ = std::make_unique<GlFunctions>();
+  } catch (const std::runtime_error&) {
+    OSMesaDestroyContext(osmesa_);
+    throw;
+  }
+
   // MuJoCo loads its GL entry points through OSMesaGetProcAddress once a context is current
   mjr_defaultContext(&mjr_context_);
   mjr_makeContext(m, &mjr_context_, font_scale);
@@ -73,6 +129,50 @@ void OffscreenContext::make_current() {
     }
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &mjr_context_);
+}
+
+}  // namespace mrms::render
+
+namespace mrms::render {
+
+void OffscreenContext::paint_background(const std::array<float, 3>& top_rgb,
+                                        const std::array<float, 3>& bottom_rgb) {
+  make_current();
+  // mjr_render clears to black and offers no clear colour, so draw a full-viewport quad on
+  // the far plane with depth test LEQUAL: it lands exactly on the samples nothing was drawn
+  // on (depth still 1.0), before multisample resolve
+  const GlFunctions& gl = *gl_;
+  gl.PushAttrib(GL_ALL_ATTRIB_BITS);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.PushMatrix();
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PushMatrix();
+  gl.LoadIdentity();
+  gl.Viewport(0, 0, width_px_, height_px_);
+  for (const GLenum capability : {GL_LIGHTING, GL_TEXTURE_2D, GL_BLEND, GL_FOG, GL_CULL_FACE,
+                                  GL_STENCIL_TEST, GL_SCISSOR_TEST}) {
+    gl.Disable(capability);
+  }
+  gl.Enable(GL_DEPTH_TEST);
+  // keeps the quad at z = 1 from being clipped by the far plane it lies on
+  gl.Enable(GL_DEPTH_CLAMP);
+  gl.DepthFunc(GL_LEQUAL);
+  gl.DepthMask(GL_FALSE);
+  gl.ShadeModel(GL_SMOOTH);
+  gl.Begin(GL_QUADS);
+  gl.Color3fv(bottom_rgb.data());
+  gl.Vertex3f(-1.0f, -1.0f, 1.0f);
+  gl.Vertex3f(1.0f, -1.0f, 1.0f);
+  gl.Color3fv(top_rgb.data());
+  gl.Vertex3f(1.0f, 1.0f, 1.0f);
+  gl.Vertex3f(-1.0f, 1.0f, 1.0f);
+  gl.End();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PopMatrix();
+  gl.MatrixMode(GL_PROJECTION);
+  gl.PopMatrix();
+  gl.PopAttrib();
 }
 
 }  // namespace mrms::render

@@ -6,6 +6,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
+#include <memory>
 #include <vector>
 
 struct osmesa_context;  // from GL/osmesa.h, kept out of this header
@@ -19,8 +21,12 @@ namespace mrms::render {
 // thread. Instances are not safe to share between threads. Several instances may live on
 // one thread: every entry point of the render layer calls make_current() first.
 //
-// The binary must not also link libGL (glvnd): MuJoCo's GL loader and our own GL calls
-// must resolve to OSMesa's entry points.
+// All OpenGL calls of the render layer live here and go through OSMesaGetProcAddress, as
+// MuJoCo's own loader does, so they reach OSMesa even if the binary also links libGL
+// (whose exported gl* symbols would otherwise win and draw nothing without a GLX context).
+//
+// MuJoCo reports GL failures inside mjr_makeContext through mju_error, which exits the
+// process unless the application installed mju_user_error.
 class OffscreenContext {
  public:
   // Creates a context for frames of width_px x height_px for model m (m must outlive it).
@@ -41,6 +47,11 @@ class OffscreenContext {
   mjrContext* mjr_context() { return &mjr_context_; }
   const mjrContext* mjr_context() const { return &mjr_context_; }
 
+  // Fills every pixel that no geometry was drawn on (depth still at the far plane) with a
+  // vertical gradient from bottom_rgb to top_rgb ([0, 1] each). Call after mjr_render and
+  // before mjr_readPixels; it works on the multisampled buffer, so edges blend correctly.
+  void paint_background(const std::array<float, 3>& top_rgb, const std::array<float, 3>& bottom_rgb);
+
   const mjModel* model() const { return m_; }
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
@@ -52,6 +63,8 @@ class OffscreenContext {
   osmesa_context* osmesa_{nullptr};
   std::vector<unsigned char> window_rgba_;  // OSMesa's default framebuffer (unused by us)
   mjrContext mjr_context_;
+  struct GlFunctions;
+  std::unique_ptr<GlFunctions> gl_;  // entry points resolved through OSMesa
 };
 
 }  // namespace mrms::render

@@ -104,7 +104,7 @@ std::string ProcessExit::describe() const {
   }
   if (term_signal != 0) {
     return "terminated by signal " + std::to_string(term_signal) + " (" +
-           std::strsignal(term_signal) + ")";
+           ::strsignal(term_signal) + ")";
   }
   return "exit status " + std::to_string(exit_code);
 }

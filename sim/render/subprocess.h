@@ -13,6 +13,12 @@
 
 namespace mrms::render {
 
+// Whether an external tool the render layer needs can be used; message says why not.
+struct ToolStatus {
+  bool available{false};
+  std::string message;  // human-readable; on success names the program found
+};
+
 // How a child process ended.
 struct ProcessExit {
   bool launched{false};      // false: the program could not be started at all

@@ -7,14 +7,15 @@ namespace mrms {
 
 struct QuadratureResult {
   double value{0.0};
-  double error_estimate{0.0};  // sum of |K15 - G7| over accepted panels
+  double error_estimate{0.0};  // summed QUADPACK error estimates of the final panels
   int evaluations{0};
   bool converged{true};  // false when max_depth was hit before the tolerance was met
 };
 
-// Int_a^b f(x) dx, bisecting panels until each panel's |K15 - G7| is below its share of
-// max(rel_tol * |estimate|, abs_tol). Panels deeper than max_depth are accepted as they are
-// and reported through `converged`.
+// Int_a^b f(x) dx by globally adaptive Gauss-Kronrod 15 (QUADPACK qag strategy and error
+// estimate): the panel with the largest error is bisected until the summed error is below
+// max(rel_tol * |value|, abs_tol). Panels narrower than (b - a) 2^-max_depth are not split;
+// hitting that limit is reported through `converged`.
 QuadratureResult integrate_gk15(const std::function<double(double)>& f, double a, double b,
                                 double rel_tol, double abs_tol = 0.0, int max_depth = 40);
 

@@ -1,13 +1,16 @@
 #include "src/metrics/reflected_mass.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "src/metrics/carlson.h"
+#include "src/metrics/symmetric_eigen3.h"
 #include "src/metrics/quadrature.h"
 
 namespace mrms {
@@ -52,35 +55,29 @@ Eigen::Matrix3d lambda_v_inv(const Eigen::MatrixXd& M, const Matrix3Xd& J_v) {
 }
 
 PrincipalMasses principal_masses(const Eigen::Matrix3d& Lambda_v_inv) {
-  // the closed-form 3x3 solver is accurate to ~1e-15 relative to the largest eigenvalue,
-  // which is all the singularity test below needs; iterate only for the ill-conditioned
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(Lambda_v_inv);
-  Eigen::Vector3d mu = eig.eigenvalues();  // ascending eigenvalues of Lambda_v_inv [1/kg]
-  Eigen::Matrix3d V = eig.eigenvectors();
-  if (!(mu[0] > 1e-6 * mu[2])) {
-    eig.compute(Lambda_v_inv);
-    mu = eig.eigenvalues();
-    V = eig.eigenvectors();
-  }
+  Eigen::Vector3d mu;  // eigenvalues of Lambda_v_inv [1/kg]
+  Eigen::Matrix3d V;
+  symmetric_eigen_3x3(Lambda_v_inv, &mu, &V);
+  // order by descending eigenvalue = ascending principal mass
+  std::array<int, 3> idx = {0, 1, 2};
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return mu[a] > mu[b]; });
   PrincipalMasses out;
-  // masses ascend where eigenvalues descend: reverse the order
-  for (int i = 0; i < 3; ++i) out.axes.col(i) = V.col(2 - i);
-  if (!(mu[2] > 0.0) || !std::isfinite(mu[2])) {
+  const double mu_max = mu[idx[0]], mu_min = mu[idx[2]];
+  for (int i = 0; i < 3; ++i) out.axes.col(i) = V.col(idx[i]);
+  if (!(mu_max > 0.0) || !std::isfinite(mu_max)) {
     out.masses_kg.setConstant(kInf);
     out.mass_ratio = kInf;
     out.status = MetricsStatus::kSingular;
     return out;
   }
-  const double ratio = mu[0] > 0.0 ? mu[2] / mu[0] : kInf;
   for (int i = 0; i < 3; ++i) {
-    const double m = 1.0 / mu[2 - i];
-    out.masses_kg[i] = (mu[2 - i] > 0.0 && mu[2] / mu[2 - i] <= kSingularRatio) ? m : kInf;
+    const double m = mu[idx[i]];
+    out.masses_kg[i] = (m > 0.0 && mu_max / m <= kSingularRatio) ? 1.0 / m : kInf;
   }
-  out.mass_ratio = ratio;
-  out.status = ratio > kSingularRatio     ? MetricsStatus::kSingular
-               : ratio > kNearSingularRatio ? MetricsStatus::kNearSingular
-                                            : MetricsStatus::kOk;
+  out.mass_ratio = mu_min > 0.0 ? mu_max / mu_min : kInf;
+  out.status = out.mass_ratio > kSingularRatio     ? MetricsStatus::kSingular
+               : out.mass_ratio > kNearSingularRatio ? MetricsStatus::kNearSingular
+                                                     : MetricsStatus::kOk;
   return out;
 }
 

@@ -94,6 +94,14 @@ void Robot::check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) c
   }
 }
 
+int Robot::last_dof(int body_id) const {
+  const mjModel* m = model_.get();
+  for (int b = body_id; b > 0; b = m->body_parentid[b]) {
+    if (m->body_dofnum[b] > 0) return m->body_dofadr[b] + m->body_dofnum[b] - 1;
+  }
+  return -1;
+}
+
 RobotKinematics::RobotKinematics(const Robot& robot)
     : robot_(&robot),
       data_(make_data(robot.model())),
@@ -159,6 +167,35 @@ Eigen::Isometry3d RobotKinematics::body_pose_W(int body_id) const {
   T.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body_id);
   T.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body_id);
   return T;
+}
+
+ChainSnapshot RobotKinematics::chain_snapshot() const {
+  const mjModel* m = robot_->model();
+  const mjData* d = data_.get();
+  ChainSnapshot c;
+  c.dofs.resize(m->nv);
+  for (int j = 0; j < m->nv; ++j) {
+    const int jnt = m->dof_jntid[j];
+    MRMS_CHECK(m->jnt_type[jnt] == mjJNT_HINGE || m->jnt_type[jnt] == mjJNT_SLIDE, "chain joints must be hinges or slides");
+    auto& dof = c.dofs[j];
+    dof.axis_W = Eigen::Map<const Eigen::Vector3d>(d->xaxis + 3 * jnt);
+    dof.anchor_W = Eigen::Map<const Eigen::Vector3d>(d->xanchor + 3 * jnt);
+    dof.prismatic = m->jnt_type[jnt] == mjJNT_SLIDE;
+    dof.parent = m->dof_parentid[j];
+    dof.armature = m->dof_armature[j];
+  }
+  for (int b = 1; b < m->nbody; ++b) {
+    ChainSnapshot::Body body;
+    body.last_dof = robot_->last_dof(b);
+    body.mass_kg = m->body_mass[b];
+    if (body.last_dof < 0 || !(body.mass_kg > 0.0)) continue;
+    body.com_W = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
+    const Eigen::Map<const Eigen::Vector3d> I(m->body_inertia + 3 * b);
+    body.inertia_W = R * I.asDiagonal() * R.transpose();
+    c.bodies.push_back(body);
+  }
+  return c;
 }
 
 }  // namespace mrms

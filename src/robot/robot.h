@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/metrics/chain_dynamics.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/mujoco_adapter.h"
 #include "src/robot/urdf_to_mjcf.h"
@@ -62,6 +63,9 @@ class Robot {
   // Names of all bodies (for messages).
   std::string body_list() const;
 
+  // Innermost dof that moves a body (-1 for bodies fixed to the base).
+  int last_dof(int body_id) const;
+
  private:
   RobotOptions options_;
   RobotMjcf mjcf_;
@@ -93,6 +97,10 @@ class RobotKinematics {
 
   Eigen::Vector3d point_position_W(const PointOfInterest& poi) const;
   Eigen::Isometry3d body_pose_W(int body_id) const;
+
+  // The tree at the current posture (axes, anchors, bodies' mass, com and inertia in W),
+  // for chain_dynamics.h: derivatives of M and J, and the independent route to them.
+  ChainSnapshot chain_snapshot() const;
 
  private:
   const Robot* robot_;

@@ -9,13 +9,14 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "src/common/errors.h"
+#include "src/metrics/symmetric_eigen3.h"
 
 namespace mrms {
 namespace {
 
 std::string num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", x);
+  std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
 
@@ -100,17 +101,24 @@ class Writer {
   }
 
   void inertial(const urdf::Inertial& in, const std::string& ind) {
-    // URDF gives the tensor in the inertial frame (origin rpy); MJCF fullinertia is taken in
-    // the body frame here, so rotate it: I_B = R I R^T
+    // URDF gives the tensor in the inertial frame (origin rpy). Principal moments and axes
+    // are computed here (symmetric_eigen3.h) and handed to MuJoCo as diaginertia + quat:
+    // MuJoCo's own decomposition of fullinertia stops at 1e-12 and leaves the axes of
+    // nearly equal moments (Panda link 1: 0.7034 vs 0.7071 kg m^2) ~1e-6 rad off, which
+    // moves M(q) by ~3e-8.
     Eigen::Matrix3d I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const auto& r = in.origin.rotation;
     const Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-    const Eigen::Matrix3d I_B = R * I * R.transpose();
+    Eigen::Vector3d moments;
+    Eigen::Matrix3d V;
+    symmetric_eigen_3x3(R * I * R.transpose(), &moments, &V);
+    if (V.determinant() < 0.0) V.col(2) = -V.col(2);  // a rotation, not a reflection
+    const Eigen::Quaterniond q_axes(V);
     const auto& p = in.origin.position;
-    s_ << ind << "<inertial pos=\"" << vec3(p.x, p.y, p.z) << "\" mass=\"" << num(in.mass) << "\" fullinertia=\""
-       << num(I_B(0, 0)) << " " << num(I_B(1, 1)) << " " << num(I_B(2, 2)) << " " << num(I_B(0, 1)) << " "
-       << num(I_B(0, 2)) << " " << num(I_B(1, 2)) << "\"/>\n";
+    s_ << ind << "<inertial pos=\"" << vec3(p.x, p.y, p.z) << "\" quat=\"" << num(q_axes.w()) << " " << num(q_axes.x())
+       << " " << num(q_axes.y()) << " " << num(q_axes.z()) << "\" mass=\"" << num(in.mass) << "\" diaginertia=\""
+       << vec3(moments[0], moments[1], moments[2]) << "\"/>\n";
   }
 
   void geoms(const urdf::Link& link, const std::string& ind) {

@@ -1,0 +1,18 @@
+# collide: the pendulum rig and the Table I replay (library mrms_collide + the tool).
+add_library(mrms_collide STATIC
+  cover_law.cc
+  experiment_config.cc
+  cover_contact.cc
+  pendulum_rig.cc
+  approach_trajectory.cc
+  joint_impedance.cc
+  force_sensor.cc
+  replay.cc
+  table1.cc
+  calibrate.cc
+)
+target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(collide collide_main.cc)
+target_link_libraries(collide PRIVATE mrms_collide mrms_report mrms_tool_common)

@@ -1,0 +1,55 @@
+#pragma once
+// The pendulum rig: an MJCF scene of the robot and a free pendulum (pivot, arm, additional
+// load, 6-DoF F/T sensor body, collision plate with the cover), placed so that the striking
+// point of the robot touches the cover's surface centre, with the plate normal along the
+// direction of motion, exactly at the contact posture.
+//
+// Frames: W the robot base = world; P the pendulum frame (origin at the pivot, x_P the
+// horizontal part of the direction of motion u_W, y_P = z_W x x_P the hinge axis, z_P = z_W);
+// L the plate frame (origin at the cover surface centre, z_L = -u_W out of the cover).
+//
+// Contacts: the impactor/cover pair acts only through the cover law (cover_contact.h); the
+// plate and cover geoms take no MuJoCo contact. The pendulum's arm, load and sensor geoms
+// (contype 1, conaffinity 2) still collide with robot geoms (contype 2, conaffinity 1), and
+// the replay reports any such contact.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "sim/collide/cover_contact.h"
+#include "sim/collide/experiment_config.h"
+#include "src/robot/mujoco_adapter.h"
+#include "src/robot/robot.h"
+
+namespace mrms::collide {
+
+struct Rig {
+  std::string mjcf;              // the complete scene document
+  MjModelPtr model;
+  int robot_dof{0};              // robot joints are dofs 0..robot_dof-1 (qpos = qvel layout)
+  int pendulum_dof{-1};          // the hinge's dof (qvel) index
+  int pendulum_qpos{-1};
+  int ft_force_adr{-1}, ft_torque_adr{-1};  // sensordata addresses (site frame = plate frame)
+  CoverContactGeometry contact;  // impactor sphere and cover plane
+  PointOfInterest poi;           // the striking point (robot model ids = scene ids)
+  Eigen::Vector3d p_contact_W{Eigen::Vector3d::Zero()};  // striking point at the contact posture
+  Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};         // direction of motion (unit)
+  Eigen::Vector3d pivot_W{Eigen::Vector3d::Zero()};
+  double pendulum_effective_mass_kg{0.0};  // 1 / (u^T J M^-1 J^T u) at the contact point
+  double pendulum_total_mass_kg{0.0};
+};
+
+// Builds and compiles the rig for the robot at q_contact (validated by the caller). Throws
+// InputError for a direction of motion that is (nearly) vertical or an unknown point.
+Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact);
+
+// Striking point, direction and contact posture quantities, from the robot alone.
+struct StrikeFrame {
+  PointOfInterest poi;
+  Eigen::Vector3d p_W{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};
+  Eigen::Matrix3d R_WB{Eigen::Matrix3d::Identity()};  // striking body orientation
+};
+StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact);
+
+}  // namespace mrms::collide

@@ -1,0 +1,196 @@
+#include "sim/collide/replay.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "sim/collide/approach_trajectory.h"
+#include "sim/collide/cover_contact.h"
+#include "sim/collide/force_sensor.h"
+#include "sim/collide/joint_impedance.h"
+#include "src/common/errors.h"
+#include "src/metrics/collision_force.h"
+#include "src/robot/posture_metrics.h"
+
+namespace mrms::collide {
+namespace {
+
+// acceptance bands of the issue (point 4)
+constexpr double kSpeedTolerance = 0.01;     // 1 % of v_r
+constexpr double kPostureToleranceRad = 1e-3;  // 1 mrad per joint
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+Eq16Prediction predict_eq16(const CoverLaw& law, double m_robot_kg, double m_struck_kg, double v_mps) {
+  Eq16Prediction p;
+  p.robot_mass_kg = m_robot_kg;
+  p.reduced_mass_kg = reduced_mass_kg(m_robot_kg, m_struck_kg);
+  p.stiffness_N_per_m = linearise_energy_equivalent(law, p.reduced_mass_kg, v_mps).stiffness_N_per_m;
+  p.force_N = collision_force_N(m_robot_kg, m_struck_kg, p.stiffness_N_per_m, v_mps);
+  return p;
+}
+
+ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_c, double v_r,
+                        const ReplayOptions& options) {
+  if (!(v_r > 0.0) || !std::isfinite(v_r)) throw InputError("collision speed: expected a value > 0 m/s");
+  robot.check_posture(q_c, false);
+  const int n = robot.dof();
+  if (static_cast<int>(cfg.controller.stiffness_Nm_per_rad.size()) != n) {
+    throw InputError("controller.stiffness_Nm_per_rad: expected " + std::to_string(n) + " values (one per joint), got " +
+                     std::to_string(cfg.controller.stiffness_Nm_per_rad.size()));
+  }
+  ReplayResult r;
+  r.v_r_mps = v_r;
+  r.q_contact = q_c;
+
+  Rig rig = build_rig(cfg, robot, q_c);
+  const mjModel* m = rig.model.get();
+  MjDataPtr data = make_data(m);
+  mjData* d = data.get();
+  r.p_contact_W = rig.p_contact_W;
+  r.u_W = rig.u_W;
+  r.pendulum_effective_mass_kg = rig.pendulum_effective_mass_kg;
+
+  // masses at the striking point and the eq. (16) predictions
+  RobotKinematics kin(robot);
+  const PostureMetrics pm = posture_metrics(kin, q_c, rig.poi);
+  if (pm.status == MetricsStatus::kSingular) throw InputError("contact posture is singular at the striking point");
+  r.mrm_kg = pm.mrm_kg;
+  r.reflected_mass_normal_kg = reflected_mass(pm.Lambda_v_inv, rig.u_W);
+  const CoverLaw law(cover_law_params(cfg));
+  r.predicted_mrm = predict_eq16(law, r.mrm_kg, r.pendulum_effective_mass_kg, v_r);
+  r.predicted_mu = predict_eq16(law, r.reflected_mass_normal_kg, r.pendulum_effective_mass_kg, v_r);
+
+  // controller: K from the config, D critical per joint on M_ii at the contact posture
+  kin.set_posture(q_c);
+  const Eigen::MatrixXd M = kin.mass_matrix();
+  JointImpedanceParams jp;
+  jp.K_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(cfg.controller.stiffness_Nm_per_rad.data(), n);
+  jp.D_Nms_per_rad.resize(n);
+  jp.tau_max_Nm = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * M(i, i));
+    if (cfg.controller.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[i].effort_limit;
+  }
+  jp.feedforward = cfg.controller.feedforward;
+  JointImpedance controller(jp);
+
+  ApproachParams ap;
+  ap.v_mps = v_r;
+  ap.acceleration_time_s = cfg.approach.acceleration_time_s;
+  ap.cruise_time_s = cfg.approach.cruise_time_s;
+  ap.after_contact_s = cfg.approach.after_contact_s;
+  ap.ik_step_m = cfg.sim.ik_step_m;
+  const ApproachTrajectory traj(robot, rig.poi, q_c, rig.u_W, ap);
+  r.t_contact_planned_s = traj.contact_time_s();
+  r.path_error_m = traj.max_path_error_m();
+
+  const CoverContact contact(law, rig.contact);
+  const double dt = m->opt.timestep;
+  SampledSensor sensor300(cfg.sensor.rate_hz, cfg.sensor.filter_cutoff_hz, cfg.sensor.phase_s, dt);
+
+  // initial state: at rest on the reference, pendulum hanging at rest
+  JointReference ref;
+  traj.reference(0.0, &ref);
+  mj_resetData(m, d);
+  for (int i = 0; i < n; ++i) d->qpos[i] = ref.q[i];
+  mj_forward(m, d);
+
+  const int steps = static_cast<int>(std::ceil(traj.end_time_s() / dt));
+  if (options.log_series) r.series.reserve(steps);
+  const int log_every = std::max(1, static_cast<int>(std::lround(cfg.sim.state_log_interval_s / dt)));
+  bool in_contact = false, first_episode_open = false;
+  double t_first = 0.0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) {
+    const double t = d->time;
+    mj_step1(m, d);
+    traj.reference(t, &ref);
+    if (controller.apply(m, d, ref)) ++r.torque_clamped_steps;
+    const CoverContactState cs = contact.update(m, d);
+    if (cs.outside_cover) r.left_cover = true;
+    double v_point = 0.0, v_plate = 0.0;
+    {
+      // speeds along u of the striking point and of the plate's point opposite it
+      const Eigen::Map<const Eigen::Vector3d> xb(d->xpos + 3 * rig.poi.body_id);
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> Rb(d->xmat + 9 * rig.poi.body_id);
+      const Eigen::Vector3d p_W = xb + Rb * rig.poi.p_B;
+      v_point = point_velocity_W(m, d, rig.poi.body_id, p_W).dot(rig.u_W);
+      v_plate = point_velocity_W(m, d, rig.contact.plate_body, cs.point_W).dot(rig.u_W);
+    }
+    const bool touching = cs.force_N > 0.0;
+    if (touching && !r.contact) {
+      r.contact = true;
+      r.t_contact_s = t;
+      t_first = t;
+      first_episode_open = true;
+      r.v_contact_mps = v_point;
+      r.v_contact_rel_error = (v_point - v_r) / v_r;
+      for (int i = 0; i < n; ++i) r.posture_error_rad = std::max(r.posture_error_rad, std::abs(d->qpos[i] - q_c[i]));
+    }
+    if (touching && !in_contact) ++r.contact_episodes;
+    if (!touching && in_contact && first_episode_open) {
+      r.impact_duration_s = t - t_first;
+      r.separated = true;
+      first_episode_open = false;
+    }
+    in_contact = touching;
+    mj_step2(m, d);
+    if (d->ncon > 0) ++r.mujoco_contact_steps;
+
+    // sensor: force of the sensor body on the plate, plate frame; z_L points out of the cover,
+    // so the compressive force appears as +z
+    const double f_sensor = d->sensordata[rig.ft_force_adr + 2];
+    sensor300.feed(t, f_sensor);
+    if (cs.force_N > r.peak_force_N) {
+      r.peak_force_N = cs.force_N;
+      r.t_peak_s = t;
+    }
+    if (r.contact) r.peak_sensor_N = std::max(r.peak_sensor_N, f_sensor);
+    r.max_penetration_m = std::max(r.max_penetration_m, cs.delta_m);
+    r.max_layer_chi = std::max(r.max_layer_chi, law.layer_chi(cs.delta_m));
+    if (options.log_series) {
+      r.series.push_back({t, cs.delta_m, cs.delta_dot_mps, cs.force_N, f_sensor, sensor300.filtered(), v_point, v_plate,
+                          ref.v_mps});
+    }
+    if (options.log_states && (k % log_every == 0 || cs.delta_m > -1e-3)) {
+      r.states.push_back({t, std::vector<double>(d->qpos, d->qpos + m->nq), std::vector<double>(d->qvel, d->qvel + m->nv)});
+    }
+    r.pendulum_speed_after_mps = v_plate;
+  }
+  r.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.steps = steps;
+  if (first_episode_open) r.impact_duration_s = d->time - t_first;
+  for (const auto& s : sensor300.samples()) {
+    if (s.t_s >= r.t_contact_s || !r.contact) r.peak_sensor_300hz_N = std::max(r.peak_sensor_300hz_N, s.force_N);
+  }
+  r.samples_300hz = sensor300.samples();
+
+  // checks and loud warnings
+  r.velocity_ok = r.contact && std::abs(r.v_contact_rel_error) <= kSpeedTolerance;
+  r.posture_ok = r.contact && r.posture_error_rad <= kPostureToleranceRad;
+  if (!r.contact) r.warnings.push_back("no contact: the striking point never reached the cover");
+  if (r.contact && !r.velocity_ok)
+    r.warnings.push_back("contact speed " + fmt(r.v_contact_mps) + " m/s misses v_r = " + fmt(v_r) + " m/s by " +
+                         fmt(100 * r.v_contact_rel_error) + " % (tolerance 1 %)");
+  if (r.contact && !r.posture_ok)
+    r.warnings.push_back("posture at contact is " + fmt(1e3 * r.posture_error_rad) + " mrad off the contact posture (tolerance 1 mrad)");
+  if (r.contact && !r.separated) r.warnings.push_back("the first contact did not end within approach.after_contact_s");
+  if (r.mujoco_contact_steps > 0)
+    r.warnings.push_back("robot geoms touched the pendulum arm in " + std::to_string(r.mujoco_contact_steps) + " steps");
+  if (r.left_cover) r.warnings.push_back("the impactor left the cover's area while pressing the plate");
+  if (r.torque_clamped_steps > 0)
+    r.warnings.push_back("joint torques were clamped at the effort limits in " + std::to_string(r.torque_clamped_steps) + " steps");
+  if (r.max_layer_chi > 1.0)
+    r.warnings.push_back("cover compressed beyond the layer correction's range (chi = " + fmt(r.max_layer_chi) + " > 1)");
+  return r;
+}
+
+}  // namespace mrms::collide

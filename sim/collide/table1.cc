@@ -1,0 +1,370 @@
+#include "sim/collide/table1.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "src/common/errors.h"
+
+namespace mrms::collide {
+namespace {
+
+using nlohmann::json;
+
+std::string g(double x, int digits = 9) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
+// splitmix64: a tiny, portable generator (std distributions differ between libraries)
+std::uint64_t splitmix(std::uint64_t* s) {
+  std::uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+double uniform01(std::uint64_t* s) { return static_cast<double>(splitmix(s) >> 11) * 0x1.0p-53; }
+double uniform_pm(std::uint64_t* s) { return 2.0 * uniform01(s) - 1.0; }
+
+void mean_sd(const std::vector<double>& x, double* mean, double* sd) {
+  double m = 0;
+  for (double v : x) m += v;
+  m /= x.size();
+  double s = 0;
+  for (double v : x) s += (v - m) * (v - m);
+  *mean = m;
+  *sd = x.size() > 1 ? std::sqrt(s / (x.size() - 1)) : 0.0;  // sample sd, as for the paper's 3 repetitions
+}
+
+}  // namespace
+
+std::vector<RowSpec> scenario_rows(const ExperimentConfig& cfg, const std::string& scenario) {
+  std::string valid;
+  for (const auto& [name, v] : cfg.scenario_velocity_mps) valid += name + ", ";
+  valid += "all";
+  if (scenario != "all" && !cfg.scenario_velocity_mps.count(scenario))
+    throw InputError("unknown scenario '" + scenario + "'; expected one of: " + valid);
+  std::vector<RowSpec> rows;
+  for (const auto& p : cfg.paper)
+    if (scenario == "all" || p.scenario == scenario) rows.push_back({p.scenario, p.configuration});
+  if (rows.empty()) throw InputError("scenario '" + scenario + "' has no rows in the paper table of " + cfg.source);
+  return rows;
+}
+
+RowSpec parse_row(const ExperimentConfig& cfg, const std::string& text) {
+  std::string valid;
+  for (const auto& p : cfg.paper) {
+    const RowSpec r{p.scenario, p.configuration};
+    if (r.name() == text) return r;
+    valid += (valid.empty() ? "" : ", ") + r.name();
+  }
+  throw InputError("unknown Table I row '" + text + "'; expected one of: " + valid);
+}
+
+const PaperRow& paper_row(const ExperimentConfig& cfg, const RowSpec& row) {
+  for (const auto& p : cfg.paper)
+    if (p.scenario == row.scenario && p.configuration == row.configuration) return p;
+  throw InputError("no paper row " + row.name());
+}
+
+ExperimentConfig perturbed_config(const ExperimentConfig& cfg, std::uint64_t seed, int run, double* v_scale) {
+  std::uint64_t s = seed * 0x100000001B3ull + static_cast<std::uint64_t>(run) + 1;
+  ExperimentConfig c = cfg;
+  const PerturbConfig& p = cfg.perturb;
+  *v_scale = 1.0 + p.velocity_rel * uniform_pm(&s);
+  c.cover.modulus_scale *= 1.0 + p.modulus_rel * uniform_pm(&s);
+  c.cover.damping_s_per_m *= 1.0 + p.damping_rel * uniform_pm(&s);
+  const double mp = 1.0 + p.pendulum_mass_rel * uniform_pm(&s);
+  c.pendulum.arm_mass_kg *= mp;
+  c.pendulum.sensor_mass_kg *= mp;
+  c.pendulum.plate_mass_kg *= mp;
+  const double phase = uniform01(&s);
+  if (p.sensor_phase) c.sensor.phase_s = phase / cfg.sensor.rate_hz;
+  return c;
+}
+
+Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::vector<RowSpec>& rows,
+                  const RunOptions& o, std::vector<ReplayResult>* runs) {
+  Table1 t;
+  t.fitted_on = cfg.cover.fitted_on;
+  const CoverLawParams cp = cover_law_params(cfg);
+  std::ostringstream cs;
+  cs << to_string(cfg.cover.law) << ": " << cfg.cover.shore_a << " ShA -> E = " << g(cp.youngs_modulus_Pa / 1e6, 4)
+     << " MPa (" << to_string(cfg.cover.hardness_relation) << "), modulus_scale " << g(cfg.cover.modulus_scale, 6)
+     << ", t = " << g(1e3 * cfg.cover.thickness_m, 4) << " mm, R = " << g(1e3 * cfg.strike.impactor_radius_m, 4)
+     << " mm, alpha = " << g(cfg.cover.damping_s_per_m, 4) << " s/m";
+  t.cover_summary = cs.str();
+  ReplayOptions ro;
+  for (const RowSpec& spec : rows) {
+    const PaperRow& pr = paper_row(cfg, spec);
+    const Eigen::VectorXd& q = cfg.postures.at(spec.configuration);
+    const double v = cfg.scenario_velocity_mps.at(spec.scenario);
+    std::vector<double> full, s300, sensor_full;
+    TableRow row;
+    for (int k = 0; k < o.repeat; ++k) {
+      double v_scale = 1.0;
+      const ExperimentConfig c = o.perturb ? perturbed_config(cfg, o.seed, k, &v_scale) : cfg;
+      ro.log_series = ro.log_states = (k == 0 && runs);
+      ReplayResult r = run_replay(c, robot, q, v * v_scale, ro);
+      full.push_back(r.peak_force_N);
+      s300.push_back(r.peak_sensor_300hz_N);
+      sensor_full.push_back(r.peak_sensor_N);
+      if (k == 0) {
+        row.scenario = spec.scenario;
+        row.configuration = spec.configuration;
+        row.velocity_mps = v;
+        row.mrm_kg = r.mrm_kg;
+        row.reflected_mass_normal_kg = r.reflected_mass_normal_kg;
+        row.pendulum_effective_mass_kg = r.pendulum_effective_mass_kg;
+        row.paper_force_N = pr.force_N;
+        row.paper_sd_N = pr.sd_N;
+        // predictions are made with the nominal (unperturbed) parameters
+        const ReplayResult* nominal = &r;
+        row.predicted_force_mrm_N = nominal->predicted_mrm.force_N;
+        row.predicted_force_mu_N = nominal->predicted_mu.force_N;
+        row.stiffness_mrm_N_per_m = nominal->predicted_mrm.stiffness_N_per_m;
+        row.stiffness_mu_N_per_m = nominal->predicted_mu.stiffness_N_per_m;
+        row.impact_duration_s = r.impact_duration_s;
+        row.max_penetration_m = r.max_penetration_m;
+        row.v_contact_mps = r.v_contact_mps;
+        row.posture_error_rad = r.posture_error_rad;
+        row.velocity_ok = r.velocity_ok;
+        row.posture_ok = r.posture_ok;
+      }
+      for (const auto& w : r.warnings) row.warnings.push_back(w);
+      if (k == 0 && runs) runs->push_back(std::move(r));
+    }
+    if (o.perturb) {
+      // predictions at the nominal parameters: rerun the prediction without perturbation
+      const CoverLaw law(cover_law_params(cfg));
+      row.predicted_force_mrm_N = predict_eq16(law, row.mrm_kg, row.pendulum_effective_mass_kg, v).force_N;
+      row.predicted_force_mu_N = predict_eq16(law, row.reflected_mass_normal_kg, row.pendulum_effective_mass_kg, v).force_N;
+    }
+    double dummy;
+    mean_sd(full, &row.sim_peak_force_N, &row.sim_peak_force_sd_N);
+    mean_sd(s300, &row.sim_peak_force_300hz_N, &row.sim_peak_force_300hz_sd_N);
+    mean_sd(sensor_full, &row.sim_peak_sensor_full_N, &dummy);
+    row.repeats = o.repeat;
+    t.rows.push_back(row);
+  }
+  // ratios q_max / q_min per scenario
+  for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
+    const TableRow *lo = nullptr, *hi = nullptr;
+    for (const auto& r : t.rows) {
+      if (r.scenario != sc) continue;
+      if (r.configuration == "q_min") lo = &r;
+      if (r.configuration == "q_max") hi = &r;
+    }
+    if (!lo || !hi) continue;
+    t.ratios.push_back({sc, hi->paper_force_N / lo->paper_force_N, hi->sim_peak_force_N / lo->sim_peak_force_N,
+                        hi->sim_peak_force_300hz_N / lo->sim_peak_force_300hz_N,
+                        hi->predicted_force_mrm_N / lo->predicted_force_mrm_N,
+                        hi->predicted_force_mu_N / lo->predicted_force_mu_N});
+  }
+  return t;
+}
+
+std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
+  json j;
+  j["experiment"] = cfg.source.substr(cfg.source.find_last_of('/') + 1);
+  j["cover"] = t.cover_summary;
+  j["cover_fitted_on"] = t.fitted_on;
+  j["prediction_stiffness"] =
+      "energy-equivalent linearisation of the undamped cover at each prediction's reduced mass and v_r";
+  json rows = json::array();
+  for (const auto& r : t.rows) {
+    rows.push_back({{"scenario", r.scenario},
+                    {"configuration", r.configuration},
+                    {"velocity_mps", r.velocity_mps},
+                    {"mrm_kg", r.mrm_kg},
+                    {"reflected_mass_normal_kg", r.reflected_mass_normal_kg},
+                    {"pendulum_effective_mass_kg", r.pendulum_effective_mass_kg},
+                    {"paper_force_N", r.paper_force_N},
+                    {"paper_sd_N", r.paper_sd_N},
+                    {"sim_peak_force_N", r.sim_peak_force_N},
+                    {"sim_peak_force_sd_N", r.sim_peak_force_sd_N},
+                    {"sim_peak_force_300hz_N", r.sim_peak_force_300hz_N},
+                    {"sim_peak_force_300hz_sd_N", r.sim_peak_force_300hz_sd_N},
+                    {"sim_peak_sensor_full_rate_N", r.sim_peak_sensor_full_N},
+                    {"predicted_force_mrm_N", r.predicted_force_mrm_N},
+                    {"predicted_force_mu_N", r.predicted_force_mu_N},
+                    {"stiffness_mrm_N_per_m", r.stiffness_mrm_N_per_m},
+                    {"stiffness_mu_N_per_m", r.stiffness_mu_N_per_m},
+                    {"rel_error_sim_300hz", r.rel(r.sim_peak_force_300hz_N)},
+                    {"rel_error_sim_full", r.rel(r.sim_peak_force_N)},
+                    {"rel_error_predicted_mrm", r.rel(r.predicted_force_mrm_N)},
+                    {"rel_error_predicted_mu", r.rel(r.predicted_force_mu_N)},
+                    {"impact_duration_s", r.impact_duration_s},
+                    {"max_penetration_m", r.max_penetration_m},
+                    {"v_contact_mps", r.v_contact_mps},
+                    {"posture_error_rad", r.posture_error_rad},
+                    {"velocity_ok", r.velocity_ok},
+                    {"posture_ok", r.posture_ok},
+                    {"repeats", r.repeats},
+                    {"warnings", r.warnings}});
+  }
+  j["rows"] = rows;
+  json ratios = json::array();
+  for (const auto& r : t.ratios)
+    ratios.push_back({{"scenario", r.scenario}, {"paper", r.paper}, {"sim_full_rate", r.sim}, {"sim_300hz", r.sim_300hz},
+                      {"predicted_mrm", r.predicted_mrm}, {"predicted_mu", r.predicted_mu}});
+  j["ratios_qmax_over_qmin"] = ratios;
+  return j.dump(2) + "\n";
+}
+
+std::string table1_csv(const Table1& t) {
+  std::ostringstream s;
+  s << "scenario,configuration,velocity_mps,mrm_kg,reflected_mass_normal_kg,pendulum_effective_mass_kg,paper_force_N,"
+       "paper_sd_N,sim_peak_force_N,sim_peak_force_sd_N,sim_peak_force_300hz_N,sim_peak_force_300hz_sd_N,"
+       "predicted_force_mrm_N,predicted_force_mu_N,rel_error_sim_300hz,rel_error_predicted_mrm,rel_error_predicted_mu,"
+       "impact_duration_s\n";
+  for (const auto& r : t.rows) {
+    s << r.scenario << "," << r.configuration << "," << g(r.velocity_mps) << "," << g(r.mrm_kg) << ","
+      << g(r.reflected_mass_normal_kg) << "," << g(r.pendulum_effective_mass_kg) << "," << g(r.paper_force_N) << ","
+      << g(r.paper_sd_N) << "," << g(r.sim_peak_force_N) << "," << g(r.sim_peak_force_sd_N) << ","
+      << g(r.sim_peak_force_300hz_N) << "," << g(r.sim_peak_force_300hz_sd_N) << "," << g(r.predicted_force_mrm_N) << ","
+      << g(r.predicted_force_mu_N) << "," << g(r.rel(r.sim_peak_force_300hz_N)) << ","
+      << g(r.rel(r.predicted_force_mrm_N)) << "," << g(r.rel(r.predicted_force_mu_N)) << "," << g(r.impact_duration_s)
+      << "\n";
+  }
+  return s.str();
+}
+
+namespace {
+std::string pct(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.1f%%", 100 * x);
+  return b;
+}
+std::string f1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
+std::string f2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+std::string fitted_text(const Table1& t) {
+  if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
+  std::string s;
+  for (const auto& f : t.fitted_on) s += (s.empty() ? "" : ", ") + f;
+  return s + " (errors on these rows are not a validation)";
+}
+}  // namespace
+
+std::string table1_md(const Table1& t) {
+  std::ostringstream s;
+  s << "# Table I replay\n\nCover: " << t.cover_summary << "\n\nCover fitted on: " << fitted_text(t) << "\n\n"
+    << "| scenario | configuration | v_r [m/s] | MRM [kg] | m_u [kg] | paper F [N] | sim peak [N] | sim 300 Hz [N] | "
+       "pred. MRM [N] | pred. m_u [N] | err sim 300 Hz | err pred. MRM | err pred. m_u |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : t.rows) {
+    s << "| " << r.scenario << " | " << r.configuration << " | " << g(r.velocity_mps, 3) << " | " << f2(r.mrm_kg) << " | "
+      << f2(r.reflected_mass_normal_kg) << " | " << f2(r.paper_force_N) << " +- " << f2(r.paper_sd_N) << " | "
+      << f1(r.sim_peak_force_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_sd_N) : "") << " | "
+      << f1(r.sim_peak_force_300hz_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_300hz_sd_N) : "") << " | "
+      << f1(r.predicted_force_mrm_N) << " | " << f1(r.predicted_force_mu_N) << " | " << pct(r.rel(r.sim_peak_force_300hz_N))
+      << " | " << pct(r.rel(r.predicted_force_mrm_N)) << " | " << pct(r.rel(r.predicted_force_mu_N)) << " |\n";
+  }
+  s << "\nForce ratio q_max / q_min:\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u |\n"
+    << "|---|---|---|---|---|---|\n";
+  for (const auto& r : t.ratios)
+    s << "| " << r.scenario << " | " << g(r.paper, 4) << " | " << g(r.sim, 4) << " | " << g(r.sim_300hz, 4) << " | "
+      << g(r.predicted_mrm, 4) << " | " << g(r.predicted_mu, 4) << " |\n";
+  return s.str();
+}
+
+std::string table1_text(const Table1& t) {
+  std::ostringstream s;
+  char b[512];
+  s << "cover: " << t.cover_summary << "\ncover fitted on: " << fitted_text(t) << "\n";
+  std::snprintf(b, sizeof b, "%-3s %-6s %6s %6s %6s %6s %16s %9s %9s %9s %9s %8s %8s %8s\n", "sc", "conf", "v_r", "MRM",
+                "m_u", "m_pend", "paper F [N]", "sim [N]", "sim300", "pred MRM", "pred m_u", "err300", "errMRM", "errm_u");
+  s << b;
+  for (const auto& r : t.rows) {
+    const std::string paper = f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N);
+    std::string sim = f1(r.sim_peak_force_N), sim300 = f1(r.sim_peak_force_300hz_N);
+    if (r.repeats > 1) {
+      sim += "+-" + f1(r.sim_peak_force_sd_N);
+      sim300 += "+-" + f1(r.sim_peak_force_300hz_sd_N);
+    }
+    std::snprintf(b, sizeof b, "%-3s %-6s %6.3f %6.3f %6.3f %6.3f %16s %9s %9s %9.1f %9.1f %8s %8s %8s\n",
+                  r.scenario.c_str(), r.configuration.c_str(), r.velocity_mps, r.mrm_kg, r.reflected_mass_normal_kg,
+                  r.pendulum_effective_mass_kg, paper.c_str(), sim.c_str(), sim300.c_str(), r.predicted_force_mrm_N,
+                  r.predicted_force_mu_N, pct(r.rel(r.sim_peak_force_300hz_N)).c_str(),
+                  pct(r.rel(r.predicted_force_mrm_N)).c_str(), pct(r.rel(r.predicted_force_mu_N)).c_str());
+    s << b;
+  }
+  s << "force ratio q_max/q_min:\n";
+  for (const auto& r : t.ratios) {
+    std::snprintf(b, sizeof b, "  %-3s paper %.3f  sim %.3f  sim300 %.3f  pred MRM %.3f  pred m_u %.3f\n",
+                  r.scenario.c_str(), r.paper, r.sim, r.sim_300hz, r.predicted_mrm, r.predicted_mu);
+    s << b;
+  }
+  return s.str();
+}
+
+std::string run_series_csv(const ReplayResult& r) {
+  std::ostringstream s;
+  s << "time_s,penetration_m,penetration_rate_mps,cover_force_N,sensor_force_N,sensor_filtered_N,"
+       "striking_point_speed_mps,plate_speed_mps,commanded_speed_mps\n";
+  for (const auto& p : r.series) {
+    s << g(p.t_s, 10) << "," << g(p.delta_m) << "," << g(p.delta_dot_mps) << "," << g(p.cover_force_N) << ","
+      << g(p.sensor_force_N) << "," << g(p.sensor_filtered_N) << "," << g(p.v_point_mps) << "," << g(p.v_plate_mps) << ","
+      << g(p.ref_v_mps) << "\n";
+  }
+  return s.str();
+}
+
+std::string run_samples_csv(const ReplayResult& r) {
+  std::ostringstream s;
+  s << "time_s,sensor_force_300hz_N\n";
+  for (const auto& p : r.samples_300hz) s << g(p.t_s, 10) << "," << g(p.force_N) << "\n";
+  return s.str();
+}
+
+std::string run_summary_json(const ReplayResult& r, const std::string& row_name) {
+  json j;
+  j["row"] = row_name;
+  j["velocity_mps"] = r.v_r_mps;
+  j["q_contact_rad"] = std::vector<double>(r.q_contact.data(), r.q_contact.data() + r.q_contact.size());
+  j["contact_point_m"] = {r.p_contact_W[0], r.p_contact_W[1], r.p_contact_W[2]};
+  j["direction"] = {r.u_W[0], r.u_W[1], r.u_W[2]};
+  j["mrm_kg"] = r.mrm_kg;
+  j["reflected_mass_normal_kg"] = r.reflected_mass_normal_kg;
+  j["pendulum_effective_mass_kg"] = r.pendulum_effective_mass_kg;
+  j["predicted_force_mrm_N"] = r.predicted_mrm.force_N;
+  j["predicted_force_mu_N"] = r.predicted_mu.force_N;
+  j["stiffness_mrm_N_per_m"] = r.predicted_mrm.stiffness_N_per_m;
+  j["stiffness_mu_N_per_m"] = r.predicted_mu.stiffness_N_per_m;
+  j["contact"] = r.contact;
+  j["t_contact_s"] = r.t_contact_s;
+  j["t_contact_planned_s"] = r.t_contact_planned_s;
+  j["v_contact_mps"] = r.v_contact_mps;
+  j["v_contact_rel_error"] = r.v_contact_rel_error;
+  j["posture_error_rad"] = r.posture_error_rad;
+  j["velocity_ok"] = r.velocity_ok;
+  j["posture_ok"] = r.posture_ok;
+  j["peak_force_N"] = r.peak_force_N;
+  j["t_peak_s"] = r.t_peak_s;
+  j["peak_sensor_full_rate_N"] = r.peak_sensor_N;
+  j["peak_sensor_300hz_N"] = r.peak_sensor_300hz_N;
+  j["impact_duration_s"] = r.impact_duration_s;
+  j["separated"] = r.separated;
+  j["contact_episodes"] = r.contact_episodes;
+  j["max_penetration_m"] = r.max_penetration_m;
+  j["max_layer_chi"] = r.max_layer_chi;
+  j["plate_speed_at_end_mps"] = r.pendulum_speed_after_mps;
+  j["steps"] = r.steps;
+  j["torque_clamped_steps"] = r.torque_clamped_steps;
+  j["mujoco_contact_steps"] = r.mujoco_contact_steps;
+  j["approach_path_error_m"] = r.path_error_m;
+  j["warnings"] = r.warnings;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace mrms::collide

@@ -1,0 +1,94 @@
+#ifndef MRMS_SIM_RENDER_FRAME_RENDERER_H_
+#define MRMS_SIM_RENDER_FRAME_RENDERER_H_
+
+// Rendering one simulation state (mjModel + mjData) seen from a free camera into an RGB
+// image, styled for printed reports: light background, even lighting, text overlays.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/render/free_camera.h"
+#include "sim/render/image.h"
+#include "sim/render/offscreen_context.h"
+
+namespace mrms::render {
+
+// Corner of the frame a text overlay is drawn in.
+enum class OverlayCorner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
+
+// MuJoCo's overlay fonts.
+enum class OverlayFont { kNormal, kShadow, kBig };
+
+// A two-column text box (label, value per row), drawn with mjr_overlay.
+struct TextOverlay {
+  std::vector<std::pair<std::string, std::string>> rows;  // e.g. {"time", "12.0 ms"}
+  OverlayCorner corner{OverlayCorner::kTopLeft};
+  OverlayFont font{OverlayFont::kNormal};
+};
+
+// Look of the rendered frames. The defaults aim at a printed report: MuJoCo's default
+// black background wastes toner and hides dark geoms, so the model's skybox is turned off
+// and a light vertical gradient is painted behind the scene instead; the headlight is
+// raised so that shaded faces stay readable in greyscale.
+struct RenderStyle {
+  bool light_background{true};                              // paint the gradient below
+  std::array<float, 3> background_top_rgb{1.0f, 1.0f, 1.0f};  // [0, 1]
+  std::array<float, 3> background_bottom_rgb{0.84f, 0.87f, 0.91f};
+  bool override_headlight{true};                             // replace the model's headlight
+  std::array<float, 3> headlight_ambient_rgb{0.35f, 0.35f, 0.35f};
+  std::array<float, 3> headlight_diffuse_rgb{0.55f, 0.55f, 0.55f};
+  std::array<float, 3> headlight_specular_rgb{0.15f, 0.15f, 0.15f};
+  bool shadows{true};
+  bool reflections{false};  // floor reflections clutter a printed still
+  int max_geoms{4000};      // capacity of the abstract scene
+  int font_scale{mjFONTSCALE_150};  // mjtFontScale; 150 reads well at 640x480
+};
+
+// Renders states of one model into images of a fixed, even size. Owns its OpenGL
+// context, so the threading rules of OffscreenContext apply: one renderer per thread.
+class FrameRenderer {
+ public:
+  // Throws std::invalid_argument for odd or non-positive sizes (naming the value) or a size
+  // beyond the model's offscreen buffer (see OffscreenContext); m must outlive the renderer.
+  FrameRenderer(const mjModel* m, int width_px, int height_px, const RenderStyle& style = {});
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Renders the state in d (the caller has run mj_forward or mj_kinematics on it) seen from
+  // camera, with the overlays drawn on top. MuJoCo's mjv_updateScene takes a non-const
+  // mjData but only reads the state. The image is top-row-first.
+  Image render(mjData* d, const FreeCamera& camera, std::span<const TextOverlay> overlays = {});
+
+  // As render(), reusing image's storage (no allocation once it has the right size).
+  void render_into(mjData* d, const FreeCamera& camera, std::span<const TextOverlay> overlays,
+                   Image& image);
+
+  // MuJoCo visualisation options (which groups, contact points/forces, frames to show).
+  mjvOption& visual_options() { return option_; }
+
+  int width_px() const { return context_.width_px(); }
+  int height_px() const { return context_.height_px(); }
+
+ private:
+  void apply_headlight();
+  void draw_overlays(std::span<const TextOverlay> overlays);
+
+  const mjModel* m_;
+  RenderStyle style_;
+  OffscreenContext context_;
+  mjvScene scene_;
+  mjvOption option_;
+  std::vector<unsigned char> rgb_bottom_first_;  // what mjr_readPixels returns
+  std::string overlay_labels_;                   // reused text buffers
+  std::string overlay_values_;
+};
+
+}  // namespace mrms::render
+
+#endif  // MRMS_SIM_RENDER_FRAME_RENDERER_H_

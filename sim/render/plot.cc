@@ -1,0 +1,366 @@
+#include "sim/render/plot.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/render/staged_file.h"
+
+namespace mrms::render {
+
+namespace {
+
+// Okabe & Ito (2008) colour-blind-safe palette, ordered for contrast on white; yellow last
+// because it is barely visible as a thin line
+constexpr std::array<const char*, 8> kSeriesColors = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                      "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+// bands are shaded areas, so lighter members of the same palette, grey first
+constexpr std::array<const char*, 4> kBandColors = {"#888888", "#56B4E9", "#E69F00", "#CC79A7"};
+// reference lines are dashed and dark so they read over the bands
+constexpr std::array<const char*, 4> kLineColors = {"#000000", "#D55E00", "#0072B2", "#009E73"};
+// opacity of bands: light enough to see curves and grid through them
+constexpr double kBandOpacity = 0.25;
+// width of an error bar's caps as a fraction of the bar width
+constexpr double kErrorCapFraction = 0.4;
+
+// Temporary directory for the script and data files, removed with its contents.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "mrms-plot-XXXXXX").string();
+    std::vector<char> name(pattern.begin(), pattern.end());
+    name.push_back('\0');
+    if (::mkdtemp(name.data()) == nullptr) {
+      throw std::runtime_error(std::string("plot: cannot create a temporary directory: ") +
+                               std::strerror(errno));
+    }
+    path_ = name.data();
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Round-trip precision; gnuplot reads "nan" as an undefined (skipped) point.
+std::string number(double value) {
+  if (std::isnan(value)) {
+    return "NaN";
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) {
+    throw std::runtime_error("plot: cannot write " + path.string());
+  }
+}
+
+std::string font_spec(const std::string& font, int size_pt) {
+  return gnuplot_quote(font + "," + std::to_string(size_pt));
+}
+
+// Common look: grid, borders, legend below the plot so it never hides data.
+std::string preamble(const std::string& title, const std::string& x_label, const std::string& y_label) {
+  std::ostringstream gp;
+  gp << "set encoding utf8\n"
+     << "set title " << gnuplot_quote(title) << "\n"
+     << "set xlabel " << gnuplot_quote(x_label) << "\n"
+     << "set ylabel " << gnuplot_quote(y_label) << "\n"
+     << "set border 3 lw 1.2\n"
+     << "set tics nomirror out\n"
+     << "set grid ytics lc rgb '#dddddd' lw 1 dt 1\n"
+     << "set key outside below center horizontal samplen 3 spacing 1.2 width 1\n";
+  return gp.str();
+}
+
+// Draws the figure once per terminal, PNG then SVG; the bodies differ only where a font
+// size is given explicitly (pngcairo and svg scale fonts differently). The script goes
+// into scratch, next to the bodies' data files.
+void run_gnuplot(const std::string& png_body, const std::string& svg_body,
+                 const std::filesystem::path& output_stem, const PlotOutputOptions& options,
+                 const ScratchDir& scratch) {
+  if (options.png_width_px <= 0 || options.png_height_px <= 0 || options.svg_width <= 0 ||
+      options.svg_height <= 0) {
+    throw std::invalid_argument("PlotOutputOptions: expected positive sizes");
+  }
+  const std::filesystem::path gnuplot = find_executable(options.gnuplot);
+  if (gnuplot.empty()) {
+    throw std::runtime_error("plot: '" + options.gnuplot +
+                             "' not found on PATH; install the Debian package gnuplot-nox");
+  }
+  std::filesystem::path png_path = output_stem;
+  png_path += ".png";
+  std::filesystem::path svg_path = output_stem;
+  svg_path += ".svg";
+  StagedFile png(png_path, ".png");
+  StagedFile svg(svg_path, ".svg");
+
+  std::ostringstream gp;
+  gp << "set terminal pngcairo noenhanced size " << options.png_width_px << ","
+     << options.png_height_px << " font " << font_spec(options.font, options.png_font_pt)
+     << " linewidth 1.5 background rgb 'white'\n"
+     << "set output " << gnuplot_quote(png.partial().string()) << "\n"
+     << png_body << "\n"
+     << "set output\n"
+     << "set terminal svg noenhanced size " << options.svg_width << "," << options.svg_height
+     << " font " << font_spec(options.font, options.svg_font_pt)
+     << " linewidth 1.2 background rgb 'white'\n"
+     << "set output " << gnuplot_quote(svg.partial().string()) << "\n"
+     << svg_body << "\n"
+     << "set output\n";
+  const std::filesystem::path script = scratch.path() / "plot.gp";
+  write_text_file(script, gp.str());
+
+  const ProcessExit result = run_process({gnuplot.string(), script.string()});
+  if (!result.succeeded()) {
+    throw std::runtime_error("plot: gnuplot failed for " + output_stem.string() + " (" +
+                             result.describe() + "): " + result.stderr_text);
+  }
+  png.commit();
+  svg.commit();
+}
+
+// Writes a data file into the scratch directory; returns its path quoted for the script.
+std::string data_file(const std::filesystem::path& dir, const std::string& name, const std::string& rows) {
+  const std::filesystem::path path = dir / name;
+  write_text_file(path, rows);
+  return gnuplot_quote(path.string());
+}
+
+}  // namespace
+
+std::string gnuplot_quote(std::string_view text) {
+  std::string quoted = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      quoted += "''";  // the only escape inside single quotes
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      quoted += ' ';  // a newline would end the command
+    } else {
+      quoted += c;
+    }
+  }
+  quoted += "'";
+  return quoted;
+}
+
+ToolStatus check_plotter_available(const std::string& gnuplot) {
+  ToolStatus status;
+  const std::filesystem::path found = find_executable(gnuplot);
+  if (found.empty()) {
+    status.message = "'" + gnuplot + "' not found on PATH; install the Debian package gnuplot-nox";
+    return status;
+  }
+  const ProcessExit result =
+      run_process({found.string(), "-e", "set terminal pngcairo; set terminal svg"});
+  if (!result.succeeded() || !result.stderr_text.empty()) {
+    status.message = found.string() + " lacks the pngcairo or svg terminal (" + result.describe() +
+                     "): " + result.stderr_text;
+    return status;
+  }
+  status.available = true;
+  status.message = found.string() + " with pngcairo and svg";
+  return status;
+}
+
+void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::path& output_stem,
+                           const PlotOutputOptions& options) {
+  double x_min = INFINITY;
+  double x_max = -INFINITY;
+  double y_min = INFINITY;
+  for (const PlotSeries& series : plot.series) {
+    if (series.x.size() != series.y.size()) {
+      throw std::invalid_argument("ForceTimePlot series '" + series.name + "': expected x and y of equal length, got " +
+                                  std::to_string(series.x.size()) + " and " + std::to_string(series.y.size()));
+    }
+    for (std::size_t i = 0; i < series.x.size(); ++i) {
+      if (std::isfinite(series.x[i])) {
+        x_min = std::min(x_min, series.x[i]);
+        x_max = std::max(x_max, series.x[i]);
+      }
+      if (std::isfinite(series.y[i])) {
+        y_min = std::min(y_min, series.y[i]);
+      }
+    }
+  }
+  for (const PlotBand& band : plot.bands) {
+    y_min = std::min(y_min, band.center - band.half_width);
+  }
+  for (const PlotLine& line : plot.lines) {
+    y_min = std::min(y_min, line.y);
+  }
+  if (!(x_max > x_min)) {
+    // no data to span: a unit range around whatever single x there is
+    x_min = std::isfinite(x_min) ? x_min - 0.5 : 0.0;
+    x_max = x_min + 1.0;
+  }
+
+  ScratchDir data;
+  std::ostringstream gp;
+  gp << preamble(plot.title, plot.x_label, plot.y_label);
+  gp << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n";
+  // forces are non-negative: anchor the axis at zero so magnitudes compare by eye
+  gp << (y_min >= 0.0 ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+  gp << "set offsets 0, 0, graph 0.05, 0\n";
+
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < plot.bands.size(); ++i) {
+    const PlotBand& band = plot.bands[i];
+    const std::string lo = number(band.center - band.half_width);
+    const std::string hi = number(band.center + band.half_width);
+    const std::string file = data_file(data.path(), "band" + std::to_string(i) + ".dat",
+                                       number(x_min) + " " + lo + " " + hi + "\n" + number(x_max) +
+                                           " " + lo + " " + hi + "\n");
+    std::ostringstream item;
+    item << file << " using 1:2:3 with filledcurves fc rgb '" << kBandColors[i % kBandColors.size()]
+         << "' fs transparent solid " << kBandOpacity << " noborder title " << gnuplot_quote(band.label);
+    items.push_back(item.str());
+  }
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const PlotSeries& series = plot.series[i];
+    std::string rows;
+    for (std::size_t k = 0; k < series.x.size(); ++k) {
+      rows += number(series.x[k]) + " " + number(series.y[k]) + "\n";
+    }
+    const std::string file = data_file(data.path(), "series" + std::to_string(i) + ".dat", rows);
+    std::ostringstream item;
+    item << file << " using 1:2 with lines lw 2 lc rgb '" << kSeriesColors[i % kSeriesColors.size()]
+         << "' title " << gnuplot_quote(series.name);
+    items.push_back(item.str());
+  }
+  for (std::size_t i = 0; i < plot.lines.size(); ++i) {
+    const PlotLine& line = plot.lines[i];
+    std::ostringstream item;
+    // dash patterns 2.. differ from the solid curves and from each other
+    item << number(line.y) << " with lines lw 2 dt " << (2 + i % 4) << " lc rgb '"
+         << kLineColors[i % kLineColors.size()] << "' title " << gnuplot_quote(line.label);
+    items.push_back(item.str());
+  }
+  if (items.empty()) {
+    throw std::invalid_argument("ForceTimePlot '" + plot.title + "': expected at least one series, band or line");
+  }
+  gp << "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    gp << (i > 0 ? ", \\\n     " : "") << items[i];
+  }
+  gp << "\n";
+  run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
+}
+
+void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
+                     const PlotOutputOptions& options) {
+  const std::size_t n_groups = chart.groups.size();
+  const std::size_t n_series = chart.series.size();
+  if (n_groups == 0 || n_series == 0) {
+    throw std::invalid_argument("BarChart '" + chart.title + "': expected at least one group and one series, got " +
+                                std::to_string(n_groups) + " and " + std::to_string(n_series));
+  }
+  for (const BarSeries& series : chart.series) {
+    if (series.values.size() != n_groups) {
+      throw std::invalid_argument("BarChart series '" + series.name + "': expected " + std::to_string(n_groups) +
+                                  " values (one per group), got " + std::to_string(series.values.size()));
+    }
+    if (!series.sd.empty() && series.sd.size() != n_groups) {
+      throw std::invalid_argument("BarChart series '" + series.name + "': expected 0 or " +
+                                  std::to_string(n_groups) + " standard deviations, got " +
+                                  std::to_string(series.sd.size()));
+    }
+  }
+
+  // groups at x = 0, 1, ...; the bars of a group fill 80 % of the unit spacing
+  const double bar_width = 0.8 / static_cast<double>(n_series);
+  ScratchDir data;
+  std::ostringstream gp;
+  gp << preamble(chart.title, "", chart.y_label);
+  gp << "set xrange [-0.5:" << number(static_cast<double>(n_groups) - 0.5) << "]\n"
+     << "set yrange [0:*]\n"
+     << "set offsets 0, 0, graph 0.1, 0\n"
+     << "set boxwidth " << number(bar_width) << " absolute\n"
+     << "set style fill solid 0.9 border lc rgb '#333333'\n"
+     << "set grid noxtics\n"
+     << "set xtics scale 0 (";
+  for (std::size_t g = 0; g < n_groups; ++g) {
+    gp << (g > 0 ? ", " : "") << gnuplot_quote(chart.groups[g]) << " " << g;
+  }
+  gp << ")\n";
+
+  // bars, error bars (only where an sd is given) and value labels per series
+  std::vector<std::string> bar_items;
+  std::vector<std::string> label_files;
+  for (std::size_t s = 0; s < n_series; ++s) {
+    const BarSeries& series = chart.series[s];
+    std::string bar_rows;    // x, value
+    std::string error_rows;  // x, value, sd
+    std::string label_rows;  // x, label height, text
+    for (std::size_t g = 0; g < n_groups; ++g) {
+      const double offset = static_cast<double>(s) - 0.5 * static_cast<double>(n_series - 1);
+      const double x = static_cast<double>(g) + offset * bar_width;
+      const double value = series.values[g];
+      const double sd = series.sd.empty() ? NAN : series.sd[g];
+      bar_rows += number(x) + " " + number(value) + "\n";
+      if (std::isfinite(value) && std::isfinite(sd)) {
+        error_rows += number(x) + " " + number(value) + " " + number(sd) + "\n";
+      }
+      if (std::isfinite(value)) {
+        char text[32];
+        std::snprintf(text, sizeof(text), "%.0f", value);
+        label_rows += number(x) + " " + number(value + (std::isfinite(sd) ? sd : 0.0)) + " " + text + "\n";
+      }
+    }
+    const std::string tag = std::to_string(s) + ".dat";
+    const char* color = kSeriesColors[s % kSeriesColors.size()];
+    bar_items.push_back(data_file(data.path(), "bars" + tag, bar_rows) + " using 1:2 with boxes lc rgb '" +
+                        color + "' title " + gnuplot_quote(series.name));
+    if (!error_rows.empty()) {
+      // drawn as vectors: gnuplot's yerrorbars leave a white gap around the (hidden) point
+      const std::string file = data_file(data.path(), "errors" + tag, error_rows);
+      const std::string cap = number(0.5 * kErrorCapFraction * bar_width);
+      bar_items.push_back(file + " using 1:($2-$3):(0):(2*$3) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
+      for (const char* end : {"($2-$3)", "($2+$3)"}) {
+        bar_items.push_back(file + " using ($1-" + cap + "):" + end + ":(2*" + cap +
+                            "):(0) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
+      }
+    }
+    if (chart.show_values && !label_rows.empty()) {
+      label_files.push_back(data_file(data.path(), "labels" + tag, label_rows));
+    }
+  }
+  // value labels a little smaller than the axis font, so neighbouring bars' labels fit
+  const auto body = [&](int font_pt) {
+    std::ostringstream plot;
+    plot << gp.str() << "plot ";
+    bool first = true;
+    for (const std::string& item : bar_items) {
+      plot << (first ? "" : ", \\\n     ") << item;
+      first = false;
+    }
+    for (const std::string& file : label_files) {
+      plot << ", \\\n     " << file << " using 1:2:3 with labels center offset 0,0.7 font "
+           << font_spec(options.font, std::max(6, font_pt * 17 / 20)) << " notitle";
+    }
+    plot << "\n";
+    return plot.str();
+  };
+  run_gnuplot(body(options.png_font_pt), body(options.svg_font_pt), output_stem, options, data);
+}
+
+}  // namespace mrms::render

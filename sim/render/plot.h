@@ -1,0 +1,95 @@
+#ifndef MRMS_SIM_RENDER_PLOT_H_
+#define MRMS_SIM_RENDER_PLOT_H_
+
+// Report figures drawn by gnuplot (run as a child process on a generated script and data
+// files): force-time curves with reference bands and lines, and grouped bar charts.
+// Every figure is written as PNG (pngcairo) and SVG.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/render/subprocess.h"
+
+namespace mrms::render {
+
+// A named curve; x and y have equal length.
+struct PlotSeries {
+  std::string name;       // legend entry, e.g. "q_min full rate"
+  std::vector<double> x;  // e.g. time [ms]
+  std::vector<double> y;  // e.g. force [N]
+};
+
+// Shaded horizontal band center +- half_width, e.g. a measured peak force mean +- sd.
+struct PlotBand {
+  std::string label;
+  double center;
+  double half_width;
+};
+
+// Horizontal reference line, e.g. a predicted peak force.
+struct PlotLine {
+  std::string label;
+  double y;
+};
+
+// Force over time: curves on top of bands, with dashed reference lines.
+struct ForceTimePlot {
+  std::string title;
+  std::string x_label{"time [ms]"};
+  std::string y_label{"contact force [N]"};
+  std::vector<PlotSeries> series;
+  std::vector<PlotBand> bands;
+  std::vector<PlotLine> lines;
+};
+
+// One series of a grouped bar chart: one value per group. NaN marks a missing bar.
+// sd is empty (no error bars) or one standard deviation per group (NaN: none for it).
+struct BarSeries {
+  std::string name;            // legend entry, e.g. "paper", "sim 300 Hz"
+  std::vector<double> values;  // per group
+  std::vector<double> sd;      // per group, or empty
+};
+
+// Groups along x (e.g. "I q_min", "II q_max"), series side by side inside each group.
+struct BarChart {
+  std::string title;
+  std::string y_label{"peak force [N]"};
+  std::vector<std::string> groups;
+  std::vector<BarSeries> series;
+  bool show_values{true};  // print each bar's value above it
+};
+
+// Output sizes and fonts. The PNG is sized for a report column at ~150 dpi.
+struct PlotOutputOptions {
+  int png_width_px{1200};
+  int png_height_px{750};
+  int svg_width{900};   // SVG user units (~px)
+  int svg_height{560};
+  std::string font{"Sans"};
+  int png_font_pt{18};  // pngcairo scales fonts with the canvas, hence larger than for SVG
+  int svg_font_pt{13};
+  std::string gnuplot{"gnuplot"};  // program name (searched on PATH) or path
+};
+
+// Checks that gnuplot is on PATH and has the pngcairo and svg terminals.
+ToolStatus check_plotter_available(const std::string& gnuplot = "gnuplot");
+
+// Writes <output_stem>.png and <output_stem>.svg (each replaced only when complete).
+// Throws std::invalid_argument for inconsistent input (naming the series) and
+// std::runtime_error if gnuplot is missing or fails, with its error output.
+void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::path& output_stem,
+                           const PlotOutputOptions& options = {});
+
+// As write_force_time_plot, for a grouped bar chart.
+void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
+                     const PlotOutputOptions& options = {});
+
+// text as a gnuplot single-quoted string literal: quotes doubled, control characters
+// replaced by spaces. Labels are drawn with enhanced text off, so '_' and '^' stay literal.
+std::string gnuplot_quote(std::string_view text);
+
+}  // namespace mrms::render
+
+#endif  // MRMS_SIM_RENDER_PLOT_H_

@@ -1,0 +1,9 @@
+# report: what collide writes besides its numbers - clips and stills of a replay (via
+# sim/render), force and Table I plots (gnuplot), report.md / report.html.
+add_library(mrms_report STATIC
+  replay_clip.cc
+  replay_plots.cc
+  report_writer.cc
+  run_report.cc)
+target_include_directories(mrms_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrms_report PUBLIC mrms_collide mrms_render PRIVATE mrms_options)

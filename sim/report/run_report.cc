@@ -1,0 +1,214 @@
+#include "sim/report/run_report.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "sim/collide/pendulum_rig.h"
+#include "sim/render/plot.h"
+#include "sim/render/staged_file.h"
+#include "sim/render/video_encoder.h"
+#include "sim/report/replay_plots.h"
+#include "sim/report/report_writer.h"
+#include "src/common/errors.h"
+
+namespace mrms::report {
+namespace {
+
+namespace fs = std::filesystem;
+using collide::ReplayResult;
+using collide::RowSpec;
+
+std::string g(double x, const char* format = "%.4g") {
+  char b[64];
+  std::snprintf(b, sizeof b, format, x);
+  return b;
+}
+
+std::string list(const std::vector<double>& v, const char* format = "%.4g") {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + g(v[i], format);
+  return s;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  render::StagedFile f(path);
+  std::ofstream o(f.partial(), std::ios::binary);
+  o << text;
+  o.close();
+  if (!o) throw std::runtime_error("cannot write " + path.string());
+  f.commit();
+}
+
+std::vector<std::pair<std::string, std::string>> parameters(const collide::ExperimentConfig& cfg,
+                                                            const std::vector<RowSpec>& rows,
+                                                            const collide::Table1& t, const RunDescription& d,
+                                                            const ReportOptions& o) {
+  std::vector<std::pair<std::string, std::string>> p;
+  p.push_back({"experiment file", d.experiment_path});
+  p.push_back({"scenario", d.scenario});
+  std::vector<std::string> seen;
+  for (const auto& r : rows) {
+    if (std::find(seen.begin(), seen.end(), r.configuration) == seen.end()) {
+      seen.push_back(r.configuration);
+      const Eigen::VectorXd& q = cfg.postures.at(r.configuration);
+      p.push_back({"posture " + r.configuration + " [rad]", list(std::vector<double>(q.data(), q.data() + q.size()))});
+    }
+  }
+  for (const auto& [sc, v] : cfg.scenario_velocity_mps) p.push_back({"v_r scenario " + sc, g(1e3 * v, "%.0f") + " mm/s"});
+  p.push_back({"robot", d.robot_json});
+  p.push_back({"striking point", cfg.strike.point + ", direction " + cfg.strike.direction_mode + ", impactor R = " +
+                                     g(1e3 * cfg.strike.impactor_radius_m) + " mm"});
+  const auto& pc = cfg.pendulum;
+  p.push_back({"pendulum", "L = " + g(pc.length_m) + " m; arm " + g(pc.arm_mass_kg) + " kg, load " +
+                               g(pc.load_mass_kg) + " kg, sensor " + g(pc.sensor_mass_kg) + " kg, plate " +
+                               g(pc.plate_mass_kg) + " kg (" + g(1e3 * pc.plate_side_m) + " mm square)"});
+  p.push_back({"cover", t.cover_summary});
+  p.push_back({"cover fitted on", cfg.cover.fitted_on.empty() ? std::string("none (not fitted)") : [&] {
+                 std::string s;
+                 for (const auto& f : cfg.cover.fitted_on) s += (s.empty() ? "" : ", ") + f;
+                 return s;
+               }()});
+  p.push_back({"F/T sensor", g(cfg.sensor.rate_hz) + " Hz, Butterworth cut-off " + g(cfg.sensor.filter_cutoff_hz) +
+                                 " Hz, phase " + g(cfg.sensor.phase_s) + " s"});
+  p.push_back({"controller", "joint impedance K = [" + list(cfg.controller.stiffness_Nm_per_rad) +
+                                 "] Nm/rad, damping ratio " + g(cfg.controller.damping_ratio) +
+                                 (cfg.controller.feedforward ? ", feed-forward" : "") +
+                                 (cfg.controller.clamp_torque ? ", torques clamped" : "")});
+  p.push_back({"approach", "ramp " + g(cfg.approach.acceleration_time_s) + " s, cruise " +
+                               g(cfg.approach.cruise_time_s) + " s, after contact " +
+                               g(cfg.approach.after_contact_s) + " s"});
+  p.push_back({"simulation", "time step " + g(cfg.sim.timestep_s) + " s, state log every " +
+                                 g(cfg.sim.state_log_interval_s) + " s (every step within 1 mm of contact)"});
+  p.push_back({"repetitions", std::to_string(d.run_options.repeat) +
+                                  (d.run_options.perturb ? ", perturbed, seed " + std::to_string(d.run_options.seed)
+                                                         : ", nominal")});
+  if (o.clips)
+    p.push_back({"clips", std::to_string(o.clip.width_px) + "x" + std::to_string(o.clip.height_px) + ", " +
+                              g(o.clip.fps) + " fps, " + g(o.clip.slow_motion_factor) + "x slow motion from " +
+                              g(1e3 * o.clip.contact_margin_s) + " ms before to " + g(1e3 * o.clip.contact_margin_s) +
+                              " ms after contact"});
+  return p;
+}
+
+std::vector<std::pair<std::string, std::string>> facts(const ReplayResult& r) {
+  return {{"MRM at the striking point", g(r.mrm_kg, "%.3f") + " kg"},
+          {"m_u along the motion", g(r.reflected_mass_normal_kg, "%.3f") + " kg"},
+          {"pendulum effective mass", g(r.pendulum_effective_mass_kg, "%.3f") + " kg"},
+          {"TCP speed at first contact", g(1e3 * r.v_contact_mps, "%.1f") + " mm/s"},
+          {"first contact", g(1e3 * r.t_contact_s, "%.1f") + " ms after start"},
+          {"peak force, cover, full rate", g(r.peak_force_N, "%.1f") + " N at " +
+                                               g(1e3 * (r.t_peak_s - r.t_contact_s), "%+.2f") + " ms"},
+          {"peak force, F/T sensor, full rate", g(r.peak_sensor_N, "%.1f") + " N"},
+          {"peak force, F/T sensor, 300 Hz", g(r.peak_sensor_300hz_N, "%.1f") + " N"},
+          {"impact duration (first contact)", g(1e3 * r.impact_duration_s, "%.2f") + " ms"},
+          {"max cover compression", g(1e3 * r.max_penetration_m, "%.2f") + " mm"},
+          {"plate speed at the end", g(1e3 * r.pendulum_speed_after_mps, "%.0f") + " mm/s"}};
+}
+
+}  // namespace
+
+std::vector<std::string> check_report_tools(ReportOptions* o) {
+  std::vector<std::string> notes;
+  std::vector<std::string> missing;
+  if (o->clips) {
+    const render::ToolStatus enc = render::VideoEncoder::check_encoder_available();
+    if (!enc.available) missing.push_back(enc.message);
+  }
+  if (o->plots || o->clips) {
+    const render::ToolStatus plot = render::check_plotter_available();
+    if (!plot.available) {
+      if (o->clips || o->plots_required) {
+        missing.push_back(plot.message);
+      } else {
+        o->plots = false;
+        notes.push_back("plots not drawn: " + plot.message);
+      }
+    }
+  }
+  if (!missing.empty()) {
+    std::string m = "--render needs ffmpeg and gnuplot before any simulation runs: ";
+    for (std::size_t i = 0; i < missing.size(); ++i) m += (i ? "; " : "") + missing[i];
+    throw InputError(m);
+  }
+  if (!o->clips) notes.push_back("no clips or stills: run collide with --render to make them");
+  return notes;
+}
+
+std::vector<std::string> report_output_files(const std::vector<RowSpec>& rows, const ReportOptions& o) {
+  std::vector<std::string> f;
+  if (o.plots) {
+    for (const auto& r : rows)
+      for (const char* ext : {".png", ".svg"}) f.push_back(force_plot_stem(r) + ext);
+    for (const char* ext : {".png", ".svg"}) f.push_back(bar_chart_stem() + ext);
+  }
+  if (o.clips) {
+    for (const auto& r : rows) {
+      f.push_back(clip_path(r));
+      f.push_back(still_path(r));
+    }
+  }
+  f.push_back("report.md");
+  f.push_back("report.html");
+  return f;
+}
+
+std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::ExperimentConfig& cfg, const Robot& robot,
+                                         const std::vector<RowSpec>& rows, const collide::Table1& table,
+                                         const std::vector<ReplayResult>& runs, const RunDescription& desc,
+                                         const ReportOptions& o) {
+  MRMS_CHECK(runs.size() == rows.size() && table.rows.size() == rows.size(), "one replay and table row per row");
+  std::vector<ClipTiming> timings;
+  ReportInputs in;
+  in.title = "Table I replay: scenario " + desc.scenario;
+  in.table1_markdown = collide::table1_md(table);
+  in.suite_version = suite_version();
+  in.mujoco_version = mj_versionString();
+  in.command_line = desc.command_line;
+  in.notes = desc.notes;
+  in.data_files = desc.data_files;
+  in.parameters = parameters(cfg, rows, table, desc, o);
+
+  if (o.plots) fs::create_directories(out / "plots");
+  if (o.clips) {
+    fs::create_directories(out / "clips");
+    fs::create_directories(out / "stills");
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RowSpec& row = rows[i];
+    ReportRun rr;
+    rr.row_name = row.name();
+    rr.facts = facts(runs[i]);
+    rr.warnings = runs[i].warnings;
+    if (o.plots) {
+      write_force_time_figure(runs[i], table.rows[i], out / force_plot_stem(row));
+      rr.plot_png = force_plot_stem(row) + ".png";
+      rr.plot_svg = force_plot_stem(row) + ".svg";
+    }
+    if (o.clips) {
+      // the rig the replay ran on: repetition 0's configuration
+      double v_scale = 1.0;
+      const collide::ExperimentConfig c =
+          desc.run_options.perturb ? collide::perturbed_config(cfg, desc.run_options.seed, 0, &v_scale) : cfg;
+      const collide::Rig rig = collide::build_rig(c, robot, cfg.postures.at(row.configuration));
+      ClipCaption caption;
+      caption.title = "Table I, scenario " + row.scenario + ", " + row.configuration + ", v_r = " +
+                      g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
+      const ClipStats s = render_replay_clip(rig, runs[i], caption, out / clip_path(row), out / still_path(row), o.clip);
+      timings.push_back({row.name(), s.frames, s.wall_s});
+      rr.clip_mp4 = clip_path(row);
+      rr.still_png = still_path(row);
+    }
+    in.runs.push_back(rr);
+  }
+  if (o.plots) {
+    write_table1_figure(table, out / bar_chart_stem());
+    in.bar_chart_png = bar_chart_stem() + ".png";
+    in.bar_chart_svg = bar_chart_stem() + ".svg";
+  }
+  write_text(out / "report.md", report_markdown(in));
+  write_text(out / "report.html", report_html(in));
+  return timings;
+}
+
+}  // namespace mrms::report

@@ -1,0 +1,158 @@
+#include "sim/workspace/cube_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/metrics/collision_force.h"
+#include "src/metrics/iso15066.h"
+
+namespace mrms::workspace {
+namespace {
+
+double number(const YAML::Node& n, const std::string& what) {
+  if (!n.IsScalar()) throw InputError(what + ": expected a number");
+  return parse_number(n.Scalar(), what);
+}
+
+int integer(const YAML::Node& n, const std::string& what) {
+  const double v = number(n, what);
+  if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError(what + ": expected an integer, got " + n.Scalar());
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+void validate(const CubeConfig& c) {
+  if (!c.centre_m.allFinite()) throw InputError("centre_m: expected three finite numbers [m]");
+  if (!(c.side_m >= 0.0) || !std::isfinite(c.side_m)) throw InputError("side_m: expected a length >= 0 m");
+  if (c.grid_points < 1 || c.grid_points > 1000) throw InputError("grid_points: expected 1..1000");
+  if (!std::isfinite(c.tool_yaw_rad)) throw InputError("tool_yaw_rad: expected a finite angle [rad]");
+  if (c.q7_samples < 2 || c.q7_samples > 100000) throw InputError("q7_samples: expected 2..100000");
+  if (!(c.velocity_mps >= 0.0) || !std::isfinite(c.velocity_mps)) throw InputError("velocity_mps: expected >= 0 m/s");
+  if (!(c.force_rel_tol > 0.0 && c.force_rel_tol < 1e-2)) throw InputError("force_rel_tol: expected 0 < tol < 1e-2");
+  if (!(c.radial_bin_m > 0.0) || !std::isfinite(c.radial_bin_m)) throw InputError("radial_bin_m: expected > 0 m");
+  struck_body(c);  // validates the region key
+}
+
+CubeConfig load_cube_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError("cannot read config file '" + path + "' (missing or unreadable)");
+  } catch (const YAML::Exception& e) {
+    throw InputError("config file '" + path + "' is not valid YAML: " + e.what());
+  }
+  CubeConfig c;
+  if (root.IsNull()) return c;
+  if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");
+  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "q7_samples", "point",
+                                    "region", "velocity_mps", "force_rel_tol", "radial_bin_m"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string what = path + ": " + key;
+    const YAML::Node& v = kv.second;
+    if (!known.count(key)) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(path + ": unknown key '" + key + "'; expected one of: " + list);
+    }
+    if (key == "centre_m") {
+      if (!v.IsSequence() || v.size() != 3) throw InputError(what + ": expected a list of 3 numbers [m]");
+      for (int i = 0; i < 3; ++i) c.centre_m[i] = number(v[i], what);
+    } else if (key == "side_m") {
+      c.side_m = number(v, what);
+    } else if (key == "grid_points") {
+      c.grid_points = integer(v, what);
+    } else if (key == "tool_yaw_rad") {
+      c.tool_yaw_rad = number(v, what);
+    } else if (key == "q7_samples") {
+      c.q7_samples = integer(v, what);
+    } else if (key == "point" || key == "region") {
+      if (!v.IsScalar()) throw InputError(what + ": expected a string");
+      (key == "point" ? c.point : c.region) = v.Scalar();
+    } else if (key == "velocity_mps") {
+      c.velocity_mps = number(v, what);
+    } else if (key == "force_rel_tol") {
+      c.force_rel_tol = number(v, what);
+    } else if (key == "radial_bin_m") {
+      c.radial_bin_m = number(v, what);
+    }
+  }
+  try {
+    validate(c);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  return c;
+}
+
+StruckBody struck_body(const CubeConfig& c) {
+  if (c.region == "paper_head") return {"paper_head", PaperHeadExample::m_kg, PaperHeadExample::k_N_per_m};
+  try {
+    const BodyRegion& r = iso15066_body_region(c.region);
+    return {std::string(r.key), r.m_kg, r.k_N_per_m};
+  } catch (const InputError& e) {
+    throw InputError("region: expected paper_head or an ISO/TS 15066 key (" + iso15066_region_keys() + "), got '" +
+                     c.region + "'");
+  }
+}
+
+Eigen::Matrix3d tool_orientation_W(double yaw) {
+  return (Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+int grid_size(const CubeConfig& c) { return c.grid_points * c.grid_points * c.grid_points; }
+
+Eigen::Vector3d grid_point_W(const CubeConfig& c, int index) {
+  const int n = c.grid_points;
+  const int idx[3] = {index / (n * n), (index / n) % n, index % n};
+  Eigen::Vector3d p = c.centre_m;
+  if (n == 1) return p;
+  for (int a = 0; a < 3; ++a) p[a] += c.side_m * (static_cast<double>(idx[a]) / (n - 1) - 0.5);
+  return p;
+}
+
+CubeConfig cube_config_from_json_line(const std::string& line) {
+  CubeConfig c;
+  try {
+    const auto j = nlohmann::json::parse(line);
+    for (int i = 0; i < 3; ++i) c.centre_m[i] = j.at("centre_m").at(i).get<double>();
+    c.side_m = j.at("side_m").get<double>();
+    c.grid_points = j.at("grid_points").get<int>();
+    c.tool_yaw_rad = j.at("tool_yaw_rad").get<double>();
+    c.q7_samples = j.at("q7_samples").get<int>();
+    c.point = j.at("point").get<std::string>();
+    c.region = j.at("region").get<std::string>();
+    c.velocity_mps = j.at("velocity_mps").get<double>();
+    c.force_rel_tol = j.at("force_rel_tol").get<double>();
+    c.radial_bin_m = j.at("radial_bin_m").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("sweep file config line: ") + e.what());
+  }
+  validate(c);
+  return c;
+}
+
+std::string to_json_line(const CubeConfig& c) {
+  nlohmann::ordered_json j;
+  j["centre_m"] = {c.centre_m[0], c.centre_m[1], c.centre_m[2]};
+  j["side_m"] = c.side_m;
+  j["grid_points"] = c.grid_points;
+  j["tool_yaw_rad"] = c.tool_yaw_rad;
+  j["q7_samples"] = c.q7_samples;
+  j["point"] = c.point;
+  j["region"] = c.region;
+  j["velocity_mps"] = c.velocity_mps;
+  j["force_rel_tol"] = c.force_rel_tol;
+  j["radial_bin_m"] = c.radial_bin_m;
+  return j.dump();
+}
+
+}  // namespace mrms::workspace

@@ -1,0 +1,472 @@
+// cube: the workspace study (paper Figs. 6 and 7) and MRM posture optimisation.
+//
+//   cube sweep --out results/cube                      # whole ISO 9283 cube, plots
+//   cube sweep --shard 3/8 --out results/cube-parts    # one part of a split run
+//   cube merge --out results/cube results/cube-parts/shard-*-of-8.csv
+//   cube enumerate --posture q_min                     # self-motion at q_min's pose
+//   cube optimise --posture q_max                      # null-space MRM descent
+//   cube correlate --out results/correlate             # peak force vs. MRM (collide rig)
+//
+// Exit status: 0 ok, 2 bad input (message on stderr, nothing written), 1 runtime failure.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "sim/tools/tool_common.h"
+#include "sim/workspace/cube_config.h"
+#include "sim/workspace/cube_plots.h"
+#include "sim/workspace/cube_results.h"
+#include "sim/workspace/cube_sweep.h"
+#ifdef MRMS_HAVE_COLLIDE
+#include "sim/collide/experiment_config.h"
+#include "sim/workspace/correlation_study.h"
+#endif
+#include "sim/workspace/output_dir.h"
+#include "sim/workspace/posture_optimiser.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/metrics/collision_force.h"
+#include "src/robot/posture_metrics.h"
+#include "src/robot/self_motion.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mrms::InputError;
+using namespace mrms::workspace;
+
+std::string default_cube_config() {
+  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/cube.yaml";
+  return std::string(MRMS_SOURCE_DIR) + "/experiments/cube.yaml";
+}
+
+// ---- sweep and merge ------------------------------------------------------------------
+
+struct SweepArgs {
+  std::string config, out, shard;
+  int grid{0}, q7_samples{0}, threads{-1};  // -1: not given
+  bool force{false}, no_plots{false}, no_progress{false};
+};
+
+void parse_shard(const std::string& text, int* k, int* n) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw InputError("--shard: expected K/N (e.g. 3/8), got '" + text + "'");
+  const double kk = mrms::parse_number(text.substr(0, slash), "--shard K");
+  const double nn = mrms::parse_number(text.substr(slash + 1), "--shard N");
+  if (kk != std::floor(kk) || nn != std::floor(nn) || nn < 1 || kk < 1 || kk > nn || nn > 1e6) {
+    throw InputError("--shard: expected integers 1 <= K <= N, got '" + text + "'");
+  }
+  *k = static_cast<int>(kk);
+  *n = static_cast<int>(nn);
+}
+
+// Writes the complete result folder from a complete sweep (single run or merged parts).
+void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& csv) {
+  const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
+  StagedDirectory dir(out, force, "cube.csv");
+  dir.write("cube.csv", cube_csv(csv.header, csv.rows));
+  dir.write("minima.csv", minima_csv(config, csv.rows));
+  const std::vector<RadialBin> bins = radial_averages(csv.rows, config.radial_bin_m);
+  dir.write("radial.csv", radial_csv(bins));
+  dir.write("summary.json", summary_json(csv.header, csv.rows));
+  if (plots && !bins.empty()) {
+    PlotCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
+        f_gim{"at the GIM minimiser", {}, {}}, f_max{"maximum over the null space", {}, {}},
+        m_max{"maximum MRM", {}, {}}, m_min{"minimum MRM", {}, {}}, m_gim{"MRM at the GIM minimiser", {}, {}};
+    for (const RadialBin& b : bins) {
+      for (PlotCurve* c : {&f_min, &f_mrm, &f_gim, &f_max, &m_min, &m_gim, &m_max}) c->x.push_back(b.radius_m);
+      f_min.y.push_back(b.force_min_N);
+      f_mrm.y.push_back(b.force_at_mrm_min_N);
+      f_gim.y.push_back(b.force_at_gim_min_N);
+      m_min.y.push_back(b.mrm_min_kg);
+      m_gim.y.push_back(b.mrm_at_gim_min_kg);
+      f_max.y.push_back(b.force_max_N);
+      m_max.y.push_back(b.mrm_max_kg);
+    }
+    const mrms::workspace::StruckBody body = struck_body(config);
+    char title[200];
+    std::snprintf(title, sizeof title, "Mean collision force (16) over the ISO 9283 cube (%s, %.3g m/s)",
+                  body.key.c_str(), config.velocity_mps);
+    write_xy_plot({title, "radial distance from the base z axis [m]", "mean collision force [N]", {f_min, f_mrm, f_gim, f_max}},
+                  dir.file("fig6"));
+    // the minimisers' curves lie within a few N of the minimum: their excess, magnified
+    PlotCurve e_mrm{"at the MRM minimiser", f_mrm.x, {}}, e_gim{"at the GIM minimiser", f_gim.x, {}};
+    for (size_t i = 0; i < bins.size(); ++i) {
+      e_mrm.y.push_back(f_mrm.y[i] - f_min.y[i]);
+      e_gim.y.push_back(f_gim.y[i] - f_min.y[i]);
+    }
+    write_xy_plot({"Excess of the mean collision force over its null-space minimum", "radial distance from the base z axis [m]",
+                   "mean collision force - minimum [N]", {e_mrm, e_gim}},
+                  dir.file("fig6_excess"));
+    write_xy_plot({"MRM over the ISO 9283 cube", "radial distance from the base z axis [m]", "MRM [kg]",
+                   {m_min, m_gim, m_max}},
+                  dir.file("fig7"));
+  }
+  dir.commit();
+}
+
+int run_sweep(const SweepArgs& a, const mrms::tools::RobotArgs& robot_args) {
+  mrms::workspace::CubeConfig config = load_cube_config(a.config.empty() ? default_cube_config() : a.config);
+  if (a.grid != 0) config.grid_points = a.grid;
+  if (a.q7_samples != 0) config.q7_samples = a.q7_samples;
+  validate(config);
+  SweepOptions o;
+  o.threads = a.threads >= 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!a.shard.empty()) parse_shard(a.shard, &o.shard, &o.shard_count);
+  o.progress = !a.no_progress && isatty(2);
+  if (a.out.empty()) throw InputError("--out is required");
+  const bool plots = !a.no_plots && o.shard_count == 1;
+  if (plots && !gnuplot_available()) throw InputError("gnuplot with pngcairo/svg not found; install it or pass --no-plots");
+  const mrms::Robot robot(mrms::tools::robot_options(robot_args));
+  robot.point(config.point);  // validate before the long run
+  // refuse existing output before the long run
+  const fs::path part = fs::path(a.out) / ("shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shard_count) + ".csv");
+  if (o.shard_count > 1) {
+    if (fs::exists(part) && !a.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
+  } else if (fs::exists(a.out) && !a.force) {
+    throw InputError("output '" + a.out + "' exists (pass --force to replace it)");
+  }
+  {
+    const fs::path out_dir = o.shard_count > 1 ? fs::path(a.out) : fs::path(a.out).parent_path();
+    const fs::path must_exist = o.shard_count > 1 ? out_dir.parent_path() : out_dir;
+    if (!must_exist.empty() && !fs::is_directory(must_exist)) {
+      throw InputError("output folder '" + must_exist.string() + "' does not exist");
+    }
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepTiming timing;
+  std::vector<CubePointResult> rows = run_cube_sweep(robot, config, o, &timing);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SweepHeader h{to_json_line(config), mrms::tools::robot_json(robot).dump(), grid_size(config)};
+  long configurations = 0;
+  for (const auto& r : rows) configurations += r.configurations;
+  std::string cpu;
+  for (double c : timing.thread_cpu_s) cpu += (cpu.empty() ? "" : ", ") + std::to_string(c).substr(0, 5);
+  std::fprintf(stderr, "cube: %zu points, %ld configurations, %.2f s with %d threads (thread CPU s: %s)\n", rows.size(),
+               configurations, seconds, o.threads, cpu.c_str());
+  if (o.shard_count > 1) {
+    fs::create_directories(a.out);
+    write_file_atomically(part, cube_csv(h, rows, o.shard, o.shard_count), a.force);
+    std::printf("%s\n", part.string().c_str());
+    return 0;
+  }
+  // the single run goes through the same text as a merge, so both give the same files
+  CubeCsv csv;
+  csv.header = h;
+  csv.rows = rows;
+  write_results(a.out, a.force, plots, csv);
+  std::printf("%s\n", a.out.c_str());
+  return 0;
+}
+
+int run_merge(const std::string& out, const std::vector<std::string>& files, bool force, bool no_plots) {
+  if (out.empty()) throw InputError("--out is required");
+  if (!no_plots && !gnuplot_available()) throw InputError("gnuplot with pngcairo/svg not found; pass --no-plots");
+  if (fs::exists(out) && !force) throw InputError("output '" + out + "' exists (pass --force to replace it)");
+  std::vector<CubeCsv> parts;
+  for (const auto& f : files) parts.push_back(read_cube_csv(f));
+  const CubeCsv merged = merge_cube_parts(parts);
+  write_results(out, force, !no_plots, merged);
+  std::printf("%s\n", out.c_str());
+  return 0;
+}
+
+// ---- postures -------------------------------------------------------------------------
+
+struct PostureArgs {
+  std::string q_text, posture, postures_file, tcp_text;
+  double tool_yaw{0.7853981633974483};
+};
+
+void add_posture_options(CLI::App* app, PostureArgs* a, bool with_tcp) {
+  app->add_option("--q", a->q_text, "joint angles, comma-separated [rad]");
+  app->add_option("--posture", a->posture, "a named posture (e.g. q_min, q_max)");
+  app->add_option("--postures", a->postures_file, "YAML file with a 'postures' mapping (default: experiments/table1.yaml)");
+  if (with_tcp) {
+    app->add_option("--tcp", a->tcp_text, "TCP position x,y,z [m] with the cube's tool orientation (tool along -z0)");
+    app->add_option("--tool-yaw", a->tool_yaw, "flange orientation Rx(pi) Rz(yaw) for --tcp [rad] (default pi/4)");
+  }
+}
+
+// q from --q/--posture, or empty if --tcp is used instead
+bool posture_from_args(const PostureArgs& a, const mrms::Robot& robot, mrms::Vector7d* q) {
+  const int given = !a.q_text.empty() + !a.posture.empty() + !a.tcp_text.empty();
+  if (given != 1) throw InputError("give exactly one of --q, --posture" + std::string(a.tcp_text.empty() ? "" : ", --tcp"));
+  if (!a.tcp_text.empty()) return false;
+  Eigen::VectorXd v;
+  if (!a.q_text.empty()) {
+    const auto list = mrms::parse_number_list(a.q_text, "--q");
+    v = Eigen::Map<const Eigen::VectorXd>(list.data(), static_cast<Eigen::Index>(list.size()));
+  } else {
+    v = mrms::tools::load_named_posture(a.postures_file.empty() ? mrms::tools::default_experiment_path() : a.postures_file,
+                                        a.posture);
+  }
+  robot.check_posture(v, false);
+  *q = v;
+  return true;
+}
+
+mrms::EndEffectorPose tcp_pose(const PostureArgs& a) {
+  const auto v = mrms::parse_number_list(a.tcp_text, "--tcp");
+  if (v.size() != 3) throw InputError("--tcp: expected x,y,z [m], got " + std::to_string(v.size()) + " numbers");
+  mrms::EndEffectorPose pose;
+  pose.p_tcp_W = Eigen::Vector3d(v[0], v[1], v[2]);
+  pose.R_WF = tool_orientation_W(a.tool_yaw);
+  return pose;
+}
+
+std::vector<double> vec(const mrms::Vector7d& q) { return {q.data(), q.data() + 7}; }
+
+int run_enumerate(const PostureArgs& a, int q7_samples, const std::string& point,
+                  const mrms::tools::RobotArgs& robot_args) {
+  const mrms::Robot robot(mrms::tools::robot_options(robot_args));
+  mrms::SelfMotionOptions smo;
+  if (q7_samples) smo.q7_samples = q7_samples;
+  const mrms::PandaSelfMotion sm(robot, smo);
+  const mrms::PointOfInterest poi = robot.point(point);
+  mrms::RobotKinematics kin(robot);
+  mrms::Vector7d q;
+  const mrms::EndEffectorPose pose = posture_from_args(a, robot, &q) ? mrms::end_effector_pose(kin, q) : tcp_pose(a);
+  // mean collision force for the paper's head example (eq. 16), as in the sweep's default
+  std::printf("q7_index,branch,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,mrm_kg,gim_kg1.5,"
+              "mean_force_paper_head_N,status\n");
+  for (const auto& c : sm.enumerate(pose)) {
+    const mrms::PostureMetrics pm = mrms::posture_metrics(kin, c.q, poi);
+    std::printf("%d,%d", c.q7_index, c.branch);
+    for (int j = 0; j < 7; ++j) std::printf(",%.10f", c.q[j]);
+    const double force = pm.status == mrms::MetricsStatus::kSingular
+                             ? std::nan("")
+                             : mrms::mean_collision_force_N(pm.principal.masses_kg, mrms::PaperHeadExample::m_kg,
+                                                            mrms::PaperHeadExample::k_N_per_m,
+                                                            mrms::PaperHeadExample::v_mps);
+    std::printf(",%.10g,%.10g,%.10g,%s\n", pm.mrm_kg, pm.gim_kg32, force, mrms::to_string(pm.status));
+  }
+  return 0;
+}
+
+int run_optimise(const PostureArgs& a, const std::string& database, double weight, const std::string& point,
+                 bool json_out, const mrms::tools::RobotArgs& robot_args) {
+  const mrms::Robot robot(mrms::tools::robot_options(robot_args));
+  const mrms::PointOfInterest poi = robot.point(point);
+  PostureOptimiserOptions oo;
+  oo.manipulability_weight = weight;
+  const PostureOptimiser opt(robot, poi, oo);
+  mrms::RobotKinematics kin(robot);
+  mrms::Vector7d q;
+  OptimiserResult r;
+  std::string mode;
+  if (posture_from_args(a, robot, &q)) {
+    if (!database.empty()) throw InputError("--database seeds the --tcp mode only");
+    r = opt.from_posture(kin, q);
+    mode = "local descent from the start posture";
+  } else {
+    std::vector<MinimaEntry> db;
+    if (!database.empty()) db = read_minima_csv(database);
+    const mrms::PandaSelfMotion sm(robot);
+    r = opt.for_pose(kin, sm, tcp_pose(a), database.empty() ? nullptr : &db);
+    mode = database.empty() ? "best self-motion sample, then descent" : "self-motion sample and database seeds, then descent";
+    if (r.status == OptimiserStatus::kLostPose) throw InputError("--tcp: the pose is not reachable within the joint limits");
+  }
+  if (json_out) {
+    nlohmann::ordered_json j;
+    j["mode"] = mode;
+    j["status"] = to_string(r.status);
+    j["q_start_rad"] = vec(r.q_start);
+    j["q_rad"] = vec(r.q);
+    j["mrm_start_kg"] = r.mrm_start_kg;
+    j["mrm_kg"] = r.mrm_kg;
+    j["objective_start"] = r.objective_start;
+    j["objective"] = r.objective;
+    j["manipulability_weight"] = weight;
+    j["iterations"] = r.iterations;
+    j["pose_error_m"] = r.pose_error.position_m;
+    j["pose_error_rad"] = r.pose_error.rotation_rad;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("mode        %s\nstatus      %s after %d iterations\n", mode.c_str(), to_string(r.status), r.iterations);
+    std::printf("q start     ");
+    for (int j = 0; j < 7; ++j) std::printf("%+.4f ", r.q_start[j]);
+    std::printf("rad\nq optimum   ");
+    for (int j = 0; j < 7; ++j) std::printf("%+.4f ", r.q[j]);
+    std::printf("rad\nMRM         %.6g kg -> %.6g kg (%.1f %%)\n", r.mrm_start_kg, r.mrm_kg,
+                100.0 * (r.mrm_kg - r.mrm_start_kg) / r.mrm_start_kg);
+    if (weight > 0) std::printf("objective   %.6g -> %.6g\n", r.objective_start, r.objective);
+    std::printf("pose error  %.3g m, %.3g rad\n", r.pose_error.position_m, r.pose_error.rotation_rad);
+  }
+  return 0;
+}
+
+// ---- correlation with the collide rig ---------------------------------------------------
+
+struct CorrelateArgs {
+  std::string experiment, task{"q_min"}, scenario{"I"}, out;
+  int n{20}, q7_samples{360};
+  bool force{false}, no_plots{false};
+};
+
+int run_correlate(const CorrelateArgs& a, const mrms::tools::RobotArgs& robot_args) {
+#ifndef MRMS_HAVE_COLLIDE
+  (void)a;
+  (void)robot_args;
+  throw InputError("correlate needs the collide rig (sim/collide), which this build does not have");
+#else
+  if (!robot_args.urdf.empty() || robot_args.no_hand || !robot_args.armature.empty() || !robot_args.tcp_offset.empty() ||
+      !robot_args.flange.empty()) {
+    throw InputError("correlate uses the robot of the experiment file (its 'robot' section); drop the robot options");
+  }
+  if (a.out.empty()) throw InputError("--out is required");
+  if (fs::exists(a.out) && !a.force) throw InputError("output '" + a.out + "' exists (pass --force to replace it)");
+  if (!a.no_plots && !gnuplot_available()) throw InputError("gnuplot with pngcairo/svg not found; pass --no-plots");
+  const std::string path = a.experiment.empty() ? mrms::tools::default_experiment_path() : a.experiment;
+  const mrms::collide::ExperimentConfig cfg = mrms::collide::load_experiment(path);
+  const auto task = cfg.postures.find(a.task);
+  if (task == cfg.postures.end()) {
+    std::string names;
+    for (const auto& [k, v] : cfg.postures) names += (names.empty() ? "" : ", ") + k;
+    throw InputError("--task: unknown posture '" + a.task + "' in " + path + "; expected one of: " + names);
+  }
+  const auto scen = cfg.scenario_velocity_mps.find(a.scenario);
+  if (scen == cfg.scenario_velocity_mps.end()) throw InputError("--scenario: unknown scenario '" + a.scenario + "' in " + path);
+  const mrms::Robot robot(cfg.robot);
+  robot.check_posture(task->second, false);
+  CorrelationOptions o;
+  o.postures = a.n;
+  o.q7_samples = a.q7_samples;
+  o.velocity_mps = scen->second;
+  const CorrelationResult r = run_correlation_study(cfg, robot, task->second, o);
+
+  StagedDirectory dir(a.out, a.force, "correlate.csv");
+  std::string csv = "branch,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,mrm_kg,reflected_mass_normal_kg,gim_kg1.5,"
+                    "peak_force_300hz_N,peak_force_full_rate_N,velocity_ok,posture_ok\n";
+  char buf[128];
+  for (const auto& smp : r.samples) {
+    csv += std::to_string(smp.branch);
+    for (int j = 0; j < 7; ++j) {
+      std::snprintf(buf, sizeof buf, ",%.10g", smp.q[j]);
+      csv += buf;
+    }
+    std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d\n", smp.mrm_kg, smp.reflected_mass_normal_kg,
+                  smp.gim_kg32, smp.peak_force_300hz_N, smp.peak_force_N, smp.velocity_ok, smp.posture_ok);
+    csv += buf;
+  }
+  dir.write("correlate.csv", csv);
+  nlohmann::ordered_json j;
+  j["experiment"] = fs::path(path).filename().string();
+  j["task_posture"] = a.task;
+  j["scenario"] = a.scenario;
+  j["velocity_mps"] = o.velocity_mps;
+  j["manifold_q7_samples"] = o.q7_samples;
+  j["manifold_configurations"] = r.candidates;
+  j["replays_tried"] = r.tried;
+  j["postures"] = r.samples.size();
+  j["skipped"] = r.skipped;
+  j["spearman_peak_300hz"] = {{"mrm", r.rho_mrm}, {"reflected_mass_normal", r.rho_mu}, {"gim", r.rho_gim}};
+  j["spearman_peak_full_rate"] = {{"mrm", r.rho_mrm_full}, {"reflected_mass_normal", r.rho_mu_full}, {"gim", r.rho_gim_full}};
+  dir.write("summary.json", j.dump(2) + "\n");
+  if (!a.no_plots) {
+    PlotCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
+    for (const auto& smp : r.samples) {
+      c_mrm.x.push_back(smp.mrm_kg);
+      c_mu.x.push_back(smp.reflected_mass_normal_kg);
+      c_gim.x.push_back(smp.gim_kg32);
+      for (PlotCurve* c : {&c_mrm, &c_mu, &c_gim}) c->y.push_back(smp.peak_force_300hz_N);
+    }
+    char title[200];
+    std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs mass, %zu postures: rho MRM %.2f, m_u %.2f",
+                  r.samples.size(), r.rho_mrm, r.rho_mu);
+    XyPlot p{title, "mass at the TCP [kg]", "peak force, 300 Hz sensor [N]", {c_mrm, c_mu}, true};
+    write_xy_plot(p, dir.file("scatter_mass"));
+    std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs GIM: rho %.2f", r.rho_gim);
+    write_xy_plot({title, "GIM [kg^1.5]", "peak force, 300 Hz sensor [N]", {c_gim}, true}, dir.file("scatter_gim"));
+  }
+  dir.commit();
+  std::printf("%zu postures; Spearman rho of the 300 Hz peak force with MRM %.3f, m_u %.3f, GIM %.3f\n", r.samples.size(),
+              r.rho_mrm, r.rho_mu, r.rho_gim);
+  std::printf("%s\n", a.out.c_str());
+  return 0;
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cube: workspace study over the ISO 9283 cube (paper Figs. 6, 7) and MRM posture optimisation"};
+  app.require_subcommand(1);
+  mrms::tools::RobotArgs robot_args;
+  mrms::tools::add_robot_options(app, &robot_args);
+
+  SweepArgs sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "sweep the cube: MRM, GIM, mean collision force and their minimisers");
+  sweep->add_option("--config", sw.config, "YAML config (default: experiments/cube.yaml)");
+  sweep->add_option("--grid", sw.grid, "points per cube axis (overrides the config)");
+  sweep->add_option("--q7-samples", sw.q7_samples, "self-motion samples per point (overrides the config)");
+  sweep->add_option("--threads", sw.threads, "worker threads (default: all cores)");
+  sweep->add_option("--shard", sw.shard, "compute part K of N (1-based) into OUT/shard-K-of-N.csv; merge with `cube merge`");
+  sweep->add_option("--out", sw.out, "result folder (cube.csv, minima.csv, radial.csv, summary.json, fig6/fig7)");
+  sweep->add_flag("--force", sw.force, "replace existing output");
+  sweep->add_flag("--no-plots", sw.no_plots, "skip the gnuplot figures");
+  sweep->add_flag("--no-progress", sw.no_progress, "no progress bar (it is shown only when stderr is a terminal)");
+
+  std::string merge_out;
+  std::vector<std::string> merge_files;
+  bool merge_force = false, merge_no_plots = false;
+  CLI::App* merge = app.add_subcommand("merge", "combine the parts of a sharded sweep into the single-run result");
+  merge->add_option("--out", merge_out, "result folder");
+  merge->add_option("parts", merge_files, "shard-K-of-N.csv files, all N of them")->required();
+  merge->add_flag("--force", merge_force, "replace existing output");
+  merge->add_flag("--no-plots", merge_no_plots, "skip the gnuplot figures");
+
+  PostureArgs en_args;
+  int en_samples = 0;
+  std::string en_point{"tcp"};
+  CLI::App* enumerate = app.add_subcommand("enumerate", "list the self-motion configurations of a pose (CSV on stdout)");
+  add_posture_options(enumerate, &en_args, true);
+  enumerate->add_option("--q7-samples", en_samples, "q7 grid size (default 72)");
+  enumerate->add_option("--point", en_point, "point of interest for the metrics (default tcp)");
+
+  PostureArgs op_args;
+  std::string op_db, op_point{"tcp"};
+  double op_weight = 0.0;
+  bool op_json = false;
+  CLI::App* optimise = app.add_subcommand("optimise", "find the null-space posture of minimal MRM");
+  add_posture_options(optimise, &op_args, true);
+  optimise->add_option("--database", op_db, "minima.csv of a cube sweep, used as seeds with --tcp");
+  optimise->add_option("--manipulability-weight", op_weight, "weight w of the (15) term: minimise MRM - w * (15)");
+  optimise->add_option("--point", op_point, "point of interest (default tcp)");
+  optimise->add_flag("--json", op_json, "print one JSON object");
+
+  CorrelateArgs co;
+  CLI::App* correlate = app.add_subcommand("correlate", "replay N null-space postures with the collide rig: peak force vs. MRM");
+  correlate->add_option("--experiment", co.experiment, "experiment file (default: experiments/table1.yaml)");
+  correlate->add_option("--task", co.task, "posture whose TCP pose is the task point (default q_min)");
+  correlate->add_option("--scenario", co.scenario, "scenario whose speed is used (default I: 0.3 m/s)");
+  correlate->add_option("--n", co.n, "postures to replay (default 20)");
+  correlate->add_option("--q7-samples", co.q7_samples, "manifold discretisation to pick them from (default 360)");
+  correlate->add_option("--out", co.out, "result folder (correlate.csv, summary.json, scatter plots)");
+  correlate->add_flag("--force", co.force, "replace existing output");
+  correlate->add_flag("--no-plots", co.no_plots, "skip the gnuplot figures");
+
+  return mrms::tools::run_tool(app, argc, argv, [&]() -> int {
+    try {
+      if (sweep->parsed()) return run_sweep(sw, robot_args);
+      if (merge->parsed()) return run_merge(merge_out, merge_files, merge_force, merge_no_plots);
+      if (enumerate->parsed()) return run_enumerate(en_args, en_samples, en_point, robot_args);
+      if (optimise->parsed()) return run_optimise(op_args, op_db, op_weight, op_point, op_json, robot_args);
+      if (correlate->parsed()) return run_correlate(co, robot_args);
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const InputError*>(&e)) throw;
+      std::fprintf(stderr, "cube: error: %s\n", e.what());
+      return 1;
+    }
+    return 2;
+  });
+}

@@ -1,0 +1,320 @@
+#include "sim/workspace/cube_results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "src/common/errors.h"
+
+namespace mrms::workspace {
+namespace {
+
+constexpr const char* kFormat = "mrms-cube-sweep-1";
+
+std::string g17(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+// the row as numbers, in column order (one definition for writer and reader)
+std::vector<std::string> column_names() {
+  std::vector<std::string> c{"index", "x_m", "y_m", "z_m", "radius_m", "configurations", "singular",
+                             "mrm_min_kg", "mrm_max_kg", "gim_min_kg1.5", "mrm_at_gim_min_kg", "force_min_N", "force_max_N",
+                             "force_at_mrm_min_N", "force_at_gim_min_N", "mrm_at_force_min_kg",
+                             "pose_error_max_m", "pose_error_max_rad"};
+  for (const char* q : {"q_mrm_min", "q_gim_min", "q_force_min"}) {
+    for (int j = 1; j <= 7; ++j) c.push_back(std::string(q) + "_" + std::to_string(j) + "_rad");
+  }
+  return c;
+}
+
+std::vector<double> row_values(const CubePointResult& r) {
+  std::vector<double> v{static_cast<double>(r.index), r.p_tcp_W.x(), r.p_tcp_W.y(), r.p_tcp_W.z(), r.radius_m,
+                        static_cast<double>(r.configurations), static_cast<double>(r.singular), r.mrm_min_kg,
+                        r.mrm_max_kg, r.gim_min, r.mrm_at_gim_min_kg, r.force_min_N, r.force_max_N, r.force_at_mrm_min_N,
+                        r.force_at_gim_min_N, r.mrm_at_force_min_kg, r.pose_error_max_m, r.pose_error_max_rad};
+  for (const Vector7d* q : {&r.q_mrm_min, &r.q_gim_min, &r.q_force_min}) {
+    for (int j = 0; j < 7; ++j) v.push_back((*q)[j]);
+  }
+  return v;
+}
+
+CubePointResult row_from_values(const std::vector<double>& v) {
+  CubePointResult r;
+  size_t k = 0;
+  r.index = static_cast<int>(v[k++]);
+  r.p_tcp_W = Eigen::Vector3d(v[k], v[k + 1], v[k + 2]);
+  k += 3;
+  r.radius_m = v[k++];
+  r.configurations = static_cast<int>(v[k++]);
+  r.singular = static_cast<int>(v[k++]);
+  for (double* f : {&r.mrm_min_kg, &r.mrm_max_kg, &r.gim_min, &r.mrm_at_gim_min_kg, &r.force_min_N, &r.force_max_N,
+                    &r.force_at_mrm_min_N, &r.force_at_gim_min_N, &r.mrm_at_force_min_kg, &r.pose_error_max_m,
+                    &r.pose_error_max_rad}) {
+    *f = v[k++];
+  }
+  for (Vector7d* q : {&r.q_mrm_min, &r.q_gim_min, &r.q_force_min}) {
+    for (int j = 0; j < 7; ++j) (*q)[j] = v[k++];
+  }
+  return r;
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, sep)) out.push_back(field);
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+double parse_field(const std::string& s, const std::string& where) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) throw InputError(where + ": expected a number, got '" + s + "'");
+  return x;
+}
+
+bool reachable(const CubePointResult& r) { return r.configurations - r.singular > 0; }
+
+}  // namespace
+
+std::string cube_csv(const SweepHeader& h, const std::vector<CubePointResult>& rows, int shard, int shard_count) {
+  std::ostringstream out;
+  out << "# format: " << kFormat << "\n";
+  out << "# points: " << h.total_points << "\n";
+  out << "# config: " << h.config_json << "\n";
+  out << "# robot: " << h.robot_json << "\n";
+  if (shard_count != 1) out << "# shard: " << shard << "/" << shard_count << "\n";
+  const auto names = column_names();
+  for (size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
+  out << "\n";
+  for (const CubePointResult& r : rows) {
+    const auto v = row_values(r);
+    for (size_t i = 0; i < v.size(); ++i) {
+      // integral columns (index, counts) as integers
+      const bool integral = i == 0 || i == 5 || i == 6;
+      out << (i ? "," : "") << (integral ? std::to_string(static_cast<long long>(v[i])) : g17(v[i]));
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+CubeCsv read_cube_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read sweep file '" + path.string() + "'");
+  CubeCsv csv;
+  std::map<std::string, std::string> meta;
+  std::string line;
+  int line_no = 0;
+  bool have_columns = false;
+  const auto names = column_names();
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string where = path.string() + ":" + std::to_string(line_no);
+    if (line.rfind("# ", 0) == 0) {
+      const size_t colon = line.find(": ");
+      if (colon == std::string::npos) throw InputError(where + ": expected '# key: value'");
+      meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
+      continue;
+    }
+    const auto fields = split(line, ',');
+    if (!have_columns) {
+      if (fields != names) throw InputError(where + ": unexpected column names (not a cube sweep file of this version)");
+      have_columns = true;
+      continue;
+    }
+    if (fields.size() != names.size()) {
+      throw InputError(where + ": expected " + std::to_string(names.size()) + " fields, got " +
+                       std::to_string(fields.size()));
+    }
+    std::vector<double> v;
+    for (size_t i = 0; i < fields.size(); ++i) v.push_back(parse_field(fields[i], where + " column " + names[i]));
+    csv.rows.push_back(row_from_values(v));
+  }
+  if (meta["format"] != kFormat) {
+    throw InputError(path.string() + ": expected '# format: " + kFormat + "' (not a cube sweep file?)");
+  }
+  if (!have_columns) throw InputError(path.string() + ": no column line");
+  csv.header.config_json = meta["config"];
+  csv.header.robot_json = meta["robot"];
+  csv.header.total_points = static_cast<int>(parse_field(meta["points"], path.string() + ": points"));
+  if (meta.count("shard")) {
+    const auto parts = split(meta["shard"], '/');
+    if (parts.size() != 2) throw InputError(path.string() + ": expected '# shard: K/N'");
+    csv.shard = static_cast<int>(parse_field(parts[0], path.string() + ": shard"));
+    csv.shard_count = static_cast<int>(parse_field(parts[1], path.string() + ": shard"));
+  }
+  return csv;
+}
+
+CubeCsv merge_cube_parts(const std::vector<CubeCsv>& parts) {
+  if (parts.empty()) throw InputError("merge: expected at least one part file");
+  CubeCsv out;
+  out.header = parts[0].header;
+  const int count = parts[0].shard_count;
+  std::vector<int> seen_shard(static_cast<size_t>(count) + 1, 0);
+  for (const CubeCsv& p : parts) {
+    if (p.header.config_json != out.header.config_json || p.header.robot_json != out.header.robot_json ||
+        p.header.total_points != out.header.total_points) {
+      throw InputError("merge: shard " + std::to_string(p.shard) + " comes from a different sweep (config or robot differ)");
+    }
+    if (p.shard_count != count) {
+      throw InputError("merge: parts of different splits (" + std::to_string(count) + " and " +
+                       std::to_string(p.shard_count) + " shards)");
+    }
+    if (p.shard < 1 || p.shard > count || seen_shard[static_cast<size_t>(p.shard)]++) {
+      throw InputError("merge: shard " + std::to_string(p.shard) + "/" + std::to_string(count) +
+                       " given twice or out of range");
+    }
+    const ShardRange range = shard_range(p.header.total_points, p.shard, count);
+    if (static_cast<int>(p.rows.size()) != range.end - range.begin) {
+      throw InputError("merge: shard " + std::to_string(p.shard) + " is incomplete (" + std::to_string(p.rows.size()) +
+                       " of " + std::to_string(range.end - range.begin) + " points)");
+    }
+    for (size_t i = 0; i < p.rows.size(); ++i) {
+      if (p.rows[i].index != range.begin + static_cast<int>(i)) {
+        throw InputError("merge: shard " + std::to_string(p.shard) + " has point " + std::to_string(p.rows[i].index) +
+                         " where " + std::to_string(range.begin + static_cast<int>(i)) + " belongs");
+      }
+    }
+    out.rows.insert(out.rows.end(), p.rows.begin(), p.rows.end());
+  }
+  for (int k = 1; k <= count; ++k) {
+    if (!seen_shard[static_cast<size_t>(k)]) throw InputError("merge: shard " + std::to_string(k) + "/" +
+                                                              std::to_string(count) + " is missing");
+  }
+  std::sort(out.rows.begin(), out.rows.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+  return out;
+}
+
+std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows, double bin_m) {
+  std::map<long, RadialBin> bins;
+  for (const CubePointResult& r : rows) {
+    if (!reachable(r)) continue;
+    RadialBin& b = bins[static_cast<long>(std::floor(r.radius_m / bin_m))];
+    ++b.points;
+    b.radius_m += r.radius_m;
+    b.force_min_N += r.force_min_N;
+    b.force_max_N += r.force_max_N;
+    b.mrm_max_kg += r.mrm_max_kg;
+    b.force_at_mrm_min_N += r.force_at_mrm_min_N;
+    b.force_at_gim_min_N += r.force_at_gim_min_N;
+    b.mrm_min_kg += r.mrm_min_kg;
+    b.mrm_at_gim_min_kg += r.mrm_at_gim_min_kg;
+  }
+  std::vector<RadialBin> out;
+  for (auto& [key, b] : bins) {
+    const double n = b.points;
+    for (double* f : {&b.radius_m, &b.force_min_N, &b.force_max_N, &b.mrm_max_kg, &b.force_at_mrm_min_N, &b.force_at_gim_min_N, &b.mrm_min_kg,
+                      &b.mrm_at_gim_min_kg}) {
+      *f /= n;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::string radial_csv(const std::vector<RadialBin>& bins) {
+  std::ostringstream out;
+  out << "radius_m,points,force_min_N,force_at_mrm_min_N,force_at_gim_min_N,force_max_N,mrm_min_kg,mrm_at_gim_min_kg,mrm_max_kg\n";
+  for (const RadialBin& b : bins) {
+    out << g17(b.radius_m) << "," << b.points << "," << g17(b.force_min_N) << "," << g17(b.force_at_mrm_min_N) << ","
+        << g17(b.force_at_gim_min_N) << "," << g17(b.force_max_N) << "," << g17(b.mrm_min_kg) << ","
+        << g17(b.mrm_at_gim_min_kg) << "," << g17(b.mrm_max_kg) << "\n";
+  }
+  return out.str();
+}
+
+std::string summary_json(const SweepHeader& h, const std::vector<CubePointResult>& rows) {
+  int reachable_points = 0, mrm_is_force_min = 0, gim_is_force_min = 0;
+  long configurations = 0;
+  double s_mrm = 0, s_mrm_gim = 0, s_f = 0, s_f_mrm = 0, s_f_gim = 0, max_err_m = 0, max_err_rad = 0;
+  for (const CubePointResult& r : rows) {
+    configurations += r.configurations;
+    max_err_m = std::max(max_err_m, r.pose_error_max_m);
+    max_err_rad = std::max(max_err_rad, r.pose_error_max_rad);
+    if (!reachable(r)) continue;
+    ++reachable_points;
+    s_mrm += r.mrm_min_kg;
+    s_mrm_gim += r.mrm_at_gim_min_kg;
+    s_f += r.force_min_N;
+    s_f_mrm += r.force_at_mrm_min_N;
+    s_f_gim += r.force_at_gim_min_N;
+    mrm_is_force_min += r.q_mrm_min == r.q_force_min;
+    gim_is_force_min += r.q_gim_min == r.q_force_min;
+  }
+  const double n = std::max(reachable_points, 1);
+  nlohmann::ordered_json j;
+  j["config"] = nlohmann::json::parse(h.config_json);
+  j["robot"] = nlohmann::json::parse(h.robot_json);
+  j["points"] = rows.size();
+  j["reachable_points"] = reachable_points;
+  j["configurations"] = configurations;
+  j["mean_mrm_min_kg"] = s_mrm / n;
+  j["mean_mrm_at_gim_min_kg"] = s_mrm_gim / n;
+  j["mean_force_min_N"] = s_f / n;
+  j["mean_force_at_mrm_min_N"] = s_f_mrm / n;
+  j["mean_force_at_gim_min_N"] = s_f_gim / n;
+  j["points_where_mrm_minimiser_is_force_minimiser"] = mrm_is_force_min;
+  j["points_where_gim_minimiser_is_force_minimiser"] = gim_is_force_min;
+  j["max_pose_error_m"] = max_err_m;
+  j["max_pose_error_rad"] = max_err_rad;
+  return j.dump(2) + "\n";
+}
+
+std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResult>& rows) {
+  std::ostringstream out;
+  const Eigen::Matrix3d R = tool_orientation_W(config.tool_yaw_rad);
+  out << "x_m,y_m,z_m";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out << ",R_WF_" << i << j;
+  for (int j = 1; j <= 7; ++j) out << ",q" << j << "_rad";
+  out << ",mrm_kg\n";
+  for (const CubePointResult& r : rows) {
+    if (!reachable(r)) continue;
+    out << g17(r.p_tcp_W.x()) << "," << g17(r.p_tcp_W.y()) << "," << g17(r.p_tcp_W.z());
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out << "," << g17(R(i, j));
+    for (int j = 0; j < 7; ++j) out << "," << g17(r.q_mrm_min[j]);
+    out << "," << g17(r.mrm_min_kg) << "\n";
+  }
+  return out.str();
+}
+
+std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read minima database '" + path.string() + "'");
+  std::vector<MinimaEntry> out;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1) {
+      if (line.rfind("x_m,y_m,z_m,R_WF_00", 0) != 0) throw InputError(path.string() + ": not a minima database");
+      continue;
+    }
+    const auto f = split(line, ',');
+    const std::string where = path.string() + ":" + std::to_string(line_no);
+    if (f.size() != 20) throw InputError(where + ": expected 20 fields, got " + std::to_string(f.size()));
+    std::vector<double> v;
+    for (const auto& s : f) v.push_back(parse_field(s, where));
+    MinimaEntry e;
+    e.p_tcp_W = Eigen::Vector3d(v[0], v[1], v[2]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) e.R_WF(i, j) = v[3 + 3 * i + j];
+    for (int j = 0; j < 7; ++j) e.q[j] = v[12 + j];
+    e.mrm_kg = v[19];
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace mrms::workspace

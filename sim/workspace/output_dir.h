@@ -1,0 +1,36 @@
+#pragma once
+// An output directory written completely or not at all: files go into a hidden staging
+// directory next to the target, which replaces the target only on commit().
+
+#include <filesystem>
+#include <string>
+
+namespace mrms::workspace {
+
+class StagedDirectory {
+ public:
+  // Throws InputError if the target exists and force is false, or if it exists and does
+  // not look like a previous result of this tool (no file named `marker` in it) - so
+  // --force never deletes an unrelated directory.
+  StagedDirectory(const std::filesystem::path& target, bool force, const std::string& marker);
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  // Path of a file inside the staging directory.
+  std::filesystem::path file(const std::string& name) const { return staging_ / name; }
+  // Writes a text file into the staging directory (throws std::runtime_error).
+  void write(const std::string& name, const std::string& text) const;
+  // Replaces the target with the staging directory.
+  void commit();
+
+ private:
+  std::filesystem::path target_, staging_;
+  bool force_{false}, committed_{false};
+};
+
+// Writes text to path through a temporary and a rename; refuses (InputError) to replace
+// an existing file unless force.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text, bool force);
+
+}  // namespace mrms::workspace

@@ -1,0 +1,129 @@
+// Throughput of the render layer: renders N frames of the render test scene at 640x480
+// (restoring a state and calling mj_forward per frame, as the collide tool does) and
+// encodes them to H.264 MP4, then prints frames per second. Not a test: no assertions.
+//
+// usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "sim/render/frame_renderer.h"
+#include "sim/render/png_writer.h"
+#include "sim/render/video_encoder.h"
+#include "tests/sim/render/test_support.h"
+
+namespace {
+
+struct BenchOptions {
+  int frames{300};
+  std::filesystem::path output;  // empty: a temporary file, removed afterwards
+  std::filesystem::path still;   // empty: no still
+};
+
+BenchOptions parse(int argc, char** argv) {
+  BenchOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--frames" && i + 1 < argc) {
+      options.frames = std::atoi(argv[++i]);
+    } else if (arg == "--output" && i + 1 < argc) {
+      options.output = argv[++i];
+    } else if (arg == "--still" && i + 1 < argc) {
+      options.still = argv[++i];
+    } else {
+      std::cerr << "usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]\n";
+      std::exit(2);
+    }
+  }
+  if (options.frames <= 0) {
+    std::cerr << "--frames: expected a positive count, got " << options.frames << "\n";
+    std::exit(2);
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using mrms::render::FrameRenderer;
+  using mrms::render::TextOverlay;
+  using mrms::render::VideoEncoder;
+  using Clock = std::chrono::steady_clock;
+
+  const BenchOptions options = parse(argc, argv);
+  const mrms::render::ToolStatus encoder = VideoEncoder::check_encoder_available();
+  if (!encoder.available) {
+    std::cerr << "render_bench: " << encoder.message << "\n";
+    return 1;
+  }
+
+  constexpr int kWidth = 640;
+  constexpr int kHeight = 480;
+  constexpr double kFps = 30.0;
+  const auto m = mrms::render::testing::load_test_scene();
+  const mrms::render::testing::DataPtr d(mj_makeData(m.get()));
+  FrameRenderer renderer(m.get(), kWidth, kHeight);
+  const mrms::render::Vec3 points[] = {mrms::render::testing::kRobotBoxCenter_W_m,
+                                       mrms::render::testing::kBobCenter_W_m,
+                                       mrms::render::testing::kMarkerCenter_W_m};
+  mrms::render::FramingOptions framing;
+  framing.azimuth_deg = 110.0;
+  framing.elevation_deg = -15.0;
+  framing.aspect = static_cast<double>(kWidth) / kHeight;
+  framing.padding_m = 0.3;
+  const mrms::render::FreeCamera camera = mrms::render::frame_points(points, framing);
+
+  const bool temporary = options.output.empty();
+  const std::filesystem::path output =
+      temporary ? std::filesystem::temp_directory_path() / "mrms-render-bench.mp4" : options.output;
+  mrms::render::VideoOptions video;
+  video.width_px = kWidth;
+  video.height_px = kHeight;
+  video.fps = kFps;
+
+  mrms::render::Image frame;
+  std::vector<TextOverlay> overlays(1);
+  overlays[0].corner = mrms::render::OverlayCorner::kTopLeft;
+  double render_s = 0.0;
+  const Clock::time_point start = Clock::now();
+  {
+    VideoEncoder clip(output, video);
+    for (int i = 0; i < options.frames; ++i) {
+      // a kinematic replay: the robot slides in, the pendulum swings
+      const double t_s = i / kFps;
+      d->qpos[0] = 0.15 * std::sin(0.8 * t_s);
+      d->qpos[1] = 0.5 * std::sin(2.5 * t_s);
+      mj_forward(m.get(), d.get());
+      char time_text[32];
+      char angle_text[32];
+      std::snprintf(time_text, sizeof(time_text), "%.3f s", t_s);
+      std::snprintf(angle_text, sizeof(angle_text), "%.1f deg", d->qpos[1] * 180.0 / M_PI);
+      overlays[0].rows = {{"time", time_text}, {"speed", "real time"}, {"pendulum", angle_text}};
+
+      const Clock::time_point render_start = Clock::now();
+      renderer.render_into(d.get(), camera, overlays, frame);
+      render_s += std::chrono::duration<double>(Clock::now() - render_start).count();
+      if (i == 0 && !options.still.empty()) {
+        mrms::render::write_png(frame, options.still);
+      }
+      clip.write_frame(frame);
+    }
+    clip.finish();
+  }
+  const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("%d frames %dx%d: render %.2f s (%.1f frames/s), render+encode %.2f s (%.1f frames/s)\n",
+              options.frames, kWidth, kHeight, render_s, options.frames / render_s, total_s,
+              options.frames / total_s);
+  if (temporary) {
+    std::filesystem::remove(output);
+  } else {
+    std::printf("clip: %s\n", output.c_str());
+  }
+  return 0;
+}

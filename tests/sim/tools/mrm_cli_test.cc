@@ -1,0 +1,110 @@
+// The mrm command as a user runs it: outputs, and every bad-input case (exit 2, a message
+// naming what was wrong, nothing on stdout).
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+#include "src/robot/posture_metrics.h"
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+std::string bin_dir() {
+  const char* d = std::getenv("MRMS_BIN_DIR");
+  return d ? d : "build/bin";
+}
+
+CliRun run(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "mrm_cli_stderr.txt";
+  const std::string cmd = bin_dir() + "/mrm " + args + " 2>" + err_file + " </dev/null";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  FILE* e = fopen(err_file.c_str(), "r");
+  while (e && (n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+  if (e) fclose(e);
+  return r;
+}
+
+const char* kQmin = "1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27";
+
+TEST(MrmCliTest, JsonOfQminMatchesTheLibrary) {
+  const CliRun r = run(std::string("--q ") + kQmin + " --point tcp --json --direction 1,0,0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"mrm_kg", "principal_masses_kg", "gim", "manipulability", "reflected_mass_kg"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  // the same numbers through the library (same model, same point): the tool adds nothing
+  const mrms::Robot robot(mrms::RobotOptions{});
+  mrms::RobotKinematics kin(robot);
+  const Eigen::VectorXd q = (Eigen::VectorXd(7) << 1.81, -1.76, -0.75, -2.43, -2.35, 1.86, -2.27).finished();
+  const auto pm = mrms::posture_metrics(kin, q, robot.point("tcp"));
+  EXPECT_DOUBLE_EQ(j["mrm_kg"].get<double>(), pm.mrm_kg);
+  const auto m = j["principal_masses_kg"].get<std::vector<double>>();
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_LE(m[0], m[1]);
+  EXPECT_LE(m[1], m[2]);
+  EXPECT_DOUBLE_EQ(j["reflected_mass_kg"].get<double>(), mrms::reflected_mass(pm.Lambda_v_inv, Eigen::Vector3d::UnitX()));
+}
+
+TEST(MrmCliTest, NegativeFirstAngleAndNamedPosture) {
+  EXPECT_EQ(run("--q=-1.8,0.3,0,-1.5,0,1.5,0 --json").status, 0);
+  EXPECT_EQ(run("--q -1.8,0.3,0,-1.5,0,1.5,0 --json").status, 0);
+  const CliRun named = run("--posture q_min --json");
+  const CliRun typed = run(std::string("--q ") + kQmin + " --json");
+  ASSERT_EQ(named.status, 0) << named.err;
+  EXPECT_EQ(nlohmann::json::parse(named.out)["mrm_kg"], nlohmann::json::parse(typed.out)["mrm_kg"]);
+  const CliRun region = run("--posture q_max --region chest --velocity 0.3 --json");
+  ASSERT_EQ(region.status, 0) << region.err;
+  EXPECT_GT(nlohmann::json::parse(region.out)["region"]["transient_speed_limit_mps"].get<double>(), 0.0);
+}
+
+TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
+  struct Case {
+    std::string args, expect_in_message;
+  };
+  const std::vector<Case> cases = {
+      {"--q 1,2,3", "expected 7 joint values, got 3"},
+      {"--q 1.81,-1.76,x,-2.43,-2.35,1.86,-2.27", "expected a finite number, got 'x'"},
+      {"--q 1.81,-1.76,nan,-2.43,-2.35,1.86,-2.27", "expected a finite number"},
+      {"--q 1.81,,-0.75,-2.43,-2.35,1.86,-2.27", "expected a finite number, got ''"},
+      {"--q 1.81,-1.76,-0.75,0.5,-2.35,1.86,-2.27", "panda_joint4"},
+      {std::string("--q ") + kQmin + " --point elbow", "unknown point 'elbow'"},
+      {std::string("--q ") + kQmin + " --point panda_link7:1,2", "expected 3 comma-separated numbers"},
+      {std::string("--q ") + kQmin + " --direction 0,0,0", "non-zero"},
+      {std::string("--q ") + kQmin + " --direction 1,0", "expected 3"},
+      {std::string("--q ") + kQmin + " --region knee", "unknown body region 'knee'"},
+      {std::string("--q ") + kQmin + " --velocity 1", "--velocity needs --region"},
+      {std::string("--q ") + kQmin + " --robot /nonexistent.urdf", "cannot read robot URDF"},
+      {std::string("--q ") + kQmin + " --armature -1", "--armature"},
+      {"--posture q_mid", "unknown posture 'q_mid'"},
+      {"--posture q_min --postures /nonexistent.yaml", "cannot read postures file"},
+      {"", "exactly one of --q and --posture"},
+      {std::string("--q ") + kQmin + " --bogus", "bogus"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect_in_message), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  // outside the limits is allowed on request
+  EXPECT_EQ(run("--q 1.81,-1.76,-0.75,0.5,-2.35,1.86,-2.27 --allow-outside-limits").status, 0);
+}
+
+}  // namespace

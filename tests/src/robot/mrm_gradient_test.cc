@@ -1,0 +1,60 @@
+#include "src/robot/mrm_gradient.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace mrms {
+namespace {
+
+TEST(MrmGradientTest, MatchesCentralDifferencesOfTheMrm) {
+  const Robot robot(RobotOptions{});
+  RobotKinematics kin(robot);
+  std::mt19937_64 rng(9);
+  for (const char* point : {"tcp", "flange", "panda_link6:0.05,0,0"}) {
+    const PointOfInterest poi = robot.point(point);
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q(7);
+      for (int i = 0; i < 7; ++i) {
+        const auto& j = robot.joints()[i];
+        q[i] = std::uniform_real_distribution<double>(j.lower + 0.1, j.upper - 0.1)(rng);
+      }
+      const MrmGradient g = mrm_gradient(kin, q, poi);
+      if (g.metrics.status != MetricsStatus::kOk) continue;
+      ASSERT_EQ(g.dmrm_dq.size(), 7);
+      for (int k = 0; k < 7; ++k) {
+        // h = 1e-5 rad; MRM ~ 1-10 kg: truncation ~1e-10 * |MRM'''|, round-off ~1e-11
+        const double h = 1e-5;
+        Eigen::VectorXd qp = q, qm = q;
+        qp[k] += h;
+        qm[k] -= h;
+        const double fd = (posture_metrics(kin, qp, poi).mrm_kg - posture_metrics(kin, qm, poi).mrm_kg) / (2 * h);
+        EXPECT_NEAR(g.dmrm_dq[k], fd, 1e-6 * (1.0 + std::abs(fd))) << point << " k=" << k;
+      }
+    }
+  }
+}
+
+TEST(MrmGradientTest, ArmatureAndNoHandModels) {
+  for (const bool hand : {true, false}) {
+    RobotOptions o;
+    o.hand = hand;
+    o.armature_kgm2 = 0.1;
+    const Robot robot(o);
+    RobotKinematics kin(robot);
+    const PointOfInterest poi = robot.point("tcp");
+    const Eigen::VectorXd q = (Eigen::VectorXd(7) << 1.06, -0.98, -0.78, -2.30, -2.08, 2.63, -1.70).finished();
+    const MrmGradient g = mrm_gradient(kin, q, poi);
+    for (int k = 0; k < 7; ++k) {
+      const double h = 1e-5;
+      Eigen::VectorXd qp = q, qm = q;
+      qp[k] += h;
+      qm[k] -= h;
+      const double fd = (posture_metrics(kin, qp, poi).mrm_kg - posture_metrics(kin, qm, poi).mrm_kg) / (2 * h);
+      EXPECT_NEAR(g.dmrm_dq[k], fd, 1e-6 * (1.0 + std::abs(fd))) << "hand=" << hand << " k=" << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mrms

@@ -1,0 +1,144 @@
+#include "src/robot/robot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/common/errors.h"
+#include "src/robot/posture_metrics.h"
+
+namespace mrms {
+namespace {
+
+const Eigen::VectorXd kQmin = (Eigen::VectorXd(7) << 1.81, -1.76, -0.75, -2.43, -2.35, 1.86, -2.27).finished();
+const Eigen::VectorXd kQmax = (Eigen::VectorXd(7) << 1.06, -0.98, -0.78, -2.30, -2.08, 2.63, -1.70).finished();
+
+// Modified (Craig) DH forward kinematics written from the table in panda-facts.md (a):
+// an independent route to the flange pose.
+Eigen::Isometry3d dh_flange(const Eigen::VectorXd& q) {
+  const double a[7] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
+  const double d[7] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
+  const double alpha[7] = {0, -M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, M_PI / 2, M_PI / 2};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 7; ++i) {
+    T = T * Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()) * Eigen::Translation3d(a[i], 0, 0) *
+        Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, d[i]);
+  }
+  return T * Eigen::Translation3d(0, 0, 0.107);
+}
+
+TEST(RobotTest, FlangePoseMatchesPublishedCheckValues) {
+  const Robot robot(RobotOptions{});
+  ASSERT_EQ(robot.dof(), 7);
+  RobotKinematics kin(robot);
+  const PointOfInterest flange = robot.point("flange");
+  // panda-facts.md (e): printed to 5 decimals, hence 1e-5 m and 1e-5 on the axis
+  struct Case {
+    Eigen::VectorXd q;
+    Eigen::Vector3d p, z;
+  };
+  for (const Case& c : {Case{kQmin, {0.39967, 0.00430, 0.65883}, {0.99996, 0.00891, 0.00176}},
+                        Case{kQmax, {0.39974, -0.00040, 0.66325}, {0.99999, -0.00134, 0.00364}}}) {
+    kin.set_posture(c.q);
+    const Eigen::Isometry3d T = kin.body_pose_W(flange.body_id);
+    EXPECT_LT((T.translation() - c.p).cwiseAbs().maxCoeff(), 1e-5 + 1e-12);
+    EXPECT_LT((T.linear().col(2) - c.z).cwiseAbs().maxCoeff(), 1e-5 + 1e-12);
+    // and the DH route agrees with the URDF/MuJoCo route to round-off
+    const Eigen::Isometry3d T_dh = dh_flange(c.q);
+    EXPECT_LT((T.matrix() - T_dh.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(RobotTest, TcpIsOffsetAlongFlangeZ) {
+  const Robot robot(RobotOptions{});
+  RobotKinematics kin(robot);
+  kin.set_posture(kQmin);
+  const Eigen::Isometry3d F = kin.body_pose_W(robot.point("flange").body_id);
+  const Eigen::Vector3d p_tcp = kin.point_position_W(robot.point("tcp"));
+  EXPECT_LT((p_tcp - (F.translation() + 0.1034 * F.linear().col(2))).norm(), 1e-12);
+  const Eigen::Vector3d p_off = kin.point_position_W(robot.point("panda_link8:0,0,0.05"));
+  EXPECT_LT((p_off - (F.translation() + 0.05 * F.linear().col(2))).norm(), 1e-12);
+}
+
+TEST(RobotTest, MassMatchesTheFacts) {
+  // panda-facts.md: links 0-7 16.6919 kg, with hand and fingers 17.4519 kg
+  const Robot with_hand(RobotOptions{});
+  EXPECT_NEAR(mj_getTotalmass(with_hand.model()), 17.4519, 1e-4);
+  RobotOptions o;
+  o.hand = false;
+  const Robot no_hand(o);
+  EXPECT_NEAR(mj_getTotalmass(no_hand.model()), 16.6919, 1e-4);
+}
+
+TEST(RobotTest, JacobianMatchesFiniteDifferencesOfPosition) {
+  const Robot robot(RobotOptions{});
+  RobotKinematics kin(robot);
+  const PointOfInterest tcp = robot.point("tcp");
+  kin.set_posture(kQmax);
+  Matrix3Xd J_v, J_w;
+  kin.point_jacobian(tcp, &J_v, &J_w);
+  for (int k = 0; k < 7; ++k) {
+    // central difference, h = 1e-6 rad: truncation ~h^2 * 1 m = 1e-12, round-off 1e-16/1e-6
+    const double h = 1e-6;
+    Eigen::VectorXd qp = kQmax, qm = kQmax;
+    qp[k] += h;
+    qm[k] -= h;
+    kin.set_posture(qp);
+    const Eigen::Vector3d pp = kin.point_position_W(tcp);
+    kin.set_posture(qm);
+    const Eigen::Vector3d pm = kin.point_position_W(tcp);
+    EXPECT_LT(((pp - pm) / (2 * h) - J_v.col(k)).norm(), 1e-8) << "joint " << k;
+  }
+}
+
+TEST(RobotTest, ArmatureAddsToTheDiagonal) {
+  const Robot plain(RobotOptions{});
+  RobotOptions o;
+  o.armature_kgm2 = 0.1;
+  const Robot with_rotor(o);
+  RobotKinematics a(plain), b(with_rotor);
+  a.set_posture(kQmin);
+  b.set_posture(kQmin);
+  const Eigen::MatrixXd d = b.mass_matrix() - a.mass_matrix();
+  EXPECT_LT((d - 0.1 * Eigen::MatrixXd::Identity(7, 7)).cwiseAbs().maxCoeff(), 1e-12);
+  // more inertia everywhere: the MRM can only grow
+  const double m0 = posture_metrics(a, kQmin, plain.point("tcp")).mrm_kg;
+  const double m1 = posture_metrics(b, kQmin, with_rotor.point("tcp")).mrm_kg;
+  EXPECT_GT(m1, m0);
+}
+
+TEST(RobotTest, LambdaFromSparseFactorMatchesDenseRoute) {
+  const Robot robot(RobotOptions{});
+  RobotKinematics kin(robot);
+  kin.set_posture(kQmin);
+  Matrix3Xd J_v, J_w;
+  kin.point_jacobian(robot.point("tcp"), &J_v, &J_w);
+  const Eigen::Matrix3d sparse = kin.lambda_v_inv(J_v);
+  const Eigen::Matrix3d dense = lambda_v_inv(kin.mass_matrix(), J_v);
+  EXPECT_LT((sparse - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff());
+}
+
+TEST(RobotTest, BadInputIsRejectedWithAMessage) {
+  const Robot robot(RobotOptions{});
+  EXPECT_THROW(robot.point("no_such_link"), InputError);
+  EXPECT_THROW(robot.point("panda_link8:1,2"), InputError);
+  EXPECT_THROW(robot.point("panda_link8:1,x,2"), InputError);
+  Eigen::VectorXd q = kQmin;
+  q[3] = 0.5;  // joint 4 range is [-3.0718, -0.0698]
+  try {
+    robot.check_posture(q, false);
+    FAIL() << "posture outside the limits accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("panda_joint4"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(robot.check_posture(q, true));
+  EXPECT_THROW(robot.check_posture(Eigen::VectorXd::Zero(6), true), InputError);
+  q[3] = std::nan("");
+  EXPECT_THROW(robot.check_posture(q, true), InputError);
+  RobotOptions o;
+  o.urdf_path = "/nonexistent/robot.urdf";
+  EXPECT_THROW(Robot{o}, InputError);
+}
+
+}  // namespace
+}  // namespace mrms
