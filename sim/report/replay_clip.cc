@@ -95,17 +95,21 @@ Readout readout_at(const ReplayResult& r, double t_s) {
   return o;
 }
 
+// forces within half a display digit of zero print as 0.0, not -0.0
+std::string newtons(double f_N) { return fmt("%.1f N", std::abs(f_N) < 0.05 ? 0.0 : f_N); }
+
+// top left: the live values; top right (above the empty floor): which run this is
 std::vector<render::TextOverlay> overlays_for(const ReplayResult& r, const ClipCaption& caption, double t_s,
                                               const std::string& speed_label, const Readout& o) {
   std::vector<render::TextOverlay> ov(2);
   ov[0].corner = render::OverlayCorner::kTopLeft;
-  ov[0].rows = {{"time", fmt("%+.1f ms", 1e3 * (t_s - r.t_contact_s))},
+  ov[0].rows = {{"t - t_contact", fmt("%+.1f ms", 1e3 * (t_s - r.t_contact_s))},
                 {"playback", speed_label},
                 {"TCP speed", fmt("%.0f mm/s", 1e3 * o.v_point_mps)},
-                {"force", fmt("%.1f N", o.cover_force_N)},
-                {"F/T 300 Hz", o.sensor_300hz_N ? fmt("%.1f N", *o.sensor_300hz_N) : std::string("-")}};
-  ov[1].corner = render::OverlayCorner::kBottomLeft;
-  ov[1].rows = {{caption.title, ""}, {"time from first contact; force: cover, full rate", ""}};
+                {"cover force", newtons(o.cover_force_N)},
+                {"F/T 300 Hz", o.sensor_300hz_N ? newtons(*o.sensor_300hz_N) : std::string("-")}};
+  ov[1].corner = render::OverlayCorner::kTopRight;
+  ov[1].rows = {{"Table I", caption.scenario}, {"posture", caption.posture}, {"v_r", caption.speed}};
   return ov;
 }
 

@@ -35,7 +35,9 @@ void check_clip_options(const ClipOptions& o);
 
 // What the overlay says about the run besides the live values.
 struct ClipCaption {
-  std::string title;  // e.g. "Table I, scenario I, q_min, v_r = 300 mm/s"
+  std::string scenario;  // "scenario I"
+  std::string posture;   // "q_min"
+  std::string speed;     // "300 mm/s"
 };
 
 // First to last full-rate step with a positive cover force; nullopt without contact.

@@ -30,7 +30,7 @@ render::ForceTimePlot force_time_plot(const collide::ReplayResult& r, const coll
   const double t0 = r.contact ? r.t_contact_s : r.t_peak_s;
   const double t_begin = t0 - kPlotLeadS;
   const double t_end = t0 + r.impact_duration_s + kPlotTrailS;
-  render::PlotSeries cover{"cover force, full rate", {}, {}}, sensor{"F/T sensor, full rate", {}, {}};
+  render::PlotSeries cover{"cover, full rate", {}, {}}, sensor{"F/T, full rate", {}, {}};
   for (const auto& s : r.series) {
     if (s.t_s < t_begin || s.t_s > t_end) continue;
     const double t_ms = 1e3 * (s.t_s - t0);
@@ -40,7 +40,7 @@ render::ForceTimePlot force_time_plot(const collide::ReplayResult& r, const coll
     sensor.y.push_back(s.sensor_force_N);
   }
   // 300 Hz samples, one beyond each end so the line reaches the window's edges
-  render::PlotSeries s300{"F/T sensor, 300 Hz samples", {}, {}};
+  render::PlotSeries s300{"F/T, 300 Hz", {}, {}};
   const auto& smp = r.samples_300hz;
   for (std::size_t i = 0; i < smp.size(); ++i) {
     const bool next_inside = i + 1 < smp.size() && smp[i + 1].t_s >= t_begin;
@@ -52,11 +52,10 @@ render::ForceTimePlot force_time_plot(const collide::ReplayResult& r, const coll
   }
   p.series = {cover, sensor, s300};
   char band[96], a[96], b[96];
-  std::snprintf(band, sizeof band, "paper: measured peak %.2f +- %.2f N", row.paper_force_N, row.paper_sd_N);
+  std::snprintf(band, sizeof band, "paper %.2f +- %.2f N", row.paper_force_N, row.paper_sd_N);
   p.bands = {{band, row.paper_force_N, row.paper_sd_N}};
-  std::snprintf(a, sizeof a, "eq. (16) with MRM = %.2f kg: %.1f N", row.mrm_kg, row.predicted_force_mrm_N);
-  std::snprintf(b, sizeof b, "eq. (16) with m_u = %.2f kg: %.1f N", row.reflected_mass_normal_kg,
-                row.predicted_force_mu_N);
+  std::snprintf(a, sizeof a, "eq. (16), MRM %.2f kg", row.mrm_kg);
+  std::snprintf(b, sizeof b, "eq. (16), m_u %.2f kg", row.reflected_mass_normal_kg);
   p.lines = {{a, row.predicted_force_mrm_N}, {b, row.predicted_force_mu_N}};
   return p;
 }

@@ -10,10 +10,10 @@ namespace {
 // The report as a list of blocks, rendered to Markdown or HTML from the same list, so the
 // two files cannot drift apart.
 struct Block {
-  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kBullets, kCode } kind;
+  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode } kind;
   std::string text;                                       // heading, paragraph, code; image alt
   std::vector<std::vector<std::string>> rows;             // table (first row: header)
-  std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path; bullets: text
+  std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path
 };
 
 std::string trim(const std::string& s) {
@@ -125,9 +125,6 @@ std::string report_markdown(const ReportInputs& in) {
       case Block::Kind::kParagraph: s << b.text << "\n"; break;
       case Block::Kind::kCode: s << "```\n" << b.text << "\n```\n"; break;
       case Block::Kind::kImage: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
-      case Block::Kind::kBullets:
-        for (const auto& r : b.refs) s << "- " << r.first << "\n";
-        break;
       case Block::Kind::kLinks:
         for (const auto& r : b.refs) s << "- [" << r.first << "](" << r.second << ")\n";
         break;
@@ -167,11 +164,6 @@ std::string report_html(const ReportInputs& in) {
       case Block::Kind::kImage:
         s << "<p><img src=\"" << html_escape(b.refs.front().second) << "\" alt=\"" << html_escape(b.text)
           << "\"></p>\n";
-        break;
-      case Block::Kind::kBullets:
-        s << "<ul>\n";
-        for (const auto& r : b.refs) s << "<li>" << html_escape(r.first) << "</li>\n";
-        s << "</ul>\n";
         break;
       case Block::Kind::kLinks:
         s << "<ul>\n";

@@ -192,8 +192,9 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
           desc.run_options.perturb ? collide::perturbed_config(cfg, desc.run_options.seed, 0, &v_scale) : cfg;
       const collide::Rig rig = collide::build_rig(c, robot, cfg.postures.at(row.configuration));
       ClipCaption caption;
-      caption.title = "Table I, scenario " + row.scenario + ", " + row.configuration + ", v_r = " +
-                      g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
+      caption.scenario = "scenario " + row.scenario;
+      caption.posture = row.configuration;
+      caption.speed = g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
       const ClipStats s = render_replay_clip(rig, runs[i], caption, out / clip_path(row), out / still_path(row), o.clip);
       timings.push_back({row.name(), s.frames, s.wall_s});
       rr.clip_mp4 = clip_path(row);

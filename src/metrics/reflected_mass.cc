@@ -133,18 +133,29 @@ double gim(const Eigen::Matrix3d& Lambda_v_inv) {
   return det > 0.0 ? 1.0 / std::sqrt(det) : kInf;
 }
 
+double manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw, const Eigen::Matrix3d& ww) {
+  // det [vv vw; vw^T ww] = det(vv) det(ww - vw^T vv^-1 vw) (Schur complement), with both
+  // factors from 3x3 Cholesky factorisations; J J^T is positive semi-definite, so a failed
+  // factorisation means a zero determinant
+  const Eigen::LLT<Eigen::Matrix3d> llt_vv(vv);
+  if (llt_vv.info() != Eigen::Success) return 0.0;
+  const Eigen::Matrix3d X = llt_vv.matrixL().solve(vw);  // L^-1 vw
+  const Eigen::LLT<Eigen::Matrix3d> llt_s(ww - X.transpose() * X);
+  if (llt_s.info() != Eigen::Success) return 0.0;
+  return llt_vv.matrixLLT().diagonal().prod() * llt_s.matrixLLT().diagonal().prod();
+}
+
+double coupled_manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw) {
+  const double det = (vv - vw).determinant();
+  return std::copysign(std::sqrt(std::abs(det)), det);
+}
+
 double manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w) {
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, J_v.cols());
-  J << J_v, J_w;
-  const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
-  const double det = JJt.determinant();
-  return det > 0.0 ? std::sqrt(det) : 0.0;
+  return manipulability_from_gram(J_v * J_v.transpose(), J_v * J_w.transpose(), J_w * J_w.transpose());
 }
 
 double coupled_manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w) {
-  const Eigen::Matrix3d A = J_v * J_v.transpose() - J_v * J_w.transpose();
-  const double det = A.determinant();
-  return std::copysign(std::sqrt(std::abs(det)), det);
+  return coupled_manipulability_from_gram(J_v * J_v.transpose(), J_v * J_w.transpose());
 }
 
 }  // namespace mrms

@@ -67,4 +67,9 @@ double manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w);
 // sign(det) * sqrt(|det|) is returned so that the sign is not lost.
 double coupled_manipulability(const Matrix3Xd& J_v, const Matrix3Xd& J_w);
 
+// Both manipulabilities from the 3x3 blocks of J J^T (vv = J_v J_v^T, vw = J_v J_w^T,
+// ww = J_w J_w^T): the allocation-free form used on the posture hot path.
+double manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw, const Eigen::Matrix3d& ww);
+double coupled_manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw);
+
 }  // namespace mrms

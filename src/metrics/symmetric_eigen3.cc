@@ -1,50 +1,54 @@
 #include "src/metrics/symmetric_eigen3.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
 namespace mrms {
 
-void symmetric_eigen_3x3(const Eigen::Matrix3d& A_in, Eigen::Vector3d* eigenvalues, Eigen::Matrix3d* V) {
-  Eigen::Matrix3d A = A_in;
-  V->setIdentity();
-  constexpr double kEps = std::numeric_limits<double>::epsilon();
-  constexpr int kPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+void symmetric_eigen_3x3(const Eigen::Matrix3d& A, Eigen::Vector3d* eigenvalues, Eigen::Matrix3d* V) {
+  // start from the closed-form solver's axes: B = V0^T A V0 is then diagonal up to
+  // round-off, and the Jacobi sweeps below converge in one or two sweeps
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> direct;
+  direct.computeDirect(A);
+  *V = direct.eigenvectors();
+  const Eigen::Matrix3d B = V->transpose() * A * *V;
+  // the six distinct entries of the symmetric iterate
+  double d[3] = {B(0, 0), B(1, 1), B(2, 2)};
+  double off[3] = {0.5 * (B(0, 1) + B(1, 0)), 0.5 * (B(0, 2) + B(2, 0)), 0.5 * (B(1, 2) + B(2, 1))};  // 01, 02, 12
+  constexpr double kEps2 = std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+  // pair k = (p, q) with third index r; off index of (p, r) and (q, r)
+  constexpr int kP[3] = {0, 0, 1}, kQ[3] = {1, 2, 2}, kR[3] = {2, 1, 0};
+  constexpr int kOffPR[3] = {1, 0, 0}, kOffQR[3] = {2, 2, 1};
   for (int sweep = 0; sweep < 16; ++sweep) {
     bool rotated = false;
-    for (const auto& pq : kPairs) {
-      const int p = pq[0], q = pq[1];
-      const double apq = A(p, q);
-      if (std::abs(apq) <= kEps * std::sqrt(std::abs(A(p, p) * A(q, q)))) {
-        A(p, q) = A(q, p) = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const int p = kP[k], q = kQ[k], r = kR[k];
+      const double apq = off[k];
+      if (apq * apq <= kEps2 * std::abs(d[p] * d[q])) {
+        off[k] = 0.0;
         continue;
       }
       rotated = true;
-      const double theta = (A(q, q) - A(p, p)) / (2.0 * apq);
+      const double theta = (d[q] - d[p]) / (2.0 * apq);
       const double t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-      const double c = 1.0 / std::sqrt(t * t + 1.0), sn = t * c;
-      // A <- J^T A J with the rotation J in the (p, q) plane
-      for (int r = 0; r < 3; ++r) {
-        const double arp = A(r, p), arq = A(r, q);
-        A(r, p) = c * arp - sn * arq;
-        A(r, q) = sn * arp + c * arq;
-      }
-      for (int r = 0; r < 3; ++r) {
-        const double apr = A(p, r), aqr = A(q, r);
-        A(p, r) = c * apr - sn * aqr;
-        A(q, r) = sn * apr + c * aqr;
-      }
-      A(p, q) = A(q, p) = 0.0;
-      for (int r = 0; r < 3; ++r) {
-        const double vrp = (*V)(r, p), vrq = (*V)(r, q);
-        (*V)(r, p) = c * vrp - sn * vrq;
-        (*V)(r, q) = sn * vrp + c * vrq;
+      const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+      d[p] -= t * apq;
+      d[q] += t * apq;
+      off[k] = 0.0;
+      const double arp = off[kOffPR[k]], arq = off[kOffQR[k]];
+      off[kOffPR[k]] = c * arp - s * arq;
+      off[kOffQR[k]] = s * arp + c * arq;
+      (void)r;
+      for (int i = 0; i < 3; ++i) {
+        const double vip = (*V)(i, p), viq = (*V)(i, q);
+        (*V)(i, p) = c * vip - s * viq;
+        (*V)(i, q) = s * vip + c * viq;
       }
     }
     if (!rotated) break;
   }
-  *eigenvalues = A.diagonal();
+  *eigenvalues = Eigen::Vector3d(d[0], d[1], d[2]);
 }
-
 
 }  // namespace mrms

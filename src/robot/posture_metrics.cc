@@ -1,5 +1,6 @@
 #include "src/robot/posture_metrics.h"
 
+#include <cmath>
 #include <limits>
 
 namespace mrms {
@@ -7,10 +8,10 @@ namespace mrms {
 PostureMetrics posture_metrics(RobotKinematics& kin, const Eigen::VectorXd& q, const PointOfInterest& poi) {
   PostureMetrics out;
   kin.set_posture(q);
-  Matrix3Xd J_v, J_w;
-  kin.point_jacobian(poi, &J_v, &J_w);
+  // allocation-free: Jacobians stay in the workspace's buffers
+  kin.compute_point_jacobian(poi);
   out.p_W = kin.point_position_W(poi);
-  out.Lambda_v_inv = kin.lambda_v_inv(J_v);
+  out.Lambda_v_inv = kin.lambda_v_inv_of_buffers();
   out.principal = principal_masses(out.Lambda_v_inv);
   out.status = out.principal.status;
   const Eigen::Vector3d& m = out.principal.masses_kg;
@@ -21,8 +22,13 @@ PostureMetrics posture_metrics(RobotKinematics& kin, const Eigen::VectorXd& q, c
     out.mrm_kg = mrm_closed_form(m[0], m[1], m[2]);
     out.gim_kg32 = std::sqrt(m[0] * m[1] * m[2]);
   }
-  out.manipulability = manipulability(J_v, J_w);
-  out.coupled_manipulability = coupled_manipulability(J_v, J_w);
+  const auto J_v = kin.jacobian_v();
+  const auto J_w = kin.jacobian_w();
+  const Eigen::Matrix3d vv = J_v.lazyProduct(J_v.transpose());
+  const Eigen::Matrix3d vw = J_v.lazyProduct(J_w.transpose());
+  const Eigen::Matrix3d ww = J_w.lazyProduct(J_w.transpose());
+  out.manipulability = manipulability_from_gram(vv, vw, ww);
+  out.coupled_manipulability = coupled_manipulability_from_gram(vv, vw);
   return out;
 }
 

@@ -153,6 +153,19 @@ Eigen::Matrix3d RobotKinematics::lambda_v_inv(const Matrix3Xd& J_v) {
   return 0.5 * (L + L.transpose());  // symmetric up to round-off; make it exact
 }
 
+void RobotKinematics::compute_point_jacobian(const PointOfInterest& poi) {
+  const Eigen::Vector3d p_W = point_position_W(poi);
+  mj_jac(robot_->model(), data_.get(), jacp_.data(), jacr_.data(), p_W.data(), poi.body_id);
+}
+
+Eigen::Matrix3d RobotKinematics::lambda_v_inv_of_buffers() {
+  const int n = robot_->dof();
+  mj_solveM(robot_->model(), data_.get(), solved_.data(), jacp_.data(), 3);
+  const Eigen::Map<const RowMajor3X> J(jacp_.data(), 3, n), X(solved_.data(), 3, n);
+  Eigen::Matrix3d L = J.lazyProduct(X.transpose());
+  return 0.5 * (L + L.transpose());
+}
+
 Eigen::Vector3d RobotKinematics::point_position_W(const PointOfInterest& poi) const {
   const mjData* d = data_.get();
   const int b = poi.body_id;

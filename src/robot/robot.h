@@ -95,6 +95,15 @@ class RobotKinematics {
   // Lambda_v_inv = J_v M^-1 J_v^T [1/kg] from MuJoCo's sparse factorisation of M.
   Eigen::Matrix3d lambda_v_inv(const Matrix3Xd& J_v);
 
+  // Allocation-free route for the hot path: the point Jacobian into internal buffers,
+  // then products with it.
+  using RowMajor3X = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  void compute_point_jacobian(const PointOfInterest& poi);  // fills jacobian_v/w
+  Eigen::Map<const RowMajor3X> jacobian_v() const { return {jacp_.data(), 3, robot_->dof()}; }
+  Eigen::Map<const RowMajor3X> jacobian_w() const { return {jacr_.data(), 3, robot_->dof()}; }
+  // J_v M^-1 J_v^T for the Jacobian in the buffers (after compute_point_jacobian).
+  Eigen::Matrix3d lambda_v_inv_of_buffers();
+
   Eigen::Vector3d point_position_W(const PointOfInterest& poi) const;
   Eigen::Isometry3d body_pose_W(int body_id) const;
 

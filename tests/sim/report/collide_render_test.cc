@@ -211,7 +211,7 @@ void ReportLinksResolve(const RenderRun& R) {
   // table1 (6 results files per row pair + manifest), 2 plots + 2 SVG, 2 stills, 2 clips, bar chart + SVG
   EXPECT_GE(links, 20);
   const std::string html = read(R.out / "report.html");
-  const std::regex ref(R"((?:src|href)="([^"]+)")");
+  const std::regex ref(R"re((?:src|href)="([^"]+)")re");
   int refs = 0;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs)
     EXPECT_TRUE(fs::exists(R.out / (*it)[1].str())) << (*it)[1].str();

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "sim/workspace/cube_plots.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -84,6 +86,7 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
 }
 
 TEST(CubeCliTest, PlotsAreWritten) {
+  if (!mrms::workspace::gnuplot_available()) GTEST_SKIP() << "gnuplot with pngcairo/svg not installed";
   const fs::path out = fresh_dir("cube_cli_plots");
   const CliRun r = run("sweep --grid 3 --q7-samples 16 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
