@@ -21,6 +21,8 @@ add_library(mrms_robot STATIC
   robot/robot.cc
   robot/posture_metrics.cc
   robot/mrm_gradient.cc
+  robot/panda_inverse_kinematics.cc
+  robot/self_motion.cc
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES})

@@ -151,7 +151,7 @@ int run_compare(const Args& a, int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> files = {
       {"table1.json", table1_json(t, cfg)}, {"table1.csv", table1_csv(t)}, {"table1.md", table1_md(t)}};
   long steps = 0;
-  double loop_s = 0.0;
+  double loop_s = 0.0, mujoco_s = 0.0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const std::string name = rows[i].scenario + "_" + rows[i].configuration;
     files.push_back({"run_" + name + "_series.csv", run_series_csv(runs[i])});
@@ -159,6 +159,7 @@ int run_compare(const Args& a, int argc, char** argv) {
     files.push_back({"run_" + name + ".json", run_summary_json(runs[i], rows[i].name())});
     steps += runs[i].steps;
     loop_s += runs[i].loop_wall_s;
+    mujoco_s += runs[i].mujoco_wall_s;
     for (const auto& w : runs[i].warnings)
       std::fprintf(stderr, "collide: WARNING: %s: %s\n", rows[i].name().c_str(), w.c_str());
   }
@@ -169,6 +170,8 @@ int run_compare(const Args& a, int argc, char** argv) {
     std::cout << table1_text(t);
     std::printf("simulation: %ld steps in %.3f s of stepping = %.0f steps/s (first repetition of each row)\n", steps,
                 loop_s, steps / loop_s);
+    std::printf("            of which %.3f s inside mj_step1/mj_step2 (%.0f steps/s): our overhead %.1f %%\n", mujoco_s,
+                steps / mujoco_s, 100.0 * (loop_s - mujoco_s) / mujoco_s);
     std::printf("results written to %s\n", out.string().c_str());
   }
   // plots, clips and the report; the results above are complete even if this fails

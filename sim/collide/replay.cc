@@ -109,9 +109,15 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   bool in_contact = false, first_episode_open = false;
   double t_first = 0.0;
   const auto wall0 = std::chrono::steady_clock::now();
+  // time inside MuJoCo's own step, to report our overhead over bare MuJoCo (two clock
+  // reads per call: ~50 ns against a ~10 us step)
+  using Clock = std::chrono::steady_clock;
+  Clock::duration in_mujoco{0};
   for (int k = 0; k < steps; ++k) {
     const double t = d->time;
+    auto c0 = Clock::now();
     mj_step1(m, d);
+    in_mujoco += Clock::now() - c0;
     traj.reference(t, &ref);
     if (controller.apply(m, d, ref)) ++r.torque_clamped_steps;
     const CoverContactState cs = contact.update(m, d);
@@ -142,7 +148,9 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
       first_episode_open = false;
     }
     in_contact = touching;
+    c0 = Clock::now();
     mj_step2(m, d);
+    in_mujoco += Clock::now() - c0;
     if (d->ncon > 0) ++r.mujoco_contact_steps;
 
     // sensor: force of the sensor body on the plate, plate frame; z_L points out of the cover,
@@ -166,6 +174,7 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     r.pendulum_speed_after_mps = v_plate;
   }
   r.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.mujoco_wall_s = std::chrono::duration<double>(in_mujoco).count();
   r.steps = steps;
   if (first_episode_open) r.impact_duration_s = d->time - t_first;
   for (const auto& s : sensor300.samples()) {

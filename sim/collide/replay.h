@@ -74,6 +74,7 @@ struct ReplayResult {
   bool left_cover{false};
   double path_error_m{0.0};
   double loop_wall_s{0.0};       // wall time of the stepping loop (not written to result files)
+  double mujoco_wall_s{0.0};     // of which inside mj_step1/mj_step2 (not written to result files)
   std::vector<std::string> warnings;
   std::vector<SeriesPoint> series;
   std::vector<SensorSample> samples_300hz;

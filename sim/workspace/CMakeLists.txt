@@ -2,11 +2,9 @@
 # the cube sweep and its result files, MRM posture optimisation, and the correlation study
 # with the collide rig. The `cube` tool is the thin front end.
 
-# The closed-form Panda IK and the self-motion enumeration are pure robot math and live in
-# src/robot/; they are compiled here until src/CMakeLists.txt lists them in mrms_robot.
+# The closed-form Panda IK and the self-motion enumeration are pure robot math: they live
+# in src/robot/ (target mrms_robot).
 add_library(mrms_workspace STATIC
-  ${PROJECT_SOURCE_DIR}/src/robot/panda_inverse_kinematics.cc
-  ${PROJECT_SOURCE_DIR}/src/robot/self_motion.cc
   cube_config.cc
   cube_sweep.cc
   cube_results.cc

@@ -9,41 +9,16 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/tool_run.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-  int status;
-  std::string err;
-};
-
-std::string bin() {
-  const char* d = std::getenv("MRMS_BIN_DIR");
-  return std::string(d ? d : ".") + "/collide";
-}
-
-ToolRun run(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "collide_cli_test.err";
-  const int rc = std::system((bin() + " " + args + " > /dev/null 2> " + err.string()).c_str());
-  std::ifstream in(err);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("collide_cli_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+using mrms::testing::ToolRun;
+ToolRun run(const std::string& args) { return mrms::testing::run_tool("collide", args); }
+std::string read(const fs::path& p) { return mrms::testing::read_file(p); }
+fs::path fresh_dir(const std::string& name) { return mrms::testing::fresh_temp_dir("collide_cli_test_" + name); }
 
 TEST(collide_Cli, UnknownScenarioListsTheValidOnes) {
   const fs::path d = fresh_dir("badscenario");

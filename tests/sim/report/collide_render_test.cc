@@ -21,6 +21,7 @@
 #include "sim/report/replay_clip.h"
 #include "sim/report/replay_plots.h"
 #include "tests/sim/render/png_check.h"
+#include "tests/support/tool_run.h"
 
 namespace {
 
@@ -33,18 +34,8 @@ std::string collide_bin() {
   return fs::absolute(fs::path(d ? d : ".") / "collide").string();
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("collide_render_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+std::string read(const fs::path& p) { return mrms::testing::read_file(p); }
+fs::path fresh_dir(const std::string& name) { return mrms::testing::fresh_temp_dir("collide_render_test_" + name); }
 
 // collide with an environment: "env -u DISPLAY [VAR=...] collide args" (no shell)
 ProcessExit collide(const std::vector<std::string>& env, const std::vector<std::string>& args) {

@@ -3,47 +3,21 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "src/robot/posture_metrics.h"
+#include "tests/support/tool_run.h"
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-std::string bin_dir() {
-  const char* d = std::getenv("MRMS_BIN_DIR");
-  return d ? d : "build/bin";
-}
-
-CliRun run(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "mrm_cli_stderr.txt";
-  const std::string cmd = bin_dir() + "/mrm " + args + " 2>" + err_file + " </dev/null";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  FILE* e = fopen(err_file.c_str(), "r");
-  while (e && (n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
-  if (e) fclose(e);
-  return r;
-}
+using mrms::testing::ToolRun;
+ToolRun run(const std::string& args) { return mrms::testing::run_tool("mrm", args); }
 
 const char* kQmin = "1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27";
 
 TEST(MrmCliTest, JsonOfQminMatchesTheLibrary) {
-  const CliRun r = run(std::string("--q ") + kQmin + " --point tcp --json --direction 1,0,0");
+  const ToolRun r = run(std::string("--q ") + kQmin + " --point tcp --json --direction 1,0,0");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"mrm_kg", "principal_masses_kg", "gim", "manipulability", "reflected_mass_kg"}) {
@@ -65,11 +39,11 @@ TEST(MrmCliTest, JsonOfQminMatchesTheLibrary) {
 TEST(MrmCliTest, NegativeFirstAngleAndNamedPosture) {
   EXPECT_EQ(run("--q=-1.8,0.3,0,-1.5,0,1.5,0 --json").status, 0);
   EXPECT_EQ(run("--q -1.8,0.3,0,-1.5,0,1.5,0 --json").status, 0);
-  const CliRun named = run("--posture q_min --json");
-  const CliRun typed = run(std::string("--q ") + kQmin + " --json");
+  const ToolRun named = run("--posture q_min --json");
+  const ToolRun typed = run(std::string("--q ") + kQmin + " --json");
   ASSERT_EQ(named.status, 0) << named.err;
   EXPECT_EQ(nlohmann::json::parse(named.out)["mrm_kg"], nlohmann::json::parse(typed.out)["mrm_kg"]);
-  const CliRun region = run("--posture q_max --region chest --velocity 0.3 --json");
+  const ToolRun region = run("--posture q_max --region chest --velocity 0.3 --json");
   ASSERT_EQ(region.status, 0) << region.err;
   EXPECT_GT(nlohmann::json::parse(region.out)["region"]["transient_speed_limit_mps"].get<double>(), 0.0);
 }
@@ -98,7 +72,7 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
       {std::string("--q ") + kQmin + " --bogus", "bogus"},
   };
   for (const Case& c : cases) {
-    const CliRun r = run(c.args);
+    const ToolRun r = run(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect_in_message), std::string::npos) << c.args << "\nstderr: " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args;

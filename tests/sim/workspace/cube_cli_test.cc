@@ -14,50 +14,17 @@
 #include <string>
 
 #include "sim/workspace/cube_plots.h"
+#include "tests/support/tool_run.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
+using mrms::testing::ToolRun;
+ToolRun run(const std::string& args) { return mrms::testing::run_tool("cube", args); }
 
-std::string bin_dir() {
-  const char* d = std::getenv("MRMS_BIN_DIR");
-  return d ? d : "build/bin";
-}
-
-CliRun run(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "cube_cli_stderr.txt";
-  const std::string cmd = bin_dir() + "/cube " + args + " 2>" + err_file + " </dev/null";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(d);
-  return d;
-}
+std::string slurp(const fs::path& p) { return mrms::testing::read_file(p); }
+fs::path fresh_dir(const std::string& name) { return mrms::testing::fresh_temp_dir(name); }
 
 const std::string kSmall = " --grid 3 --q7-samples 16 --no-plots ";
 const std::string kSmall20 = " --grid 3 --q7-samples 20 --no-plots ";
@@ -67,10 +34,10 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
                  merged = fresh_dir("cube_cli_merged");
   ASSERT_EQ(run("sweep" + kSmall + "--threads 2 --out " + single.string()).status, 0);
   for (const char* k : {"1/3", "2/3", "3/3"}) {
-    const CliRun r = run("sweep" + kSmall + "--threads 1 --shard " + std::string(k) + " --out " + parts.string());
+    const ToolRun r = run("sweep" + kSmall + "--threads 1 --shard " + std::string(k) + " --out " + parts.string());
     ASSERT_EQ(r.status, 0) << r.err;
   }
-  const CliRun m = run("merge --no-plots --out " + merged.string() + " " + (parts / "shard-3-of-3.csv").string() + " " +
+  const ToolRun m = run("merge --no-plots --out " + merged.string() + " " + (parts / "shard-3-of-3.csv").string() + " " +
                        (parts / "shard-1-of-3.csv").string() + " " + (parts / "shard-2-of-3.csv").string());
   ASSERT_EQ(m.status, 0) << m.err;
   for (const char* f : {"cube.csv", "minima.csv", "radial.csv", "summary.json"}) {
@@ -79,7 +46,7 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
   }
   // a missing part is refused and writes nothing
   const fs::path incomplete = fresh_dir("cube_cli_incomplete");
-  const CliRun bad = run("merge --no-plots --out " + incomplete.string() + " " + (parts / "shard-1-of-3.csv").string());
+  const ToolRun bad = run("merge --no-plots --out " + incomplete.string() + " " + (parts / "shard-1-of-3.csv").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(incomplete));
@@ -88,7 +55,7 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
 TEST(CubeCliTest, PlotsAreWritten) {
   if (!mrms::workspace::gnuplot_available()) GTEST_SKIP() << "gnuplot with pngcairo/svg not installed";
   const fs::path out = fresh_dir("cube_cli_plots");
-  const CliRun r = run("sweep --grid 3 --q7-samples 16 --out " + out.string());
+  const ToolRun r = run("sweep --grid 3 --q7-samples 16 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"fig6.png", "fig6.svg", "fig6_excess.png", "fig7.png", "fig7.svg"}) {
     const std::string png = slurp(out / f);
@@ -101,7 +68,7 @@ TEST(CubeCliTest, BadInputExitsTwoAndWritesNothing) {
   const fs::path out = fresh_dir("cube_cli_bad");
   const fs::path cfg = fs::path(::testing::TempDir()) / "cube_cli_bad.yaml";
   std::ofstream(cfg) << "grid_points: 3\nq7_sample: 10\n";
-  CliRun r = run("sweep --no-plots --config " + cfg.string() + " --out " + out.string());
+  ToolRun r = run("sweep --no-plots --config " + cfg.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown key 'q7_sample'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
@@ -121,7 +88,7 @@ TEST(CubeCliTest, ExistingOutputNeedsForce) {
   const fs::path out = fresh_dir("cube_cli_force");
   ASSERT_EQ(run("sweep" + kSmall + "--out " + out.string()).status, 0);
   const std::string before = slurp(out / "cube.csv");
-  CliRun r = run("sweep" + kSmall20 + "--out " + out.string());
+  ToolRun r = run("sweep" + kSmall20 + "--out " + out.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
   EXPECT_TRUE(slurp(out / "cube.csv") == before);
@@ -138,7 +105,7 @@ TEST(CubeCliTest, ExistingOutputNeedsForce) {
 }
 
 TEST(CubeCliTest, OptimiseFromQmaxLowersTheMrm) {
-  const CliRun r = run("optimise --posture q_max --json");
+  const ToolRun r = run("optimise --posture q_max --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_LT(j["mrm_kg"].get<double>(), j["mrm_start_kg"].get<double>());
@@ -146,7 +113,7 @@ TEST(CubeCliTest, OptimiseFromQmaxLowersTheMrm) {
 }
 
 TEST(CubeCliTest, EnumerateListsConfigurations) {
-  const CliRun r = run("enumerate --posture q_min");
+  const ToolRun r = run("enumerate --posture q_min");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("q7_index,branch,q1_rad", 0), 0u);
   EXPECT_GT(std::count(r.out.begin(), r.out.end(), '\n'), 50);
@@ -159,7 +126,7 @@ namespace {
 
 TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
   const fs::path out = fresh_dir("cube_cli_correlate");
-  const CliRun r = run("correlate --n 5 --q7-samples 72 --no-plots --out " + out.string());
+  const ToolRun r = run("correlate --n 5 --q7-samples 72 --no-plots --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["postures"].get<int>(), 5);
@@ -171,7 +138,7 @@ TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
   // 5 data rows + header
   const std::string csv = slurp(out / "correlate.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
-  const CliRun bad = run("correlate --task q_mid --no-plots --out " + fresh_dir("cube_cli_correlate_bad").string());
+  const ToolRun bad = run("correlate --task q_mid --no-plots --out " + fresh_dir("cube_cli_correlate_bad").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("q_mid"), std::string::npos) << bad.err;
 }
