@@ -1,6 +1,7 @@
 #include "src/metrics/symmetric_eigen3.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,7 +26,11 @@ void symmetric_eigen_3x3(const Eigen::Matrix3d& A, Eigen::Vector3d* eigenvalues,
     for (int k = 0; k < 3; ++k) {
       const int p = kP[k], q = kQ[k], r = kR[k];
       const double apq = off[k];
-      if (apq * apq <= kEps2 * std::abs(d[p] * d[q])) {
+      // skip when the entry is negligible against the diagonal (relative accuracy, Demmel
+      // & Veselic) or against the gap: then the rotation angle ~apq/(d_q - d_p) is below
+      // eps and the rotation would change nothing representable
+      const double gap = d[q] - d[p];
+      if (apq * apq <= kEps2 * std::max(std::abs(d[p] * d[q]), gap * gap)) {
         off[k] = 0.0;
         continue;
       }

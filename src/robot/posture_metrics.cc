@@ -22,11 +22,17 @@ PostureMetrics posture_metrics(RobotKinematics& kin, const Eigen::VectorXd& q, c
     out.mrm_kg = mrm_closed_form(m[0], m[1], m[2]);
     out.gim_kg32 = std::sqrt(m[0] * m[1] * m[2]);
   }
+  // the blocks of J J^T in one pass over the columns (Eigen's products of dynamic-size
+  // row-major maps cost ~4x more here)
   const auto J_v = kin.jacobian_v();
   const auto J_w = kin.jacobian_w();
-  const Eigen::Matrix3d vv = J_v.lazyProduct(J_v.transpose());
-  const Eigen::Matrix3d vw = J_v.lazyProduct(J_w.transpose());
-  const Eigen::Matrix3d ww = J_w.lazyProduct(J_w.transpose());
+  Eigen::Matrix3d vv = Eigen::Matrix3d::Zero(), vw = Eigen::Matrix3d::Zero(), ww = Eigen::Matrix3d::Zero();
+  for (Eigen::Index j = 0; j < J_v.cols(); ++j) {
+    const Eigen::Vector3d a = J_v.col(j), b = J_w.col(j);
+    vv.noalias() += a * a.transpose();
+    vw.noalias() += a * b.transpose();
+    ww.noalias() += b * b.transpose();
+  }
   out.manipulability = manipulability_from_gram(vv, vw, ww);
   out.coupled_manipulability = coupled_manipulability_from_gram(vv, vw);
   return out;

@@ -162,7 +162,9 @@ Eigen::Matrix3d RobotKinematics::lambda_v_inv_of_buffers() {
   const int n = robot_->dof();
   mj_solveM(robot_->model(), data_.get(), solved_.data(), jacp_.data(), 3);
   const Eigen::Map<const RowMajor3X> J(jacp_.data(), 3, n), X(solved_.data(), 3, n);
-  Eigen::Matrix3d L = J.lazyProduct(X.transpose());
+  // one pass over the columns: faster than Eigen's product of dynamic row-major maps
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  for (int j = 0; j < n; ++j) L.noalias() += Eigen::Vector3d(J.col(j)) * Eigen::Vector3d(X.col(j)).transpose();
   return 0.5 * (L + L.transpose());
 }
 
