@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace mrms {
@@ -37,7 +38,9 @@ TEST(ReflectedMassTest, ClosedFormMatchesQuadratureOfEq12) {
     // thousand panels stays below 1e-13 relative
     EXPECT_NEAR(cf, quad, 1e-13 * quad) << m.transpose();
   }
-  RecordProperty("worst_relative_difference", std::to_string(worst));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", worst);
+  RecordProperty("worst_relative_difference", buf);
 }
 
 TEST(ReflectedMassTest, IsotropicAndNearlyDegenerateCases) {
