@@ -10,9 +10,9 @@ namespace mrms {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 // DH vs. URDF agreement required to trust the closed form on this robot. The shipped URDF
-// writes pi/2 as 1.570796327 (2e-10 rad off), so the two differ by up to ~1e-9 m / rad
-// over the chain; 1e-7 still rejects any real difference in geometry (a different arm or
-// TCP differs by millimetres)
+// writes pi/2 to 17 digits, so the two agree to round-off (~1e-12); 1e-7 leaves room for
+// URDFs printed with fewer digits (1.570796327 is 2e-10 rad off) and still rejects any
+// real difference in geometry (a different arm or TCP differs by millimetres)
 constexpr double kModelTol = 1e-7;
 }  // namespace
 

@@ -72,10 +72,10 @@ TEST_F(SelfMotionTest, DhModelMatchesMujocoForwardKinematics) {
     const Vector7d q = random_posture(rng);
     kin.set_posture(q);
     const PoseError e = pose_error(panda_flange_pose_W(sm.dh(), q), kin.body_pose_W(flange));
-    // same link lengths; the URDF writes pi/2 as 1.570796327 (2.05e-10 rad off) in its 7
-    // joint frames: at most 7 * 2.05e-10 = 1.4e-9 rad, times <= 1.2 m of lever arm
-    EXPECT_LT(e.position_m, 2e-9);
-    EXPECT_LT(e.rotation_rad, 1.5e-9);
+    // same link lengths and angles (the URDF writes pi/2 to 17 digits): the two routes
+    // differ by round-off of ~20 rotation products, ~1e-15 each
+    EXPECT_LT(e.position_m, 1e-12);
+    EXPECT_LT(e.rotation_rad, 1e-12);
   }
 }
 
