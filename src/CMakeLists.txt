@@ -4,6 +4,7 @@
 add_library(mrms_metrics STATIC
   common/errors.cc
   common/parse.cc
+  common/xml_escape.cc
   metrics/carlson.cc
   metrics/quadrature.cc
   metrics/reflected_mass.cc

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "sim/render/subprocess.h"
+#include "src/common/xml_escape.h"
 
 namespace mrms::report {
 namespace {
@@ -99,19 +100,7 @@ std::string md_cell(const std::string& s) {
   return o;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string html_escape(const std::string& s) { return xml_escape(s); }
 
 }  // namespace
 

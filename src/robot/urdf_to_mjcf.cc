@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "src/common/errors.h"
+#include "src/common/xml_escape.h"
 #include "src/metrics/symmetric_eigen3.h"
 
 namespace mrms {
@@ -27,21 +28,6 @@ std::string quat(const urdf::Rotation& r) { return num(r.w) + " " + num(r.x) + "
 
 std::string pose_attrs(const urdf::Pose& p) {
   return "pos=\"" + vec3(p.position.x, p.position.y, p.position.z) + "\" quat=\"" + quat(p.rotation) + "\"";
-}
-
-// XML attribute values here are names from the URDF: escape the few special characters
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 class Writer {
