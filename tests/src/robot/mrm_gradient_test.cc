@@ -3,9 +3,26 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 namespace mrms {
 namespace {
+
+// dMRM/dq at q against central differences of the MRM. h = 1e-5 rad; MRM ~ 1-10 kg:
+// truncation ~1e-10 * |MRM'''|, round-off ~1e-11, so 1e-6 relative has a wide margin.
+void expect_gradient_matches_central_differences(RobotKinematics& kin, const Eigen::VectorXd& q,
+                                                 const PointOfInterest& poi, const std::string& label) {
+  const MrmGradient g = mrm_gradient(kin, q, poi);
+  ASSERT_EQ(g.dmrm_dq.size(), q.size()) << label;
+  for (int k = 0; k < q.size(); ++k) {
+    const double h = 1e-5;
+    Eigen::VectorXd qp = q, qm = q;
+    qp[k] += h;
+    qm[k] -= h;
+    const double fd = (posture_metrics(kin, qp, poi).mrm_kg - posture_metrics(kin, qm, poi).mrm_kg) / (2 * h);
+    EXPECT_NEAR(g.dmrm_dq[k], fd, 1e-6 * (1.0 + std::abs(fd))) << label << " k=" << k;
+  }
+}
 
 TEST(MrmGradientTest, MatchesCentralDifferencesOfTheMrm) {
   const Robot robot(RobotOptions{});
@@ -19,18 +36,8 @@ TEST(MrmGradientTest, MatchesCentralDifferencesOfTheMrm) {
         const auto& j = robot.joints()[i];
         q[i] = std::uniform_real_distribution<double>(j.lower + 0.1, j.upper - 0.1)(rng);
       }
-      const MrmGradient g = mrm_gradient(kin, q, poi);
-      if (g.metrics.status != MetricsStatus::kOk) continue;
-      ASSERT_EQ(g.dmrm_dq.size(), 7);
-      for (int k = 0; k < 7; ++k) {
-        // h = 1e-5 rad; MRM ~ 1-10 kg: truncation ~1e-10 * |MRM'''|, round-off ~1e-11
-        const double h = 1e-5;
-        Eigen::VectorXd qp = q, qm = q;
-        qp[k] += h;
-        qm[k] -= h;
-        const double fd = (posture_metrics(kin, qp, poi).mrm_kg - posture_metrics(kin, qm, poi).mrm_kg) / (2 * h);
-        EXPECT_NEAR(g.dmrm_dq[k], fd, 1e-6 * (1.0 + std::abs(fd))) << point << " k=" << k;
-      }
+      if (posture_metrics(kin, q, poi).status != MetricsStatus::kOk) continue;
+      expect_gradient_matches_central_differences(kin, q, poi, point);
     }
   }
 }
@@ -44,15 +51,7 @@ TEST(MrmGradientTest, ArmatureAndNoHandModels) {
     RobotKinematics kin(robot);
     const PointOfInterest poi = robot.point("tcp");
     const Eigen::VectorXd q = (Eigen::VectorXd(7) << 1.06, -0.98, -0.78, -2.30, -2.08, 2.63, -1.70).finished();
-    const MrmGradient g = mrm_gradient(kin, q, poi);
-    for (int k = 0; k < 7; ++k) {
-      const double h = 1e-5;
-      Eigen::VectorXd qp = q, qm = q;
-      qp[k] += h;
-      qm[k] -= h;
-      const double fd = (posture_metrics(kin, qp, poi).mrm_kg - posture_metrics(kin, qm, poi).mrm_kg) / (2 * h);
-      EXPECT_NEAR(g.dmrm_dq[k], fd, 1e-6 * (1.0 + std::abs(fd))) << "hand=" << hand << " k=" << k;
-    }
+    expect_gradient_matches_central_differences(kin, q, poi, hand ? "hand" : "no hand");
   }
 }
 
