@@ -77,6 +77,7 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
 }
 
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  install_mujoco_handlers();  // before anything can reach MuJoCo's stdin-waiting default
   const std::string name = app.get_name().empty() ? std::filesystem::path(argv[0]).filename().string() : app.get_name();
   try {
     app.parse(argc, argv);

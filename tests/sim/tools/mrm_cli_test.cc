@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <fstream>
 #include <string>
 
 #include "src/robot/posture_metrics.h"
@@ -72,6 +73,22 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
       {std::string("--q ") + kQmin + " --bogus", "bogus"},
   };
   for (const Case& c : cases) {
+    const ToolRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect_in_message), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  // malformed files: a URDF that is not XML, a postures file that is not YAML or lacks the key
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "bad.urdf") << "<robot name='x'><link name='a'/><joint";
+  std::ofstream(dir + "bad.yaml") << "postures: [unclosed";
+  std::ofstream(dir + "nokey.yaml") << "other: 1\n";
+  const std::vector<Case> files = {
+      {std::string("--q ") + kQmin + " --robot " + dir + "bad.urdf", "not a valid URDF"},
+      {"--posture q_min --postures " + dir + "bad.yaml", "is not valid YAML"},
+      {"--posture q_min --postures " + dir + "nokey.yaml", "expected a mapping 'postures'"},
+  };
+  for (const Case& c : files) {
     const ToolRun r = run(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect_in_message), std::string::npos) << c.args << "\nstderr: " << r.err;
