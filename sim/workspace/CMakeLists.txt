@@ -13,7 +13,7 @@ add_library(mrms_workspace STATIC
   spearman.cc
   output_dir.cc)
 target_include_directories(mrms_workspace PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_workspace PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(mrms_workspace PUBLIC mrms_robot mrms_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE mrms_options)
 
 # point 4 (correlation with simulated collisions) needs the collide rig

@@ -1,48 +1,21 @@
 #include "sim/workspace/cube_plots.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
-extern char** environ;
+#include "sim/render/plot.h"
+#include "sim/render/subprocess.h"
 
 namespace mrms::workspace {
 namespace {
 
-// runs gnuplot with one argument (no shell), output to /dev/null; returns the exit status
-int run_gnuplot(const std::string& gnuplot, const std::vector<std::string>& args) {
-  std::vector<char*> argv{const_cast<char*>(gnuplot.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, gnuplot.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// gnuplot single-quoted string: only the quote itself needs doubling
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+// the render layer's gnuplot string quoting
+std::string quote(const std::string& s) { return render::gnuplot_quote(s); }
 
 }  // namespace
 
-bool gnuplot_available(const std::string& gnuplot) {
-  return run_gnuplot(gnuplot, {"-e", "set terminal pngcairo; set terminal svg"}) == 0;
-}
+bool gnuplot_available(const std::string& gnuplot) { return render::check_plotter_available(gnuplot).available; }
 
 void write_xy_plot(const XyPlot& plot, const std::filesystem::path& stem, const std::string& gnuplot) {
   const std::string dat = stem.string() + ".dat", gp = stem.string() + ".gp";
@@ -81,8 +54,9 @@ void write_xy_plot(const XyPlot& plot, const std::filesystem::path& stem, const 
   }
   // gnuplot resolves file names against its working directory: run it in the stem's folder
   const std::filesystem::path dir = stem.has_parent_path() ? stem.parent_path() : std::filesystem::path(".");
-  const int rc = run_gnuplot(gnuplot, {"-e", "cd " + quote(dir.string()), std::filesystem::absolute(gp).string()});
-  if (rc != 0) throw std::runtime_error("gnuplot failed on " + gp + " (exit status " + std::to_string(rc) + ")");
+  const render::ProcessExit rc =
+      render::run_process({gnuplot, "-e", "cd " + quote(dir.string()), std::filesystem::absolute(gp).string()});
+  if (!rc.succeeded()) throw std::runtime_error("gnuplot failed on " + gp + " (" + rc.describe() + "): " + rc.stderr_text);
 }
 
 }  // namespace mrms::workspace
