@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 
@@ -52,14 +53,7 @@ std::string default_experiment_path() {
 }
 
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError("cannot read postures file '" + path + "' (missing or unreadable)");
-  } catch (const YAML::Exception& e) {
-    throw InputError("postures file '" + path + "' is not valid YAML: " + e.what());
-  }
+  const YAML::Node root = load_yaml_file(path, "postures file");
   const YAML::Node postures = root["postures"];
   if (!postures || !postures.IsMap()) throw InputError("postures file '" + path + "': expected a mapping 'postures'");
   std::string names;

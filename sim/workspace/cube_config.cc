@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/metrics/collision_force.h"
@@ -40,14 +41,7 @@ void validate(const CubeConfig& c) {
 }
 
 CubeConfig load_cube_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError("cannot read config file '" + path + "' (missing or unreadable)");
-  } catch (const YAML::Exception& e) {
-    throw InputError("config file '" + path + "' is not valid YAML: " + e.what());
-  }
+  const YAML::Node root = tools::load_yaml_file(path, "config file");
   CubeConfig c;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");
