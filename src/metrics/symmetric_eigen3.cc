@@ -13,11 +13,32 @@ void symmetric_eigen_3x3(const Eigen::Matrix3d& A, Eigen::Vector3d* eigenvalues,
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> direct;
   direct.computeDirect(A);
   *V = direct.eigenvectors();
-  const Eigen::Matrix3d B = V->transpose() * A * *V;
-  // the six distinct entries of the symmetric iterate
-  double d[3] = {B(0, 0), B(1, 1), B(2, 2)};
-  double off[3] = {0.5 * (B(0, 1) + B(1, 0)), 0.5 * (B(0, 2) + B(2, 0)), 0.5 * (B(1, 2) + B(2, 1))};  // 01, 02, 12
+  // its axes are orthonormal only to ~1e-13 where eigenvalues are close (Eigen 3.4 gets two
+  // of them independently), and Jacobi rotations keep whatever orthogonality they start
+  // from. One Newton-Schulz step V <- V (3 I - V^T V) / 2 squares the error (1e-13 ->
+  // 1e-26) without a square root or division on the dependency chain; a start further
+  // off (rare) is re-orthonormalised by Gram-Schmidt instead.
+  const Eigen::Matrix3d G = V->transpose() * *V - Eigen::Matrix3d::Identity();
+  const double g = G.cwiseAbs().maxCoeff();
+  if (g <= 2.0 * std::numeric_limits<double>::epsilon()) {
+    // orthonormal to round-off already (well separated eigenvalues): nothing to do
+  } else if (g <= 1e-8) {
+    *V = *V * (Eigen::Matrix3d::Identity() - 0.5 * G);
+  } else {
+    V->col(0).normalize();
+    V->col(1) -= V->col(0).dot(V->col(1)) * V->col(0);
+    V->col(1).normalize();
+    V->col(2) = V->col(0).cross(V->col(1));
+  }
+  // the six distinct entries of the symmetric iterate B = V0^T A V0
+  const Eigen::Matrix3d AV = A * *V;
+  double d[3], off[3];  // off: 01, 02, 12
+  for (int i = 0; i < 3; ++i) d[i] = V->col(i).dot(AV.col(i));
+  off[0] = 0.5 * (V->col(0).dot(AV.col(1)) + V->col(1).dot(AV.col(0)));
+  off[1] = 0.5 * (V->col(0).dot(AV.col(2)) + V->col(2).dot(AV.col(0)));
+  off[2] = 0.5 * (V->col(1).dot(AV.col(2)) + V->col(2).dot(AV.col(1)));
   constexpr double kEps2 = std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+  constexpr double kSmallAngle2 = 1e-16;  // (apq / gap)^2 below which the rotation is linearised
   // pair k = (p, q) with third index r; off index of (p, r) and (q, r)
   constexpr int kP[3] = {0, 0, 1}, kQ[3] = {1, 2, 2}, kR[3] = {2, 1, 0};
   constexpr int kOffPR[3] = {1, 0, 0}, kOffQR[3] = {2, 2, 1};
@@ -35,9 +56,20 @@ void symmetric_eigen_3x3(const Eigen::Matrix3d& A, Eigen::Vector3d* eigenvalues,
         continue;
       }
       rotated = true;
-      const double theta = (d[q] - d[p]) / (2.0 * apq);
-      const double t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-      const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+      double t, c, s;
+      if (apq * apq <= kSmallAngle2 * gap * gap) {
+        // small angle (the usual case after the closed-form start): t = apq / gap has
+        // relative error (apq / gap)^2 <= 1e-16 against the formula below, and c rounds
+        // to 1 exactly; no square roots on the dependency chain
+        t = apq / gap;
+        c = 1.0;
+        s = t;
+      } else {
+        const double theta = gap / (2.0 * apq);
+        t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        c = 1.0 / std::sqrt(t * t + 1.0);
+        s = t * c;
+      }
       d[p] -= t * apq;
       d[q] += t * apq;
       off[k] = 0.0;

@@ -1,6 +1,7 @@
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
 mrms_add_test(reflected_mass_test metrics/reflected_mass_test.cc LIBS mrms_metrics)
+mrms_add_test(symmetric_eigen3_test metrics/symmetric_eigen3_test.cc LIBS mrms_metrics)
 mrms_add_test(collision_force_test metrics/collision_force_test.cc LIBS mrms_metrics)
 mrms_add_test(iso15066_test metrics/iso15066_test.cc LIBS mrms_metrics)
 mrms_add_test(chain_dynamics_test metrics/chain_dynamics_test.cc LIBS mrms_robot)
