@@ -64,8 +64,8 @@ StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const 
   RobotKinematics kin(robot);
   kin.set_posture(q_contact);
   f.p_W = kin.point_position_W(f.poi);
-  f.R_WB = kin.body_pose_W(f.poi.body_id).linear();
-  f.u_W = cfg.strike.direction_mode == "tool_z" ? Eigen::Vector3d(f.R_WB.col(2)) : cfg.strike.direction_W;
+  f.R_WL = kin.link_pose_W(f.poi).linear();
+  f.u_W = cfg.strike.direction_mode == "tool_z" ? Eigen::Vector3d(f.R_WL.col(2)) : cfg.strike.direction_W;
   f.u_W.normalize();
   return f;
 }
@@ -120,10 +120,11 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   rig.poi = sf.poi;
   rig.pendulum_total_mass_kg = m_below + pc.arm_mass_kg;
 
-  // impactor: a massless sphere in the striking body whose front point is the striking point
-  const Eigen::Vector3d u_B = sf.R_WB.transpose() * u;
-  const Eigen::Vector3d centre_B = sf.poi.p_B - cfg.strike.impactor_radius_m * u_B;
-  const std::string body_name = robot.mjcf().body_names.at(sf.poi.body_id - 1);
+  // impactor: a massless sphere in the striking link (a body of the scene form) whose
+  // front point is the striking point
+  const Eigen::Vector3d u_L = sf.R_WL.transpose() * u;
+  const Eigen::Vector3d centre_B = sf.poi.p_L - cfg.strike.impactor_radius_m * u_L;
+  const std::string body_name = sf.poi.link;
   std::string robot_xml = robot.mjcf().worldbody_xml;
   const std::string tag = "<body name=\"" + body_name + "\"";
   const auto at = robot_xml.find(tag);
@@ -196,14 +197,16 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   rig.pendulum_qpos = m->jnt_qposadr[hinge];
   rig.ft_force_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
   rig.ft_torque_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "ft_torque")];
-  rig.contact.impactor_body = sf.poi.body_id;
+  rig.strike_body = mj_name2id(m, mjOBJ_BODY, body_name.c_str());
+  MRMS_CHECK(rig.strike_body > 0, "the striking link must be a body of the scene");
+  rig.strike_point_B = sf.poi.p_L;
+  rig.contact.impactor_body = rig.strike_body;
   rig.contact.sphere_centre_B = centre_B;
   rig.contact.sphere_radius_m = cfg.strike.impactor_radius_m;
   rig.contact.plate_body = mj_name2id(m, mjOBJ_BODY, "pendulum_plate");
   rig.contact.surface_point_P = Eigen::Vector3d::Zero();
   rig.contact.normal_out_P = Eigen::Vector3d::UnitZ();
   rig.contact.half_side_m = half;
-  MRMS_CHECK(mj_name2id(m, mjOBJ_BODY, body_name.c_str()) == sf.poi.body_id, "robot body ids must match the scene");
 
   // the pendulum's effective mass at the contact point along u, from its own model
   MjDataPtr d = make_data(m);

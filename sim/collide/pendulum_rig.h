@@ -31,7 +31,9 @@ struct Rig {
   int pendulum_qpos{-1};
   int ft_force_adr{-1}, ft_torque_adr{-1};  // sensordata addresses (site frame = plate frame)
   CoverContactGeometry contact;  // impactor sphere and cover plane
-  PointOfInterest poi;           // the striking point (robot model ids = scene ids)
+  PointOfInterest poi;           // the striking point, in the robot's metrics model
+  int strike_body{-1};           // scene body of the striking link (poi.link)
+  Eigen::Vector3d strike_point_B{Eigen::Vector3d::Zero()};  // the striking point in that body [m]
   Eigen::Vector3d p_contact_W{Eigen::Vector3d::Zero()};  // striking point at the contact posture
   Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};         // direction of motion (unit)
   Eigen::Vector3d pivot_W{Eigen::Vector3d::Zero()};
@@ -48,7 +50,7 @@ struct StrikeFrame {
   PointOfInterest poi;
   Eigen::Vector3d p_W{Eigen::Vector3d::Zero()};
   Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};
-  Eigen::Matrix3d R_WB{Eigen::Matrix3d::Identity()};  // striking body orientation
+  Eigen::Matrix3d R_WL{Eigen::Matrix3d::Identity()};  // orientation of the striking link
 };
 StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact);
 

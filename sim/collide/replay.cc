@@ -125,10 +125,10 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     double v_point = 0.0, v_plate = 0.0;
     {
       // speeds along u of the striking point and of the plate's point opposite it
-      const Eigen::Map<const Eigen::Vector3d> xb(d->xpos + 3 * rig.poi.body_id);
-      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> Rb(d->xmat + 9 * rig.poi.body_id);
-      const Eigen::Vector3d p_W = xb + Rb * rig.poi.p_B;
-      v_point = point_velocity_W(m, d, rig.poi.body_id, p_W).dot(rig.u_W);
+      const Eigen::Map<const Eigen::Vector3d> xb(d->xpos + 3 * rig.strike_body);
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> Rb(d->xmat + 9 * rig.strike_body);
+      const Eigen::Vector3d p_W = xb + Rb * rig.strike_point_B;
+      v_point = point_velocity_W(m, d, rig.strike_body, p_W).dot(rig.u_W);
       v_plate = point_velocity_W(m, d, rig.contact.plate_body, cs.point_W).dot(rig.u_W);
     }
     const bool touching = cs.force_N > 0.0;

@@ -74,8 +74,8 @@ int run(const Args& a) {
   json j;
   j["posture"] = {{"source", q_source}, {"q_rad", std::vector<double>(q.data(), q.data() + q.size())}};
   j["point"] = {{"name", poi.label},
-                {"body", robot.mjcf().body_names[poi.body_id - 1]},
-                {"offset_m", {poi.p_B[0], poi.p_B[1], poi.p_B[2]}},
+                {"body", poi.link},  // the URDF link (a body of the scene form)
+                {"offset_m", {poi.p_L[0], poi.p_L[1], poi.p_L[2]}},
                 {"position_m", {pm.p_W[0], pm.p_W[1], pm.p_W[2]}}};
   j["robot"] = mrms::tools::robot_json(robot);
   j["status"] = mrms::to_string(pm.status);
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   app.add_option("--q", a.q_text, "joint angles, comma-separated [rad] (e.g. --q=-1.8,0.3,...)");
   app.add_option("--posture", a.posture, "a named posture from --postures (e.g. q_min, q_max)");
   app.add_option("--postures", a.postures_file, "YAML file with a 'postures' mapping (default: experiments/table1.yaml)");
-  app.add_option("--point", a.point, "point of interest: tcp, flange, BODY or BODY:x,y,z (offset in the body frame, m)");
+  app.add_option("--point", a.point, "point of interest: tcp, flange, LINK or LINK:x,y,z (a URDF link; offset in the link frame, m)");
   app.add_option("--direction", a.direction_text, "direction x,y,z in the base frame for the reflected mass");
   app.add_option("--region", a.region, "ISO/TS 15066 body region struck: " + mrms::iso15066_region_keys());
   app.add_option("--velocity", a.velocity_text, "relative speed for the collision force [m/s] (needs --region)");

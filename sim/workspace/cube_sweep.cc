@@ -41,7 +41,7 @@ CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion&
     const PostureMetrics pm = posture_metrics(kin, c.q, poi);
     // the enumeration's pose, checked by the robot's own forward kinematics
     const Eigen::Vector3d p_W = kin.point_position_W(tcp);
-    const Eigen::Matrix3d R_WF = kin.body_pose_W(tcp.body_id).linear();
+    const Eigen::Matrix3d R_WF = kin.link_pose_W(tcp).linear();
     r.pose_error_max_m = std::max(r.pose_error_max_m, (p_W - pose.p_tcp_W).norm());
     r.pose_error_max_rad = std::max(r.pose_error_max_rad, Eigen::AngleAxisd(pose.R_WF.transpose() * R_WF).angle());
     if (pm.status == MetricsStatus::kSingular) {

@@ -68,7 +68,7 @@ bool PostureOptimiser::project_to_pose(RobotKinematics& kin, const EndEffectorPo
   for (int it = 0; it <= options_.newton_iterations; ++it) {
     kin.set_posture(*q);
     const Eigen::Vector3d e_p = pose.p_tcp_W - kin.point_position_W(tcp_);
-    const Eigen::AngleAxisd aa(pose.R_WF * kin.body_pose_W(tcp_.body_id).linear().transpose());
+    const Eigen::AngleAxisd aa(pose.R_WF * kin.link_pose_W(tcp_).linear().transpose());
     const Eigen::Vector3d e_r = aa.angle() * aa.axis();
     if (e_p.norm() <= options_.pose_tol_m && e_r.norm() <= options_.pose_tol_rad) return true;
     if (it == options_.newton_iterations) break;
@@ -165,7 +165,7 @@ OptimiserResult PostureOptimiser::descend(RobotKinematics& kin, const Vector7d& 
   r.q = q;
   r.objective = objective(kin, q, &r.mrm_kg);
   kin.set_posture(q);
-  Eigen::Isometry3d T_target = Eigen::Isometry3d::Identity(), T = kin.body_pose_W(tcp_.body_id);
+  Eigen::Isometry3d T_target = Eigen::Isometry3d::Identity(), T = kin.link_pose_W(tcp_);
   T_target.linear() = pose.R_WF;
   T_target.translation() = pose.p_tcp_W;
   T.translation() = kin.point_position_W(tcp_);

@@ -58,9 +58,14 @@ PrincipalMasses principal_masses(const Eigen::Matrix3d& Lambda_v_inv) {
   Eigen::Vector3d mu;  // eigenvalues of Lambda_v_inv [1/kg]
   Eigen::Matrix3d V;
   symmetric_eigen_3x3(Lambda_v_inv, &mu, &V);
-  // order by descending eigenvalue = ascending principal mass
+  // order by descending eigenvalue = ascending principal mass (three compare-exchanges)
   std::array<int, 3> idx = {0, 1, 2};
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return mu[a] > mu[b]; });
+  auto order = [&](int a, int b) {
+    if (mu[idx[b]] > mu[idx[a]]) std::swap(idx[a], idx[b]);
+  };
+  order(0, 1);
+  order(1, 2);
+  order(0, 1);
   PrincipalMasses out;
   const double mu_max = mu[idx[0]], mu_min = mu[idx[2]];
   for (int i = 0; i < 3; ++i) out.axes.col(i) = V.col(idx[i]);
@@ -133,16 +138,54 @@ double gim(const Eigen::Matrix3d& Lambda_v_inv) {
   return det > 0.0 ? 1.0 / std::sqrt(det) : kInf;
 }
 
+namespace {
+
+// A = L D L^T of a symmetric 3x3 matrix (L unit lower triangular), written out without
+// square roots (Eigen's LLT of a fixed 3x3 goes through its general triangular-solve path:
+// ~6x the instructions). Returns false when A is not positive definite.
+struct Ldl3 {
+  double d0, d1, d2, r0, r1, r2;  // pivots and their reciprocals
+  double l10, l20, l21;
+};
+bool ldl3(const Eigen::Matrix3d& A, Ldl3* f) {
+  f->d0 = A(0, 0);
+  if (!(f->d0 > 0.0)) return false;
+  f->r0 = 1.0 / f->d0;
+  f->l10 = A(1, 0) * f->r0;
+  f->l20 = A(2, 0) * f->r0;
+  f->d1 = A(1, 1) - f->l10 * A(1, 0);
+  if (!(f->d1 > 0.0)) return false;
+  f->r1 = 1.0 / f->d1;
+  f->l21 = (A(2, 1) - f->l20 * A(1, 0)) * f->r1;
+  f->d2 = A(2, 2) - f->l20 * A(2, 0) - f->l21 * f->l21 * f->d1;
+  if (!(f->d2 > 0.0)) return false;
+  f->r2 = 1.0 / f->d2;
+  return true;
+}
+
+}  // namespace
+
 double manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw, const Eigen::Matrix3d& ww) {
-  // det [vv vw; vw^T ww] = det(vv) det(ww - vw^T vv^-1 vw) (Schur complement), with both
-  // factors from 3x3 Cholesky factorisations; J J^T is positive semi-definite, so a failed
-  // factorisation means a zero determinant
-  const Eigen::LLT<Eigen::Matrix3d> llt_vv(vv);
-  if (llt_vv.info() != Eigen::Success) return 0.0;
-  const Eigen::Matrix3d X = llt_vv.matrixL().solve(vw);  // L^-1 vw
-  const Eigen::LLT<Eigen::Matrix3d> llt_s(ww - X.transpose() * X);
-  if (llt_s.info() != Eigen::Success) return 0.0;
-  return llt_vv.matrixLLT().diagonal().prod() * llt_s.matrixLLT().diagonal().prod();
+  // det [vv vw; vw^T ww] = det(vv) det(ww - vw^T vv^-1 vw) (Schur complement), both factors
+  // as products of LDL^T pivots; J J^T is positive semi-definite, so a failed factorisation
+  // means a zero determinant
+  Ldl3 a;
+  if (!ldl3(vv, &a)) return 0.0;
+  // vw^T vv^-1 vw = Y^T D^-1 Y with Y = L^-1 vw (unit forward substitution)
+  Eigen::Matrix3d Y;
+  for (int j = 0; j < 3; ++j) {
+    Y(0, j) = vw(0, j);
+    Y(1, j) = vw(1, j) - a.l10 * Y(0, j);
+    Y(2, j) = vw(2, j) - a.l20 * Y(0, j) - a.l21 * Y(1, j);
+  }
+  const Eigen::Vector3d r(a.r0, a.r1, a.r2);
+  Eigen::Matrix3d S;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j) S(i, j) = S(j, i) = ww(i, j) - (Y.col(i).cwiseProduct(r)).dot(Y.col(j));
+  }
+  Ldl3 b;
+  if (!ldl3(S, &b)) return 0.0;
+  return std::sqrt((a.d0 * a.d1 * a.d2) * (b.d0 * b.d1 * b.d2));
 }
 
 double coupled_manipulability_from_gram(const Eigen::Matrix3d& vv, const Eigen::Matrix3d& vw) {

@@ -9,9 +9,33 @@ PostureMetrics posture_metrics(RobotKinematics& kin, const Eigen::VectorXd& q, c
   PostureMetrics out;
   kin.set_posture(q);
   // allocation-free: Jacobians stay in the workspace's buffers
-  kin.compute_point_jacobian(poi);
-  out.p_W = kin.point_position_W(poi);
-  out.Lambda_v_inv = kin.lambda_v_inv_of_buffers();
+  out.p_W = kin.compute_point_jacobian(poi);
+  kin.half_solve_point_jacobian();
+  // one pass over the columns of J_v, J_w and H (Lambda_v_inv = H H^T) for Lambda_v_inv and
+  // the blocks of J J^T (Eigen's products of dynamic-size row-major maps cost ~4x more)
+  const int n = kin.robot().dof();
+  const double* Jv = kin.jacobian_v().data();
+  const double* Jw = kin.jacobian_w().data();
+  const double* H = kin.half_solved_jacobian_v().data();
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero(), vv = Eigen::Matrix3d::Zero(), vw = Eigen::Matrix3d::Zero(),
+                  ww = Eigen::Matrix3d::Zero();
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector3d a(Jv[j], Jv[n + j], Jv[2 * n + j]);
+    const Eigen::Vector3d b(Jw[j], Jw[n + j], Jw[2 * n + j]);
+    const Eigen::Vector3d h(H[j], H[n + j], H[2 * n + j]);
+    vw.noalias() += a * b.transpose();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c <= r; ++c) {
+        L(r, c) += h[r] * h[c];
+        vv(r, c) += a[r] * a[c];
+        ww(r, c) += b[r] * b[c];
+      }
+    }
+  }
+  L.triangularView<Eigen::StrictlyUpper>() = L.transpose();
+  vv.triangularView<Eigen::StrictlyUpper>() = vv.transpose();
+  ww.triangularView<Eigen::StrictlyUpper>() = ww.transpose();
+  out.Lambda_v_inv = L;
   out.principal = principal_masses(out.Lambda_v_inv);
   out.status = out.principal.status;
   const Eigen::Vector3d& m = out.principal.masses_kg;
@@ -21,17 +45,6 @@ PostureMetrics posture_metrics(RobotKinematics& kin, const Eigen::VectorXd& q, c
   } else {
     out.mrm_kg = mrm_closed_form(m[0], m[1], m[2]);
     out.gim_kg32 = std::sqrt(m[0] * m[1] * m[2]);
-  }
-  // the blocks of J J^T in one pass over the columns (Eigen's products of dynamic-size
-  // row-major maps cost ~4x more here)
-  const auto J_v = kin.jacobian_v();
-  const auto J_w = kin.jacobian_w();
-  Eigen::Matrix3d vv = Eigen::Matrix3d::Zero(), vw = Eigen::Matrix3d::Zero(), ww = Eigen::Matrix3d::Zero();
-  for (Eigen::Index j = 0; j < J_v.cols(); ++j) {
-    const Eigen::Vector3d a = J_v.col(j), b = J_w.col(j);
-    vv.noalias() += a * a.transpose();
-    vw.noalias() += a * b.transpose();
-    ww.noalias() += b * b.transpose();
   }
   out.manipulability = manipulability_from_gram(vv, vw, ww);
   out.coupled_manipulability = coupled_manipulability_from_gram(vv, vw);

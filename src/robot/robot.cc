@@ -1,6 +1,7 @@
 #include "src/robot/robot.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -32,17 +33,28 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   MjcfOptions mo;
   mo.armature = options_.armature_kgm2;
   if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
-  mjcf_ = urdf_to_mjcf(read_text_file(options_.urdf_path, "robot URDF"), mo);
-  mjcf_text_ = standalone_mjcf(mjcf_);
+  const std::string urdf = read_text_file(options_.urdf_path, "robot URDF");
+  mjcf_ = urdf_to_mjcf(urdf, mo);
+  mo.form = MjcfForm::kDynamics;
+  dynamics_ = urdf_to_mjcf(urdf, mo);
+  mjcf_text_ = standalone_mjcf(dynamics_);
   model_ = load_model_from_xml(mjcf_text_);
   if (model_->nq != model_->nv) throw InputError("robot has joints with nq != nv; expected 1-DoF joints only");
   if (model_->nv == 0) throw InputError("robot URDF '" + options_.urdf_path + "' has no movable joint");
-  flange_body_ = mj_name2id(model_.get(), mjOBJ_BODY, options_.flange_link.c_str());
+  MRMS_CHECK(dynamics_.joints.size() == mjcf_.joints.size(), "both forms must have the same joints");
+  has_flange_ = link_frame(options_.flange_link) != nullptr;
+}
+
+const LinkFrame* Robot::link_frame(const std::string& link) const {
+  for (const LinkFrame& f : dynamics_.links) {
+    if (f.link == link) return &f;
+  }
+  return nullptr;
 }
 
 std::string Robot::body_list() const {
   std::string s;
-  for (const auto& b : mjcf_.body_names) s += (s.empty() ? "" : ", ") + b;
+  for (const auto& l : dynamics_.links) s += (s.empty() ? "" : ", ") + l.link;
   return s;
 }
 
@@ -50,29 +62,35 @@ PointOfInterest Robot::point(std::string_view spec) const {
   PointOfInterest poi;
   poi.label = std::string(spec);
   if (spec == "tcp" || spec == "flange") {
-    if (flange_body_ < 0) {
+    if (!has_flange_) {
       throw InputError("point '" + poi.label + "' needs the flange link '" + options_.flange_link +
-                       "', which this robot does not have (set the flange link, or name a body: " + body_list() + ")");
+                       "', which this robot does not have (set the flange link, or name a link: " + body_list() + ")");
     }
-    poi.body_id = flange_body_;
-    if (spec == "tcp") poi.p_B = options_.tcp_offset_F;
-    return poi;
-  }
-  const auto colon = spec.find(':');
-  const std::string body(spec.substr(0, colon));
-  poi.body_id = mj_name2id(model_.get(), mjOBJ_BODY, body.c_str());
-  if (body.empty() || poi.body_id < 0) {
-    throw InputError("unknown point '" + poi.label + "'; expected tcp, flange, BODY or BODY:x,y,z with BODY one of: " +
-                     body_list());
-  }
-  if (colon != std::string_view::npos) {
-    const auto v = parse_number_list(spec.substr(colon + 1), "point offset of '" + poi.label + "'");
-    if (v.size() != 3) {
-      throw InputError("point offset of '" + poi.label + "': expected 3 comma-separated numbers (x,y,z in m), got " +
-                       std::to_string(v.size()));
+    poi.link = options_.flange_link;
+    if (spec == "tcp") poi.p_L = options_.tcp_offset_F;
+  } else {
+    const auto colon = spec.find(':');
+    poi.link = std::string(spec.substr(0, colon));
+    if (poi.link.empty() || !link_frame(poi.link)) {
+      throw InputError("unknown point '" + poi.label + "'; expected tcp, flange, LINK or LINK:x,y,z with LINK one of: " +
+                       body_list());
     }
-    poi.p_B = Eigen::Vector3d(v[0], v[1], v[2]);
+    if (colon != std::string_view::npos) {
+      const auto v = parse_number_list(spec.substr(colon + 1), "point offset of '" + poi.label + "'");
+      if (v.size() != 3) {
+        throw InputError("point offset of '" + poi.label + "': expected 3 comma-separated numbers (x,y,z in m), got " +
+                         std::to_string(v.size()));
+      }
+      poi.p_L = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
   }
+  const LinkFrame& f = *link_frame(poi.link);
+  poi.body_id = f.body.empty() ? 0 : mj_name2id(model_.get(), mjOBJ_BODY, f.body.c_str());
+  MRMS_CHECK(poi.body_id >= 0, "the body carrying a link must be in the model");
+  poi.T_BL = Eigen::Isometry3d::Identity();
+  poi.T_BL.linear() = f.q_BL.toRotationMatrix();
+  poi.T_BL.translation() = f.p_BL;
+  poi.p_B = poi.T_BL * poi.p_L;
   return poi;
 }
 
@@ -153,19 +171,42 @@ Eigen::Matrix3d RobotKinematics::lambda_v_inv(const Matrix3Xd& J_v) {
   return 0.5 * (L + L.transpose());  // symmetric up to round-off; make it exact
 }
 
-void RobotKinematics::compute_point_jacobian(const PointOfInterest& poi) {
+Eigen::Vector3d RobotKinematics::compute_point_jacobian(const PointOfInterest& poi) {
   const Eigen::Vector3d p_W = point_position_W(poi);
   mj_jac(robot_->model(), data_.get(), jacp_.data(), jacr_.data(), p_W.data(), poi.body_id);
+  return p_W;
 }
 
-Eigen::Matrix3d RobotKinematics::lambda_v_inv_of_buffers() {
-  const int n = robot_->dof();
-  mj_solveM(robot_->model(), data_.get(), solved_.data(), jacp_.data(), 3);
-  const Eigen::Map<const RowMajor3X> J(jacp_.data(), 3, n), X(solved_.data(), 3, n);
-  // one pass over the columns: faster than Eigen's product of dynamic row-major maps
-  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
-  for (int j = 0; j < n; ++j) L.noalias() += Eigen::Vector3d(J.col(j)) * Eigen::Vector3d(X.col(j)).transpose();
-  return 0.5 * (L + L.transpose());
+void RobotKinematics::half_solve_point_jacobian() {
+  // What mj_solveM2 computes, for three right-hand sides at once and without its general
+  // sparse helpers (half its time on the Panda; equal to it bit for bit: robot_test).
+  // MuJoCo's factor (mjdata.h: qLD "L'*D*L factorization of M (sparse)"): row i of L holds
+  // its off-diagonal entries at qLD[dof_Madr[i] + 1 ...], one per ancestor dof j =
+  // dof_parentid[i], dof_parentid[j], ...; qLDiagSqrtInv = 1 / sqrt(diag(D)).
+  const mjModel* m = robot_->model();
+  const mjData* d = data_.get();
+  const int n = m->nv;
+  double* x0 = solved_.data();
+  double* x1 = x0 + n;
+  double* x2 = x1 + n;
+  std::copy(jacp_.begin(), jacp_.end(), solved_.begin());
+  // x <- L^-T x: eliminate from the leaves towards the root
+  for (int i = n - 1; i >= 0; --i) {
+    const double a = x0[i], b = x1[i], c = x2[i];
+    int adr = m->dof_Madr[i] + 1;
+    for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j], ++adr) {
+      const double l = d->qLD[adr];
+      x0[j] -= l * a;
+      x1[j] -= l * b;
+      x2[j] -= l * c;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double s = d->qLDiagSqrtInv[i];
+    x0[i] *= s;
+    x1[i] *= s;
+    x2[i] *= s;
+  }
 }
 
 Eigen::Vector3d RobotKinematics::point_position_W(const PointOfInterest& poi) const {
@@ -174,6 +215,10 @@ Eigen::Vector3d RobotKinematics::point_position_W(const PointOfInterest& poi) co
   const Eigen::Map<const Eigen::Vector3d> x(d->xpos + 3 * b);
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
   return x + R * poi.p_B;
+}
+
+Eigen::Isometry3d RobotKinematics::link_pose_W(const PointOfInterest& poi) const {
+  return body_pose_W(poi.body_id) * poi.T_BL;
 }
 
 Eigen::Isometry3d RobotKinematics::body_pose_W(int body_id) const {

@@ -32,27 +32,37 @@ struct RobotOptions {
 // Path of the shipped Panda URDF (MRMS_MODELS_DIR overrides the source-tree default).
 std::string default_panda_urdf_path();
 
-// A point of interest: a point fixed in a body, given in that body's frame.
+// A point of interest: a point fixed in a link, given in that link's frame L. The metrics
+// model carries the link in body B (welded links are merged into the moving body that
+// carries them, see urdf_to_mjcf.h), so the point is also held in B's frame.
 struct PointOfInterest {
-  std::string label;                          // as the user named it, e.g. "tcp"
-  int body_id{-1};                            // MuJoCo body id
-  Eigen::Vector3d p_B{Eigen::Vector3d::Zero()};  // offset in the body frame [m]
+  std::string label;                             // as the user named it, e.g. "tcp"
+  std::string link;                              // the link it is fixed in, e.g. panda_link8
+  Eigen::Vector3d p_L{Eigen::Vector3d::Zero()};  // offset in the link frame [m]
+  int body_id{-1};                               // metrics-model body carrying the link (0: the base)
+  Eigen::Isometry3d T_BL{Eigen::Isometry3d::Identity()};  // link frame in the body frame
+  Eigen::Vector3d p_B{Eigen::Vector3d::Zero()};  // the point in the body frame [m] (= T_BL p_L)
 };
 
 class Robot {
  public:
-  // Reads the URDF, converts it and compiles it. Throws InputError for a missing or bad
-  // file, a bad option, or a model MuJoCo rejects.
+  // Reads the URDF, converts it (both forms) and compiles the dynamics form. Throws
+  // InputError for a missing or bad file, a bad option, or a model MuJoCo rejects.
   explicit Robot(const RobotOptions& options);
 
+  // The metrics model: the dynamics form (welded links merged, no geoms; its body ids are
+  // NOT those of a scene built from mjcf()).
   const mjModel* model() const { return model_.get(); }
   const RobotOptions& options() const { return options_; }
-  const RobotMjcf& mjcf() const { return mjcf_; }       // body tree, for scenes
-  const std::string& mjcf_text() const { return mjcf_text_; }  // the standalone document
+  const RobotMjcf& mjcf() const { return mjcf_; }       // scene form: body tree for scenes
+  const RobotMjcf& dynamics_mjcf() const { return dynamics_; }
+  const std::string& mjcf_text() const { return mjcf_text_; }  // standalone document of model()
+  // Mass of every kept link, links welded to the base included [kg].
+  double total_mass_kg() const { return mjcf_.total_mass_kg; }
   int dof() const { return model_->nv; }
   const std::vector<JointInfo>& joints() const { return mjcf_.joints; }
 
-  // Resolves "tcp", "flange", "BODY" or "BODY:x,y,z" (offset in the body frame, metres).
+  // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link; offset in the link frame, m).
   // Throws InputError naming the valid choices.
   PointOfInterest point(std::string_view spec) const;
 
@@ -60,7 +70,7 @@ class Robot {
   // InputError naming the joint, its value and its range.
   void check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) const;
 
-  // Names of all bodies (for messages).
+  // Names of all links (for messages).
   std::string body_list() const;
 
   // Innermost dof that moves a body (-1 for bodies fixed to the base).
@@ -68,10 +78,12 @@ class Robot {
 
  private:
   RobotOptions options_;
-  RobotMjcf mjcf_;
+  RobotMjcf mjcf_, dynamics_;
   std::string mjcf_text_;
   MjModelPtr model_;
-  int flange_body_{-1};
+  bool has_flange_{false};
+
+  const LinkFrame* link_frame(const std::string& link) const;
 };
 
 // Per-thread evaluation workspace (owns an mjData). Not thread-safe; make one per thread.
@@ -98,14 +110,19 @@ class RobotKinematics {
   // Allocation-free route for the hot path: the point Jacobian into internal buffers,
   // then products with it.
   using RowMajor3X = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
-  void compute_point_jacobian(const PointOfInterest& poi);  // fills jacobian_v/w
+  Eigen::Vector3d compute_point_jacobian(const PointOfInterest& poi);  // fills jacobian_v/w; returns p_W
   Eigen::Map<const RowMajor3X> jacobian_v() const { return {jacp_.data(), 3, robot_->dof()}; }
   Eigen::Map<const RowMajor3X> jacobian_w() const { return {jacr_.data(), 3, robot_->dof()}; }
-  // J_v M^-1 J_v^T for the Jacobian in the buffers (after compute_point_jacobian).
-  Eigen::Matrix3d lambda_v_inv_of_buffers();
+  // Half solve with MuJoCo's factorisation M = L^T D L (after compute_point_jacobian):
+  // H = (D^-1/2 L^-T J_v^T)^T, 3 x n row-major, so that Lambda_v_inv = J_v M^-1 J_v^T = H H^T
+  // (symmetric positive semi-definite by construction, half the work of a full solve).
+  void half_solve_point_jacobian();
+  Eigen::Map<const RowMajor3X> half_solved_jacobian_v() const { return {solved_.data(), 3, robot_->dof()}; }
 
   Eigen::Vector3d point_position_W(const PointOfInterest& poi) const;
   Eigen::Isometry3d body_pose_W(int body_id) const;
+  // Pose of the frame of the link the point is fixed in (e.g. the flange frame for "tcp").
+  Eigen::Isometry3d link_pose_W(const PointOfInterest& poi) const;
 
   // The tree at the current posture (axes, anchors, bodies' mass, com and inertia in W),
   // for chain_dynamics.h: derivatives of M and J, and the independent route to them.

@@ -41,7 +41,7 @@ PandaSelfMotion::PandaSelfMotion(const Robot& robot, const SelfMotionOptions& op
   for (const auto& row : test_q) {
     const Vector7d q = Eigen::Map<const Vector7d>(row);
     kin.set_posture(q);
-    const PoseError e = pose_error(kin.body_pose_W(flange.body_id), panda_flange_pose_W(dh_, q));
+    const PoseError e = pose_error(kin.link_pose_W(flange), panda_flange_pose_W(dh_, q));
     if (e.position_m > kModelTol || e.rotation_rad > kModelTol) {
       throw InputError("self-motion enumeration: the robot's flange pose differs from the Panda DH model by " +
                        std::to_string(e.position_m) + " m / " + std::to_string(e.rotation_rad) +
@@ -110,7 +110,7 @@ EndEffectorPose end_effector_pose(RobotKinematics& kin, const Eigen::VectorXd& q
   kin.set_posture(q);
   EndEffectorPose pose;
   pose.p_tcp_W = kin.point_position_W(tcp);
-  pose.R_WF = kin.body_pose_W(tcp.body_id).linear();
+  pose.R_WF = kin.link_pose_W(tcp).linear();
   return pose;
 }
 

@@ -30,32 +30,120 @@ std::string pose_attrs(const urdf::Pose& p) {
   return "pos=\"" + vec3(p.position.x, p.position.y, p.position.z) + "\" quat=\"" + quat(p.rotation) + "\"";
 }
 
+
+// Mass properties of one link, in the frame H of the body that carries it.
+struct MassPart {
+  double mass{0.0};
+  Eigen::Vector3d com_H{Eigen::Vector3d::Zero()};
+  Eigen::Matrix3d inertia_H{Eigen::Matrix3d::Zero()};  // about the link's own com, axes of H
+};
+
+// One MJCF body: a link (scene form) or a moving link with the links welded to it
+// (dynamics form).
+struct BodyNode {
+  std::string name;
+  const urdf::Joint* joint{nullptr};  // the joint that moves it; null for the root (scene form)
+  Eigen::Vector3d pos{Eigen::Vector3d::Zero()};                  // pose in the parent body
+  Eigen::Quaterniond quat{Eigen::Quaterniond::Identity()};
+  std::vector<MassPart> parts;
+  const urdf::Link* geom_link{nullptr};  // scene form: the link whose geoms it carries
+  std::vector<int> children;
+};
+
 class Writer {
  public:
   Writer(const MjcfOptions& options, RobotMjcf* out) : opt_(options), out_(out) {}
 
-  void link(const urdf::Link& l, const urdf::Joint* parent_joint, int depth) {
-    const urdf::Link& link = l;
-    const std::string ind(2 * depth, ' ');
-    const std::string name = opt_.name_prefix + link.name;
-    out_->body_names.push_back(name);
-    s_ << ind << "<body name=\"" << xml_escape(name) << "\"";
-    if (parent_joint) s_ << " " << pose_attrs(parent_joint->parent_to_joint_origin_transform);
-    s_ << ">\n";
-    if (parent_joint) joint(*parent_joint, ind + "  ");
-    if (link.inertial) inertial(*link.inertial, ind + "  ");
-    geoms(link, ind + "  ");
+  // Walks the link tree; `host` is the node carrying `link` (-1: the world) and (p, q) the
+  // pose of the link frame in the host's frame.
+  void walk(const urdf::Link& link, int host, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+    const bool scene = opt_.form == MjcfForm::kScene;
+    const urdf::Joint* pj = link.parent_joint.get();
+    const bool moving = pj && pj->type != urdf::Joint::FIXED;
+    int node = host;
+    Eigen::Vector3d p_HL = p;
+    Eigen::Quaterniond q_HL = q;
+    if (scene || moving) {
+      node = static_cast<int>(nodes_.size());
+      nodes_.push_back({});
+      BodyNode& n = nodes_.back();
+      n.name = opt_.name_prefix + link.name;
+      if (pj) {
+        n.joint = pj;
+        if (scene) {  // the URDF joint origin as written
+          const urdf::Pose& o = pj->parent_to_joint_origin_transform;
+          n.pos = Eigen::Vector3d(o.position.x, o.position.y, o.position.z);
+          n.quat = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z);
+        } else {
+          n.pos = p;
+          n.quat = q;
+        }
+      }
+      if (scene) n.geom_link = &link;
+      (host < 0 ? roots_ : nodes_[static_cast<size_t>(host)].children).push_back(node);
+      p_HL = Eigen::Vector3d::Zero();
+      q_HL = Eigen::Quaterniond::Identity();
+      out_->body_names.push_back(n.name);
+    }
+    out_->links.push_back({opt_.name_prefix + link.name, node < 0 ? "" : nodes_[static_cast<size_t>(node)].name, p_HL, q_HL});
+    if (link.inertial && link.inertial->mass > 0.0) {
+      const urdf::Inertial& in = *link.inertial;
+      out_->total_mass_kg += in.mass;
+      if (node >= 0) nodes_[static_cast<size_t>(node)].parts.push_back(mass_part(in, p_HL, q_HL, node != host));
+    }
     for (const auto& child : link.child_links) {
       if (dropped_.count(child->name)) continue;
-      this->link(*child, child->parent_joint.get(), depth + 1);
+      // pose of the child's joint frame in this node's frame
+      const urdf::Pose& o = child->parent_joint->parent_to_joint_origin_transform;
+      const Eigen::Quaterniond q_o(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z);
+      const Eigen::Vector3d p_o(o.position.x, o.position.y, o.position.z);
+      walk(*child, node, p_HL + q_HL * p_o, q_HL * q_o);
     }
+  }
+
+  void write(int node, int depth) {
+    const BodyNode& n = nodes_[static_cast<size_t>(node)];
+    const std::string ind(2 * depth, ' ');
+    s_ << ind << "<body name=\"" << xml_escape(n.name) << "\"";
+    if (n.joint) {
+      s_ << " pos=\"" << vec3(n.pos.x(), n.pos.y(), n.pos.z()) << "\" quat=\"" << num(n.quat.w()) << " "
+         << num(n.quat.x()) << " " << num(n.quat.y()) << " " << num(n.quat.z()) << "\"";
+    }
+    s_ << ">\n";
+    if (n.joint) joint(*n.joint, ind + "  ");
+    if (!n.parts.empty()) inertial(n.parts, ind + "  ");
+    if (n.geom_link) geoms(*n.geom_link, ind + "  ");
+    for (int c : n.children) write(c, depth + 1);
     s_ << ind << "</body>\n";
   }
 
   std::set<std::string> dropped_;
+  std::vector<int> roots_;
   std::ostringstream s_;
 
  private:
+  // `own_frame`: the link is the body itself (its inertial frame is taken as written)
+  static MassPart mass_part(const urdf::Inertial& in, const Eigen::Vector3d& p_HL, const Eigen::Quaterniond& q_HL,
+                            bool own_frame) {
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const auto& r = in.origin.rotation;
+    const auto& c = in.origin.position;
+    // URDF gives the tensor in the inertial frame (origin rpy); rotate it into H
+    const Eigen::Matrix3d R_LI = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+    MassPart part;
+    part.mass = in.mass;
+    if (own_frame) {
+      part.com_H = Eigen::Vector3d(c.x, c.y, c.z);
+      part.inertia_H = R_LI * I * R_LI.transpose();
+    } else {
+      const Eigen::Matrix3d R_HI = q_HL.toRotationMatrix() * R_LI;
+      part.com_H = p_HL + q_HL * Eigen::Vector3d(c.x, c.y, c.z);
+      part.inertia_H = R_HI * I * R_HI.transpose();
+    }
+    return part;
+  }
+
   void joint(const urdf::Joint& j, const std::string& ind) {
     if (j.type == urdf::Joint::FIXED) return;
     if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR || j.type == urdf::Joint::UNKNOWN) {
@@ -86,25 +174,36 @@ class Writer {
     out_->joints.push_back(info);
   }
 
-  void inertial(const urdf::Inertial& in, const std::string& ind) {
-    // URDF gives the tensor in the inertial frame (origin rpy). Principal moments and axes
-    // are computed here (symmetric_eigen3.h) and handed to MuJoCo as diaginertia + quat:
-    // MuJoCo's own decomposition of fullinertia stops at 1e-12 and leaves the axes of
-    // nearly equal moments (Panda link 1: 0.7034 vs 0.7071 kg m^2) ~1e-6 rad off, which
-    // moves M(q) by ~3e-8.
-    Eigen::Matrix3d I;
-    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    const auto& r = in.origin.rotation;
-    const Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  void inertial(const std::vector<MassPart>& parts, const std::string& ind) {
+    // combined mass, centre of mass and inertia about it (parallel-axis theorem); one part
+    // is taken as it is
+    double mass = 0.0;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    for (const MassPart& p : parts) {
+      mass += p.mass;
+      com += p.mass * p.com_H;
+    }
+    com = parts.size() == 1 ? parts[0].com_H : Eigen::Vector3d(com / mass);
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const MassPart& p : parts) {
+      I += p.inertia_H;
+      if (parts.size() > 1) {
+        const Eigen::Vector3d d = p.com_H - com;
+        I += p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      }
+    }
+    // Principal moments and axes are computed here (symmetric_eigen3.h) and handed to
+    // MuJoCo as diaginertia + quat: MuJoCo's own decomposition of fullinertia stops at
+    // 1e-12 and leaves the axes of nearly equal moments (Panda link 1: 0.7034 vs 0.7071
+    // kg m^2) ~1e-6 rad off, which moves M(q) by ~3e-8.
     Eigen::Vector3d moments;
     Eigen::Matrix3d V;
-    symmetric_eigen_3x3(R * I * R.transpose(), &moments, &V);
+    symmetric_eigen_3x3(0.5 * (I + I.transpose()), &moments, &V);
     if (V.determinant() < 0.0) V.col(2) = -V.col(2);  // a rotation, not a reflection
     const Eigen::Quaterniond q_axes(V);
-    const auto& p = in.origin.position;
-    s_ << ind << "<inertial pos=\"" << vec3(p.x, p.y, p.z) << "\" quat=\"" << num(q_axes.w()) << " " << num(q_axes.x())
-       << " " << num(q_axes.y()) << " " << num(q_axes.z()) << "\" mass=\"" << num(in.mass) << "\" diaginertia=\""
-       << vec3(moments[0], moments[1], moments[2]) << "\"/>\n";
+    s_ << ind << "<inertial pos=\"" << vec3(com.x(), com.y(), com.z()) << "\" quat=\"" << num(q_axes.w()) << " "
+       << num(q_axes.x()) << " " << num(q_axes.y()) << " " << num(q_axes.z()) << "\" mass=\"" << num(mass)
+       << "\" diaginertia=\"" << vec3(moments[0], moments[1], moments[2]) << "\"/>\n";
   }
 
   void geoms(const urdf::Link& link, const std::string& ind) {
@@ -154,6 +253,7 @@ class Writer {
 
   const MjcfOptions& opt_;
   RobotMjcf* out_;
+  std::vector<BodyNode> nodes_;
 };
 
 void collect_subtree(const urdf::Link& link, std::set<std::string>* names) {
@@ -200,7 +300,9 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
       if (!child_mass) throw InputError("URDF link '" + name + "' is moved by a joint but has no mass");
     }
   }
-  w.link(*model->getRoot(), nullptr, 2);
+  out.form = options.form;
+  w.walk(*model->getRoot(), -1, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
+  for (int r : w.roots_) w.write(r, 2);
   out.worldbody_xml = w.s_.str();
   return out;
 }

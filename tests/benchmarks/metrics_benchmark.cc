@@ -3,6 +3,9 @@
 //   - MRM from principal masses: closed form vs quadrature of eq. (12) at 1e-8 and 1e-12;
 //   - the full posture pipeline from q (M, J, Lambda, eigen-decomposition, MRM, GIM,
 //     manipulability) vs MuJoCo's own floor for it vs the same pipeline through orocos-KDL.
+// The machine's speed drifts by up to ~35 % within minutes (shared host): use
+//   taskset -c 1 ... --benchmark_enable_random_interleaving=true
+// and read the pipeline/floor ratio of one run.
 //
 //   cmake -S . -B build -DMRMS_BUILD_BENCHMARKS=ON && cmake --build build -j2
 //   build/bin/metrics_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -110,12 +113,20 @@ void BM_PosturePipeline(benchmark::State& state) {
 BENCHMARK(BM_PosturePipeline);
 
 // MuJoCo's floor for the same information: positions, CRB inertia, its factorisation, the
-// point Jacobian and M^-1 J^T (mj_jac at the TCP point in place of mj_jacSite: same work)
+// point Jacobian and M^-1 J^T (mj_jac at the TCP point in place of mj_jacSite: same work).
+// Arg 0: on the model the pipeline evaluates (dynamics form: welded links merged, no
+// geoms) - the like-for-like floor. Arg 1: on the scene form of the same robot (every link a
+// body, with geoms), i.e. a model compiled straight from the URDF as in the first version.
 void BM_MujocoFloor(benchmark::State& state) {
   const mrms::Robot& robot = panda();
-  const mjModel* m = robot.model();
+  mrms::MjModelPtr scene;
+  if (state.range(0) == 1) scene = mrms::load_model_from_xml(mrms::standalone_mjcf(robot.mjcf()));
+  const mjModel* m = state.range(0) == 1 ? scene.get() : robot.model();
   const mrms::MjDataPtr d = mrms::make_data(m);
   const mrms::PointOfInterest tcp = robot.point("tcp");
+  // the TCP in the model's own body (the flange link itself in the scene form)
+  const int body = state.range(0) == 1 ? mj_name2id(m, mjOBJ_BODY, tcp.link.c_str()) : tcp.body_id;
+  const Eigen::Vector3d p_B = state.range(0) == 1 ? tcp.p_L : tcp.p_B;
   const auto& pool = posture_pool(robot);
   std::vector<mjtNum> jacp(3 * m->nv), x(3 * m->nv);
   size_t i = 0;
@@ -127,16 +138,17 @@ void BM_MujocoFloor(benchmark::State& state) {
     mj_crb(m, d.get());
     mj_factorM(m, d.get());
     mjtNum p[3];
-    const mjtNum* xp = d->xpos + 3 * tcp.body_id;
-    const mjtNum* R = d->xmat + 9 * tcp.body_id;
-    for (int r = 0; r < 3; ++r) p[r] = xp[r] + R[3 * r] * tcp.p_B[0] + R[3 * r + 1] * tcp.p_B[1] + R[3 * r + 2] * tcp.p_B[2];
-    mj_jac(m, d.get(), jacp.data(), nullptr, p, tcp.body_id);
+    const mjtNum* xp = d->xpos + 3 * body;
+    const mjtNum* R = d->xmat + 9 * body;
+    for (int r = 0; r < 3; ++r) p[r] = xp[r] + R[3 * r] * p_B[0] + R[3 * r + 1] * p_B[1] + R[3 * r + 2] * p_B[2];
+    mj_jac(m, d.get(), jacp.data(), nullptr, p, body);
     mj_solveM(m, d.get(), x.data(), jacp.data(), 3);
     benchmark::DoNotOptimize(x.data());
   }
-  state.SetLabel("MuJoCo floor: kinematics, comPos, crb, factorM, jac, solveM");
+  state.SetLabel(state.range(0) == 1 ? "MuJoCo floor, scene-form model (13 bodies, 16 geoms)"
+                                     : "MuJoCo floor: kinematics, comPos, crb, factorM, jac, solveM");
 }
-BENCHMARK(BM_MujocoFloor);
+BENCHMARK(BM_MujocoFloor)->Arg(0)->Arg(1);
 
 #ifdef MRMS_HAVE_KDL
 // The same pipeline through orocos-KDL (Debian build), fed from the same URDF.

@@ -43,7 +43,7 @@ class SelfMotionTest : public ::testing::Test {
     for (int it = 0; it < 200; ++it) {
       kin.set_posture(*q);
       const Eigen::Vector3d e_p = pose.p_tcp_W - kin.point_position_W(tcp);
-      const Eigen::AngleAxisd aa(pose.R_WF * kin.body_pose_W(tcp.body_id).linear().transpose());
+      const Eigen::AngleAxisd aa(pose.R_WF * kin.link_pose_W(tcp).linear().transpose());
       Eigen::Matrix<double, 6, 1> e;
       e << e_p, aa.angle() * aa.axis();
       if (e.norm() < 1e-12) return true;
@@ -67,11 +67,11 @@ TEST_F(SelfMotionTest, DhModelMatchesMujocoForwardKinematics) {
   EXPECT_NEAR(T.translation().y(), 0.00430, 1e-5);
   EXPECT_NEAR(T.translation().z(), 0.65883, 1e-5);
   std::mt19937 rng(1);
-  const int flange = robot.point("flange").body_id;
+  const PointOfInterest flange = robot.point("flange");
   for (int k = 0; k < 200; ++k) {
     const Vector7d q = random_posture(rng);
     kin.set_posture(q);
-    const PoseError e = pose_error(panda_flange_pose_W(sm.dh(), q), kin.body_pose_W(flange));
+    const PoseError e = pose_error(panda_flange_pose_W(sm.dh(), q), kin.link_pose_W(flange));
     // same link lengths and angles (the URDF writes pi/2 to 17 digits): the two routes
     // differ by round-off of ~20 rotation products, ~1e-15 each
     EXPECT_LT(e.position_m, 1e-12);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -46,7 +47,7 @@ TEST(ReflectedMassTest, ClosedFormMatchesQuadratureOfEq12) {
 TEST(ReflectedMassTest, IsotropicAndNearlyDegenerateCases) {
   for (double m : {1e-3, 1.0, 42.0, 1e3}) EXPECT_NEAR(mrm_closed_form(m, m, m), m, 1e-15 * m);
   // two equal masses and a third 1e6 times larger or smaller (ellipsoid of revolution)
-  for (const Eigen::Vector3d m : {Eigen::Vector3d(1e-3, 1e-3, 1e3), Eigen::Vector3d(1e-3, 1e3, 1e3),
+  for (const Eigen::Vector3d& m : {Eigen::Vector3d(1e-3, 1e-3, 1e3), Eigen::Vector3d(1e-3, 1e3, 1e3),
                                   Eigen::Vector3d(1.0, 1.0 + 1e-9, 1.0 - 1e-9)}) {
     const double cf = mrm_closed_form(m[0], m[1], m[2]);
     EXPECT_NEAR(cf, mrm_quadrature(m[0], m[1], m[2], 1e-14), 1e-13 * cf) << m.transpose();
@@ -177,6 +178,38 @@ TEST(ReflectedMassTest, ManipulabilityOfAKnownJacobian) {
   EXPECT_NEAR(manipulability(Jv6, Jw6), 6.0, 1e-12);
   // eq. (15): Jv Jv^T - Jv Jw^T = diag(1, 4, 9) - 0
   EXPECT_NEAR(coupled_manipulability(Jv6, Jw6), 6.0, 1e-12);
+}
+
+TEST(ReflectedMassTest, ManipulabilityMatchesDeterminantOfJJt) {
+  // the Schur/LDL route against Eigen's LU determinant of the full 6 x 6 J J^T, for random
+  // 7-dof Jacobians, and rank-deficient ones (a zero column space direction) giving ~0
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 200; ++trial) {
+    Matrix3Xd Jv(3, 7), Jw(3, 7);
+    for (int j = 0; j < 7; ++j) {
+      Jv.col(j) = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 0.5;
+      Jw.col(j) = Eigen::Vector3d(g(rng), g(rng), g(rng));
+    }
+    Eigen::Matrix<double, 6, 7> J;
+    J << Jv, Jw;
+    const double ref = std::sqrt((J * J.transpose()).eval().fullPivLu().determinant());
+    EXPECT_NEAR(manipulability(Jv, Jw), ref, 1e-12 * ref) << "trial " << trial;
+    const Eigen::Matrix3d A = Jv * Jv.transpose() - Jv * Jw.transpose();
+    const double det = A.fullPivLu().determinant();
+    EXPECT_NEAR(coupled_manipulability(Jv, Jw), std::copysign(std::sqrt(std::abs(det)), det), 1e-12 * std::sqrt(std::abs(det)));
+    // J_v confined to a plane: translational singularity, det(J_v J_v^T) = 0
+    Matrix3Xd Jv_flat = Jv;
+    Jv_flat.row(2).setZero();
+    EXPECT_EQ(manipulability(Jv_flat, Jw), 0.0);
+    // J of rank 5: every column projected onto the hyperplane normal to a random n
+    Eigen::Matrix<double, 6, 7> J5 = J;
+    Eigen::Matrix<double, 6, 1> n;
+    for (int i = 0; i < 6; ++i) n[i] = g(rng);
+    n.normalize();
+    J5 -= n * (n.transpose() * J5);
+    EXPECT_LT(manipulability(J5.topRows(3), J5.bottomRows(3)), 1e-6 * ref) << "trial " << trial;
+  }
 }
 
 }  // namespace

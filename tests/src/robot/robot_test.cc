@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "src/common/errors.h"
 #include "src/robot/posture_metrics.h"
@@ -40,7 +41,7 @@ TEST(RobotTest, FlangePoseMatchesPublishedCheckValues) {
   for (const Case& c : {Case{kQmin, {0.39967, 0.00430, 0.65883}, {0.99996, 0.00891, 0.00176}},
                         Case{kQmax, {0.39974, -0.00040, 0.66325}, {0.99999, -0.00134, 0.00364}}}) {
     kin.set_posture(c.q);
-    const Eigen::Isometry3d T = kin.body_pose_W(flange.body_id);
+    const Eigen::Isometry3d T = kin.link_pose_W(flange);
     EXPECT_LT((T.translation() - c.p).cwiseAbs().maxCoeff(), 1e-5 + 1e-12);
     EXPECT_LT((T.linear().col(2) - c.z).cwiseAbs().maxCoeff(), 1e-5 + 1e-12);
     // and the DH route agrees with the URDF/MuJoCo route to round-off
@@ -53,7 +54,7 @@ TEST(RobotTest, TcpIsOffsetAlongFlangeZ) {
   const Robot robot(RobotOptions{});
   RobotKinematics kin(robot);
   kin.set_posture(kQmin);
-  const Eigen::Isometry3d F = kin.body_pose_W(robot.point("flange").body_id);
+  const Eigen::Isometry3d F = kin.link_pose_W(robot.point("flange"));
   const Eigen::Vector3d p_tcp = kin.point_position_W(robot.point("tcp"));
   EXPECT_LT((p_tcp - (F.translation() + 0.1034 * F.linear().col(2))).norm(), 1e-12);
   const Eigen::Vector3d p_off = kin.point_position_W(robot.point("panda_link8:0,0,0.05"));
@@ -62,12 +63,15 @@ TEST(RobotTest, TcpIsOffsetAlongFlangeZ) {
 
 TEST(RobotTest, MassMatchesTheFacts) {
   // panda-facts.md: links 0-7 16.6919 kg, with hand and fingers 17.4519 kg
+  // (link 0, 0.629769 kg, is welded to the base: the metrics model leaves it out)
   const Robot with_hand(RobotOptions{});
-  EXPECT_NEAR(mj_getTotalmass(with_hand.model()), 17.4519, 1e-4);
+  EXPECT_NEAR(with_hand.total_mass_kg(), 17.4519, 1e-4);
+  EXPECT_NEAR(mj_getTotalmass(with_hand.model()), 17.4519 - 0.629769, 1e-4);
   RobotOptions o;
   o.hand = false;
   const Robot no_hand(o);
-  EXPECT_NEAR(mj_getTotalmass(no_hand.model()), 16.6919, 1e-4);
+  EXPECT_NEAR(no_hand.total_mass_kg(), 16.6919, 1e-4);
+  EXPECT_NEAR(mj_getTotalmass(no_hand.model()), 16.6919 - 0.629769, 1e-4);
 }
 
 TEST(RobotTest, JacobianMatchesFiniteDifferencesOfPosition) {
@@ -105,6 +109,49 @@ TEST(RobotTest, ArmatureAddsToTheDiagonal) {
   const double m0 = posture_metrics(a, kQmin, plain.point("tcp")).mrm_kg;
   const double m1 = posture_metrics(b, kQmin, with_rotor.point("tcp")).mrm_kg;
   EXPECT_GT(m1, m0);
+}
+
+std::string robot_test_data(const std::string& name) {
+  return std::string(MRMS_SOURCE_DIR) + "/tests/src/robot/data/" + name;
+}
+
+TEST(RobotTest, HalfSolveEqualsMujocosAndGivesLambda) {
+  // our three-right-hand-side half solve against mj_solveM2 (bit for bit: same operations
+  // in the same order), on serial chains with welded links and a prismatic joint, and on a
+  // branched tree; then H H^T against the dense route J_v M^-1 J_v^T
+  struct Case {
+    std::string urdf, flange, point;
+  };
+  for (const Case& c : {Case{"", "panda_link8", "tcp"}, Case{robot_test_data("welded_arm.urdf"), "tip", "tip:0,0.01,0.02"},
+                        Case{robot_test_data("branched_arms.urdf"), "left_lower", "left_lower:0.25,0,0"},
+                        Case{robot_test_data("branched_arms.urdf"), "right_lower", "right_lower:0.2,0,0"}}) {
+    RobotOptions o;
+    o.urdf_path = c.urdf;
+    o.flange_link = c.flange;
+    const Robot robot(o);
+    RobotKinematics kin(robot);
+    const PointOfInterest poi = robot.point(c.point);
+    const int n = robot.dof();
+    std::mt19937_64 rng(21);
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) {
+        const JointInfo& j = robot.joints()[i];
+        q[i] = std::uniform_real_distribution<double>(j.limited ? j.lower : -3.0, j.limited ? j.upper : 3.0)(rng);
+      }
+      kin.set_posture(q);
+      kin.compute_point_jacobian(poi);
+      kin.half_solve_point_jacobian();
+      std::vector<mjtNum> jac(kin.jacobian_v().data(), kin.jacobian_v().data() + 3 * n), ref(3 * n);
+      mj_solveM2(robot.model(), const_cast<mjData*>(kin.data()), ref.data(), jac.data(), 3);
+      const auto H = kin.half_solved_jacobian_v();
+      for (int k = 0; k < 3 * n; ++k) EXPECT_EQ(H.data()[k], ref[k]) << c.point << " entry " << k;
+      const Matrix3Xd J_v = kin.jacobian_v();
+      const Eigen::Matrix3d dense = lambda_v_inv(kin.mass_matrix(), J_v);
+      const Eigen::Matrix3d from_half = H * H.transpose();
+      EXPECT_LT((from_half - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff()) << c.point;
+    }
+  }
 }
 
 TEST(RobotTest, LambdaFromSparseFactorMatchesDenseRoute) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "src/common/errors.h"
@@ -63,6 +64,99 @@ TEST(UrdfToMjcfTest, HandIsDroppedAndArmatureWritten) {
   EXPECT_NE(r.worldbody_xml.find("armature=\"0.25\""), std::string::npos);
   const MjModelPtr m = load_model_from_xml(standalone_mjcf(r));
   for (int j = 0; j < m->nv; ++j) EXPECT_DOUBLE_EQ(m->dof_armature[j], 0.25);
+}
+
+// The dynamics form (welded links merged, inertias combined here) must describe the same
+// rigid bodies as the scene form (every link a body): same M(q), same pose and point
+// Jacobian of every link, at random postures.
+void expect_forms_agree(const std::string& urdf, const std::vector<std::string>& drop, int moving_links) {
+  MjcfOptions o;
+  o.drop_links = drop;
+  const RobotMjcf scene = urdf_to_mjcf(urdf, o);
+  o.form = MjcfForm::kDynamics;
+  const RobotMjcf dyn = urdf_to_mjcf(urdf, o);
+  const MjModelPtr ms = load_model_from_xml(standalone_mjcf(scene)), md = load_model_from_xml(standalone_mjcf(dyn));
+  ASSERT_EQ(ms->nv, md->nv);
+  EXPECT_EQ(md->nbody, 1 + moving_links);  // the world and one body per moving link
+  EXPECT_EQ(md->ngeom, 0);
+  EXPECT_GT(ms->ngeom, 0);
+  EXPECT_EQ(dyn.total_mass_kg, scene.total_mass_kg);
+  ASSERT_EQ(dyn.links.size(), scene.links.size());
+  ASSERT_EQ(dyn.joints.size(), scene.joints.size());
+  for (size_t j = 0; j < dyn.joints.size(); ++j) EXPECT_EQ(dyn.joints[j].name, scene.joints[j].name);
+  const MjDataPtr ds = make_data(ms.get()), dd = make_data(md.get());
+  const int n = ms->nv;
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  auto frame_W = [](const mjModel* m, const mjData* d, const LinkFrame& f) {
+    const int b = f.body.empty() ? 0 : mj_name2id(m, mjOBJ_BODY, f.body.c_str());
+    EXPECT_GE(b, 0) << f.link;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b);
+    T.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+    Eigen::Isometry3d T_BL = Eigen::Isometry3d::Identity();
+    T_BL.linear() = f.q_BL.toRotationMatrix();
+    T_BL.translation() = f.p_BL;
+    return std::make_pair(b, T * T_BL);
+  };
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (int i = 0; i < n; ++i) {
+      const JointInfo& j = scene.joints[i];
+      const double lo = j.limited ? j.lower : -3.0, hi = j.limited ? j.upper : 3.0;
+      ds->qpos[i] = dd->qpos[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    for (auto [m, d] : {std::pair{ms.get(), ds.get()}, std::pair{md.get(), dd.get()}}) {
+      mj_kinematics(m, d);
+      mj_comPos(m, d);
+      mj_crb(m, d);
+    }
+    RowMajor Ms(n, n), Md(n, n);
+    mj_fullM(ms.get(), Ms.data(), ds->qM);
+    mj_fullM(md.get(), Md.data(), dd->qM);
+    // the same sums of the same rigid bodies, grouped differently: round-off only
+    EXPECT_LT((Ms - Md).cwiseAbs().maxCoeff(), 1e-13 * Ms.cwiseAbs().maxCoeff()) << "trial " << trial;
+    for (size_t k = 0; k < scene.links.size(); ++k) {
+      ASSERT_EQ(scene.links[k].link, dyn.links[k].link);
+      const auto [bs, Ts] = frame_W(ms.get(), ds.get(), scene.links[k]);
+      const auto [bd, Td] = frame_W(md.get(), dd.get(), dyn.links[k]);
+      EXPECT_LT((Ts.matrix() - Td.matrix()).cwiseAbs().maxCoeff(), 1e-13) << scene.links[k].link;
+      // Jacobian of a point 5 cm off the link origin
+      const Eigen::Vector3d p = Ts * Eigen::Vector3d(0.05, -0.03, 0.04);
+      RowMajor Js(3, n), Jd(3, n), Rs(3, n), Rd(3, n);
+      mj_jac(ms.get(), ds.get(), Js.data(), Rs.data(), p.data(), bs);
+      mj_jac(md.get(), dd.get(), Jd.data(), Rd.data(), p.data(), bd);
+      EXPECT_LT((Js - Jd).cwiseAbs().maxCoeff(), 1e-13) << scene.links[k].link;
+      EXPECT_LT((Rs - Rd).cwiseAbs().maxCoeff(), 1e-13) << scene.links[k].link;
+    }
+  }
+}
+
+TEST(UrdfToMjcfTest, DynamicsFormMatchesSceneFormOnPanda) {
+  const std::string urdf = read(default_panda_urdf_path());
+  expect_forms_agree(urdf, {}, 7);
+  expect_forms_agree(urdf, {"panda_hand"}, 7);
+  // the scene form is the one scenes embed; its text must not depend on the other form
+  MjcfOptions o;
+  o.form = MjcfForm::kDynamics;
+  const RobotMjcf dyn = urdf_to_mjcf(urdf, o);
+  EXPECT_EQ(dyn.worldbody_xml.find("panda_link0"), std::string::npos);  // welded to the base
+  EXPECT_EQ(dyn.worldbody_xml.find("panda_hand"), std::string::npos);   // merged into link 7
+  EXPECT_EQ(dyn.body_names.size(), 7u);
+}
+
+TEST(UrdfToMjcfTest, DynamicsFormMatchesSceneFormOnWeldedChains) {
+  // fixed joints with offsets and rotations before, between and after the moving ones
+  expect_forms_agree(read(test_data("welded_arm.urdf")), {}, 3);
+  expect_forms_agree(read(test_data("welded_arm.urdf")), {"tool"}, 3);
+  // a point named on a welded link is carried by the moving body before it
+  RobotOptions ro;
+  ro.urdf_path = test_data("welded_arm.urdf");
+  ro.flange_link = "tip";
+  const Robot robot(ro);
+  EXPECT_EQ(robot.point("tip:0,0,0.01").body_id, mj_name2id(robot.model(), mjOBJ_BODY, "forearm"));
+  EXPECT_EQ(robot.point("bracket").body_id, mj_name2id(robot.model(), mjOBJ_BODY, "upper"));
+  EXPECT_EQ(robot.point("mount").body_id, 0);  // welded to the base: does not move
+  EXPECT_NEAR(robot.total_mass_kg(), 3 + 0.5 + 2 + 0.8 + 1.2 + 1 + 0.4, 1e-12);
 }
 
 TEST(UrdfToMjcfTest, BadDescriptionsAreRejected) {
