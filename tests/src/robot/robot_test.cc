@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "src/common/errors.h"
 #include "src/robot/posture_metrics.h"
@@ -150,6 +152,56 @@ TEST(RobotTest, HalfSolveEqualsMujocosAndGivesLambda) {
       const Eigen::Matrix3d dense = lambda_v_inv(kin.mass_matrix(), J_v);
       const Eigen::Matrix3d from_half = H * H.transpose();
       EXPECT_LT((from_half - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff()) << c.point;
+    }
+  }
+}
+
+TEST(RobotTest, PostureMetricsMatchDenseRoutesForAnyDofCount) {
+  // the pipeline's fixed-size products (6 and 7 dofs) and its general loop (other n)
+  // against the dense routes: Lambda_v_inv = J_v M^-1 J_v^T by Cholesky of the full M, and
+  // the manipulabilities from the Jacobians themselves
+  std::ifstream in(default_panda_urdf_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string six = text.str();
+  const std::string j7 = "<joint name=\"panda_joint7\" type=\"revolute\">";
+  ASSERT_NE(six.find(j7), std::string::npos);
+  six.replace(six.find(j7), j7.size(), "<joint name=\"panda_joint7\" type=\"fixed\">");
+  const std::string six_path = testing::TempDir() + "/panda_six_dof.urdf";
+  std::ofstream(six_path) << six;
+  struct Case {
+    std::string urdf, flange, point;
+    int dof;
+  };
+  for (const Case& c : {Case{"", "panda_link8", "tcp", 7}, Case{six_path, "panda_link8", "tcp", 6},
+                        Case{robot_test_data("welded_arm.urdf"), "tip", "tip:0,0.01,0.02", 3},
+                        Case{robot_test_data("branched_arms.urdf"), "left_lower", "left_lower:0.25,0,0", 5}}) {
+    RobotOptions o;
+    o.urdf_path = c.urdf;
+    o.flange_link = c.flange;
+    const Robot robot(o);
+    ASSERT_EQ(robot.dof(), c.dof);
+    RobotKinematics kin(robot);
+    const PointOfInterest poi = robot.point(c.point);
+    std::mt19937_64 rng(23);
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q(c.dof);
+      for (int i = 0; i < c.dof; ++i) {
+        const JointInfo& j = robot.joints()[i];
+        q[i] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      }
+      const PostureMetrics pm = posture_metrics(kin, q, poi);
+      Matrix3Xd J_v, J_w;
+      kin.point_jacobian(poi, &J_v, &J_w);
+      const Eigen::Matrix3d dense = lambda_v_inv(kin.mass_matrix(), J_v);
+      EXPECT_LT((pm.Lambda_v_inv - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff()) << c.dof;
+      EXPECT_EQ(pm.Lambda_v_inv, pm.Lambda_v_inv.transpose());
+      // both go through det(J J^T), which squares the condition of J: near a singularity
+      // (the 6-dof arm reaches w ~ 1e-4 here) the absolute error is ~1e-14, not relative
+      const double w = manipulability(J_v, J_w), wc = coupled_manipulability(J_v, J_w);
+      EXPECT_NEAR(pm.manipulability, w, 1e-12 * w + 1e-13) << c.dof;
+      EXPECT_NEAR(pm.coupled_manipulability, wc, 1e-12 * std::abs(wc) + 1e-13) << c.dof;
+      EXPECT_LT((pm.p_W - kin.point_position_W(poi)).norm(), 1e-15);
     }
   }
 }
