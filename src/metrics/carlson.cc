@@ -37,7 +37,8 @@ double carlson_rf(double x, double y, double z) {
   const double dz = -(dx + dy);
   const double e2 = dx * dy - dz * dz;
   const double e3 = dx * dy * dz;
-  // series of Carlson 1995 eq. (2.2), terms up to total degree 7
+  // series of Carlson 1995 eq. (2.2), terms up to total degree 5 in the deviations (the
+  // stopping rule above bounds the omitted degree-6 terms by r)
   return (1.0 - e2 / 10.0 + e3 / 14.0 + e2 * e2 / 24.0 - 3.0 * e2 * e3 / 44.0) / std::sqrt(a);
 }
 
