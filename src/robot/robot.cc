@@ -1,7 +1,7 @@
 #include "src/robot/robot.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -52,7 +52,7 @@ const LinkFrame* Robot::link_frame(const std::string& link) const {
   return nullptr;
 }
 
-std::string Robot::body_list() const {
+std::string Robot::link_list() const {
   std::string s;
   for (const auto& l : dynamics_.links) s += (s.empty() ? "" : ", ") + l.link;
   return s;
@@ -64,7 +64,7 @@ PointOfInterest Robot::point(std::string_view spec) const {
   if (spec == "tcp" || spec == "flange") {
     if (!has_flange_) {
       throw InputError("point '" + poi.label + "' needs the flange link '" + options_.flange_link +
-                       "', which this robot does not have (set the flange link, or name a link: " + body_list() + ")");
+                       "', which this robot does not have (set the flange link, or name a link: " + link_list() + ")");
     }
     poi.link = options_.flange_link;
     if (spec == "tcp") poi.p_L = options_.tcp_offset_F;
@@ -73,7 +73,7 @@ PointOfInterest Robot::point(std::string_view spec) const {
     poi.link = std::string(spec.substr(0, colon));
     if (poi.link.empty() || !link_frame(poi.link)) {
       throw InputError("unknown point '" + poi.label + "'; expected tcp, flange, LINK or LINK:x,y,z with LINK one of: " +
-                       body_list());
+                       link_list());
     }
     if (colon != std::string_view::npos) {
       const auto v = parse_number_list(spec.substr(colon + 1), "point offset of '" + poi.label + "'");

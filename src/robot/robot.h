@@ -55,7 +55,6 @@ class Robot {
   const mjModel* model() const { return model_.get(); }
   const RobotOptions& options() const { return options_; }
   const RobotMjcf& mjcf() const { return mjcf_; }       // scene form: body tree for scenes
-  const RobotMjcf& dynamics_mjcf() const { return dynamics_; }
   const std::string& mjcf_text() const { return mjcf_text_; }  // standalone document of model()
   // Mass of every kept link, links welded to the base included [kg].
   double total_mass_kg() const { return mjcf_.total_mass_kg; }
@@ -71,7 +70,7 @@ class Robot {
   void check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) const;
 
   // Names of all links (for messages).
-  std::string body_list() const;
+  std::string link_list() const;
 
   // Innermost dof that moves a body (-1 for bodies fixed to the base).
   int last_dof(int body_id) const;

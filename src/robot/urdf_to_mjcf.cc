@@ -122,7 +122,9 @@ class Writer {
   std::ostringstream s_;
 
  private:
-  // `own_frame`: the link is the body itself (its inertial frame is taken as written)
+  // `own_frame`: the link is the body itself; its inertial is taken as written (the general
+  // branch with the identity gives the same tensor only to 1 ulp: kept apart so that the
+  // scene form's text does not depend on how the dynamics form is made)
   static MassPart mass_part(const urdf::Inertial& in, const Eigen::Vector3d& p_HL, const Eigen::Quaterniond& q_HL,
                             bool own_frame) {
     Eigen::Matrix3d I;
