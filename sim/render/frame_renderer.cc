@@ -69,6 +69,19 @@ FrameRenderer::~FrameRenderer() {
   mjv_freeScene(&scene_);
 }
 
+mjvCamera to_mjv_camera(const FreeCamera& camera) {
+  mjvCamera mjv_camera;
+  mjv_defaultCamera(&mjv_camera);
+  mjv_camera.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) {
+    mjv_camera.lookat[i] = camera.lookat_W_m[i];
+  }
+  mjv_camera.distance = camera.distance_m;
+  mjv_camera.azimuth = camera.azimuth_deg;
+  mjv_camera.elevation = camera.elevation_deg;
+  return mjv_camera;
+}
+
 Image FrameRenderer::render(mjData* d, const FreeCamera& camera,
                             std::span<const TextOverlay> overlays) {
   Image image;
@@ -87,15 +100,7 @@ void FrameRenderer::render_into(mjData* d, const FreeCamera& camera,
   }
   context_.make_current();
 
-  mjvCamera mjv_camera;
-  mjv_defaultCamera(&mjv_camera);
-  mjv_camera.type = mjCAMERA_FREE;
-  for (int i = 0; i < 3; ++i) {
-    mjv_camera.lookat[i] = camera.lookat_W_m[i];
-  }
-  mjv_camera.distance = camera.distance_m;
-  mjv_camera.azimuth = camera.azimuth_deg;
-  mjv_camera.elevation = camera.elevation_deg;
+  mjvCamera mjv_camera = to_mjv_camera(camera);
   mjv_updateScene(m_, d, &option_, nullptr, &mjv_camera, mjCAT_ALL, &scene_);
 
   // mjvCamera has no field of view in MuJoCo 2.2 (the free camera uses the model's

@@ -18,6 +18,10 @@
 
 namespace mrms::render {
 
+// MuJoCo's free camera with the pose of camera (its field of view is not part of
+// mjvCamera in MuJoCo 2.2: FrameRenderer sets the frustum itself).
+mjvCamera to_mjv_camera(const FreeCamera& camera);
+
 // Corner of the frame a text overlay is drawn in.
 enum class OverlayCorner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
 

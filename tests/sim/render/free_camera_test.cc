@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/render/frame_renderer.h"
 #include "tests/sim/render/test_support.h"
 
 namespace mrms::render {
@@ -33,15 +34,7 @@ TEST(FreeCameraTest, AxesAndPositionMatchMujocosFreeCamera) {
     camera.distance_m = 2.5;
     camera.azimuth_deg = azimuth_deg;
     camera.elevation_deg = elevation_deg;
-    mjvCamera mjv_camera;
-    mjv_defaultCamera(&mjv_camera);
-    mjv_camera.type = mjCAMERA_FREE;
-    for (int i = 0; i < 3; ++i) {
-      mjv_camera.lookat[i] = camera.lookat_W_m[i];
-    }
-    mjv_camera.distance = camera.distance_m;
-    mjv_camera.azimuth = azimuth_deg;
-    mjv_camera.elevation = elevation_deg;
+    mjvCamera mjv_camera = to_mjv_camera(camera);
     mjv_updateScene(m.get(), d.get(), &option, nullptr, &mjv_camera, mjCAT_ALL, &scene);
 
     const CameraAxes axes = camera_axes(azimuth_deg, elevation_deg);
