@@ -19,6 +19,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 # project-wide warnings and language level, applied per target
 add_library(mrms_options INTERFACE)
