@@ -4,6 +4,9 @@
 add_library(mrms_metrics STATIC
   common/errors.cc
   common/parse.cc
+  common/utf8.cc
+  common/text_file.cc
+  common/staged_output.cc
   common/xml_escape.cc
   metrics/carlson.cc
   metrics/quadrature.cc

@@ -5,8 +5,9 @@ include(GoogleTest)
 # mrms_add_test(NAME SOURCES... LIBS lib...): one GoogleTest executable, registered with ctest.
 function(mrms_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main mrms_options ${ARG_LIBS})
+  # every test runs under the MuJoCo guard: a MuJoCo warning or error fails it
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${PROJECT_SOURCE_DIR}/tests/support/mujoco_test_environment.cc)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mrms_options mujoco::mujoco ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin")

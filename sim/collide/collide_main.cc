@@ -11,8 +11,9 @@
 // Every compare run also writes plots (when gnuplot is present) and report.md/.html
 // (sim/report/run_report.h).
 //
-// Exit status: 0 ok, 2 bad input (message on stderr, nothing written), 3 MuJoCo error,
-// 4 an external program (ffmpeg, gnuplot) failed after the results were written.
+// Exit status (src/common/errors.h): 0 ok, 2 bad input or an output that cannot be
+// written (message on stderr, nothing written), 3 MuJoCo error, 4 an external program
+// (ffmpeg, gnuplot) failed after the results were written, 1 internal error.
 
 #include <unistd.h>
 
@@ -30,6 +31,8 @@
 #include "sim/report/run_report.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/common/staged_output.h"
 
 namespace {
 
@@ -43,33 +46,18 @@ struct Args {
   std::string clip_size{"640x480"};
   double fps{30.0}, slow_motion{20.0};
   int repeat{1};
-  unsigned long long seed{1};
+  std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
   std::vector<std::string> fit;
 };
 
-// Writes all files or none: refuses existing files unless force, stages to temporaries.
+// Writes all files or none: refuses existing files unless force, stages them into partial
+// files renamed into place when all are complete (src/common/staged_output.h).
 void write_files(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
   for (const auto& [name, text] : files) {
     if (!force && fs::exists(dir / name))
       throw InputError("output file '" + (dir / name).string() + "' exists; use --force to overwrite or choose --out");
   }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("cannot create output directory '" + dir.string() + "': " + ec.message());
-  std::vector<fs::path> staged;
-  for (const auto& [name, text] : files) {
-    const fs::path tmp = dir / ("." + name + ".tmp");
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();
-    if (!o) {
-      for (const auto& p : staged) fs::remove(p, ec);
-      fs::remove(tmp, ec);
-      throw InputError("cannot write '" + tmp.string() + "'");
-    }
-    staged.push_back(tmp);
-  }
-  for (size_t i = 0; i < files.size(); ++i) fs::rename(staged[i], dir / files[i].first);
+  mrms::write_files_atomically(dir, files);
 }
 
 std::string manifest(int argc, char** argv, double wall_s) {
@@ -113,11 +101,17 @@ mrms::report::ReportOptions report_options(const Args& a) {
 
 int run_compare(const Args& a, int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
-  if (a.repeat < 1) throw InputError("--repeat: expected a count >= 1, got " + std::to_string(a.repeat));
+  if (a.repeat < 1 || a.repeat > 1000) throw InputError("--repeat: expected a count in [1, 1000], got " + std::to_string(a.repeat));
+  const auto seed = static_cast<std::uint64_t>(mrms::parse_integer(a.seed, "--seed", 0, INT64_MAX));
   const ExperimentConfig cfg = load_experiment(a.experiment.empty() ? mrms::tools::default_experiment_path() : a.experiment);
   const mrms::Robot robot(robot_options(cfg));
   if (a.print_mjcf || !a.save_mjcf.empty()) {
     if (!cfg.postures.count(a.posture)) throw InputError("--posture: unknown posture '" + a.posture + "'");
+    try {
+      robot.check_posture(cfg.postures.at(a.posture), false);
+    } catch (const InputError& e) {
+      throw InputError("--posture " + a.posture + " (" + cfg.source + "): " + e.what());
+    }
     const Rig rig = build_rig(cfg, robot, cfg.postures.at(a.posture));
     if (a.print_mjcf) std::cout << rig.mjcf;
     if (!a.save_mjcf.empty()) {
@@ -145,7 +139,7 @@ int run_compare(const Args& a, int argc, char** argv) {
   RunOptions o;
   o.repeat = a.repeat;
   o.perturb = a.perturb;
-  o.seed = a.seed;
+  o.seed = seed;
   std::vector<ReplayResult> runs;
   const Table1 t = run_table1(cfg, robot, rows, o, &runs);
   std::vector<std::pair<std::string, std::string>> files = {
@@ -192,10 +186,9 @@ int run_compare(const Args& a, int argc, char** argv) {
                     c.frames, ro.clip.width_px, ro.clip.height_px, c.wall_s, c.frames / c.wall_s);
       std::printf("report written to %s\n", (out / "report.md").string().c_str());
     }
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e)) throw;
+  } catch (const mrms::ExternalToolError& e) {
     std::fprintf(stderr, "collide: error: plots/clips/report failed (results are written): %s\n", e.what());
-    return 4;
+    return mrms::kExitExternalTool;
   }
   for (const auto& n : notes)
     if (!a.quiet) std::printf("note: %s\n", n.c_str());

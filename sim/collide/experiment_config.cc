@@ -7,8 +7,10 @@
 #include <set>
 #include <sstream>
 
+#include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/text_file.h"
 
 namespace mrms::collide {
 namespace {
@@ -52,6 +54,18 @@ class Section {
     const double x = number(k);
     if (!(x >= 0.0)) fail(key(k), "expected a value >= 0, got " + fmt(x));
     return x;
+  }
+  // A number in [lo, hi] (unit for the message); the ranges and their reasons are listed
+  // in experiment_config.h.
+  double in_range(const std::string& k, double lo, double hi, const std::string& unit) {
+    const double x = number(k);
+    check(k, x, lo, hi, unit);
+    return x;
+  }
+  void check(const std::string& k, double x, double lo, double hi, const std::string& unit) const {
+    if (!(x >= lo && x <= hi))
+      fail(key(k), "expected a value in [" + fmt(lo) + ", " + fmt(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", got " +
+                       fmt(x));
   }
   bool boolean(const std::string& k) {
     const YAML::Node n = take(k);
@@ -132,6 +146,20 @@ class Section {
   std::set<std::string> used_;
 };
 
+// Value ranges of the experiment file (documented in experiment_config.h).
+constexpr size_t kMaxJoints = 64;
+constexpr double kMaxAngleRad = 4.0 * M_PI;    // two turns: beyond any revolute joint's range
+constexpr double kMinVelocityMps = 1e-3;        // 1 mm/s
+constexpr double kMaxVelocityMps = 2.0;         // above the Panda's 1.7 m/s Cartesian limit
+constexpr double kMaxForceN = 1e4;
+constexpr double kMaxArmatureKgm2 = 10.0;
+constexpr double kMaxToolM = 1.0;               // the Panda's reach is 0.855 m
+constexpr double kMinMassKg = 1e-3;
+constexpr double kMaxRigMassKg = 50.0;
+constexpr double kMinTimestepS = 1e-6;
+constexpr double kMaxTimestepS = 1e-3;
+constexpr double kMaxPerturbRel = 0.5;
+
 }  // namespace
 
 const char* to_string(CoverLawKind k) {
@@ -152,12 +180,7 @@ const char* to_string(HardnessRelation r) {
 }
 
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = tools::parse_yaml_text(yaml_text, source);
   ExperimentConfig c;
   c.source = source;
   Section top(root, "", source);
@@ -167,6 +190,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     for (const auto& kv : s.node()) {
       const std::string name = kv.first.as<std::string>();
       const auto v = s.numbers(name, 0);
+      if (v.empty() || v.size() > kMaxJoints) s.fail(s.key(name), "expected 1.." + std::to_string(kMaxJoints) + " joint angles");
+      for (size_t i = 0; i < v.size(); ++i) s.check(name + "[" + std::to_string(i) + "]", v[i], -kMaxAngleRad, kMaxAngleRad, "rad");
       c.postures[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
     }
     if (c.postures.empty()) s.fail("postures", "expected at least one posture");
@@ -177,7 +202,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     for (const auto& kv : s.node()) {
       const std::string name = kv.first.as<std::string>();
       Section sc = s.sub(name);
-      c.scenario_velocity_mps[name] = sc.positive("velocity_mps");
+      c.scenario_velocity_mps[name] = sc.in_range("velocity_mps", kMinVelocityMps, kMaxVelocityMps, "m/s");
       sc.finish();
     }
     if (c.scenario_velocity_mps.empty()) s.fail("scenarios", "expected at least one scenario");
@@ -191,8 +216,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       PaperRow row;
       row.scenario = r.text("scenario");
       row.configuration = r.text("configuration");
-      row.force_N = r.positive("force_N");
-      row.sd_N = r.non_negative("sd_N");
+      row.force_N = r.in_range("force_N", 1e-3, kMaxForceN, "N");
+      row.sd_N = r.in_range("sd_N", 0.0, row.force_N, "N (at most the mean force)");
       if (!c.scenario_velocity_mps.count(row.scenario)) r.fail(r.key("scenario"), "no scenario named '" + row.scenario + "'");
       if (!c.postures.count(row.configuration)) r.fail(r.key("configuration"), "no posture named '" + row.configuration + "'");
       r.finish();
@@ -202,8 +227,9 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   {
     Section s = top.sub("robot");
     c.robot.hand = s.boolean("hand");
-    c.robot.armature_kgm2 = s.non_negative("armature_kgm2");
+    c.robot.armature_kgm2 = s.in_range("armature_kgm2", 0.0, kMaxArmatureKgm2, "kg m^2");
     const auto t = s.numbers("tcp_offset_m", 3);
+    for (int i = 0; i < 3; ++i) s.check("tcp_offset_m[" + std::to_string(i) + "]", t[i], -kMaxToolM, kMaxToolM, "m");
     c.robot.tcp_offset_F = Eigen::Vector3d(t[0], t[1], t[2]);
     c.robot.flange_link = s.text("flange_link");
     s.finish();
@@ -218,11 +244,13 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     } else {
       const auto v = s.to_numbers(d, s.key("direction"), 3);
       const Eigen::Vector3d u(v[0], v[1], v[2]);
-      if (!(u.norm() > 0.0)) s.fail(s.key("direction"), "expected a non-zero vector");
+      // normalised below: its norm must neither overflow nor vanish
+      for (int i = 0; i < 3; ++i) s.check("direction[" + std::to_string(i) + "]", v[i], -1e6, 1e6, "");
+      if (!(u.norm() > 1e-6)) s.fail(s.key("direction"), "expected a non-zero vector (norm above 1e-6)");
       c.strike.direction_mode = "vector";
       c.strike.direction_W = u.normalized();
     }
-    c.strike.impactor_radius_m = s.positive("impactor_radius_m");
+    c.strike.impactor_radius_m = s.in_range("impactor_radius_m", 1e-3, 0.1, "m");
     s.finish();
   }
   {
@@ -230,20 +258,20 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     {
       Section s = rig.sub("pendulum");
       PendulumConfig& p = c.pendulum;
-      p.length_m = s.positive("length_m");
-      p.arm_mass_kg = s.positive("arm_mass_kg");
-      p.load_mass_kg = s.non_negative("load_mass_kg");
-      p.load_radius_m = s.positive("load_radius_m");
-      p.sensor_mass_kg = s.positive("sensor_mass_kg");
-      p.sensor_thickness_m = s.positive("sensor_thickness_m");
-      p.sensor_radius_m = s.positive("sensor_radius_m");
+      p.length_m = s.in_range("length_m", 0.05, 5.0, "m");
+      p.arm_mass_kg = s.in_range("arm_mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+      p.load_mass_kg = s.in_range("load_mass_kg", 0.0, kMaxRigMassKg, "kg");
+      p.load_radius_m = s.in_range("load_radius_m", 1e-3, 0.5, "m");
+      p.sensor_mass_kg = s.in_range("sensor_mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+      p.sensor_thickness_m = s.in_range("sensor_thickness_m", 1e-3, 0.5, "m");
+      p.sensor_radius_m = s.in_range("sensor_radius_m", 1e-3, 0.5, "m");
       s.finish();
     }
     {
       Section s = rig.sub("plate");
-      c.pendulum.plate_mass_kg = s.positive("mass_kg");
-      c.pendulum.plate_side_m = s.positive("side_m");
-      c.pendulum.plate_thickness_m = s.positive("thickness_m");
+      c.pendulum.plate_mass_kg = s.in_range("mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+      c.pendulum.plate_side_m = s.in_range("side_m", 0.01, 1.0, "m");
+      c.pendulum.plate_thickness_m = s.in_range("thickness_m", 1e-3, 0.1, "m");
       s.finish();
     }
     {
@@ -255,13 +283,13 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       if (!(v.shore_a > 0.0 && v.shore_a < 100.0)) s.fail(s.key("shore_a"), "expected a hardness in (0, 100)");
       const std::string rel = s.choice("hardness_relation", {"gent", "qi", "ruess"});
       v.hardness_relation = rel == "gent" ? HardnessRelation::kGent : rel == "qi" ? HardnessRelation::kQi : HardnessRelation::kRuess;
-      v.thickness_m = s.positive("thickness_m");
-      c.pendulum.cover_density_kg_m3 = s.positive("density_kg_m3");
+      v.thickness_m = s.in_range("thickness_m", 1e-4, 0.1, "m");
+      c.pendulum.cover_density_kg_m3 = s.in_range("density_kg_m3", 10.0, 5000.0, "kg/m^3");
       v.layer_correction = s.boolean("layer_correction");
-      v.modulus_scale = s.positive("modulus_scale");
-      v.damping_s_per_m = s.non_negative("damping_s_per_m");
-      if (s.has("k")) v.k_power = s.positive("k");
-      if (s.has("exponent")) v.exponent = s.positive("exponent");
+      v.modulus_scale = s.in_range("modulus_scale", 0.01, 100.0, "");
+      v.damping_s_per_m = s.in_range("damping_s_per_m", 0.0, 10.0, "s/m");
+      if (s.has("k")) v.k_power = s.in_range("k", 1.0, 1e12, "N/m^exponent");
+      if (s.has("exponent")) v.exponent = s.in_range("exponent", 1.0, 3.0, "");
       if (v.law != CoverLawKind::kHertzLayer && !s.has("k")) s.fail(s.key("k"), "missing (required by law " + law + ")");
       v.free = s.strings("free");
       for (const auto& f : v.free)
@@ -272,8 +300,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     }
     {
       Section s = rig.sub("sensor");
-      c.sensor.rate_hz = s.positive("rate_hz");
-      c.sensor.filter_cutoff_hz = s.non_negative("filter_cutoff_hz");
+      c.sensor.rate_hz = s.in_range("rate_hz", 10.0, 1e5, "Hz");
+      c.sensor.filter_cutoff_hz = s.in_range("filter_cutoff_hz", 0.0, 0.5 * c.sensor.rate_hz, "Hz (0: none; at most the Nyquist rate rate_hz / 2)");
       c.sensor.phase_s = s.non_negative("phase_s");
       if (c.sensor.phase_s >= 1.0 / c.sensor.rate_hz) s.fail(s.key("phase_s"), "expected a phase below one sample period");
       s.finish();
@@ -283,33 +311,42 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   {
     Section s = top.sub("controller");
     c.controller.stiffness_Nm_per_rad = s.numbers("stiffness_Nm_per_rad", 0);
-    for (double k : c.controller.stiffness_Nm_per_rad)
-      if (!(k >= 0.0)) s.fail(s.key("stiffness_Nm_per_rad"), "expected values >= 0");
-    c.controller.damping_ratio = s.non_negative("damping_ratio");
+    if (c.controller.stiffness_Nm_per_rad.empty() || c.controller.stiffness_Nm_per_rad.size() > kMaxJoints)
+      s.fail(s.key("stiffness_Nm_per_rad"), "expected one value per joint");
+    for (size_t i = 0; i < c.controller.stiffness_Nm_per_rad.size(); ++i)
+      s.check("stiffness_Nm_per_rad[" + std::to_string(i) + "]", c.controller.stiffness_Nm_per_rad[i], 0.0, 1e5, "Nm/rad");
+    c.controller.damping_ratio = s.in_range("damping_ratio", 0.0, 10.0, "");
     c.controller.feedforward = s.boolean("feedforward");
     c.controller.clamp_torque = s.boolean("clamp_torque");
     s.finish();
   }
   {
     Section s = top.sub("approach");
-    c.approach.acceleration_time_s = s.positive("acceleration_time_s");
-    c.approach.cruise_time_s = s.non_negative("cruise_time_s");
-    c.approach.after_contact_s = s.positive("after_contact_s");
+    c.approach.acceleration_time_s = s.in_range("acceleration_time_s", 0.01, 2.0, "s");
+    c.approach.cruise_time_s = s.in_range("cruise_time_s", 0.0, 2.0, "s");
+    c.approach.after_contact_s = s.in_range("after_contact_s", 0.005, 1.0, "s");
     s.finish();
   }
   {
     Section s = top.sub("simulation");
-    c.sim.timestep_s = s.positive("timestep_s");
-    c.sim.state_log_interval_s = s.positive("state_log_interval_s");
-    c.sim.ik_step_m = s.positive("ik_step_m");
+    c.sim.timestep_s = s.in_range("timestep_s", kMinTimestepS, kMaxTimestepS, "s");
+    // the sensor model filters and samples the simulated force: at least 10 steps per
+    // sensor period keeps the simulation's Nyquist rate 10x above the filter cut-off
+    const double coarsest = 0.1 / c.sensor.rate_hz;
+    if (c.sim.timestep_s > coarsest)
+      s.fail(s.key("timestep_s"), "expected at most 1/(10 rig.sensor.rate_hz) = " + Section::fmt(coarsest) + " s, got " +
+                                      Section::fmt(c.sim.timestep_s));
+    c.sim.state_log_interval_s = s.in_range("state_log_interval_s", kMinTimestepS, 0.1, "s");
+    c.sim.ik_step_m = s.in_range("ik_step_m", 1e-6, 1e-2, "m");
     s.finish();
   }
   {
     Section s = top.sub("perturb");
-    c.perturb.velocity_rel = s.non_negative("velocity_rel");
-    c.perturb.modulus_rel = s.non_negative("modulus_rel");
-    c.perturb.damping_rel = s.non_negative("damping_rel");
-    c.perturb.pendulum_mass_rel = s.non_negative("pendulum_mass_rel");
+    // relative ranges below 1 keep every perturbed value positive
+    c.perturb.velocity_rel = s.in_range("velocity_rel", 0.0, kMaxPerturbRel, "(relative)");
+    c.perturb.modulus_rel = s.in_range("modulus_rel", 0.0, kMaxPerturbRel, "(relative)");
+    c.perturb.damping_rel = s.in_range("damping_rel", 0.0, kMaxPerturbRel, "(relative)");
+    c.perturb.pendulum_mass_rel = s.in_range("pendulum_mass_rel", 0.0, kMaxPerturbRel, "(relative)");
     c.perturb.sensor_phase = s.boolean("sensor_phase");
     s.finish();
   }
@@ -317,13 +354,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   return c;
 }
 
-ExperimentConfig load_experiment(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read experiment file '" + path + "' (missing or unreadable)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_experiment(s.str(), path);
-}
+ExperimentConfig load_experiment(const std::string& path) { return parse_experiment(read_text_file(path, "experiment file"), path); }
 
 CoverLawParams cover_law_params(const ExperimentConfig& cfg) {
   CoverLawParams p;

@@ -3,8 +3,41 @@
 // plain struct with a documented default. The YAML comments of the shipped file carry the
 // justification of each default; sim/collide/README.md summarises them.
 //
-// Loading is strict: unknown keys, wrong types and missing required fields throw
-// InputError naming the key path (e.g. "rig.cover.thickness_m").
+// Loading is strict: unknown keys, duplicate keys, wrong types, missing required fields and
+// values outside their range throw InputError naming the key path (e.g.
+// "rig.cover.thickness_m"), before any work starts. The ranges, and why:
+//   postures.*                  1..64 angles, each |q| <= 4 pi rad (two turns: beyond any
+//                               revolute range; the joint limits are checked on the robot)
+//   scenarios.*.velocity_mps    [1e-3, 2] m/s: the Panda's Cartesian limit is 1.7 m/s (FCI docs);
+//                               below 1 mm/s the approach is a quasi-static press
+//   paper[].force_N, sd_N       force in [1e-3, 1e4] N, sd in [0, force]
+//   robot.armature_kgm2         [0, 10] kg m^2 (Menagerie's 0.1; rotor inertias reflected
+//                               through the Panda's gears are below 1)
+//   robot.tcp_offset_m          each |x| <= 1 m (a tool longer than the arm's 0.855 m reach
+//                               is not a hand)
+//   strike.direction            each |x| <= 1e6 and norm > 1e-6 (it is normalised)
+//   strike.impactor_radius_m    [1e-3, 0.1] m: a fingertip to the plate's size
+//   rig.pendulum.length_m       [0.05, 5] m; masses [1e-3, 50] kg (MuJoCo needs positive
+//                               body masses; 50 kg is above ISO/TS 15066's 40 kg torso), the
+//                               load's may be 0; radii and thicknesses [1e-3, 0.5] m
+//   rig.plate                   mass [1e-3, 50] kg, side [0.01, 1] m, thickness [1e-3, 0.1] m
+//   rig.cover                   shore_a (0, 100); thickness [1e-4, 0.1] m; density [10, 5000]
+//                               kg/m^3 (foam to filled rubber); modulus_scale [0.01, 100];
+//                               damping_s_per_m [0, 10] s/m (Hunt-Crossley: e ~ 1 - 2/3 alpha
+//                               v reaches 0 at 10 s/m and 0.15 m/s); k [1, 1e12]; exponent [1, 3]
+//   rig.sensor                  rate_hz [10, 1e5] Hz; filter_cutoff_hz [0, rate_hz / 2] (an
+//                               anti-alias filter above the output Nyquist rate is none);
+//                               phase_s [0, 1 / rate_hz)
+//   controller                  stiffness [0, 1e5] Nm/rad per joint; damping_ratio [0, 10]
+//   approach                    acceleration_time_s [0.01, 2] s, cruise_time_s [0, 2] s,
+//                               after_contact_s [0.005, 1] s (contacts last ~10-20 ms)
+//   simulation.timestep_s       [1e-6, 1e-3] s and at most 1/(10 rate_hz): a 10-20 ms contact
+//                               needs >= 10 steps, and the sensor filter runs at the
+//                               simulation rate, which must stay well above its cut-off
+//   simulation.state_log_interval_s  [1e-6, 0.1] s
+//   simulation.ik_step_m        [1e-6, 1e-2] m (the approach path is 0.01-4 m long)
+//   perturb.*_rel               [0, 0.5]: a relative range below 1 keeps every perturbed
+//                               value positive and within a factor of 3 of the nominal
 
 #include <Eigen/Core>
 #include <map>

@@ -15,12 +15,11 @@ add_library(mrms_render STATIC
   offscreen_context.cc
   plot.cc
   png_writer.cc
-  staged_file.cc
   subprocess.cc
   video_encoder.cc)
 target_include_directories(mrms_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(mrms_render PRIVATE ${MRMS_OSMESA_INCLUDE_DIR})
 target_compile_features(mrms_render PUBLIC cxx_std_20)
 target_link_libraries(mrms_render
-  PUBLIC mujoco::mujoco
+  PUBLIC mujoco::mujoco mrms_metrics
   PRIVATE mrms_options PNG::PNG ${MRMS_OSMESA_LIBRARY})

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/render/staged_file.h"
+#include "src/common/errors.h"
 
 namespace mrms::render {
 
@@ -39,7 +40,7 @@ class ScratchDir {
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
     if (::mkdtemp(name.data()) == nullptr) {
-      throw std::runtime_error(std::string("plot: cannot create a temporary directory: ") +
+      throw OutputError(std::string("plot: cannot create a temporary directory: ") +
                                std::strerror(errno));
     }
     path_ = name.data();
@@ -70,7 +71,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) {
-    throw std::runtime_error("plot: cannot write " + path.string());
+    throw OutputError("plot: cannot write " + path.string());
   }
 }
 
@@ -104,7 +105,7 @@ void run_gnuplot(const std::string& png_body, const std::string& svg_body,
   }
   const std::filesystem::path gnuplot = find_executable(options.gnuplot);
   if (gnuplot.empty()) {
-    throw std::runtime_error("plot: '" + options.gnuplot +
+    throw ExternalToolError("plot: '" + options.gnuplot +
                              "' not found on PATH; install the Debian package gnuplot-nox");
   }
   std::filesystem::path png_path = output_stem;
@@ -132,7 +133,7 @@ void run_gnuplot(const std::string& png_body, const std::string& svg_body,
 
   const ProcessExit result = run_process({gnuplot.string(), script.string()});
   if (!result.succeeded()) {
-    throw std::runtime_error("plot: gnuplot failed for " + output_stem.string() + " (" +
+    throw ExternalToolError("plot: gnuplot failed for " + output_stem.string() + " (" +
                              result.describe() + "): " + result.stderr_text);
   }
   png.commit();

@@ -1,6 +1,7 @@
 #include "sim/render/png_writer.h"
 
 #include "sim/render/staged_file.h"
+#include "src/common/errors.h"
 
 #include <png.h>
 
@@ -67,7 +68,7 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   StagedFile staged(path);
   std::FILE* file = std::fopen(staged.partial().c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error("write_png: cannot open " + staged.partial().string() + ": " +
+    throw OutputError("write_png: cannot open " + staged.partial().string() + ": " +
                              std::strerror(errno));
   }
 
@@ -81,7 +82,7 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   const bool encoded = encode(file, image, rows.data(), sink);
   const bool closed = std::fclose(file) == 0;
   if (!encoded || !closed) {
-    throw std::runtime_error("write_png: writing " + path.string() + " failed: " +
+    throw OutputError("write_png: writing " + path.string() + " failed: " +
                              (encoded ? std::string("close failed") : std::string(sink.message)));
   }
   staged.commit();

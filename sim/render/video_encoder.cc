@@ -1,4 +1,6 @@
 #include "sim/render/video_encoder.h"
+#include "src/common/errors.h"
+
 
 #include <cerrno>
 #include <cmath>
@@ -100,8 +102,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, const VideoOptio
   try {
     ffmpeg_ = std::make_unique<PipedProcess>(argv);
   } catch (const std::runtime_error& error) {
-    throw std::runtime_error(std::string("VideoEncoder: ") + error.what() +
-                             " (is the Debian package ffmpeg installed?)");
+    throw ExternalToolError(std::string("VideoEncoder: ") + error.what() +
+                            " (is the Debian package ffmpeg installed?)");
   }
 }
 
@@ -125,7 +127,7 @@ void VideoEncoder::fail(const std::string& what) {
     ffmpeg_.reset();
   }
   partial_->discard();
-  throw std::runtime_error("VideoEncoder: " + what + " for " + output_.string() + detail);
+  throw ExternalToolError("VideoEncoder: " + what + " for " + output_.string() + detail);
 }
 
 void VideoEncoder::write_frame(const Image& frame) {
@@ -158,13 +160,13 @@ void VideoEncoder::finish() {
   ffmpeg_.reset();
   if (!result.succeeded()) {
     partial_->discard();
-    throw std::runtime_error("VideoEncoder: ffmpeg failed for " + output_.string() + " (" +
-                             result.describe() + "): " + last_lines(result.stderr_text, 5));
+    throw ExternalToolError("VideoEncoder: ffmpeg failed for " + output_.string() + " (" +
+                            result.describe() + "): " + last_lines(result.stderr_text, 5));
   }
   try {
     partial_->commit();
-  } catch (const std::runtime_error& error) {
-    throw std::runtime_error(std::string("VideoEncoder: ") + error.what());
+  } catch (const OutputError& error) {
+    throw OutputError(std::string("VideoEncoder: ") + error.what());
   }
 }
 

@@ -7,6 +7,7 @@
 #include "sim/collide/pendulum_rig.h"
 #include "sim/render/plot.h"
 #include "sim/render/staged_file.h"
+#include "src/common/staged_output.h"
 #include "sim/render/video_encoder.h"
 #include "sim/report/replay_plots.h"
 #include "sim/report/report_writer.h"
@@ -32,12 +33,7 @@ std::string list(const std::vector<double>& v, const char* format = "%.4g") {
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  render::StagedFile f(path);
-  std::ofstream o(f.partial(), std::ios::binary);
-  o << text;
-  o.close();
-  if (!o) throw std::runtime_error("cannot write " + path.string());
-  f.commit();
+  mrms::write_text_file_atomically(path, text);
 }
 
 std::vector<std::pair<std::string, std::string>> parameters(const collide::ExperimentConfig& cfg,

@@ -9,6 +9,7 @@
 #include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/utf8.h"
 
 namespace mrms::tools {
 
@@ -71,23 +72,27 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
 }
 
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  // the tool, not the library, decides what a MuJoCo error does to the process
   install_mujoco_handlers();  // before anything can reach MuJoCo's stdin-waiting default
   const std::string name = app.get_name().empty() ? std::filesystem::path(argv[0]).filename().string() : app.get_name();
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s (see --help)\n", name.c_str(), e.what());
-    return 2;
-  }
-  try {
+    // every argument may end up in a result file (command lines, file names, posture
+    // names) and the JSON writer throws on invalid UTF-8: refuse such bytes up front
+    for (int i = 1; i < argc; ++i) check_utf8(argv[i], "argument " + std::to_string(i));
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      std::fprintf(stderr, "%s: error: %s (see --help)\n", name.c_str(), e.what());
+      return kExitBadInput;
+    }
     return body();
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
-    return 2;
+  } catch (...) {
+    // one policy for every tool (errors.h): nothing escapes as an uncaught exception
+    return report_current_exception(name);
   }
 }
 

@@ -35,8 +35,12 @@ std::string default_experiment_path();
 // file, the key and the valid posture names.
 Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::string& name);
 
-// Parses the command line and runs body(), mapping errors to exit codes: CLI and input
-// errors print "NAME: error: ..." and return 2; --help returns 0.
+// The one error policy of the tools (src/common/errors.h): installs the MuJoCo handlers
+// (a MuJoCo error prints "mujoco error: ..." and exits 3), rejects arguments that are not
+// UTF-8, parses the command line and runs body(), mapping every exception to an exit
+// status: command-line, input and output errors print "NAME: error: ..." and return 2, a
+// failing external program returns 4, anything else is an internal error (1); --help
+// returns 0.
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 }  // namespace mrms::tools

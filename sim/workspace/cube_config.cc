@@ -9,6 +9,7 @@
 #include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/utf8.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/iso15066.h"
 
@@ -29,14 +30,16 @@ int integer(const YAML::Node& n, const std::string& what) {
 }  // namespace
 
 void validate(const CubeConfig& c) {
-  if (!c.centre_m.allFinite()) throw InputError("centre_m: expected three finite numbers [m]");
-  if (!(c.side_m >= 0.0) || !std::isfinite(c.side_m)) throw InputError("side_m: expected a length >= 0 m");
+  // ranges and their reasons: cube_config.h
+  for (int i = 0; i < 3; ++i) check_range(c.centre_m[i], "centre_m[" + std::to_string(i) + "]", -2.0, 2.0, "m");
+  check_range(c.side_m, "side_m", 0.0, 2.0, "m");
   if (c.grid_points < 1 || c.grid_points > 1000) throw InputError("grid_points: expected 1..1000");
-  if (!std::isfinite(c.tool_yaw_rad)) throw InputError("tool_yaw_rad: expected a finite angle [rad]");
+  check_range(c.tool_yaw_rad, "tool_yaw_rad", -2.0 * M_PI, 2.0 * M_PI, "rad");
   if (c.q7_samples < 2 || c.q7_samples > 100000) throw InputError("q7_samples: expected 2..100000");
-  if (!(c.velocity_mps >= 0.0) || !std::isfinite(c.velocity_mps)) throw InputError("velocity_mps: expected >= 0 m/s");
-  if (!(c.force_rel_tol > 0.0 && c.force_rel_tol < 1e-2)) throw InputError("force_rel_tol: expected 0 < tol < 1e-2");
-  if (!(c.radial_bin_m > 0.0) || !std::isfinite(c.radial_bin_m)) throw InputError("radial_bin_m: expected > 0 m");
+  check_range(c.velocity_mps, "velocity_mps", 0.0, 5.0, "m/s");
+  if (!(c.force_rel_tol >= 1e-13 && c.force_rel_tol < 1e-2)) throw InputError("force_rel_tol: expected 1e-13 <= tol < 1e-2");
+  check_range(c.radial_bin_m, "radial_bin_m", 1e-4, 1.0, "m");
+  check_utf8(c.point, "point");
   struck_body(c);  // validates the region key
 }
 
@@ -119,9 +122,16 @@ CubeConfig cube_config_from_json_line(const std::string& line) {
     const auto j = nlohmann::json::parse(line);
     for (int i = 0; i < 3; ++i) c.centre_m[i] = j.at("centre_m").at(i).get<double>();
     c.side_m = j.at("side_m").get<double>();
-    c.grid_points = j.at("grid_points").get<int>();
+    // integers as integers: nlohmann would cast a float or an out-of-range value silently
+    auto integer_at = [&](const char* k) {
+      const auto& v = j.at(k);
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000000)
+        throw InputError(std::string("sweep file config line: ") + k + ": expected an integer in [0, 1e9]");
+      return static_cast<int>(v.get<long long>());
+    };
+    c.grid_points = integer_at("grid_points");
     c.tool_yaw_rad = j.at("tool_yaw_rad").get<double>();
-    c.q7_samples = j.at("q7_samples").get<int>();
+    c.q7_samples = integer_at("q7_samples");
     c.point = j.at("point").get<std::string>();
     c.region = j.at("region").get<std::string>();
     c.velocity_mps = j.at("velocity_mps").get<double>();

@@ -33,7 +33,15 @@ struct CubeConfig {
 
 // Reads a YAML mapping whose keys are the field names above (centre_m as a list of 3);
 // missing keys keep their defaults. Throws InputError naming the file and the key for an
-// unknown key, a wrong type or a value out of range.
+// unknown or duplicate key, a wrong type or a value out of range. The ranges, and why:
+//   centre_m      each |x| <= 2 m (the Panda reaches 0.855 m: farther points are all
+//                 unreachable); side_m [0, 2] m
+//   grid_points   1..1000 per axis; q7_samples 2..100000 (the q7 range of 5.9 rad at
+//                 0.06 mrad: far below the IK's resolution)
+//   tool_yaw_rad  [-2 pi, 2 pi] rad
+//   velocity_mps  [0, 5] m/s (eq. (16) is linear in v; ISO/TS 15066 speeds stay below 2 m/s)
+//   force_rel_tol [1e-13, 1e-2) (the quadrature cannot resolve below ~100 eps)
+//   radial_bin_m  [1e-4, 1] m
 CubeConfig load_cube_config(const std::string& path);
 
 // Checks value ranges (throws InputError naming the field).

@@ -7,7 +7,9 @@
 //   cube optimise --posture q_max                      # null-space MRM descent
 //   cube correlate --out results/correlate             # peak force vs. MRM (collide rig)
 //
-// Exit status: 0 ok, 2 bad input (message on stderr, nothing written), 1 runtime failure.
+// Exit status (src/common/errors.h): 0 ok, 2 bad input or an output that cannot be
+// written (message on stderr, nothing written), 3 MuJoCo error, 4 gnuplot failed, 1
+// internal error.
 
 #include <unistd.h>
 
@@ -52,7 +54,7 @@ std::string default_cube_config() {
 
 struct SweepArgs {
   std::string config, out, shard;
-  int grid{0}, q7_samples{0}, threads{-1};  // -1: not given
+  std::string grid, q7_samples, threads;  // empty: not given (parsed strictly, see run_sweep)
   bool force{false}, no_plots{false}, no_progress{false};
 };
 
@@ -115,11 +117,13 @@ void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& c
 
 int run_sweep(const SweepArgs& a, const mrms::tools::RobotArgs& robot_args) {
   mrms::workspace::CubeConfig config = load_cube_config(a.config.empty() ? default_cube_config() : a.config);
-  if (a.grid != 0) config.grid_points = a.grid;
-  if (a.q7_samples != 0) config.q7_samples = a.q7_samples;
+  if (!a.grid.empty()) config.grid_points = static_cast<int>(mrms::parse_integer(a.grid, "--grid", 1, 1000));
+  if (!a.q7_samples.empty())
+    config.q7_samples = static_cast<int>(mrms::parse_integer(a.q7_samples, "--q7-samples", 2, 100000));
   validate(config);
   SweepOptions o;
-  o.threads = a.threads >= 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.threads = !a.threads.empty() ? static_cast<int>(mrms::parse_integer(a.threads, "--threads", 1, 1024))
+                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.shard.empty()) parse_shard(a.shard, &o.shard, &o.shard_count);
   o.progress = !a.no_progress && isatty(2);
   if (a.out.empty()) throw InputError("--out is required");
@@ -184,7 +188,7 @@ int run_merge(const std::string& out, const std::vector<std::string>& files, boo
 
 struct PostureArgs {
   std::string q_text, posture, postures_file, tcp_text;
-  double tool_yaw{0.7853981633974483};
+  std::string tool_yaw{"0.7853981633974483"};  // parsed strictly: CLI11 would take "nan"
 };
 
 void add_posture_options(CLI::App* app, PostureArgs* a, bool with_tcp) {
@@ -220,17 +224,18 @@ mrms::EndEffectorPose tcp_pose(const PostureArgs& a) {
   if (v.size() != 3) throw InputError("--tcp: expected x,y,z [m], got " + std::to_string(v.size()) + " numbers");
   mrms::EndEffectorPose pose;
   pose.p_tcp_W = Eigen::Vector3d(v[0], v[1], v[2]);
-  pose.R_WF = tool_orientation_W(a.tool_yaw);
+  pose.R_WF = tool_orientation_W(
+      mrms::check_range(mrms::parse_number(a.tool_yaw, "--tool-yaw"), "--tool-yaw", -2.0 * M_PI, 2.0 * M_PI, "rad"));
   return pose;
 }
 
 std::vector<double> vec(const mrms::Vector7d& q) { return {q.data(), q.data() + 7}; }
 
-int run_enumerate(const PostureArgs& a, int q7_samples, const std::string& point,
+int run_enumerate(const PostureArgs& a, const std::string& q7_samples, const std::string& point,
                   const mrms::tools::RobotArgs& robot_args) {
-  const mrms::Robot robot(mrms::tools::robot_options(robot_args));
   mrms::SelfMotionOptions smo;
-  if (q7_samples) smo.q7_samples = q7_samples;
+  if (!q7_samples.empty()) smo.q7_samples = static_cast<int>(mrms::parse_integer(q7_samples, "--q7-samples", 2, 100000));
+  const mrms::Robot robot(mrms::tools::robot_options(robot_args));
   const mrms::PandaSelfMotion sm(robot, smo);
   const mrms::PointOfInterest poi = robot.point(point);
   mrms::RobotKinematics kin(robot);
@@ -255,6 +260,7 @@ int run_enumerate(const PostureArgs& a, int q7_samples, const std::string& point
 
 int run_optimise(const PostureArgs& a, const std::string& database, double weight, const std::string& point,
                  bool json_out, const mrms::tools::RobotArgs& robot_args) {
+  mrms::check_range(weight, "--manipulability-weight", 0.0, 1e3, "");
   const mrms::Robot robot(mrms::tools::robot_options(robot_args));
   const mrms::PointOfInterest poi = robot.point(point);
   PostureOptimiserOptions oo;
@@ -324,6 +330,9 @@ int run_correlate(const CorrelateArgs& a, const mrms::tools::RobotArgs& robot_ar
     throw InputError("correlate uses the robot of the experiment file (its 'robot' section); drop the robot options");
   }
   if (a.out.empty()) throw InputError("--out is required");
+  if (a.n < 3 || a.n > 1000) throw InputError("--n: expected a count in [3, 1000], got " + std::to_string(a.n));
+  if (a.q7_samples < 2 || a.q7_samples > 100000)
+    throw InputError("--q7-samples: expected a count in [2, 100000], got " + std::to_string(a.q7_samples));
   if (fs::exists(a.out) && !a.force) throw InputError("output '" + a.out + "' exists (pass --force to replace it)");
   if (!a.no_plots && !gnuplot_available()) throw InputError("gnuplot with pngcairo/svg not found; pass --no-plots");
   const std::string path = a.experiment.empty() ? mrms::tools::default_experiment_path() : a.experiment;
@@ -426,7 +435,7 @@ int main(int argc, char** argv) {
   merge->add_flag("--no-plots", merge_no_plots, "skip the gnuplot figures");
 
   PostureArgs en_args;
-  int en_samples = 0;
+  std::string en_samples;
   std::string en_point{"tcp"};
   CLI::App* enumerate = app.add_subcommand("enumerate", "list the self-motion configurations of a pose (CSV on stdout)");
   add_posture_options(enumerate, &en_args, true);
@@ -455,18 +464,13 @@ int main(int argc, char** argv) {
   correlate->add_flag("--force", co.force, "replace existing output");
   correlate->add_flag("--no-plots", co.no_plots, "skip the gnuplot figures");
 
+  // errors map to exit statuses in run_tool (src/common/errors.h)
   return mrms::tools::run_tool(app, argc, argv, [&]() -> int {
-    try {
-      if (sweep->parsed()) return run_sweep(sw, robot_args);
-      if (merge->parsed()) return run_merge(merge_out, merge_files, merge_force, merge_no_plots);
-      if (enumerate->parsed()) return run_enumerate(en_args, en_samples, en_point, robot_args);
-      if (optimise->parsed()) return run_optimise(op_args, op_db, op_weight, op_point, op_json, robot_args);
-      if (correlate->parsed()) return run_correlate(co, robot_args);
-    } catch (const std::runtime_error& e) {
-      if (dynamic_cast<const InputError*>(&e)) throw;
-      std::fprintf(stderr, "cube: error: %s\n", e.what());
-      return 1;
-    }
-    return 2;
+    if (sweep->parsed()) return run_sweep(sw, robot_args);
+    if (merge->parsed()) return run_merge(merge_out, merge_files, merge_force, merge_no_plots);
+    if (enumerate->parsed()) return run_enumerate(en_args, en_samples, en_point, robot_args);
+    if (optimise->parsed()) return run_optimise(op_args, op_db, op_weight, op_point, op_json, robot_args);
+    if (correlate->parsed()) return run_correlate(co, robot_args);
+    return mrms::kExitBadInput;
   });
 }

@@ -6,6 +6,7 @@
 
 #include "sim/render/plot.h"
 #include "sim/render/subprocess.h"
+#include "src/common/errors.h"
 
 namespace mrms::workspace {
 namespace {
@@ -30,7 +31,7 @@ void write_xy_plot(const XyPlot& plot, const std::filesystem::path& stem, const 
       }
       d << "\n\n";
     }
-    if (!d) throw std::runtime_error("cannot write " + dat);
+    if (!d) throw OutputError("cannot write " + dat);
   }
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   std::string items;
@@ -50,13 +51,13 @@ void write_xy_plot(const XyPlot& plot, const std::filesystem::path& stem, const 
       g << "set terminal " << term << "\nset output " << quote(stem.filename().string() + ext) << "\nplot " << items
         << "\nunset output\n";
     }
-    if (!g) throw std::runtime_error("cannot write " + gp);
+    if (!g) throw OutputError("cannot write " + gp);
   }
   // gnuplot resolves file names against its working directory: run it in the stem's folder
   const std::filesystem::path dir = stem.has_parent_path() ? stem.parent_path() : std::filesystem::path(".");
   const render::ProcessExit rc =
       render::run_process({gnuplot, "-e", "cd " + quote(dir.string()), std::filesystem::absolute(gp).string()});
-  if (!rc.succeeded()) throw std::runtime_error("gnuplot failed on " + gp + " (" + rc.describe() + "): " + rc.stderr_text);
+  if (!rc.succeeded()) throw ExternalToolError("gnuplot failed on " + gp + " (" + rc.describe() + "): " + rc.stderr_text);
 }
 
 }  // namespace mrms::workspace

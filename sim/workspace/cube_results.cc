@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/common/text_file.h"
 
 namespace mrms::workspace {
 namespace {
@@ -81,6 +83,10 @@ double parse_field(const std::string& s, const std::string& where) {
   return x;
 }
 
+// the index and the two count columns of cube.csv
+bool integral_column(size_t i) { return i == 0 || i == 5 || i == 6; }
+constexpr long long kMaxPoints = 1000LL * 1000 * 1000;  // grid_points <= 1000 per axis
+
 bool reachable(const CubePointResult& r) { return r.configurations - r.singular > 0; }
 
 }  // namespace
@@ -108,8 +114,7 @@ std::string cube_csv(const SweepHeader& h, const std::vector<CubePointResult>& r
 }
 
 CubeCsv read_cube_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read sweep file '" + path.string() + "'");
+  std::istringstream in(read_text_file(path, "sweep file"));
   CubeCsv csv;
   std::map<std::string, std::string> meta;
   std::string line;
@@ -136,7 +141,13 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
                        std::to_string(fields.size()));
     }
     std::vector<double> v;
-    for (size_t i = 0; i < fields.size(); ++i) v.push_back(parse_field(fields[i], where + " column " + names[i]));
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const std::string what = where + " column " + names[i];
+      // integral columns (index, counts) are read as integers: a corrupt value must not
+      // reach a cast to int
+      v.push_back(integral_column(i) ? static_cast<double>(parse_integer(fields[i], what, 0, kMaxPoints))
+                                     : parse_field(fields[i], what));
+    }
     csv.rows.push_back(row_from_values(v));
   }
   if (meta["format"] != kFormat) {
@@ -145,13 +156,25 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
   if (!have_columns) throw InputError(path.string() + ": no column line");
   csv.header.config_json = meta["config"];
   csv.header.robot_json = meta["robot"];
-  csv.header.total_points = static_cast<int>(parse_field(meta["points"], path.string() + ": points"));
+  csv.header.total_points = static_cast<int>(parse_integer(meta["points"], path.string() + ": points", 1, kMaxPoints));
+  try {
+    const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
+    if (grid_size(config) != csv.header.total_points)
+      throw InputError("points " + std::to_string(csv.header.total_points) + " do not match the config's grid of " +
+                       std::to_string(grid_size(config)));
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": header: " + e.what());
+  }
   if (meta.count("shard")) {
     const auto parts = split(meta["shard"], '/');
     if (parts.size() != 2) throw InputError(path.string() + ": expected '# shard: K/N'");
-    csv.shard = static_cast<int>(parse_field(parts[0], path.string() + ": shard"));
-    csv.shard_count = static_cast<int>(parse_field(parts[1], path.string() + ": shard"));
+    csv.shard_count = static_cast<int>(parse_integer(parts[1], path.string() + ": shard N", 1, 1000000));
+    csv.shard = static_cast<int>(parse_integer(parts[0], path.string() + ": shard K", 1, csv.shard_count));
   }
+  for (const CubePointResult& r : csv.rows)
+    if (r.index >= csv.header.total_points)
+      throw InputError(path.string() + ": point index " + std::to_string(r.index) + " beyond the grid's " +
+                       std::to_string(csv.header.total_points) + " points");
   return csv;
 }
 
@@ -290,8 +313,7 @@ std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResu
 }
 
 std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read minima database '" + path.string() + "'");
+  std::istringstream in(read_text_file(path, "minima database"));
   std::vector<MinimaEntry> out;
   std::string line;
   int line_no = 0;
@@ -305,7 +327,10 @@ std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
     const std::string where = path.string() + ":" + std::to_string(line_no);
     if (f.size() != 20) throw InputError(where + ": expected 20 fields, got " + std::to_string(f.size()));
     std::vector<double> v;
-    for (const auto& s : f) v.push_back(parse_field(s, where));
+    for (const auto& s : f) {
+      v.push_back(parse_field(s, where));
+      if (!std::isfinite(v.back())) throw InputError(where + ": expected finite numbers, got '" + s + "'");
+    }
     MinimaEntry e;
     e.p_tcp_W = Eigen::Vector3d(v[0], v[1], v[2]);
     for (int i = 0; i < 3; ++i)
@@ -314,6 +339,7 @@ std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
     e.mrm_kg = v[19];
     out.push_back(e);
   }
+  if (line_no == 0) throw InputError(path.string() + ": empty file, not a minima database");
   return out;
 }
 

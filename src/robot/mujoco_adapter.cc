@@ -31,7 +31,6 @@ void install_mujoco_handlers() {
 }
 
 MjModelPtr load_model_from_xml(const std::string& mjcf_text) {
-  install_mujoco_handlers();
   // mjVFS holds fixed arrays of file slots: too large for the stack
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

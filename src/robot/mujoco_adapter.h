@@ -13,7 +13,9 @@ namespace mrms {
 // Installs MuJoCo error and warning handlers: MuJoCo's default error handler waits for Enter
 // on stdin, which would hang a batch run or CI. Errors print "mujoco error: ..." to stderr
 // and exit with status 3 (a MuJoCo error cannot be unwound through its C frames); warnings
-// print "mujoco warning: ..." to stderr. Idempotent and thread-safe.
+// print "mujoco warning: ..." to stderr. Idempotent and thread-safe. Process-wide, so only
+// programs call it (the tools through run_tool, render_bench), never library code; tests
+// install their own (tests/support/mujoco_test_guard.h).
 void install_mujoco_handlers();
 
 struct MjModelDeleter {

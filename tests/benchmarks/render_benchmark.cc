@@ -3,7 +3,9 @@
 // encodes them to H.264 MP4, then prints frames per second. Not a test: no assertions.
 //
 // usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]
+// Exit status as every tool (src/common/errors.h).
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,9 @@
 #include "sim/render/frame_renderer.h"
 #include "sim/render/png_writer.h"
 #include "sim/render/video_encoder.h"
+#include "sim/tools/tool_common.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
 #include "tests/sim/render/test_support.h"
 
 namespace {
@@ -26,42 +31,45 @@ struct BenchOptions {
   std::filesystem::path still;   // empty: no still
 };
 
-BenchOptions parse(int argc, char** argv) {
-  BenchOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--frames" && i + 1 < argc) {
-      options.frames = std::atoi(argv[++i]);
-    } else if (arg == "--output" && i + 1 < argc) {
-      options.output = argv[++i];
-    } else if (arg == "--still" && i + 1 < argc) {
-      options.still = argv[++i];
-    } else {
-      std::cerr << "usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]\n";
-      std::exit(2);
-    }
-  }
-  if (options.frames <= 0) {
-    std::cerr << "--frames: expected a positive count, got " << options.frames << "\n";
-    std::exit(2);
-  }
-  return options;
-}
+// 100000 frames is ~40 min of rendering at ~46 frames/s: beyond, it is a typo
+constexpr long long kMaxFrames = 100000;
+
+int run(const BenchOptions& options);
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"render_bench: render and encode a test scene, print frames per second"};
+  app.name("render_bench");
+  std::string frames{"300"}, output, still;
+  app.add_option("--frames", frames, "frames to render (default 300)");
+  app.add_option("--output", output, "keep the clip at this path (default: a temporary file)");
+  app.add_option("--still", still, "also write the first frame as PNG");
+  return mrms::tools::run_tool(app, argc, argv, [&] {
+    BenchOptions options;
+    options.frames = static_cast<int>(mrms::parse_integer(frames, "--frames", 1, kMaxFrames));
+    options.output = output;
+    options.still = still;
+    // refuse a missing folder before rendering anything
+    for (const auto& [flag, path] : {std::pair{"--output", options.output}, std::pair{"--still", options.still}}) {
+      const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+      if (!path.empty() && !std::filesystem::is_directory(dir))
+        throw mrms::OutputError(std::string(flag) + ": folder '" + dir.string() + "' does not exist");
+    }
+    return run(options);
+  });
+}
+
+namespace {
+
+int run(const BenchOptions& options) {
   using mrms::render::FrameRenderer;
   using mrms::render::TextOverlay;
   using mrms::render::VideoEncoder;
   using Clock = std::chrono::steady_clock;
 
-  const BenchOptions options = parse(argc, argv);
   const mrms::render::ToolStatus encoder = VideoEncoder::check_encoder_available();
-  if (!encoder.available) {
-    std::cerr << "render_bench: " << encoder.message << "\n";
-    return 1;
-  }
+  if (!encoder.available) throw mrms::ExternalToolError(encoder.message);
 
   constexpr int kWidth = 640;
   constexpr int kHeight = 480;
@@ -127,3 +135,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace

@@ -19,3 +19,8 @@ if(MRMS_KDL_LIB AND MRMS_KDL_PARSER_LIB)
 else()
   message(WARNING "orocos-KDL / kdl_parser not found: the KDL cross-check test is not built")
 endif()
+
+# src/common: parsing, UTF-8, staged output
+mrms_add_test(parse_test common/parse_test.cc LIBS mrms_metrics)
+mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics)
+mrms_add_test(staged_output_test common/staged_output_test.cc LIBS mrms_metrics)

@@ -3,12 +3,14 @@
 // CLI test (exit status, stdout, stderr), and the small file helpers they share.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -32,11 +34,29 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A new, empty folder under the system temp dir (removed first if it exists).
+// A new, empty folder path under the system temp dir, unique per process (ctest -j runs
+// tests in parallel; removed first if it exists). The folder itself is not created.
 inline std::filesystem::path fresh_temp_dir(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / name;
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d;
+}
+
+// Every entry below dir (hidden ones too) with its content ("<dir>" for folders): equal
+// snapshots before and after a run mean the run left the folder byte-identical.
+inline std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> s;
+  if (!std::filesystem::exists(dir)) return s;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string rel = std::filesystem::relative(e.path(), dir).string();
+    s[rel] = e.is_directory() ? std::string("<dir>") : read_file(e.path());
+  }
+  return s;
+}
+
+// The shipped test inputs (tests/data/).
+inline std::filesystem::path test_data(const std::string& rel) {
+  return std::filesystem::path(MRMS_SOURCE_DIR) / "tests" / "data" / rel;
 }
 
 // Runs "<bin_dir>/<tool> <args>" through the shell with stdin from /dev/null.

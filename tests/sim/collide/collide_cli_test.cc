@@ -9,7 +9,9 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
+#include "tests/support/yaml_edit.h"
 
 namespace {
 
@@ -67,6 +69,92 @@ TEST(collide_Cli, ResultsAreByteIdenticalAndNotOverwritten) {
   EXPECT_NE(again.err.find("exists; use --force"), std::string::npos);
   EXPECT_EQ(read(a / "table1.json"), before);
   EXPECT_EQ(run("--scenario I --force --out " + a.string()).status, 0);
+}
+
+}  // namespace
+
+// ---- hostile input: exit 2 naming the culprit, nothing on stdout, output untouched ----
+
+namespace {
+
+using mrms::testing::HostileCase;
+
+std::string shipped_experiment() { return read(fs::path(MRMS_SOURCE_DIR) / "experiments/table1.yaml"); }
+
+// A folder with what a user may have in it: a previous result and an unrelated file.
+fs::path watched_folder(const std::string& name) {
+  const fs::path out = fresh_dir(name);
+  fs::create_directories(out / "previous");
+  std::ofstream(out / "previous" / "table1.csv") << "an earlier result\n";
+  std::ofstream(out / "notes.txt") << "a user's file\n";
+  return out;
+}
+
+TEST(collide_Cli, HostileCommandLinesExit2NamingTheOption) {
+  const fs::path out = watched_folder("hostile_cli");
+  const fs::path in = fresh_dir("hostile_cli_inputs");
+  fs::create_directories(in);
+  std::ofstream(in / "short.yaml") << mrms::testing::with_yaml_value(shipped_experiment(), "postures.q_min", "[1.81, -1.76]");
+  const std::string short_exp = " --experiment " + (in / "short.yaml").string();
+  mrms::testing::expect_hostile_cases(
+      "collide",
+      {
+          {"--scenario I --perturb --seed -1 --out {out}/r", 2, "--seed: expected an integer in [0, 9223372036854775807], got '-1'"},
+          {"--scenario I --perturb --seed 18446744073709551616 --out {out}/r", 2, "--seed: expected an integer"},
+          {"--scenario I --perturb --seed 1e3 --out {out}/r", 2, "--seed: expected an integer"},
+          {"--scenario I --repeat 1000000000 --out {out}/r", 2, "--repeat: expected a count in [1, 1000]"},
+          {"--print-mjcf --posture q_min" + short_exp, 2, "--posture q_min (" + (in / "short.yaml").string() + ")"},
+          {"--save-mjcf {out}/rig.xml --posture q_min" + short_exp, 2, "--posture q_min"},
+          {"--scenario I --out {out}/r --experiment {out}/previous", 2, "experiment file '{out}/previous' is a directory"},
+          {"--scenario I --out \"$(printf '{out}/r\\377')\"", 2, "expected UTF-8 text, got '{out}/r\\xFF'"},
+          {"--scenario I --out {out}/r --experiment \"$(printf '{out}/\\351t\\351.yaml')\"", 2, "expected UTF-8 text"},
+          {"--scenario I --out {out}/r --fps nan", 2, "--fps"},
+      },
+      out);
+  fs::remove_all(out);
+  fs::remove_all(in);
+}
+
+TEST(collide_Cli, ExperimentValuesOutOfRangeExit2NamingTheKey) {
+  const fs::path out = watched_folder("hostile_values");
+  const fs::path in = fresh_dir("hostile_values_inputs");
+  fs::create_directories(in);
+  const struct {
+    const char* path;
+    const char* value;
+    const char* message;
+  } edits[] = {
+      {"scenarios.I.velocity_mps", "1e9", "scenarios.I.velocity_mps: expected a value in [0.001, 2] m/s, got 1e+09"},
+      {"scenarios.I.velocity_mps", "1e-300", "scenarios.I.velocity_mps: expected a value in [0.001, 2] m/s, got 1e-300"},
+      {"simulation.timestep_s", "1e-300", "simulation.timestep_s: expected a value in [1e-06, 0.001] s"},
+      // inside the absolute range but too coarse for the 300 Hz sensor's filter
+      {"simulation.timestep_s", "5e-4", "simulation.timestep_s: expected at most 1/(10 rig.sensor.rate_hz)"},
+      {"simulation.ik_step_m", "1e-300", "simulation.ik_step_m: expected a value in [1e-06, 0.01] m"},
+      {"rig.sensor.filter_cutoff_hz", "200", "rig.sensor.filter_cutoff_hz: expected a value in [0, 150] Hz"},
+      {"perturb.velocity_rel", "1.5", "perturb.velocity_rel: expected a value in [0, 0.5]"},
+      {"perturb.modulus_rel", "2", "perturb.modulus_rel: expected a value in [0, 0.5]"},
+      {"perturb.pendulum_mass_rel", "1", "perturb.pendulum_mass_rel: expected a value in [0, 0.5]"},
+      {"rig.pendulum.arm_mass_kg", "1e-30", "rig.pendulum.arm_mass_kg: expected a value in [0.001, 50] kg"},
+      {"rig.cover.thickness_m", "1e300", "rig.cover.thickness_m: expected a value in"},
+      {"strike.direction", "[1e200, 0, 0]", "strike.direction[0]: expected a value in"},
+      {"strike.point", "\"tcp\xff\"", "strike.point: expected UTF-8 text, got 'tcp\\xFF'"},
+      {"postures", "{\"q_\xc3\x28\": [1.81, -1.76, -0.75, -2.43, -2.35, 1.86, -2.27]}", "postures: key 'q_\\xC3(': expected UTF-8 text"},
+      {"scenarios", "{? [I, II] : {velocity_mps: 0.3}}", "scenarios: complex mapping key"},
+  };
+  std::vector<HostileCase> cases;
+  int k = 0;
+  for (const auto& e : edits) {
+    const fs::path f = in / ("variant" + std::to_string(k++) + ".yaml");
+    std::ofstream(f, std::ios::binary) << mrms::testing::with_yaml_value(shipped_experiment(), e.path, e.value);
+    cases.push_back({"--scenario I --perturb --out {out}/r --experiment " + f.string(), 2, f.string() + ": " + e.message});
+  }
+  // a duplicate key: yaml-cpp would let the first win silently
+  std::ofstream(in / "duplicate.yaml") << shipped_experiment() << "\nscenarios:\n  I: {velocity_mps: 0.15}\n";
+  cases.push_back({"--scenario I --out {out}/r --experiment " + (in / "duplicate.yaml").string(), 2,
+                   (in / "duplicate.yaml").string() + ": scenarios: duplicate key"});
+  mrms::testing::expect_hostile_cases("collide", cases, out);
+  fs::remove_all(out);
+  fs::remove_all(in);
 }
 
 }  // namespace

@@ -20,5 +20,5 @@ endif()
 
 # throughput check, not a test: renders and encodes a 640x480 clip and prints frames/s
 add_executable(render_bench ${PROJECT_SOURCE_DIR}/tests/benchmarks/render_benchmark.cc)
-target_link_libraries(render_bench PRIVATE mrms_render mrms_options)
+target_link_libraries(render_bench PRIVATE mrms_render mrms_tool_common mrms_options)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "src/robot/posture_metrics.h"
+#include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 
 namespace {
@@ -96,6 +97,33 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
   }
   // outside the limits is allowed on request
   EXPECT_EQ(run("--q 1.81,-1.76,-0.75,0.5,-2.35,1.86,-2.27 --allow-outside-limits").status, 0);
+}
+
+}  // namespace
+
+// ---- hostile input: exit 2 naming the culprit, nothing on stdout ----
+
+namespace {
+
+TEST(MrmCliTest, HostilePosturesFilesAndArgumentsExit2) {
+  const std::filesystem::path out = mrms::testing::fresh_temp_dir("mrm_cli_hostile");
+  std::filesystem::create_directories(out / "empty_dir");
+  mrms::testing::expect_hostile_cases(
+      "mrm",
+      {
+          {"--json --posture q_min --postures {data}/postures/duplicate_posture.yaml", 2,
+           "duplicate_posture.yaml: postures.q_min: duplicate key"},
+          {"--json --posture q_min --postures {data}/postures/complex_key.yaml", 2,
+           "complex_key.yaml: postures: complex mapping key"},
+          {"--json --posture q_min --postures {data}/postures/non_utf8_name.yaml", 2,
+           "non_utf8_name.yaml: postures: key 'q_\\xC3(': expected UTF-8 text"},
+          {"--json --posture q_min --postures {out}/empty_dir", 2, "postures file '{out}/empty_dir' is a directory"},
+          {"--json --posture short --postures {data}/postures/short_posture.yaml", 2, "7"},
+          {"--json --posture \"$(printf 'q_\\377')\"", 2, "argument 3: expected UTF-8 text, got 'q_\\xFF'"},
+          {"--json --robot \"$(printf '/tmp/\\377.urdf')\" --posture q_min", 2, "expected UTF-8 text"},
+      },
+      out);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace

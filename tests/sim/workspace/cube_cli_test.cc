@@ -14,6 +14,7 @@
 #include <string>
 
 #include "sim/workspace/cube_plots.h"
+#include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 
 namespace {
@@ -145,3 +146,101 @@ TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
 
 }  // namespace
 #endif
+
+// ---- hostile input: exit 2 naming the culprit, nothing on stdout, output untouched ----
+
+namespace hostile {
+
+using mrms::testing::HostileCase;
+
+fs::path watched_folder(const std::string& name) {
+  const fs::path out = fresh_dir(name);
+  fs::create_directories(out / "empty_dir");
+  std::ofstream(out / "notes.txt") << "a user's file\n";
+  return out;
+}
+
+TEST(CubeCliTest, HostileConfigFilesExit2NamingTheFileAndKey) {
+  const fs::path out = watched_folder("cube_cli_hostile_config");
+  const std::string sweep = "sweep --no-plots --grid 2 --q7-samples 4 --out {out}/c --config ";
+  mrms::testing::expect_hostile_cases(
+      "cube",
+      {
+          {sweep + "{out}/empty_dir", 2, "config file '{out}/empty_dir' is a directory"},
+          {sweep + "{out}/missing.yaml", 2, "cannot read config file '{out}/missing.yaml'"},
+          {sweep + "{data}/cube/duplicate_key.yaml", 2, "duplicate_key.yaml: side_m: duplicate key"},
+          {sweep + "{data}/yaml/complex_key.yaml", 2, "complex_key.yaml: top level: complex mapping key"},
+          {sweep + "{data}/cube/side_out_of_range.yaml", 2, "side_out_of_range.yaml: side_m: expected a value in [0, 2] m"},
+          {sweep + "{data}/cube/velocity_out_of_range.yaml", 2,
+           "velocity_out_of_range.yaml: velocity_mps: expected a value in [0, 5] m/s, got 1e+09"},
+          {sweep + "{data}/cube/non_utf8_value.yaml", 2, "non_utf8_value.yaml: point: expected UTF-8 text, got 'tcp\\xFF'"},
+      },
+      out);
+  fs::remove_all(out);
+}
+
+TEST(CubeCliTest, HostileValuesExit2NamingTheOption) {
+  const fs::path out = watched_folder("cube_cli_hostile_values");
+  const std::string sweep = "sweep --no-plots --out {out}/c ";
+  mrms::testing::expect_hostile_cases(
+      "cube",
+      {
+          {sweep + "--threads -1", 2, "--threads: expected an integer in [1, 1024], got '-1'"},
+          {sweep + "--threads 0", 2, "--threads: expected an integer in [1, 1024], got '0'"},
+          {sweep + "--grid 0", 2, "--grid: expected an integer in [1, 1000], got '0'"},
+          {sweep + "--grid 3.5", 2, "--grid: expected an integer"},
+          {sweep + "--q7-samples 2000000000", 2, "--q7-samples: expected an integer in [2, 100000]"},
+          {"enumerate --posture q_min --q7-samples 2000000000", 2, "--q7-samples: expected an integer in [2, 100000]"},
+          {"enumerate --posture q_min --q7-samples -1", 2, "--q7-samples: expected an integer"},
+          {"optimise --json --tcp 0.515,0,0.226 --tool-yaw nan", 2, "--tool-yaw: expected a finite number, got 'nan'"},
+          {"optimise --json --tcp 0.515,0,0.226 --tool-yaw 1e9", 2, "--tool-yaw: expected a value in"},
+          {"optimise --json --tcp 0.515,0,0.226 --database {out}/empty_dir", 2,
+           "minima database '{out}/empty_dir' is a directory"},
+          {"optimise --json --tcp 0.515,0,0.226 --database {out}/notes.txt", 2, "notes.txt: not a minima database"},
+          {"optimise --json --posture q_min --manipulability-weight nan", 2, "--manipulability-weight"},
+          {"optimise --json --posture \"$(printf 'q_min\\377')\"", 2, "expected UTF-8 text, got 'q_min\\xFF'"},
+          {"sweep --no-plots --out \"$(printf '{out}/c\\376')\"", 2, "expected UTF-8 text"},
+          {"correlate --no-plots --n 1000000000 --out {out}/c", 2, "--n: expected a count in [3, 1000]"},
+      },
+      out);
+  fs::remove_all(out);
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(CubeCliTest, CorruptShardHeadersAreRefusedByName) {
+  const fs::path parts = fresh_dir("cube_cli_corrupt_parts");
+  ASSERT_EQ(run("sweep --grid 2 --q7-samples 4 --no-plots --threads 1 --shard 1/2 --out " + parts.string()).status, 0);
+  const std::string good = slurp(parts / "shard-1-of-2.csv");
+  const fs::path out = watched_folder("cube_cli_corrupt");
+  const struct {
+    const char* name;
+    std::string text, message;
+  } cases[] = {
+      {"negative shard", replaced(good, "# shard: 1/2", "# shard: -1/2"), "shard K: expected an integer in [1, 2], got '-1'"},
+      {"negative count", replaced(good, "# shard: 1/2", "# shard: 1/-2"), "shard N: expected an integer in [1, 1000000], got '-2'"},
+      {"huge count", replaced(good, "# shard: 1/2", "# shard: 1/99999999999"), "shard N: expected an integer"},
+      {"shard beyond count", replaced(good, "# shard: 1/2", "# shard: 3/2"), "shard K: expected an integer in [1, 2]"},
+      {"negative points", replaced(good, "# points: 8", "# points: -8"), "points: expected an integer in [1, 1000000000]"},
+      {"float points", replaced(good, "# points: 8", "# points: 1e300"), "points: expected an integer"},
+      {"points not the grid", replaced(good, "# points: 8", "# points: 9"), "points 9 do not match the config's grid of 8"},
+      {"grid in config", replaced(good, "\"grid_points\":2", "\"grid_points\":-2"), "grid_points"},
+      {"float grid in config", replaced(good, "\"grid_points\":2", "\"grid_points\":2.5"), "grid_points: expected an integer"},
+      {"corrupt index", replaced(good, "\n0,", "\n1e300,"), "column index: expected an integer"},
+      {"invalid UTF-8 config", replaced(good, "\"tcp\"", "\"tc\xff\""), "sweep file config line"},
+  };
+  for (const auto& c : cases) {
+    std::ofstream(parts / "bad.csv", std::ios::binary) << c.text;
+    mrms::testing::expect_hostile_cases(
+        "cube", {{"merge --no-plots --out {out}/merged " + (parts / "bad.csv").string(), 2, c.message}}, out);
+  }
+  fs::remove_all(parts);
+  fs::remove_all(out);
+}
+
+}  // namespace hostile

@@ -1,0 +1,2 @@
+region: paper_head
+side_m: 1e9

@@ -1,0 +1,1 @@
+velocity_mps: 1e9

@@ -1,0 +1,2 @@
+? [side_m, grid_points]
+: 3

@@ -1,0 +1,4 @@
+outer:
+  inner: 1
+  list:
+    - {x: 1, x: 2}
