@@ -39,6 +39,17 @@ strike:
   # a rigid sphere whose front point is the striking point; 12.5 mm is the spherical
   # impactor of the paper's safety-curve example (Haddadin et al. 2012)
   impactor_radius_m: 0.0125
+  # Optional: the spheres of the hand that strike instead of the impactor (fingertips, hand
+  # body), each {name, centre_m (in the striking point's link frame, here the flange
+  # frame), radius_m} applying the cover law with its own radius; the pendulum is placed
+  # so that the front-most sphere touches at the contact posture. Absent or []: the single
+  # impactor above (today). A plausible closed-gripper pair (not used): the finger pads
+  # 8 mm either side of the TCP along the hand y axis (hand = flange rotated -45 deg
+  # about z), radius ~8 mm (the pads' rounded edges):
+  #   - {name: finger_left,  centre_m: [0.0057, 0.0057, 0.0954], radius_m: 0.008}
+  #   - {name: finger_right, centre_m: [-0.0057, -0.0057, 0.0954], radius_m: 0.008}
+  # range: radius 0.005-0.03 m (finger pad edge to hand body); centres on the hand
+  primitives: []
 
 rig:
   # Free pendulum of the CSM device (Kirschner et al., ICRA 2021); geometry not published.
@@ -83,6 +94,48 @@ controller:
   damping_ratio: 1.0         # D_i = 2 zeta sqrt(K_i M_ii(q_contact)); libfranka's damping is not published
   feedforward: true          # M qdd_d + c + g from the model
   clamp_torque: true         # URDF effort limits (87 / 12 Nm)
+
+# The physics of a real Panda beyond the rigid, per-step-controlled model. Every default
+# below keeps today's rigid replay (all off); the values are the ones an option takes when
+# switched on, each with its range for `collide sensitivity` / `calibrate`. Optional
+# section: absent means all off.
+robot_physics:
+  # Elastic joints (harmonic drive + joint torque sensor in series): per joint a rotor of
+  # inertia J_m (reflected to the link side, N^2 I_rotor) behind a torsional spring K with
+  # damping D; the controller acts on the rotor (motor-side position feedback, spring
+  # deflection feed-forward). K -> inf gives the rigid robot with armature J_m.
+  joint_elasticity:
+    enabled: false
+    # range: 3e3-1e5 Nm/rad. Not published for the Panda. Harmonic Drive's CSF/CSG
+    # catalogue lists the gears' torsional stiffness (sizes 14-25, "Torsional Stiffness"
+    # section) in the 1e4-1e5 Nm/rad class; a strain-gauge torque sensor in series lowers
+    # the joint's, so 1e4 is the middle of the range, not a measurement.
+    stiffness_Nm_per_rad: [1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4]
+    # range: 0-50 Nms/rad: structural damping of the gear (unknown; 0 is the conservative
+    # end: the collocated controller damps the rotor)
+    damping_Nms_per_rad: [0, 0, 0, 0, 0, 0, 0]
+    # range: 0.01-0.61 kg m^2 per joint. Values: the reflected motor inertias Franka gives
+    # for the FR3 (RobotLocomotion/drake manipulation/models/franka_description/README.md:
+    # 0.606 A1-A2, 0.462 A3-A4, 0.206 A5-A7); the Panda's are not published; Menagerie
+    # uses 0.1 on every joint.
+    rotor_inertia_kgm2: [0.606, 0.606, 0.462, 0.462, 0.206, 0.206, 0.206]
+  control_loop:
+    # 0: the controller is evaluated every physics step (today). The Panda's FCI runs at
+    # 1 kHz (libfranka kDeltaT = 1 ms) with the torque held between cycles. range: 0 or
+    # 500-1e4 Hz (and at most 1 / simulation.timestep_s)
+    rate_hz: 0
+    # 0: none. libfranka include/franka/rate_limiting.h kMaxTorqueRate = 1000 Nm/s per
+    # joint (applied by limitRate to commanded torques). range: 0 or 100-1e4 Nm/s
+    torque_rate_limit_Nm_per_s: 0
+  # Collision reflex: when the external torque of a joint (J^T f) or the external force
+  # at the robot exceeds its threshold, the robot stops and holds where it is (reference
+  # frozen at the measured posture, zero velocity). Checked once per control cycle.
+  reflex:
+    enabled: false
+    # libfranka examples_common.cpp setDefaultBehavior upper thresholds: 20 Nm, 20 N.
+    # range: 5-100 Nm, 5-100 N (setCollisionBehavior accepts any; 20 is the examples')
+    joint_torque_threshold_Nm: [20, 20, 20, 20, 20, 20, 20]
+    force_threshold_N: 20
 
 # Straight Cartesian approach along the direction of motion.
 approach:

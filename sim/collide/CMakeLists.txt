@@ -6,6 +6,7 @@ add_library(mrms_collide STATIC
   pendulum_rig.cc
   approach_trajectory.cc
   joint_impedance.cc
+  elastic_joints.cc
   force_sensor.cc
   replay.cc
   table1.cc

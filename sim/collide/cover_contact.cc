@@ -32,6 +32,35 @@ CoverContactState CoverContact::update(const mjModel* m, mjData* d) const {
     d->xfrc_applied[6 * g_.impactor_body + i] = 0.0;
     d->xfrc_applied[6 * g_.plate_body + i] = 0.0;
   }
+  return accumulate(m, d);
+}
+
+CoverContactState CoverContactSet::update(const mjModel* m, mjData* d) {
+  for (const auto& p : parts_) {
+    for (int i = 0; i < 6; ++i) {
+      d->xfrc_applied[6 * p.geometry().impactor_body + i] = 0.0;
+      d->xfrc_applied[6 * p.geometry().plate_body + i] = 0.0;
+    }
+  }
+  states_.resize(parts_.size());
+  CoverContactState total;
+  for (size_t k = 0; k < parts_.size(); ++k) {
+    states_[k] = parts_[k].accumulate(m, d);
+    const CoverContactState& s = states_[k];
+    if (k == 0 || s.delta_m > total.delta_m) {
+      const double f = total.force_N;
+      const bool out = total.outside_cover;
+      total = s;
+      total.force_N = f;
+      total.outside_cover = out;
+    }
+    total.force_N += s.force_N;
+    total.outside_cover = total.outside_cover || s.outside_cover;
+  }
+  return total;
+}
+
+CoverContactState CoverContact::accumulate(const mjModel* m, mjData* d) const {
   CoverContactState s;
   const Eigen::Matrix3d R_P = body_rot(d, g_.plate_body);
   const Eigen::Vector3d n_W = R_P * g_.normal_out_P;

@@ -12,6 +12,8 @@
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
+#include <vector>
+
 #include "sim/collide/cover_law.h"
 
 namespace mrms::collide {
@@ -41,12 +43,32 @@ class CoverContact {
   // Computes the contact and adds its wrenches to d->xfrc_applied (clears those two rows
   // first). Needs d->xpos, xmat, xipos and cvel current (after mj_step1 / mj_forward).
   CoverContactState update(const mjModel* m, mjData* d) const;
+  // Same without clearing: adds to what is in xfrc_applied (several impactors on one body).
+  CoverContactState accumulate(const mjModel* m, mjData* d) const;
   const CoverLaw& law() const { return law_; }
   const CoverContactGeometry& geometry() const { return g_; }
 
  private:
   CoverLaw law_;
   CoverContactGeometry g_;
+};
+
+// Several impactor spheres (fingertips, hand body) of one robot body against one cover,
+// each with its own law (the law depends on the sphere radius). The wrenches add up.
+class CoverContactSet {
+ public:
+  CoverContactSet() = default;
+  void add(const CoverLaw& law, const CoverContactGeometry& g) { parts_.emplace_back(law, g); }
+  // Clears the rows of the bodies involved, then applies every part. The summary state has
+  // the total force, the deepest part's penetration, rate and foot point, and
+  // outside_cover if any part is off the cover; per-part states in parts_state().
+  CoverContactState update(const mjModel* m, mjData* d);
+  const std::vector<CoverContactState>& parts_state() const { return states_; }
+  const std::vector<CoverContact>& parts() const { return parts_; }
+
+ private:
+  std::vector<CoverContact> parts_;
+  std::vector<CoverContactState> states_;
 };
 
 // Velocity [m/s] in world of the point p_W fixed to body b (needs cvel current).

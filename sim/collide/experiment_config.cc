@@ -223,6 +223,24 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       c.strike.direction_W = u.normalized();
     }
     c.strike.impactor_radius_m = s.positive("impactor_radius_m");
+    if (s.has("primitives")) {
+      const YAML::Node l = s.take("primitives");
+      if (!l.IsSequence()) s.fail(s.key("primitives"), "expected a list of {name, centre_m, radius_m}");
+      std::set<std::string> names;
+      for (size_t i = 0; i < l.size(); ++i) {
+        Section p(l[i], s.key("primitives") + "[" + std::to_string(i) + "]", source);
+        ImpactorPrimitive prim;
+        prim.name = p.text("name");
+        if (!names.insert(prim.name).second) p.fail(p.key("name"), "duplicate primitive name '" + prim.name + "'");
+        const auto v = p.numbers("centre_m", 3);
+        prim.centre_L = Eigen::Vector3d(v[0], v[1], v[2]);
+        if (prim.centre_L.norm() > 0.5) p.fail(p.key("centre_m"), "expected a point within 0.5 m of the link frame");
+        prim.radius_m = p.positive("radius_m");
+        if (prim.radius_m > 0.1) p.fail(p.key("radius_m"), "expected a radius in (0, 0.1] m, got " + Section::fmt(prim.radius_m));
+        p.finish();
+        c.strike.primitives.push_back(prim);
+      }
+    }
     s.finish();
   }
   {
@@ -290,6 +308,44 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     c.controller.clamp_torque = s.boolean("clamp_torque");
     s.finish();
   }
+  if (top.has("robot_physics")) {
+    Section rp = top.sub("robot_physics");
+    // a per-joint list of n values, each in [lo, hi]
+    auto joint_list = [](Section& s, const std::string& k, double lo, double hi, const std::string& unit) {
+      const auto v = s.numbers(k, 7);
+      for (size_t i = 0; i < v.size(); ++i)
+        if (!(v[i] >= lo && v[i] <= hi))
+          s.fail(s.key(k) + "[" + std::to_string(i) + "]",
+                 "expected a value in [" + Section::fmt(lo) + ", " + Section::fmt(hi) + "] " + unit + ", got " + Section::fmt(v[i]));
+      return v;
+    };
+    {
+      Section s = rp.sub("joint_elasticity");
+      JointElasticityConfig& e = c.physics.elasticity;
+      e.enabled = s.boolean("enabled");
+      e.stiffness_Nm_per_rad = joint_list(s, "stiffness_Nm_per_rad", 1.0e2, 1.0e8, "Nm/rad");
+      e.damping_Nms_per_rad = joint_list(s, "damping_Nms_per_rad", 0.0, 1.0e4, "Nms/rad");
+      e.rotor_inertia_kgm2 = joint_list(s, "rotor_inertia_kgm2", 0.0, 10.0, "kg m^2");
+      s.finish();
+    }
+    {
+      Section s = rp.sub("control_loop");
+      ControlLoopConfig& l = c.physics.control_loop;
+      l.rate_hz = s.non_negative("rate_hz");
+      // rate vs timestep: checked with the simulation section below
+      l.torque_rate_limit_Nm_per_s = s.non_negative("torque_rate_limit_Nm_per_s");
+      s.finish();
+    }
+    {
+      Section s = rp.sub("reflex");
+      ReflexConfig& r = c.physics.reflex;
+      r.enabled = s.boolean("enabled");
+      r.joint_torque_threshold_Nm = joint_list(s, "joint_torque_threshold_Nm", 0.0, 1.0e3, "Nm");
+      r.force_threshold_N = s.non_negative("force_threshold_N");
+      s.finish();
+    }
+    rp.finish();
+  }
   {
     Section s = top.sub("approach");
     c.approach.acceleration_time_s = s.positive("acceleration_time_s");
@@ -302,6 +358,11 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     c.sim.timestep_s = s.positive("timestep_s");
     c.sim.state_log_interval_s = s.positive("state_log_interval_s");
     c.sim.ik_step_m = s.positive("ik_step_m");
+    const double rate = c.physics.control_loop.rate_hz;
+    if (rate > 0.0 && rate * c.sim.timestep_s > 1.0 + 1e-9)
+      s.fail("robot_physics.control_loop.rate_hz",
+             "expected a control period no shorter than simulation.timestep_s (rate <= " + Section::fmt(1.0 / c.sim.timestep_s) +
+                 " Hz), got " + Section::fmt(rate) + " Hz");
     s.finish();
   }
   {

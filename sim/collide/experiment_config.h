@@ -24,6 +24,14 @@ struct PaperRow {
   double sd_N{0.0};           // their standard deviation
 };
 
+// A sphere of the hand (fingertip, hand body) that can strike the cover, fixed in the
+// striking point's link; each applies the cover law with its own radius.
+struct ImpactorPrimitive {
+  std::string name;                                    // for messages and logs
+  Eigen::Vector3d centre_L{Eigen::Vector3d::Zero()};   // sphere centre in the striking link's frame [m]
+  double radius_m{0.01};
+};
+
 struct StrikeConfig {
   std::string point{"tcp"};   // Robot::point spec of the striking point
   // "tool_z": the striking body's z axis at the contact posture (the flange z axis, +x0 at
@@ -31,6 +39,9 @@ struct StrikeConfig {
   std::string direction_mode{"tool_z"};
   Eigen::Vector3d direction_W{1.0, 0.0, 0.0};  // used when direction_mode == "vector"
   double impactor_radius_m{0.0125};             // rigid sphere whose front touches at the point
+  // Empty (default): the single impactor sphere above. Otherwise these spheres strike
+  // instead, the rig placed so that the front-most one touches the cover at contact.
+  std::vector<ImpactorPrimitive> primitives;
 };
 
 struct PendulumConfig {
@@ -74,6 +85,36 @@ struct ControllerConfig {
   bool clamp_torque{true};     // at the URDF effort limits
 };
 
+// Elastic joints (harmonic drive + torque sensor): per joint a motor-side rotor of
+// inertia J_m (reflected to the link side) behind a torsional spring K (damping D), the
+// controller acting on the rotor. Off (default): today's rigid joints.
+struct JointElasticityConfig {
+  bool enabled{false};
+  std::vector<double> stiffness_Nm_per_rad{1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4, 1.0e4};
+  std::vector<double> damping_Nms_per_rad{0, 0, 0, 0, 0, 0, 0};
+  std::vector<double> rotor_inertia_kgm2{0.606, 0.606, 0.462, 0.462, 0.206, 0.206, 0.206};
+};
+
+// The robot's control loop: sampled torques and their rate limit.
+struct ControlLoopConfig {
+  double rate_hz{0.0};                     // 0: evaluated every physics step; else zero-order hold
+  double torque_rate_limit_Nm_per_s{0.0};  // 0: none; else |dtau/dt| per joint
+};
+
+// Collision reflex: when the external joint torque of any joint or the external force at
+// the striking body exceeds its threshold, the robot stops and holds where it is.
+struct ReflexConfig {
+  bool enabled{false};
+  std::vector<double> joint_torque_threshold_Nm{20, 20, 20, 20, 20, 20, 20};
+  double force_threshold_N{20.0};
+};
+
+struct RobotPhysicsConfig {
+  JointElasticityConfig elasticity;
+  ControlLoopConfig control_loop;
+  ReflexConfig reflex;
+};
+
 struct ApproachConfig {
   double acceleration_time_s{0.20};  // quintic (minimum-jerk) speed ramp 0 -> v_r
   double cruise_time_s{0.10};        // constant speed before contact
@@ -107,6 +148,7 @@ struct ExperimentConfig {
   CoverConfig cover;
   SensorConfig sensor;
   ControllerConfig controller;
+  RobotPhysicsConfig physics;  // optional section robot_physics; defaults: today's rigid robot
   ApproachConfig approach;
   SimConfig sim;
   PerturbConfig perturb;

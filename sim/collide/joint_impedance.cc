@@ -4,28 +4,51 @@
 
 namespace mrms::collide {
 
-bool JointImpedance::apply(const mjModel* m, mjData* d, const JointReference& ref) {
+bool JointImpedance::compute(const mjModel* m, const mjData* d, const JointReference& ref, Eigen::VectorXd* tau_Nm) {
   const int n = static_cast<int>(p_.K_Nm_per_rad.size());
   if (static_cast<int>(vec_.size()) != m->nv) {
     vec_.assign(m->nv, 0.0);
     res_.assign(m->nv, 0.0);
   }
   if (p_.feedforward) {
-    // M qdd_d on the robot block (the robot and the pendulum are separate trees: M is block diagonal)
+    // M qdd_d on the robot block (the robot, the pendulum and the rotors are separate
+    // trees: M is block diagonal, the rotor rows stay zero)
     std::fill(vec_.begin(), vec_.end(), 0.0);
     for (int i = 0; i < n; ++i) vec_[i] = ref.qdd[i];
     mj_mulM(m, d, res_.data(), vec_.data());
   }
+  tau_Nm->resize(n);
   bool clamped = false;
+  const bool el = elastic();
   for (int i = 0; i < n; ++i) {
-    double tau = p_.K_Nm_per_rad[i] * (ref.q[i] - d->qpos[i]) + p_.D_Nms_per_rad[i] * (ref.qd[i] - d->qvel[i]);
-    if (p_.feedforward) tau += res_[i] + d->qfrc_bias[i];
+    double tau;
+    if (!el) {
+      tau = p_.K_Nm_per_rad[i] * (ref.q[i] - d->qpos[i]) + p_.D_Nms_per_rad[i] * (ref.qd[i] - d->qvel[i]);
+      if (p_.feedforward) tau += res_[i] + d->qfrc_bias[i];
+    } else {
+      const double ff_link = p_.feedforward ? res_[i] + d->qfrc_bias[i] : 0.0;
+      const double theta_d = ref.q[i] + ff_link / p_.joint_stiffness_Nm_per_rad[i];
+      tau = p_.K_Nm_per_rad[i] * (theta_d - d->qpos[p_.rotor_qpos[i]]) +
+            p_.D_Nms_per_rad[i] * (ref.qd[i] - d->qvel[p_.rotor_dof[i]]) + ff_link;
+      if (p_.feedforward) tau += p_.rotor_inertia_kgm2[i] * ref.qdd[i];
+    }
     if (p_.tau_max_Nm.size() == n && p_.tau_max_Nm[i] > 0.0 && std::abs(tau) > p_.tau_max_Nm[i]) {
       tau = std::clamp(tau, -p_.tau_max_Nm[i], p_.tau_max_Nm[i]);
       clamped = true;
     }
-    d->qfrc_applied[i] = tau;
+    (*tau_Nm)[i] = tau;
   }
+  return clamped;
+}
+
+void JointImpedance::write(mjData* d, const Eigen::VectorXd& tau_Nm) const {
+  const int n = static_cast<int>(tau_Nm.size());
+  for (int i = 0; i < n; ++i) d->qfrc_applied[elastic() ? p_.rotor_dof[i] : i] = tau_Nm[i];
+}
+
+bool JointImpedance::apply(const mjModel* m, mjData* d, const JointReference& ref) {
+  const bool clamped = compute(m, d, ref, &tau_);
+  write(d, tau_);
   return clamped;
 }
 

@@ -51,11 +51,33 @@ Mass box(double m, const Eigen::Vector3d& half, const Eigen::Vector3d& c) {
   return b;
 }
 
+// Rotor bodies of the elastic joints: invisible hinges anchored in the world below the floor
+// (where they sit does not matter: no geoms, centre of mass on the axis), inertia J_m as
+// the joint's armature (the body's own inertia is negligible: 1e-9 kg m^2).
+std::string rotor_xml(const ExperimentConfig& cfg, int n) {
+  if (!cfg.physics.elasticity.enabled) return "";
+  std::string x;
+  for (int i = 0; i < n; ++i) {
+    x += "    <body name=\"rotor_" + std::to_string(i + 1) + "\" pos=\"" + num(0.1 * i) + " 0 -1\">\n" +
+         "      <inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-9 1e-9 1e-9\"/>\n" +
+         "      <joint name=\"rotor_" + std::to_string(i + 1) + "\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" armature=\"" +
+         num(cfg.physics.elasticity.rotor_inertia_kgm2[i]) + "\" damping=\"0\"/>\n    </body>\n";
+  }
+  return x;
+}
+
 constexpr const char* kPendulumColour = "0.85 0.45 0.10 1";  // orange: clearly not the robot
 constexpr const char* kCoverColour = "0.10 0.35 0.80 1";     // blue rubber cover
 constexpr const char* kSensorColour = "0.25 0.25 0.25 1";
 constexpr const char* kImpactorColour = "0.85 0.10 0.10 1";
 
+}  // namespace
+
+namespace {
+// a point given in the striking link's frame, in the world at the contact posture
+Eigen::Vector3d kin_point_W(const StrikeFrame& sf, const Eigen::Vector3d& p_L) {
+  return sf.p_W + sf.R_WL * (p_L - sf.poi.p_L);
+}
 }  // namespace
 
 StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact) {
@@ -115,8 +137,18 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
 
   Rig rig;
   rig.p_contact_W = sf.p_W;
+  // with several striking spheres, the cover's surface centre sits where the front-most
+  // one touches at the contact posture (its front point along u, laterally at the point)
+  if (!cfg.strike.primitives.empty()) {
+    double front_m = -1e9;
+    for (const auto& p : cfg.strike.primitives) {
+      const Eigen::Vector3d c_W = kin_point_W(sf, p.centre_L);
+      front_m = std::max(front_m, (c_W - sf.p_W).dot(u) + p.radius_m);
+    }
+    rig.p_contact_W = sf.p_W + front_m * u;
+  }
   rig.u_W = u;
-  rig.pivot_W = sf.p_W + R_WP * pivot_c;
+  rig.pivot_W = rig.p_contact_W + R_WP * pivot_c;
   rig.poi = sf.poi;
   rig.pendulum_total_mass_kg = m_below + pc.arm_mass_kg;
 
@@ -130,9 +162,18 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   const auto at = robot_xml.find(tag);
   MRMS_CHECK(at != std::string::npos, "striking body not found in the robot MJCF");
   const auto close = robot_xml.find('>', at);
-  robot_xml.insert(close + 1, "\n<geom name=\"impactor\" type=\"sphere\" size=\"" + num(cfg.strike.impactor_radius_m) +
-                                  "\" pos=\"" + vec(centre_B) + "\" contype=\"0\" conaffinity=\"0\" group=\"0\" rgba=\"" +
-                                  kImpactorColour + "\"/>");
+  if (cfg.strike.primitives.empty()) {
+    robot_xml.insert(close + 1, "\n<geom name=\"impactor\" type=\"sphere\" size=\"" + num(cfg.strike.impactor_radius_m) +
+                                    "\" pos=\"" + vec(centre_B) + "\" contype=\"0\" conaffinity=\"0\" group=\"0\" rgba=\"" +
+                                    kImpactorColour + "\"/>");
+  } else {
+    std::string geoms;
+    for (const auto& p : cfg.strike.primitives) {
+      geoms += "\n<geom name=\"impactor_" + p.name + "\" type=\"sphere\" size=\"" + num(p.radius_m) + "\" pos=\"" +
+               vec(p.centre_L) + "\" contype=\"0\" conaffinity=\"0\" group=\"0\" rgba=\"" + kImpactorColour + "\"/>";
+    }
+    robot_xml.insert(close + 1, geoms);
+  }
 
   const double L = pc.length_m;
   const Mass rod = box(pc.arm_mass_kg, {0.006, 0.006, 0.5 * L}, {0, 0, -0.5 * L});
@@ -184,6 +225,7 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
     << "\" pos=\"0 0 " << num(-tc - 0.5 * tp) << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.75 0.75 0.78 1\"/>\n"
     << "            <site name=\"ft_site\" pos=\"" << vec(back_L) << "\" size=\"0.005\"/>\n"
     << "          </body>\n        </body>\n      </body>\n    </body>\n"
+    << rotor_xml(cfg, robot.dof())
     << "  </worldbody>\n"
     << "  <sensor>\n    <force name=\"ft_force\" site=\"ft_site\"/>\n    <torque name=\"ft_torque\" site=\"ft_site\"/>\n"
     << "  </sensor>\n</mujoco>\n";
@@ -192,7 +234,15 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   const mjModel* m = rig.model.get();
   rig.robot_dof = robot.dof();
   const int hinge = mj_name2id(m, mjOBJ_JOINT, "pendulum_hinge");
-  MRMS_CHECK(hinge >= 0 && m->nv == rig.robot_dof + 1, "rig must have the robot's dofs and one pendulum hinge");
+  const int n_rotors = cfg.physics.elasticity.enabled ? rig.robot_dof : 0;
+  MRMS_CHECK(hinge >= 0 && m->nv == rig.robot_dof + 1 + n_rotors,
+             "rig must have the robot's dofs, one pendulum hinge and the rotors of elastic joints");
+  for (int i = 0; i < n_rotors; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, ("rotor_" + std::to_string(i + 1)).c_str());
+    MRMS_CHECK(j >= 0, "rotor joint missing");
+    rig.rotor_dof.push_back(m->jnt_dofadr[j]);
+    rig.rotor_qpos.push_back(m->jnt_qposadr[j]);
+  }
   rig.pendulum_dof = m->jnt_dofadr[hinge];
   rig.pendulum_qpos = m->jnt_qposadr[hinge];
   rig.ft_force_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
@@ -207,6 +257,17 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   rig.contact.surface_point_P = Eigen::Vector3d::Zero();
   rig.contact.normal_out_P = Eigen::Vector3d::UnitZ();
   rig.contact.half_side_m = half;
+  if (cfg.strike.primitives.empty()) {
+    rig.contacts.push_back(rig.contact);
+  } else {
+    for (const auto& p : cfg.strike.primitives) {
+      CoverContactGeometry g = rig.contact;
+      g.sphere_centre_B = p.centre_L;
+      g.sphere_radius_m = p.radius_m;
+      rig.contacts.push_back(g);
+    }
+    rig.contact = rig.contacts.front();
+  }
 
   // the pendulum's effective mass at the contact point along u, from its own model
   MjDataPtr d = make_data(m);

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "sim/collide/cover_contact.h"
 #include "sim/collide/experiment_config.h"
@@ -30,7 +31,13 @@ struct Rig {
   int pendulum_dof{-1};          // the hinge's dof (qvel) index
   int pendulum_qpos{-1};
   int ft_force_adr{-1}, ft_torque_adr{-1};  // sensordata addresses (site frame = plate frame)
-  CoverContactGeometry contact;  // impactor sphere and cover plane
+  CoverContactGeometry contact;  // impactor sphere and cover plane (the first of contacts)
+  // every striking sphere (one: the impactor; or strike.primitives) with its radius
+  std::vector<CoverContactGeometry> contacts;
+  // elastic joints (robot_physics.joint_elasticity): the rotor of joint i is a hinge of its
+  // own (anchored in the world, so that its inertia J_m enters only its joint: the reduced
+  // model of Spong 1987) at dof rotor_dof[i]; empty for rigid joints
+  std::vector<int> rotor_dof, rotor_qpos;
   PointOfInterest poi;           // the striking point, in the robot's metrics model
   int strike_body{-1};           // scene body of the striking link (poi.link)
   Eigen::Vector3d strike_point_B{Eigen::Vector3d::Zero()};  // the striking point in that body [m]

@@ -1,11 +1,13 @@
 #include "sim/collide/replay.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "sim/collide/approach_trajectory.h"
 #include "sim/collide/cover_contact.h"
+#include "sim/collide/elastic_joints.h"
 #include "sim/collide/force_sensor.h"
 #include "sim/collide/joint_impedance.h"
 #include "src/common/errors.h"
@@ -80,7 +82,48 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     if (cfg.controller.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[i].effort_limit;
   }
   jp.feedforward = cfg.controller.feedforward;
+  const RobotPhysicsConfig& ph = cfg.physics;
+  const bool elastic = ph.elasticity.enabled;
+  const double dt = m->opt.timestep;
+  if (elastic) {
+    const JointElasticityConfig& e = ph.elasticity;
+    if (static_cast<int>(e.stiffness_Nm_per_rad.size()) != n || static_cast<int>(e.rotor_inertia_kgm2.size()) != n ||
+        static_cast<int>(e.damping_Nms_per_rad.size()) != n)
+      throw InputError("robot_physics.joint_elasticity: expected " + std::to_string(n) + " values per list (one per joint)");
+    jp.rotor_dof = rig.rotor_dof;
+    jp.rotor_qpos = rig.rotor_qpos;
+    jp.joint_stiffness_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(e.stiffness_Nm_per_rad.data(), n);
+    jp.rotor_inertia_kgm2 = Eigen::Map<const Eigen::VectorXd>(e.rotor_inertia_kgm2.data(), n);
+    // the joint mode's frequency sqrt(K (1/J_m + (M^-1)_ii)) must be resolved by the
+    // explicit spring: symplectic Euler is stable below omega dt = 2, and errs in the
+    // frequency by (omega dt)^2 / 24, 1 % at 0.5
+    const Eigen::MatrixXd M_inv = M.inverse();
+    for (int i = 0; i < n; ++i) {
+      if (!(e.rotor_inertia_kgm2[i] > 0.0))
+        throw InputError("robot_physics.joint_elasticity.rotor_inertia_kgm2[" + std::to_string(i) +
+                         "]: expected a value > 0 with elastic joints (a massless rotor behind a spring has no finite "
+                         "frequency: disable joint_elasticity for the rigid limit)");
+      const double omega = std::sqrt(e.stiffness_Nm_per_rad[i] * (1.0 / e.rotor_inertia_kgm2[i] + M_inv(i, i)));
+      if (omega * dt > 0.5)
+        throw InputError("robot_physics.joint_elasticity.stiffness_Nm_per_rad[" + std::to_string(i) + "]: the joint mode (" +
+                         fmt(omega) + " rad/s) needs simulation.timestep_s <= " + fmt(0.5 / omega) + " s, got " + fmt(dt));
+      // collocated motor-side damping on the inertia the rotor drives: the link's and its own
+      // (the rigid law's D on a robot with armature J_m)
+      jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * (M(i, i) + e.rotor_inertia_kgm2[i]));
+    }
+  }
   JointImpedance controller(jp);
+  ElasticJoints springs;
+  if (elastic) {
+    for (int i = 0; i < n; ++i) {
+      springs.link_dof.push_back(i);
+      springs.link_qpos.push_back(i);
+    }
+    springs.rotor_dof = rig.rotor_dof;
+    springs.rotor_qpos = rig.rotor_qpos;
+    springs.stiffness_Nm_per_rad = jp.joint_stiffness_Nm_per_rad;
+    springs.damping_Nms_per_rad = Eigen::Map<const Eigen::VectorXd>(ph.elasticity.damping_Nms_per_rad.data(), n);
+  }
 
   ApproachParams ap;
   ap.v_mps = v_r;
@@ -92,8 +135,16 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   r.t_contact_planned_s = traj.contact_time_s();
   r.path_error_m = traj.max_path_error_m();
 
-  const CoverContact contact(law, rig.contact);
-  const double dt = m->opt.timestep;
+  CoverContactSet contact;
+  for (const auto& g : rig.contacts) {
+    if (cfg.strike.primitives.empty()) {
+      contact.add(law, g);
+    } else {
+      CoverLawParams lp = cover_law_params(cfg);
+      lp.impactor_radius_m = g.sphere_radius_m;  // each sphere's own Hertz radius
+      contact.add(CoverLaw(lp), g);
+    }
+  }
   SampledSensor sensor300(cfg.sensor.rate_hz, cfg.sensor.filter_cutoff_hz, cfg.sensor.phase_s, dt);
 
   // initial state: at rest on the reference, pendulum hanging at rest
@@ -102,6 +153,19 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   mj_resetData(m, d);
   for (int i = 0; i < n; ++i) d->qpos[i] = ref.q[i];
   mj_forward(m, d);
+  if (elastic) {
+    // rotors at the static deflection that holds the arm against gravity: theta = q + g / K
+    for (int i = 0; i < n; ++i) d->qpos[rig.rotor_qpos[i]] = ref.q[i] + d->qfrc_bias[i] / jp.joint_stiffness_Nm_per_rad[i];
+    mj_forward(m, d);
+  }
+  // control loop: evaluated every step (rate 0) or at rate_hz with the torque held (ZOH)
+  const double control_period = ph.control_loop.rate_hz > 0.0 ? 1.0 / ph.control_loop.rate_hz : 0.0;
+  const double rate_limit = ph.control_loop.torque_rate_limit_Nm_per_s;
+  double t_next_control = 0.0, t_last_control = 0.0;
+  Eigen::VectorXd tau_cmd = Eigen::VectorXd::Zero(n), tau_new(n);
+  bool have_tau = false, clamped_held = false, holding = false;
+  JointReference hold;  // the reflex's reference: stop and hold where the robot is
+  std::vector<mjtNum> jacp(3 * m->nv);
 
   const int steps = static_cast<int>(std::ceil(traj.end_time_s() / dt));
   if (options.log_series) r.series.reserve(steps);
@@ -119,8 +183,64 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     mj_step1(m, d);
     in_mujoco += Clock::now() - c0;
     traj.reference(t, &ref);
-    if (controller.apply(m, d, ref)) ++r.torque_clamped_steps;
+    const JointReference& cmd_ref = holding ? hold : ref;
+    const bool control_update = control_period == 0.0 || t >= t_next_control - 0.5 * dt;
+    if (control_update) {
+      clamped_held = controller.compute(m, d, cmd_ref, &tau_new);
+      if (have_tau) {
+        const double dt_c = t - t_last_control;
+        if (rate_limit > 0.0) {
+          // libfranka limitRate: each joint's change bounded by the rate times the period
+          const double max_step = rate_limit * dt_c;
+          for (int i = 0; i < n; ++i) tau_new[i] = tau_cmd[i] + std::clamp(tau_new[i] - tau_cmd[i], -max_step, max_step);
+        }
+        for (int i = 0; i < n; ++i)
+          r.max_torque_rate_Nm_per_s = std::max(r.max_torque_rate_Nm_per_s, std::abs(tau_new[i] - tau_cmd[i]) / dt_c);
+      }
+      tau_cmd = tau_new;
+      have_tau = true;
+      t_last_control = t;
+      if (control_period > 0.0) t_next_control += control_period;
+      ++r.control_updates;
+    }
+    controller.write(d, tau_cmd);
+    if (clamped_held) ++r.torque_clamped_steps;
+    if (options.log_torques) {
+      r.torque_t_s.push_back(t);
+      r.torques.push_back(tau_cmd);
+    }
+    if (elastic) r.max_joint_deflection_rad = std::max(r.max_joint_deflection_rad, springs.apply(d));
     const CoverContactState cs = contact.update(m, d);
+    if (ph.reflex.enabled && !r.reflex_triggered && control_update) {
+      // external force on the robot (every striking sphere) and its joint torques J^T f,
+      // exact here, where the robot estimates them from its model and torque sensors
+      Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+      Eigen::VectorXd tau_ext = Eigen::VectorXd::Zero(n);
+      for (size_t k = 0; k < contact.parts().size(); ++k) {
+        const CoverContactState& ps = contact.parts_state()[k];
+        if (!(ps.force_N > 0.0)) continue;
+        const Eigen::Vector3d f = ps.force_N * ps.normal_out_W;  // pushes the impactor out of the cover
+        mj_jac(m, d, jacp.data(), nullptr, ps.point_W.data(), contact.parts()[k].geometry().impactor_body);
+        for (int i = 0; i < n; ++i) tau_ext[i] += jacp[i] * f[0] + jacp[m->nv + i] * f[1] + jacp[2 * m->nv + i] * f[2];
+        f_W += f;
+      }
+      int fired = -2;
+      if (f_W.norm() > ph.reflex.force_threshold_N) fired = -1;
+      for (int i = 0; i < n && fired == -2; ++i)
+        if (std::abs(tau_ext[i]) > ph.reflex.joint_torque_threshold_Nm[i]) fired = i;
+      if (fired > -2) {
+        r.reflex_triggered = true;
+        r.t_reflex_s = t;
+        r.reflex_force_N = cs.force_N;
+        r.reflex_joint = fired;
+        holding = true;
+        hold = ref;
+        for (int i = 0; i < n; ++i) hold.q[i] = d->qpos[i];
+        hold.qd.setZero();
+        hold.qdd.setZero();
+        hold.v_mps = hold.a_mps2 = 0.0;
+      }
+    }
     if (cs.outside_cover) r.left_cover = true;
     double v_point = 0.0, v_plate = 0.0;
     {
@@ -163,10 +283,10 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     }
     if (r.contact) r.peak_sensor_N = std::max(r.peak_sensor_N, f_sensor);
     r.max_penetration_m = std::max(r.max_penetration_m, cs.delta_m);
-    r.max_layer_chi = std::max(r.max_layer_chi, law.layer_chi(cs.delta_m));
+    r.max_layer_chi = std::max(r.max_layer_chi, contact.parts().front().law().layer_chi(cs.delta_m));
     if (options.log_series) {
       r.series.push_back({t, cs.delta_m, cs.delta_dot_mps, cs.force_N, f_sensor, sensor300.filtered(), v_point, v_plate,
-                          ref.v_mps});
+                          cmd_ref.v_mps});
     }
     if (options.log_states && (k % log_every == 0 || cs.delta_m > -1e-3)) {
       r.states.push_back({t, std::vector<double>(d->qpos, d->qpos + m->nq), std::vector<double>(d->qvel, d->qvel + m->nv)});

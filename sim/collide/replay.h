@@ -20,6 +20,7 @@ namespace mrms::collide {
 struct ReplayOptions {
   bool log_series{true};  // full-rate time series
   bool log_states{true};  // qpos/qvel snapshots for rendering
+  bool log_torques{false};  // commanded joint torques every step (torques, torque_t_s)
 };
 
 // One full-rate row of the time series (SI units).
@@ -67,6 +68,16 @@ struct ReplayResult {
   int contact_episodes{0};
   double max_penetration_m{0.0}, max_layer_chi{0.0};
   double pendulum_speed_after_mps{0.0};  // plate contact point along u at the end
+  // robot's reaction (robot_physics): the collision reflex and the commanded torques
+  bool reflex_triggered{false};
+  double t_reflex_s{0.0};
+  double reflex_force_N{0.0};          // cover force on the robot when the reflex fired
+  int reflex_joint{-1};                // joint whose external torque fired it; -1: the force
+  double max_torque_rate_Nm_per_s{0.0};  // max over joints and steps of |dtau/dt| commanded
+  int control_updates{0};              // controller evaluations (every step, or at rate_hz)
+  double max_joint_deflection_rad{0.0};  // elastic joints: max |theta - q|
+  std::vector<double> torque_t_s;      // log_torques: time of each row
+  std::vector<Eigen::VectorXd> torques;  // log_torques: commanded torque per joint [Nm]
   // diagnostics
   int steps{0};
   int torque_clamped_steps{0};
