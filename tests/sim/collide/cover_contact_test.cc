@@ -25,7 +25,10 @@ struct Impact {
   double p_before{0}, p_after{0};
 };
 
-Impact simulate(double m_a, double m_b, bool plate_free, double v, const CoverLaw& law, double dt) {
+// spheres_y: empty, the single CoverContact; else a CoverContactSet of spheres at these
+// lateral offsets (plate y) on the striker
+Impact simulate(double m_a, double m_b, bool plate_free, double v, const CoverLaw& law, double dt,
+                const std::vector<double>& spheres_y = {}) {
   const std::string plate_joint = plate_free ? "<joint name=\"pb\" type=\"slide\" axis=\"0 0 -1\"/>" : "";
   const std::string xml =
       "<mujoco><compiler angle=\"radian\" inertiafromgeom=\"false\"/>"
@@ -43,7 +46,13 @@ Impact simulate(double m_a, double m_b, bool plate_free, double v, const CoverLa
   g.impactor_body = mj_name2id(m.get(), mjOBJ_BODY, "striker");
   g.plate_body = mj_name2id(m.get(), mjOBJ_BODY, "plate");
   g.sphere_radius_m = kRadius;
-  const CoverContact contact(law, g);
+  const CoverContact single(law, g);
+  CoverContactSet set;
+  for (double y : spheres_y) {
+    CoverContactGeometry gy = g;
+    gy.sphere_centre_B = Eigen::Vector3d(0, y, 0);
+    set.add(law, gy);
+  }
   d->qvel[0] = v;
   Impact out;
   // the plate's slide axis is its local -z = world +x
@@ -52,7 +61,7 @@ Impact simulate(double m_a, double m_b, bool plate_free, double v, const CoverLa
   bool touched = false;
   for (int k = 0; k < static_cast<int>(0.2 / dt); ++k) {
     mj_step1(m.get(), d.get());
-    const CoverContactState s = contact.update(m.get(), d.get());
+    const CoverContactState s = spheres_y.empty() ? single.update(m.get(), d.get()) : set.update(m.get(), d.get());
     mj_step2(m.get(), d.get());
     if (s.force_N > 0) touched = true;
     if (touched && s.delta_m <= 0 && s.force_N == 0 && d->qvel[0] < (plate_free ? d->qvel[1] : 0.0)) break;
@@ -99,9 +108,12 @@ TEST(collide_CoverContact, MomentumIsConservedThroughDampedNonlinearCover) {
 
 // The same cover struck by 0.5 kg and 5 kg at the same speed: the force at equal
 // penetration must coincide (a solref-only cover would scale it with the mass, x10).
-void expect_same_curve(const CoverLaw& law, bool normalise_damping) {
-  const Impact light = simulate(0.5, 1.0, false, 0.3, law, 1e-5);
-  const Impact heavy = simulate(5.0, 1.0, false, 0.3, law, 1e-5);
+// With spheres_y, several spheres strike at once; force_scale multiplies the heavy curve
+// (1: the same law; 1/N: N spheres against one).
+void expect_same_curve(const CoverLaw& law, bool normalise_damping, const std::vector<double>& light_y = {},
+                       const std::vector<double>& heavy_y = {}, double heavy_scale = 1.0) {
+  const Impact light = simulate(0.5, 1.0, false, 0.3, law, 1e-5, light_y);
+  const Impact heavy = simulate(5.0, 1.0, false, 0.3, law, 1e-5, heavy_y);
   ASSERT_GT(light.delta.size(), 20u);
   const double alpha = law.params().damping_s_per_m;
   // rate of penetration from the logged penetration itself (central differences)
@@ -117,7 +129,7 @@ void expect_same_curve(const CoverLaw& law, bool normalise_damping) {
     for (size_t j = 1; j + 1 < heavy.delta.size(); ++j) {
       if (heavy.delta[j - 1] <= light.delta[k] && heavy.delta[j] > light.delta[k]) {
         const double w = (light.delta[k] - heavy.delta[j - 1]) / (heavy.delta[j] - heavy.delta[j - 1]);
-        const double f_heavy = (1 - w) * elastic(heavy, j - 1) + w * elastic(heavy, j);
+        const double f_heavy = heavy_scale * ((1 - w) * elastic(heavy, j - 1) + w * elastic(heavy, j));
         // 1 %: interpolation over 3 um steps of a smooth curve and O(dt) differences
         EXPECT_NEAR(elastic(light, k), f_heavy, 0.01 * f_heavy) << "delta = " << light.delta[k];
         ++compared;
@@ -138,6 +150,34 @@ TEST(collide_CoverContact, ForcePenetrationCurveIndependentOfStrikingMassDamped)
   CoverLawParams p;
   p.damping_s_per_m = 0.5;
   expect_same_curve(CoverLaw(p), true);
+}
+
+TEST(collide_CoverContact, OneSphereSetIsTheSingleContact) {
+  CoverLawParams p;
+  p.damping_s_per_m = 0.5;
+  const CoverLaw law(p);
+  const Impact a = simulate(2.0, 1.5, true, 0.3, law, 1e-4);
+  const Impact b = simulate(2.0, 1.5, true, 0.3, law, 1e-4, {0.0});
+  ASSERT_FALSE(a.force_law.empty());
+  EXPECT_EQ(a.force_law, b.force_law);  // the same arithmetic: bit for bit
+  EXPECT_EQ(a.delta, b.delta);
+}
+
+TEST(collide_CoverContact, ForcePenetrationCurveOfTwoSpheresIndependentOfStrikingMass) {
+  // two fingertip-like spheres 40 mm apart strike together: light and heavy strikers feel
+  // the same force at equal penetration (the cover law, not the striking mass, sets it)
+  CoverLawParams p;
+  p.damping_s_per_m = 0.0;
+  const CoverLaw law(p);
+  expect_same_curve(law, false, {-0.02, 0.02}, {-0.02, 0.02});
+  // and twice the single sphere's force: the light pair against the heavy single sphere
+  expect_same_curve(law, false, {-0.02, 0.02}, {}, 2.0);
+}
+
+TEST(collide_CoverContact, ForcePenetrationCurveOfTwoDampedSpheresIndependentOfStrikingMass) {
+  CoverLawParams p;
+  p.damping_s_per_m = 0.5;
+  expect_same_curve(CoverLaw(p), true, {-0.02, 0.02}, {-0.02, 0.02});
 }
 
 }  // namespace

@@ -72,5 +72,58 @@ TEST(collide_ExperimentConfig, BadValuesAreNamed) {
   EXPECT_NE(error_of("postures: [1, 2").find("not valid YAML"), std::string::npos);
 }
 
+TEST(collide_ExperimentConfig, RobotPhysicsShipsOffAndIsOptional) {
+  const ExperimentConfig c = parse_experiment(shipped_text(), "test.yaml");
+  // the shipped defaults keep the rigid, per-step-controlled replay
+  EXPECT_FALSE(c.physics.elasticity.enabled);
+  EXPECT_EQ(c.physics.control_loop.rate_hz, 0.0);
+  EXPECT_EQ(c.physics.control_loop.torque_rate_limit_Nm_per_s, 0.0);
+  EXPECT_FALSE(c.physics.reflex.enabled);
+  EXPECT_TRUE(c.strike.primitives.empty());
+  EXPECT_DOUBLE_EQ(c.physics.elasticity.rotor_inertia_kgm2[0], 0.606);
+  EXPECT_DOUBLE_EQ(c.physics.reflex.force_threshold_N, 20.0);
+  // a file without the section reads as all off
+  const std::string t = shipped_text();
+  const auto a = t.find("robot_physics:"), b = t.find("# Straight Cartesian approach");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const ExperimentConfig d = parse_experiment(t.substr(0, a) + t.substr(b), "test.yaml");
+  EXPECT_FALSE(d.physics.elasticity.enabled || d.physics.reflex.enabled);
+}
+
+TEST(collide_ExperimentConfig, RobotPhysicsValuesAreCheckedAndNamed) {
+  const std::string k = std::regex_replace(shipped_text(), std::regex("stiffness_Nm_per_rad: \\[1.0e4, 1.0e4, 1.0e4"),
+                                           "stiffness_Nm_per_rad: [1.0e4, 1.0e4, -5");
+  EXPECT_NE(error_of(k).find("robot_physics.joint_elasticity.stiffness_Nm_per_rad[2]: expected a value in"), std::string::npos)
+      << error_of(k);
+  const std::string r = std::regex_replace(shipped_text(), std::regex("rate_hz: 0\n"), "rate_hz: 20000\n");
+  EXPECT_NE(error_of(r).find("robot_physics.control_loop.rate_hz: expected a control period no shorter"), std::string::npos)
+      << error_of(r);
+  const std::string u = std::regex_replace(shipped_text(), std::regex("    force_threshold_N: 20"),
+                                           "    force_threshold_N: 20\n    retract: true");
+  EXPECT_NE(error_of(u).find("robot_physics.reflex.retract: unknown key"), std::string::npos) << error_of(u);
+  const std::string l = std::regex_replace(shipped_text(), std::regex("rotor_inertia_kgm2: \\[0.606, 0.606,"),
+                                           "rotor_inertia_kgm2: [0.606,");
+  EXPECT_NE(error_of(l).find("robot_physics.joint_elasticity.rotor_inertia_kgm2: expected 7 numbers"), std::string::npos)
+      << error_of(l);
+}
+
+TEST(collide_ExperimentConfig, StrikingSpheresAreReadAndChecked) {
+  const std::string two = "primitives:\n    - {name: a, centre_m: [0, 0.01, 0.095], radius_m: 0.008}\n"
+                          "    - {name: b, centre_m: [0, -0.01, 0.095], radius_m: 0.008}\n";
+  const ExperimentConfig c =
+      parse_experiment(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), two), "test.yaml");
+  ASSERT_EQ(c.strike.primitives.size(), 2u);
+  EXPECT_EQ(c.strike.primitives[1].name, "b");
+  EXPECT_DOUBLE_EQ(c.strike.primitives[1].centre_L.y(), -0.01);
+  EXPECT_DOUBLE_EQ(c.strike.primitives[0].radius_m, 0.008);
+  const std::string dup = std::regex_replace(two, std::regex("name: b"), "name: a");
+  const std::string e = error_of(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), dup));
+  EXPECT_NE(e.find("strike.primitives[1].name: duplicate"), std::string::npos) << e;
+  const std::string big = std::regex_replace(two, std::regex("radius_m: 0.008\\}\n    - \\{name: b"), "radius_m: 0.5}\n    - {name: b");
+  const std::string e2 = error_of(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), big));
+  EXPECT_NE(e2.find("strike.primitives[0].radius_m: expected a radius in (0, 0.1]"), std::string::npos) << e2;
+}
+
 }  // namespace
 }  // namespace mrms::collide
