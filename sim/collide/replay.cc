@@ -161,6 +161,7 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   // control loop: evaluated every step (rate 0) or at rate_hz with the torque held (ZOH)
   const double control_period = ph.control_loop.rate_hz > 0.0 ? 1.0 / ph.control_loop.rate_hz : 0.0;
   const double rate_limit = ph.control_loop.torque_rate_limit_Nm_per_s;
+  r.robot_physics_on = elastic || control_period > 0.0 || rate_limit > 0.0 || ph.reflex.enabled;
   double t_next_control = 0.0, t_last_control = 0.0;
   Eigen::VectorXd tau_cmd = Eigen::VectorXd::Zero(n), tau_new(n);
   bool have_tau = false, clamped_held = false, holding = false;

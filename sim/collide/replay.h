@@ -69,6 +69,7 @@ struct ReplayResult {
   double max_penetration_m{0.0}, max_layer_chi{0.0};
   double pendulum_speed_after_mps{0.0};  // plate contact point along u at the end
   // robot's reaction (robot_physics): the collision reflex and the commanded torques
+  bool robot_physics_on{false};        // any robot_physics option enabled
   bool reflex_triggered{false};
   double t_reflex_s{0.0};
   double reflex_force_N{0.0};          // cover force on the robot when the reflex fired

@@ -363,6 +363,15 @@ std::string run_summary_json(const ReplayResult& r, const std::string& row_name)
   j["torque_clamped_steps"] = r.torque_clamped_steps;
   j["mujoco_contact_steps"] = r.mujoco_contact_steps;
   j["approach_path_error_m"] = r.path_error_m;
+  if (r.robot_physics_on) {  // only with an option of robot_physics on: the rigid default's files stay as they were
+    j["robot_physics"] = {{"control_updates", r.control_updates},
+                          {"max_torque_rate_Nm_per_s", r.max_torque_rate_Nm_per_s},
+                          {"max_joint_deflection_rad", r.max_joint_deflection_rad},
+                          {"reflex_triggered", r.reflex_triggered},
+                          {"t_reflex_s", r.t_reflex_s},
+                          {"reflex_force_N", r.reflex_force_N},
+                          {"reflex_joint", r.reflex_joint}};
+  }
   j["warnings"] = r.warnings;
   return j.dump(2) + "\n";
 }
