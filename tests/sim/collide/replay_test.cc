@@ -267,5 +267,28 @@ TEST(collide_Replay, OneStrikingSphereEqualToTheImpactorIsTodaysCase) {
   EXPECT_NEAR(b.pendulum_effective_mass_kg, a.pendulum_effective_mass_kg, 1e-9);
 }
 
+TEST(collide_Replay, FrontMostStrikingSphereTouchesAtTheContactPosture) {
+  // two finger pads beside the TCP, one 2 mm further forward: the rig is placed for that one
+  ExperimentConfig c = config();
+  ImpactorPrimitive a, b;
+  a.name = "left";
+  a.centre_L = Eigen::Vector3d(0.0057, 0.0057, 0.0954);
+  a.radius_m = 0.008;
+  b = a;
+  b.name = "right";
+  b.centre_L = Eigen::Vector3d(-0.0057, -0.0057, 0.0974);
+  c.strike.primitives = {a, b};
+  const ReplayResult r = run_replay(c, robot(), c.postures.at("q_min"), 0.3, quiet());
+  ASSERT_TRUE(r.contact);
+  // first contact within a step or two of the plan, at the contact posture and speed, as
+  // with the impactor (the same bands)
+  EXPECT_LE(std::abs(r.t_contact_s - r.t_contact_planned_s), 2.0 * c.sim.timestep_s + 1e-12);
+  EXPECT_TRUE(r.velocity_ok && r.posture_ok);
+  EXPECT_FALSE(r.left_cover);
+  // the cover's surface sits 0.0974 + 0.008 m along flange z from the flange: 0.0020 m ahead of the TCP
+  const ReplayResult today = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
+  EXPECT_NEAR((r.p_contact_W - today.p_contact_W).norm(), 0.0974 + 0.008 - 0.1034, 1e-9);
+}
+
 }  // namespace
 }  // namespace mrms::collide
