@@ -14,11 +14,16 @@ scenarios:
   II: {velocity_mps: 0.150}
 
 # Measured peak forces, mean +- sd of 3 repetitions (paper Table I, 300 Hz F/T sensor).
+# mrm_kg (optional key): the paper's own MRM of the posture, quoted from its Sec. V (the
+# collision experiment): "The MRM at the point of collision is 1.38 kg and 2.75 kg for q_min
+# and q_max, respectively" - the paper's model and point (not named there), not ours; shown
+# next to ours in every table and never used to compute or tune anything. The paper's text
+# reads the forces as "approximately 20 % in (I) and 30 % in (II)" lower at q_min.
 paper:
-  - {scenario: I, configuration: q_min, force_N: 121.84, sd_N: 1.72}
-  - {scenario: I, configuration: q_max, force_N: 149.05, sd_N: 6.49}
-  - {scenario: II, configuration: q_min, force_N: 38.99, sd_N: 0.18}
-  - {scenario: II, configuration: q_max, force_N: 56.17, sd_N: 1.28}
+  - {scenario: I, configuration: q_min, force_N: 121.84, sd_N: 1.72, mrm_kg: 1.38}
+  - {scenario: I, configuration: q_max, force_N: 149.05, sd_N: 6.49, mrm_kg: 2.75}
+  - {scenario: II, configuration: q_min, force_N: 38.99, sd_N: 0.18, mrm_kg: 1.38}
+  - {scenario: II, configuration: q_max, force_N: 56.17, sd_N: 1.28, mrm_kg: 2.75}
 
 # The robot model (models/panda/panda.urdf, Gaz et al. 2019 dynamics). The paper's robot
 # carries the Franka Hand; no rotor inertia (armature) as in Gaz et al. (Menagerie: 0.1).

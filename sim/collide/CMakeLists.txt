@@ -14,5 +14,11 @@ add_library(mrms_collide STATIC
 target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json)
 
+# the direction and point map (collide map): replays over many directions, sharded like the
+# cube sweep, whose shard ranges it reuses (mrms_workspace is defined after this folder)
+add_library(mrms_collide_map STATIC direction_map.cc)
+target_include_directories(mrms_collide_map PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrms_collide_map PUBLIC mrms_collide mrms_workspace Threads::Threads PRIVATE mrms_options)
+
 add_executable(collide collide_main.cc)
-target_link_libraries(collide PRIVATE mrms_collide mrms_report mrms_tool_common)
+target_link_libraries(collide PRIVATE mrms_collide mrms_collide_map mrms_report mrms_tool_common)

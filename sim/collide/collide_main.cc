@@ -7,6 +7,7 @@
 //   collide --print-mjcf --posture q_min  # the compiled rig's scene (for mujoco-testspeed)
 //   collide --scenario I --render         # plus clips and stills (ffmpeg, gnuplot)
 //   collide calibrate --fit I:q_min       # fit the free cover parameters on named rows
+//   collide map --threads 2               # force ratio over striking directions and points
 //
 // Every compare run also writes plots (when gnuplot is present) and report.md/.html
 // (sim/report/run_report.h).
@@ -27,6 +28,7 @@
 
 #include "sim/collide/calibrate.h"
 #include "sim/collide/table1.h"
+#include "sim/report/map_report.h"
 #include "sim/report/run_report.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
@@ -259,5 +261,21 @@ int main(int argc, char** argv) {
   cal->add_option("--out", a.out, "write calibration.json and fitted_cover.yaml to DIR");
   cal->add_option("--experiment", a.experiment, "experiment file (default: experiments/table1.yaml)");
   cal->add_flag("--force", a.force, "overwrite existing output files");
-  return mrms::tools::run_tool(app, argc, argv, [&] { return cal->parsed() ? run_calibrate(a) : run_compare(a, argc, argv); });
+  mrms::report::MapCommand mapc;
+  CLI::App* map = app.add_subcommand("map", "q_max/q_min force ratio over striking directions and points (report in --out)");
+  map->add_option("--experiment", mapc.experiment, "experiment file (default: experiments/table1.yaml)");
+  map->add_option("--map", mapc.map_config, "map file (default: experiments/direction_map.yaml)");
+  map->add_option("--out", mapc.out, "output folder (default results/map); with --shard the folder of the part");
+  map->add_option("--threads", mapc.threads, "threads of the simulated map (default: all cores)");
+  map->add_option("--shard", mapc.shard, "simulate part K of N (1-based) into OUT/shard-K-of-N.csv; combine with --merge");
+  map->add_option("--merge", mapc.merge, "shard-K-of-N.csv files (all N) to combine instead of simulating");
+  map->add_flag("--no-sim", mapc.no_sim, "eq. (16) maps only");
+  map->add_flag("--no-plots", mapc.no_plots, "do not draw the maps");
+  map->add_flag("--force", mapc.force, "replace existing output");
+  map->add_flag("--quiet", mapc.quiet, "print nothing on success");
+  for (int i = 0; i < argc; ++i) mapc.command_line += (i ? " " : "") + std::string(argv[i]);
+  return mrms::tools::run_tool(app, argc, argv, [&] {
+    if (map->parsed()) return mrms::report::run_map_command(mapc);
+    return cal->parsed() ? run_calibrate(a) : run_compare(a, argc, argv);
+  });
 }

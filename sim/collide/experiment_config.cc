@@ -193,6 +193,13 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       row.configuration = r.text("configuration");
       row.force_N = r.positive("force_N");
       row.sd_N = r.non_negative("sd_N");
+      if (r.has("mrm_kg")) row.mrm_kg = r.positive("mrm_kg");
+      // one posture has one MRM: rows of the same configuration must agree
+      for (const PaperRow& o : c.paper) {
+        if (o.configuration == row.configuration && !(o.mrm_kg == row.mrm_kg) && !(std::isnan(o.mrm_kg) && std::isnan(row.mrm_kg)))
+          r.fail(r.key("mrm_kg"), "expected the same value as the other rows of configuration '" + row.configuration +
+                                      "' (" + Section::fmt(o.mrm_kg) + "), got " + Section::fmt(row.mrm_kg));
+      }
       if (!c.scenario_velocity_mps.count(row.scenario)) r.fail(r.key("scenario"), "no scenario named '" + row.scenario + "'");
       if (!c.postures.count(row.configuration)) r.fail(r.key("configuration"), "no posture named '" + row.configuration + "'");
       r.finish();

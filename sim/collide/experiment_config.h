@@ -7,6 +7,7 @@
 // InputError naming the key path (e.g. "rig.cover.thickness_m").
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct PaperRow {
   std::string configuration;  // posture name, "q_min" or "q_max"
   double force_N{0.0};        // mean peak force of 3 repetitions
   double sd_N{0.0};           // their standard deviation
+  // The paper's stated MRM of this configuration "at the point of collision" [kg] (its own
+  // model and point), for display next to ours only; NaN when the file does not give it.
+  double mrm_kg{std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct StrikeConfig {

@@ -12,6 +12,12 @@ namespace {
 
 using nlohmann::json;
 
+// What the paper's MRM column is (its Sec. V, the collision experiment): stated, not ours
+constexpr const char* kPaperMrmNote =
+    "paper's MRM: the MRM the paper states for each posture \"at the point of collision\" (its Sec. V, the collision "
+    "experiment; the paper's own robot model, the point not named), read from the experiment file; not computed here "
+    "and not used to tune anything. MRM and m_u are ours, at the configured striking point.";
+
 std::string g(double x, int digits = 9) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*g", digits, x);
@@ -120,6 +126,7 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
         row.pendulum_effective_mass_kg = r.pendulum_effective_mass_kg;
         row.paper_force_N = pr.force_N;
         row.paper_sd_N = pr.sd_N;
+        row.paper_mrm_kg = pr.mrm_kg;
         // predictions are made with the nominal (unperturbed) parameters
         const ReplayResult* nominal = &r;
         row.predicted_force_mrm_N = nominal->predicted_mrm.force_N;
@@ -161,7 +168,8 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
     t.ratios.push_back({sc, hi->paper_force_N / lo->paper_force_N, hi->sim_peak_force_N / lo->sim_peak_force_N,
                         hi->sim_peak_force_300hz_N / lo->sim_peak_force_300hz_N,
                         hi->predicted_force_mrm_N / lo->predicted_force_mrm_N,
-                        hi->predicted_force_mu_N / lo->predicted_force_mu_N});
+                        hi->predicted_force_mu_N / lo->predicted_force_mu_N, hi->paper_mrm_kg / lo->paper_mrm_kg,
+                        hi->mrm_kg / lo->mrm_kg});
   }
   return t;
 }
@@ -183,6 +191,7 @@ std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
                     {"pendulum_effective_mass_kg", r.pendulum_effective_mass_kg},
                     {"paper_force_N", r.paper_force_N},
                     {"paper_sd_N", r.paper_sd_N},
+                    {"paper_mrm_kg", r.paper_mrm_kg},
                     {"sim_peak_force_N", r.sim_peak_force_N},
                     {"sim_peak_force_sd_N", r.sim_peak_force_sd_N},
                     {"sim_peak_force_300hz_N", r.sim_peak_force_300hz_N},
@@ -209,21 +218,23 @@ std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
   json ratios = json::array();
   for (const auto& r : t.ratios)
     ratios.push_back({{"scenario", r.scenario}, {"paper", r.paper}, {"sim_full_rate", r.sim}, {"sim_300hz", r.sim_300hz},
-                      {"predicted_mrm", r.predicted_mrm}, {"predicted_mu", r.predicted_mu}});
+                      {"predicted_mrm", r.predicted_mrm}, {"predicted_mu", r.predicted_mu},
+                      {"paper_mrm", r.paper_mrm}, {"mrm", r.mrm}});
   j["ratios_qmax_over_qmin"] = ratios;
+  j["paper_mrm_note"] = kPaperMrmNote;
   return j.dump(2) + "\n";
 }
 
 std::string table1_csv(const Table1& t) {
   std::ostringstream s;
   s << "scenario,configuration,velocity_mps,mrm_kg,reflected_mass_normal_kg,pendulum_effective_mass_kg,paper_force_N,"
-       "paper_sd_N,sim_peak_force_N,sim_peak_force_sd_N,sim_peak_force_300hz_N,sim_peak_force_300hz_sd_N,"
+       "paper_sd_N,paper_mrm_kg,sim_peak_force_N,sim_peak_force_sd_N,sim_peak_force_300hz_N,sim_peak_force_300hz_sd_N,"
        "predicted_force_mrm_N,predicted_force_mu_N,rel_error_sim_300hz,rel_error_predicted_mrm,rel_error_predicted_mu,"
        "impact_duration_s\n";
   for (const auto& r : t.rows) {
     s << r.scenario << "," << r.configuration << "," << g(r.velocity_mps) << "," << g(r.mrm_kg) << ","
       << g(r.reflected_mass_normal_kg) << "," << g(r.pendulum_effective_mass_kg) << "," << g(r.paper_force_N) << ","
-      << g(r.paper_sd_N) << "," << g(r.sim_peak_force_N) << "," << g(r.sim_peak_force_sd_N) << ","
+      << g(r.paper_sd_N) << "," << g(r.paper_mrm_kg) << "," << g(r.sim_peak_force_N) << "," << g(r.sim_peak_force_sd_N) << ","
       << g(r.sim_peak_force_300hz_N) << "," << g(r.sim_peak_force_300hz_sd_N) << "," << g(r.predicted_force_mrm_N) << ","
       << g(r.predicted_force_mu_N) << "," << g(r.rel(r.sim_peak_force_300hz_N)) << ","
       << g(r.rel(r.predicted_force_mrm_N)) << "," << g(r.rel(r.predicted_force_mu_N)) << "," << g(r.impact_duration_s)
@@ -248,6 +259,7 @@ std::string f2(double x) {
   std::snprintf(b, sizeof b, "%.2f", x);
   return b;
 }
+std::string opt2(double x) { return std::isnan(x) ? std::string("n/a") : f2(x); }
 std::string fitted_text(const Table1& t) {
   if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
   std::string s;
@@ -259,22 +271,25 @@ std::string fitted_text(const Table1& t) {
 std::string table1_md(const Table1& t) {
   std::ostringstream s;
   s << "# Table I replay\n\nCover: " << t.cover_summary << "\n\nCover fitted on: " << fitted_text(t) << "\n\n"
-    << "| scenario | configuration | v_r [m/s] | MRM [kg] | m_u [kg] | paper F [N] | sim peak [N] | sim 300 Hz [N] | "
-       "pred. MRM [N] | pred. m_u [N] | err sim 300 Hz | err pred. MRM | err pred. m_u |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << "| scenario | configuration | v_r [m/s] | MRM [kg] | m_u [kg] | paper's MRM [kg] | paper F [N] | sim peak [N] | "
+       "sim 300 Hz [N] | pred. MRM [N] | pred. m_u [N] | err sim 300 Hz | err pred. MRM | err pred. m_u |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.rows) {
     s << "| " << r.scenario << " | " << r.configuration << " | " << g(r.velocity_mps, 3) << " | " << f2(r.mrm_kg) << " | "
-      << f2(r.reflected_mass_normal_kg) << " | " << f2(r.paper_force_N) << " +- " << f2(r.paper_sd_N) << " | "
+      << f2(r.reflected_mass_normal_kg) << " | " << opt2(r.paper_mrm_kg) << " | " << f2(r.paper_force_N) << " +- " << f2(r.paper_sd_N) << " | "
       << f1(r.sim_peak_force_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_sd_N) : "") << " | "
       << f1(r.sim_peak_force_300hz_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_300hz_sd_N) : "") << " | "
       << f1(r.predicted_force_mrm_N) << " | " << f1(r.predicted_force_mu_N) << " | " << pct(r.rel(r.sim_peak_force_300hz_N))
       << " | " << pct(r.rel(r.predicted_force_mrm_N)) << " | " << pct(r.rel(r.predicted_force_mu_N)) << " |\n";
   }
-  s << "\nForce ratio q_max / q_min:\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u |\n"
-    << "|---|---|---|---|---|---|\n";
+  s << "\nForce ratio q_max / q_min:\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u | "
+       "MRM ratio | paper's MRM ratio |\n"
+    << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.ratios)
     s << "| " << r.scenario << " | " << g(r.paper, 4) << " | " << g(r.sim, 4) << " | " << g(r.sim_300hz, 4) << " | "
-      << g(r.predicted_mrm, 4) << " | " << g(r.predicted_mu, 4) << " |\n";
+      << g(r.predicted_mrm, 4) << " | " << g(r.predicted_mu, 4) << " | " << g(r.mrm, 4) << " | "
+      << (std::isnan(r.paper_mrm) ? std::string("n/a") : g(r.paper_mrm, 4)) << " |\n";
+  s << "\n" << kPaperMrmNote << "\n";
   return s.str();
 }
 

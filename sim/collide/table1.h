@@ -29,6 +29,7 @@ struct TableRow {
   std::string scenario, configuration;
   double velocity_mps{0}, mrm_kg{0}, reflected_mass_normal_kg{0}, pendulum_effective_mass_kg{0};
   double paper_force_N{0}, paper_sd_N{0};
+  double paper_mrm_kg{0};  // the paper's stated MRM of the posture (its point and model); NaN: not given
   double sim_peak_force_N{0}, sim_peak_force_300hz_N{0}, sim_peak_sensor_full_N{0};
   double sim_peak_force_sd_N{0}, sim_peak_force_300hz_sd_N{0};  // over repeats
   double predicted_force_mrm_N{0}, predicted_force_mu_N{0};
@@ -44,6 +45,7 @@ struct TableRow {
 struct Ratio {
   std::string scenario;
   double paper{0}, sim{0}, sim_300hz{0}, predicted_mrm{0}, predicted_mu{0};
+  double paper_mrm{0}, mrm{0};  // MRM ratios q_max / q_min: the paper's stated (NaN: not given), ours
 };
 
 struct Table1 {

@@ -363,4 +363,89 @@ void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_
   run_gnuplot(body(options.png_font_pt), body(options.svg_font_pt), output_stem, options, data);
 }
 
+void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem, const PlotOutputOptions& options) {
+  const std::size_t nx = map.x.size(), ny = map.y.size();
+  if (nx < 2 || ny < 2) throw std::invalid_argument("HeatMap '" + map.title + "': expected at least 2 x 2 cells");
+  if (map.values.size() != nx * ny) {
+    throw std::invalid_argument("HeatMap '" + map.title + "': expected " + std::to_string(nx * ny) + " values, got " +
+                                std::to_string(map.values.size()));
+  }
+  if (!map.dimmed.empty() && map.dimmed.size() != nx * ny) {
+    throw std::invalid_argument("HeatMap '" + map.title + "': expected 0 or " + std::to_string(nx * ny) + " dimmed flags");
+  }
+  if (map.contour_labels.size() != map.contour_levels.size()) {
+    throw std::invalid_argument("HeatMap '" + map.title + "': expected one label per contour level");
+  }
+  double lo = map.value_min, hi = map.value_max;
+  if (!(hi > lo)) {
+    lo = INFINITY;
+    hi = -INFINITY;
+    for (const double v : map.values) {
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    if (!(hi > lo)) {
+      lo = std::isfinite(lo) ? lo - 0.5 : 0.0;
+      hi = lo + 1.0;
+    }
+  }
+  ScratchDir data;
+  // cells in gnuplot's grid format (a blank line after each row), for the image and contours
+  std::string cells, fade;
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t k = j * nx + i;
+      cells += number(map.x[i]) + " " + number(map.y[j]) + " " + number(map.values[k]) + "\n";
+      if (!map.dimmed.empty()) {
+        fade += number(map.x[i]) + " " + number(map.y[j]) + " 255 255 255 " + (map.dimmed[k] ? "170" : "0") + "\n";
+      }
+    }
+    cells += "\n";
+    if (!fade.empty()) fade += "\n";
+  }
+  const std::string cells_file = data_file(data.path(), "cells.dat", cells);
+  const double dx = (map.x.back() - map.x.front()) / static_cast<double>(nx - 1);
+  const double dy = (map.y.back() - map.y.front()) / static_cast<double>(ny - 1);
+  std::ostringstream gp;
+  gp << preamble(map.title, map.x_label, map.y_label);
+  gp << "set grid noytics\n"
+     << "set xrange [" << number(map.x.front() - 0.5 * dx) << ":" << number(map.x.back() + 0.5 * dx) << "]\n"
+     << "set yrange [" << number(map.y.front() - 0.5 * dy) << ":" << number(map.y.back() + 0.5 * dy) << "]\n"
+     << "set cbrange [" << number(lo) << ":" << number(hi) << "]\n"
+     << "set cblabel " << gnuplot_quote(map.value_label) << "\n"
+     // a perceptually ordered, colour-blind-safe sequential palette (viridis-like)
+     << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
+  // contour lines: gnuplot computes them from the same grid into a table, drawn as lines
+  std::vector<std::string> contour_files;
+  for (std::size_t c = 0; c < map.contour_levels.size(); ++c) {
+    const std::filesystem::path table = data.path() / ("contour" + std::to_string(c) + ".dat");
+    gp << "set contour base\nunset surface\nset cntrparam levels discrete " << number(map.contour_levels[c]) << "\n"
+       << "set table " << gnuplot_quote(table.string()) << "\n"
+       << "splot " << cells_file << " using 1:2:3 with lines notitle\n"
+       << "unset table\nunset contour\nset surface\n";
+    contour_files.push_back(gnuplot_quote(table.string()));
+  }
+  std::vector<std::string> items;
+  items.push_back(cells_file + " using 1:2:3 with image notitle");
+  if (!fade.empty()) items.push_back(data_file(data.path(), "fade.dat", fade) + " using 1:2:3:4:5:6 with rgbalpha notitle");
+  for (std::size_t c = 0; c < contour_files.size(); ++c) {
+    items.push_back(contour_files[c] + " using 1:2 with lines lw 2.5 dt " + std::to_string(1 + c % 4) +
+                    " lc rgb '#000000' title " + gnuplot_quote(map.contour_labels[c]));
+  }
+  for (std::size_t m = 0; m < map.markers.size(); ++m) {
+    const PlotMarker& mk = map.markers[m];
+    const std::string file =
+        data_file(data.path(), "marker" + std::to_string(m) + ".dat", number(mk.x) + " " + number(mk.y) + "\n");
+    // open symbols in colours that read on both ends of the palette
+    items.push_back(file + " using 1:2 with points pt " + std::to_string(m % 2 ? 6 : 4) + " ps 2.5 lw 3 lc rgb '" +
+                    (m % 2 ? "#D55E00" : "#FF00FF") + "' title " + gnuplot_quote(mk.label));
+  }
+  gp << "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) gp << (i ? ", \\\n     " : "") << items[i];
+  gp << "\n";
+  run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
+}
+
 }  // namespace mrms::render

@@ -73,6 +73,29 @@ struct PlotOutputOptions {
   std::string gnuplot{"gnuplot"};  // program name (searched on PATH) or path
 };
 
+// A labelled point drawn on a heat map, e.g. a default direction.
+struct PlotMarker {
+  std::string label;
+  double x, y;
+};
+
+// A regular grid of values drawn as coloured cells, e.g. a ratio over latitude and longitude.
+// x and y are the cell centres (ascending, equally spaced); values holds y.size() rows of
+// x.size() values (row-major, y outer). NaN cells are left blank; dimmed (empty or one flag
+// per cell) fades cells, e.g. directions that are not physically possible. Each contour level
+// is drawn as a black line over the cells, with its label in the legend.
+struct HeatMap {
+  std::string title;
+  std::string x_label, y_label, value_label;
+  std::vector<double> x, y;
+  std::vector<double> values;
+  std::vector<bool> dimmed;
+  std::vector<double> contour_levels;
+  std::vector<std::string> contour_labels;  // one per level
+  std::vector<PlotMarker> markers;
+  double value_min{0.0}, value_max{0.0};  // colour range; equal: the data's range
+};
+
 // Checks that gnuplot is on PATH and has the pngcairo and svg terminals.
 ToolStatus check_plotter_available(const std::string& gnuplot = "gnuplot");
 
@@ -85,6 +108,9 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
 // As write_force_time_plot, for a grouped bar chart.
 void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
                      const PlotOutputOptions& options = {});
+
+// As write_force_time_plot, for a heat map (throws std::invalid_argument for inconsistent sizes).
+void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem, const PlotOutputOptions& options = {});
 
 // text as a gnuplot single-quoted string literal: quotes doubled, control characters
 // replaced by spaces. Labels are drawn with enhanced text off, so '_' and '^' stay literal.

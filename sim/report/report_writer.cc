@@ -11,7 +11,7 @@ namespace {
 // The report as a list of blocks, rendered to Markdown or HTML from the same list, so the
 // two files cannot drift apart.
 struct Block {
-  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode } kind;
+  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode, kSubheading } kind;
   std::string text;                                       // heading, paragraph, code; image alt
   std::vector<std::vector<std::string>> rows;             // table (first row: header)
   std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path
@@ -55,16 +55,40 @@ std::vector<Block> build(const ReportInputs& in) {
   std::vector<Block> b;
   b.push_back({K::kParagraph, "Suite " + in.suite_version + ", MuJoCo " + in.mujoco_version + ".", {}, {}});
   for (const auto& n : in.notes) b.push_back({K::kParagraph, "Note: " + n, {}, {}});
-  b.push_back({K::kHeading, "Comparison with the paper (Table I)", {}, {}});
-  for (auto& t : blocks_from_table1_markdown(in.table1_markdown)) b.push_back(std::move(t));
-  b.push_back({K::kParagraph,
-               "Errors are relative to the paper's mean. \"sim 300 Hz\" is the emulated F/T sensor (2nd-order "
-               "Butterworth, sampled at 300 Hz) and is the simulated counterpart of the paper's measurement; \"sim "
-               "peak\" is the cover force at the full simulation rate.",
-               {}, {}});
+  if (!in.table1_markdown.empty()) {
+    b.push_back({K::kHeading, "Comparison with the paper (Table I)", {}, {}});
+    for (auto& t : blocks_from_table1_markdown(in.table1_markdown)) b.push_back(std::move(t));
+    b.push_back({K::kParagraph,
+                 "Errors are relative to the paper's mean. \"sim 300 Hz\" is the emulated F/T sensor (2nd-order "
+                 "Butterworth, sampled at 300 Hz) and is the simulated counterpart of the paper's measurement; \"sim "
+                 "peak\" is the cover force at the full simulation rate.",
+                 {}, {}});
+  }
+  for (const auto& p : in.table1_paragraphs) b.push_back({K::kParagraph, p, {}, {}});
   if (!in.bar_chart_png.empty()) {
     b.push_back({K::kImage, "Table I peak forces as a grouped bar chart", {}, {{"", in.bar_chart_png}}});
     b.push_back({K::kLinks, "", {}, {{"bar chart (SVG)", in.bar_chart_svg}}});
+  }
+  if (!in.why.empty()) {
+    b.push_back({K::kHeading, "Why the replay differs from Table I", {}, {}});
+    for (const auto& p : in.why.intro) b.push_back({K::kParagraph, p, {}, {}});
+    for (const ExplanationPart* part : {&in.why.direction_map, &in.why.sensitivity, &in.why.candidates}) {
+      if (part->empty()) continue;
+      b.push_back({K::kSubheading, part->heading, {}, {}});
+      for (const auto& p : part->paragraphs) b.push_back({K::kParagraph, p, {}, {}});
+      for (const auto& t : part->tables) {
+        if (!t.caption.empty()) b.push_back({K::kParagraph, t.caption, {}, {}});
+        b.push_back({K::kTable, "", t.rows, {}});
+      }
+      for (const auto& f : part->figures) {
+        b.push_back({K::kImage, f.caption, {}, {{"", f.png}}});
+        if (!f.svg.empty()) b.push_back({K::kLinks, "", {}, {{f.caption + " (SVG)", f.svg}}});
+      }
+    }
+    if (!in.why.conclusion.empty()) {
+      b.push_back({K::kSubheading, "Conclusion", {}, {}});
+      for (const auto& p : in.why.conclusion) b.push_back({K::kParagraph, p, {}, {}});
+    }
   }
   for (const auto& r : in.runs) {
     b.push_back({K::kHeading, "Run " + r.row_name, {}, {}});
@@ -80,10 +104,12 @@ std::vector<Block> build(const ReportInputs& in) {
     if (!r.plot_svg.empty()) links.push_back({"force plot (SVG)", r.plot_svg});
     if (!links.empty()) b.push_back({K::kLinks, "", {}, links});
   }
-  b.push_back({K::kHeading, "Parameters", {}, {}});
-  std::vector<std::vector<std::string>> params{{"parameter", "value"}};
-  for (const auto& [k, v] : in.parameters) params.push_back({k, v});
-  b.push_back({K::kTable, "", params, {}});
+  if (!in.parameters.empty()) {
+    b.push_back({K::kHeading, "Parameters", {}, {}});
+    std::vector<std::vector<std::string>> params{{"parameter", "value"}};
+    for (const auto& [k, v] : in.parameters) params.push_back({k, v});
+    b.push_back({K::kTable, "", params, {}});
+  }
   b.push_back({K::kHeading, "Files", {}, {}});
   std::vector<std::pair<std::string, std::string>> files;
   for (const auto& f : in.data_files) files.push_back({f, f});
@@ -111,6 +137,7 @@ std::string report_markdown(const ReportInputs& in) {
     s << "\n";
     switch (b.kind) {
       case Block::Kind::kHeading: s << "## " << b.text << "\n"; break;
+      case Block::Kind::kSubheading: s << "### " << b.text << "\n"; break;
       case Block::Kind::kParagraph: s << b.text << "\n"; break;
       case Block::Kind::kCode: s << "```\n" << b.text << "\n```\n"; break;
       case Block::Kind::kImage: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
@@ -148,6 +175,7 @@ std::string report_html(const ReportInputs& in) {
   for (const Block& b : build(in)) {
     switch (b.kind) {
       case Block::Kind::kHeading: s << "<h2>" << html_escape(b.text) << "</h2>\n"; break;
+      case Block::Kind::kSubheading: s << "<h3>" << html_escape(b.text) << "</h3>\n"; break;
       case Block::Kind::kParagraph: s << "<p>" << html_escape(b.text) << "</p>\n"; break;
       case Block::Kind::kCode: s << "<pre>" << html_escape(b.text) << "</pre>\n"; break;
       case Block::Kind::kImage:

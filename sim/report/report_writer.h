@@ -19,9 +19,41 @@ struct ReportRun {
   std::vector<std::string> warnings;
 };
 
+// A figure (paths relative to the run folder) or a table (first row: header) of a section.
+struct ReportFigure {
+  std::string caption, png, svg;
+};
+struct ReportTable {
+  std::string caption;
+  std::vector<std::vector<std::string>> rows;
+};
+
+// One part of the explanation below, under its own sub-heading; an empty part is left out.
+struct ExplanationPart {
+  std::string heading;
+  std::vector<std::string> paragraphs;
+  std::vector<ReportTable> tables;
+  std::vector<ReportFigure> figures;
+  bool empty() const { return paragraphs.empty() && tables.empty() && figures.empty(); }
+};
+
+// "Why the replay differs from Table I", assembled from optional parts so that each study
+// fills its own: the direction and point map (collide map), the sensitivity of every unknown
+// (collide sensitivity: the tornado chart), the candidate explanations (collide calibrate:
+// the candidates table), then the plain-language conclusion. Left out when all are empty.
+struct ExplanationSection {
+  std::vector<std::string> intro;
+  ExplanationPart direction_map, sensitivity, candidates;
+  std::vector<std::string> conclusion;
+  bool empty() const {
+    return intro.empty() && direction_map.empty() && sensitivity.empty() && candidates.empty() && conclusion.empty();
+  }
+};
+
 struct ReportInputs {
   std::string title;            // e.g. "Table I replay: scenario I"
   std::string table1_markdown;  // table1_md() of the run: converted to the report's table(s)
+  std::vector<std::string> table1_paragraphs;  // after the comparison, e.g. what the paper's text says
   std::string bar_chart_png, bar_chart_svg;
   std::vector<ReportRun> runs;
   std::vector<std::pair<std::string, std::string>> parameters;  // key, value
@@ -30,6 +62,7 @@ struct ReportInputs {
   std::string mujoco_version;
   std::string command_line;
   std::vector<std::string> notes;  // e.g. why clips or plots are missing
+  ExplanationSection why;          // after the comparison (before the runs); empty: none
 };
 
 std::string report_markdown(const ReportInputs& in);

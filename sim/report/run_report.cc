@@ -106,6 +106,17 @@ std::vector<std::pair<std::string, std::string>> facts(const ReplayResult& r) {
           {"plate speed at the end", g(1e3 * r.pendulum_speed_after_mps, "%.0f") + " mm/s"}};
 }
 
+// The paper's own reading of its Table I, next to the ratios its numbers give.
+std::vector<std::string> paper_text_paragraphs(const collide::Table1& t) {
+  std::string ratios;
+  for (const auto& r : t.ratios)
+    ratios += (ratios.empty() ? "" : ", ") + r.scenario + ": q_max/q_min = " + g(r.paper, "%.3f") +
+              ", i.e. q_min " + g(100.0 * (1.0 - 1.0 / r.paper), "%.0f") + " % lower";
+  if (ratios.empty()) return {};
+  return {"The paper's text (Sec. V) calls the force differences between the postures \"approximately 20 % in (I) "
+          "and 30 % in (II)\"; its Table I means give " + ratios + "."};
+}
+
 }  // namespace
 
 std::vector<std::string> check_report_tools(ReportOptions* o) {
@@ -162,6 +173,7 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
   ReportInputs in;
   in.title = "Table I replay: scenario " + desc.scenario;
   in.table1_markdown = collide::table1_md(table);
+  in.table1_paragraphs = paper_text_paragraphs(table);
   in.suite_version = suite_version();
   in.mujoco_version = mj_versionString();
   in.command_line = desc.command_line;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -70,6 +71,27 @@ TEST(collide_ExperimentConfig, BadValuesAreNamed) {
                                            "configuration: q_mid, force_N: 149.05");
   EXPECT_NE(error_of(p).find("paper[1].configuration: no posture named 'q_mid'"), std::string::npos) << error_of(p);
   EXPECT_NE(error_of("postures: [1, 2").find("not valid YAML"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrms::collide
+
+namespace mrms::collide {
+namespace {
+
+// The paper's stated MRMs (its Sec. V) come from the file, per configuration, and are optional.
+TEST(collide_ExperimentConfig, PapersStatedMrmIsReadPerConfiguration) {
+  const ExperimentConfig c = parse_experiment(shipped_text(), "test.yaml");
+  for (const auto& p : c.paper) EXPECT_DOUBLE_EQ(p.mrm_kg, p.configuration == "q_min" ? 1.38 : 2.75) << p.scenario;
+  // rows of one posture must agree: one posture has one MRM
+  const std::string clash = std::regex_replace(shipped_text(), std::regex("sd_N: 1.28, mrm_kg: 2.75"), "sd_N: 1.28, mrm_kg: 2.5");
+  EXPECT_NE(error_of(clash).find("paper[3].mrm_kg: expected the same value"), std::string::npos) << error_of(clash);
+  const std::string negative = std::regex_replace(shipped_text(), std::regex("sd_N: 1.72, mrm_kg: 1.38"), "sd_N: 1.72, mrm_kg: -1");
+  EXPECT_NE(error_of(negative).find("paper[0].mrm_kg: expected a value > 0"), std::string::npos) << error_of(negative);
+  // without the key (every row): not given, NaN
+  const std::string absent = std::regex_replace(shipped_text(), std::regex(", mrm_kg: [0-9.]+"), "");
+  const ExperimentConfig a = parse_experiment(absent, "test.yaml");
+  for (const auto& p : a.paper) EXPECT_TRUE(std::isnan(p.mrm_kg));
 }
 
 }  // namespace

@@ -114,6 +114,56 @@ TEST(PlotTest, GroupedBarChartWritesPngAndSvg) {
   EXPECT_TRUE(svg_is_closed(dir.path() / "bars.svg"));
 }
 
+// a smooth field with a known level set: value = 1 + x^2 + y^2 on [-1, 1]^2, so the
+// contour at 1.25 is the circle of radius 0.5 around the origin
+HeatMap sample_heat_map() {
+  HeatMap h;
+  h.title = "ratio q_max/q_min";
+  h.x_label = "longitude [deg]";
+  h.y_label = "latitude [deg]";
+  h.value_label = "ratio";
+  for (int i = 0; i < 41; ++i) h.x.push_back(-1.0 + 0.05 * i);
+  for (int j = 0; j < 21; ++j) h.y.push_back(-1.0 + 0.1 * j);
+  for (double y : h.y)
+    for (double x : h.x) {
+      h.values.push_back(y > 0.85 ? NAN : 1.0 + x * x + y * y);
+      h.dimmed.push_back(x > 0.5);
+    }
+  h.contour_levels = {1.25};
+  h.contour_labels = {"paper's ratio 1.25"};
+  h.markers = {{"default", 0.0, 0.0}};
+  return h;
+}
+
+TEST(PlotTest, HeatMapWritesPngAndSvgWithContourAndMarker) {
+  const ScratchDirectory dir("heat");
+  write_heat_map(sample_heat_map(), dir.path() / "heat");
+  const testing::PngHeader png = testing::read_png_header(dir.path() / "heat.png");
+  ASSERT_TRUE(png.valid) << png.error;
+  EXPECT_EQ(png.width, static_cast<std::uint32_t>(PlotOutputOptions{}.png_width_px));
+  EXPECT_EQ(svg_root_element(dir.path() / "heat.svg"), "svg");
+  EXPECT_TRUE(svg_is_closed(dir.path() / "heat.svg"));
+  std::ifstream in(dir.path() / "heat.svg");
+  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // the contour and the marker reach the legend (the contour exists only if gnuplot found it)
+  EXPECT_NE(svg.find("paper's ratio 1.25"), std::string::npos);
+  EXPECT_NE(svg.find("default"), std::string::npos);
+}
+
+TEST(PlotTest, HeatMapRejectsInconsistentSizes) {
+  const ScratchDirectory dir("heat_bad");
+  HeatMap h = sample_heat_map();
+  h.values.pop_back();
+  EXPECT_THROW(write_heat_map(h, dir.path() / "bad"), std::invalid_argument);
+  h = sample_heat_map();
+  h.dimmed.resize(3);
+  EXPECT_THROW(write_heat_map(h, dir.path() / "bad"), std::invalid_argument);
+  h = sample_heat_map();
+  h.contour_labels.clear();
+  EXPECT_THROW(write_heat_map(h, dir.path() / "bad"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.png"));
+}
+
 TEST(PlotTest, BarChartRejectsMismatchedSeries) {
   const ScratchDirectory dir("bars-bad");
   BarChart chart;

@@ -1,0 +1,728 @@
+#include "sim/collide/direction_map.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/replay.h"
+#include "sim/workspace/cube_sweep.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+#include "src/metrics/collision_force.h"
+#include "src/metrics/reflected_mass.h"
+#include "src/robot/posture_metrics.h"
+
+namespace mrms::collide {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr const char* kSimFormat = "mrms-collide-sim-map-1";
+
+std::string g17(double x) {
+  if (std::isnan(x)) return "nan";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+std::string g9(double x) {
+  if (std::isnan(x)) return "nan";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
+// ---- the map file: a strict reader (every key read once, unknown keys named) -----------
+
+class Keys {
+ public:
+  Keys(const YAML::Node& n, std::string path, const std::string& source) : n_(n), path_(std::move(path)), source_(source) {
+    if (!n_ || !n_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "expected a mapping");
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source_ + ": " + key + ": " + what);
+  }
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+  YAML::Node take(const std::string& k) {
+    if (!n_[k]) fail(key(k), "missing (required)");
+    used_.insert(k);
+    return n_[k];
+  }
+  bool has(const std::string& k) const { return static_cast<bool>(n_[k]); }
+  double number(const std::string& k) {
+    const YAML::Node v = take(k);
+    if (!v.IsScalar()) fail(key(k), "expected a number");
+    try {
+      return parse_number(v.Scalar(), key(k));
+    } catch (const InputError&) {
+      fail(key(k), "expected a number, got '" + v.Scalar() + "'");
+    }
+  }
+  int count(const std::string& k, int lo, int hi) {
+    const double x = number(k);
+    if (x != std::floor(x) || x < lo || x > hi)
+      fail(key(k), "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + g9(x));
+    return static_cast<int>(x);
+  }
+  double in_range(const std::string& k, double lo, double hi) {
+    const double x = number(k);
+    if (!(x >= lo && x <= hi)) fail(key(k), "expected a value in [" + g9(lo) + ", " + g9(hi) + "], got " + g9(x));
+    return x;
+  }
+  std::string text(const std::string& k) {
+    const YAML::Node v = take(k);
+    if (!v.IsScalar()) fail(key(k), "expected a string");
+    return v.Scalar();
+  }
+  Keys sub(const std::string& k) { return Keys(take(k), key(k), source_); }
+  void finish() const {
+    for (const auto& kv : n_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) {
+        std::string valid;
+        for (const auto& u : used_) valid += (valid.empty() ? "" : ", ") + u;
+        fail(key(k), "unknown key (valid here: " + valid + ")");
+      }
+    }
+  }
+
+ private:
+  YAML::Node n_;
+  std::string path_, source_;
+  std::set<std::string> used_;
+};
+
+// ---- geometry of the leading-point check --------------------------------------------------
+
+// front-most point along u of a geom (MuJoCo sizes), and how far along u it lies
+struct Support {
+  Eigen::Vector3d p;
+  double h;
+};
+Support support(int type, const Eigen::Vector3d& c, const Eigen::Matrix3d& R, const Eigen::Vector3d& s,
+                const Eigen::Vector3d& u) {
+  Eigen::Vector3d p = c;
+  switch (type) {
+    case mjGEOM_SPHERE: p += s[0] * u; break;
+    case mjGEOM_CAPSULE: {
+      const Eigen::Vector3d a = R.col(2);
+      p += (a.dot(u) >= 0 ? 1.0 : -1.0) * s[1] * a + s[0] * u;
+      break;
+    }
+    case mjGEOM_CYLINDER: {
+      const Eigen::Vector3d a = R.col(2);
+      p += (a.dot(u) >= 0 ? 1.0 : -1.0) * s[1] * a;
+      const Eigen::Vector3d radial = u - u.dot(a) * a;
+      if (radial.norm() > 1e-12) p += s[0] * radial.normalized();
+      break;
+    }
+    default:  // box; an ellipsoid as its bounding box (conservative)
+      for (int i = 0; i < 3; ++i) p += (R.col(i).dot(u) >= 0 ? 1.0 : -1.0) * s[i] * R.col(i);
+      break;
+  }
+  return {p, p.dot(u)};
+}
+
+// the cover's energy-equivalent peak force of eq. (16) as a function of the reduced mass, per
+// speed: exact (predict_eq16) at log-spaced nodes, interpolated linearly in log-log between.
+// ln F is within 1e-5 of a straight line in ln mu over a node spacing of 1/200 of the range
+// (F ~ mu^0.6 for Hertz, the layer correction bends it slowly), so the table is exact to
+// ~1e-6 relative; the test compares it with predict_eq16 directly.
+class ForceTable {
+ public:
+  ForceTable(const CoverLaw& law, double v_mps, double mu_lo, double mu_hi) {
+    ln_lo_ = std::log(mu_lo * 0.999);
+    const double ln_hi = std::log(mu_hi * 1.001);
+    step_ = (ln_hi - ln_lo_) / (kNodes - 1);
+    for (int i = 0; i < kNodes; ++i) {
+      const double mu = std::exp(ln_lo_ + i * step_);
+      ln_f_[i] = std::log(linearise_energy_equivalent(law, mu, v_mps).peak_force_N);
+    }
+  }
+  double force_N(double mu_kg) const {
+    const double x = (std::log(mu_kg) - ln_lo_) / step_;
+    MRMS_CHECK(x >= 0 && x <= kNodes - 1, "force table queried outside its range");
+    const int i = std::min(static_cast<int>(x), kNodes - 2);
+    const double t = x - i;
+    return std::exp((1 - t) * ln_f_[i] + t * ln_f_[i + 1]);
+  }
+
+ private:
+  static constexpr int kNodes = 201;
+  double ln_lo_{0}, step_{1};
+  double ln_f_[kNodes]{};
+};
+
+ExperimentConfig with_strike(const ExperimentConfig& cfg, const std::string& point, const Eigen::Vector3d& u) {
+  ExperimentConfig c = cfg;
+  c.strike.point = point;
+  c.strike.direction_mode = "vector";
+  c.strike.direction_W = u.normalized();
+  return c;
+}
+
+const Eigen::VectorXd& posture(const ExperimentConfig& cfg, const std::string& name) {
+  const auto it = cfg.postures.find(name);
+  if (it == cfg.postures.end())
+    throw InputError(cfg.source + ": postures: collide map needs a posture named '" + name + "'");
+  return it->second;
+}
+
+bool rig_accepts(const Eigen::Vector3d& u, double max_elevation_deg) {
+  // the same test as build_rig's, and the configured band inside it
+  const double lat = std::asin(std::clamp(u.z(), -1.0, 1.0)) / kDeg;
+  return std::abs(lat) <= max_elevation_deg + 1e-9 && std::hypot(u.x(), u.y()) >= 0.5;
+}
+
+}  // namespace
+
+// ---- config -------------------------------------------------------------------------------
+
+DirectionMapConfig parse_direction_map_config(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not valid YAML: " + e.what());
+  }
+  DirectionMapConfig c;
+  c.source = source;
+  Keys top(root, "", source);
+  {
+    Keys g = top.sub("eq16_grid");
+    c.eq16_latitudes = g.count("latitudes", 3, 2001);
+    c.eq16_longitudes = g.count("longitudes", 4, 4000);
+    g.finish();
+  }
+  {
+    Keys g = top.sub("sim_grid");
+    c.sim_latitudes = g.count("latitudes", 1, 1000);
+    c.sim_longitudes = g.count("longitudes", 1, 4000);
+    g.finish();
+  }
+  c.max_elevation_deg = top.in_range("max_elevation_deg", 0.0, 60.0);
+  c.leading_tolerance_m = top.in_range("leading_tolerance_m", 0.0, 0.1);
+  c.match_tolerance = top.in_range("match_tolerance", 0.0, 1.0);
+  {
+    const YAML::Node l = top.take("points");
+    if (!l.IsSequence() || l.size() == 0) top.fail("points", "expected a non-empty list of {name, point, note}");
+    for (size_t i = 0; i < l.size(); ++i) {
+      Keys p(l[i], "points[" + std::to_string(i) + "]", source);
+      MapPoint m;
+      m.name = p.text("name");
+      m.point = p.text("point");
+      m.note = p.text("note");
+      if (m.name.empty() || m.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        p.fail(p.key("name"), "expected lower-case letters, digits and '_' (it names files), got '" + m.name + "'");
+      for (const auto& o : c.points)
+        if (o.name == m.name) p.fail(p.key("name"), "'" + m.name + "' is given twice");
+      p.finish();
+      c.points.push_back(m);
+    }
+  }
+  c.sim_point = top.text("sim_point");
+  if (std::none_of(c.points.begin(), c.points.end(), [&](const MapPoint& p) { return p.name == c.sim_point; }))
+    top.fail("sim_point", "expected the name of one of the points, got '" + c.sim_point + "'");
+  top.finish();
+  return c;
+}
+
+DirectionMapConfig load_direction_map_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read map file '" + path + "' (missing or unreadable)");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse_direction_map_config(s.str(), path);
+}
+
+std::string default_direction_map_path() {
+  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/direction_map.yaml";
+  return std::string(MRMS_SOURCE_DIR) + "/experiments/direction_map.yaml";
+}
+
+std::string to_json_line(const DirectionMapConfig& c) {
+  nlohmann::json j;
+  j["eq16_grid"] = {{"latitudes", c.eq16_latitudes}, {"longitudes", c.eq16_longitudes}};
+  j["sim_grid"] = {{"latitudes", c.sim_latitudes}, {"longitudes", c.sim_longitudes}};
+  j["max_elevation_deg"] = c.max_elevation_deg;
+  j["leading_tolerance_m"] = c.leading_tolerance_m;
+  j["match_tolerance"] = c.match_tolerance;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : c.points) pts.push_back({{"name", p.name}, {"point", p.point}});
+  j["points"] = pts;
+  j["sim_point"] = c.sim_point;
+  return j.dump();
+}
+
+// ---- grids --------------------------------------------------------------------------------
+
+Eigen::Vector3d direction_from_lat_lon_deg(double lat_deg, double lon_deg) {
+  const double la = lat_deg * kDeg, lo = lon_deg * kDeg;
+  return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+}
+
+namespace {
+std::vector<MapDirection> grid(int n_lat, int n_lon, double lat_lo, double lat_hi) {
+  if (n_lat < 1 || n_lon < 1) throw InputError("map grid: expected at least one latitude and one longitude");
+  std::vector<MapDirection> d;
+  d.reserve(static_cast<size_t>(n_lat) * n_lon);
+  for (int i = 0; i < n_lat; ++i) {
+    double lat = lat_lo + (i + 0.5) * (lat_hi - lat_lo) / n_lat;
+    if (std::abs(lat) < 1e-12) lat = 0.0;
+    for (int j = 0; j < n_lon; ++j) {
+      const double lon = -180.0 + j * 360.0 / n_lon;
+      d.push_back({static_cast<int>(d.size()), lat, lon, direction_from_lat_lon_deg(lat, lon)});
+    }
+  }
+  return d;
+}
+}  // namespace
+
+std::vector<MapDirection> sphere_grid(int n_lat, int n_lon) { return grid(n_lat, n_lon, -90.0, 90.0); }
+std::vector<MapDirection> band_grid(int n_lat, int n_lon, double max_lat_deg) {
+  return grid(n_lat, n_lon, -max_lat_deg, max_lat_deg);
+}
+
+RatioRows ratio_rows(const ExperimentConfig& cfg) {
+  RatioRows r;
+  for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
+    const PaperRow *lo = nullptr, *hi = nullptr;
+    for (const auto& p : cfg.paper) {
+      if (p.scenario != sc) continue;
+      if (p.configuration == "q_min") lo = &p;
+      if (p.configuration == "q_max") hi = &p;
+    }
+    if (!lo || !hi) continue;
+    r.scenarios.push_back(sc);
+    r.velocity_mps.push_back(v);
+    r.paper_ratio.push_back(hi->force_N / lo->force_N);
+  }
+  if (r.scenarios.empty())
+    throw InputError(cfg.source + ": paper: collide map needs a scenario with both a q_min and a q_max row");
+  return r;
+}
+
+// ---- leading-point check ----------------------------------------------------------------
+
+LeadingGeometry::LeadingGeometry(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q,
+                                 const std::string& point) {
+  const ExperimentConfig c = with_strike(cfg, point, Eigen::Vector3d::UnitX());
+  const Rig rig = build_rig(c, robot, q);
+  const mjModel* m = rig.model.get();
+  MjDataPtr data = make_data(m);
+  for (int i = 0; i < rig.robot_dof; ++i) data->qpos[i] = q[i];
+  mj_kinematics(m, data.get());
+  p_W_ = rig.p_contact_W;
+  footprint_m_ = std::sqrt(0.5) * cfg.pendulum.plate_side_m;
+  const int impactor = mj_name2id(m, mjOBJ_GEOM, "impactor");
+  for (int gid = 0; gid < m->ngeom; ++gid) {
+    // robot geoms carry contype 2 (urdf_to_mjcf.h); the impactor is the named point itself
+    if (gid == impactor || m->geom_contype[gid] != 2) continue;
+    Box b;
+    b.type = m->geom_type[gid];
+    b.c = Eigen::Map<const Eigen::Vector3d>(data->geom_xpos + 3 * gid);
+    b.R = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data->geom_xmat + 9 * gid);
+    b.size = Eigen::Map<const Eigen::Vector3d>(m->geom_size + 3 * gid);
+    geoms_.push_back(b);
+  }
+}
+
+LeadCheck LeadingGeometry::check(const Eigen::Vector3d& u, double tolerance_m) const {
+  LeadCheck r;
+  r.lead_gap_m = -INFINITY;
+  const double h0 = p_W_.dot(u);
+  for (const Box& b : geoms_) {
+    const Support s = support(b.type, b.c, b.R, b.size, u);
+    // only geometry in front of the plate can touch it first (the support point as its proxy)
+    const Eigen::Vector3d d = s.p - p_W_;
+    if ((d - d.dot(u) * u).norm() > footprint_m_) continue;
+    if (s.h - h0 > r.lead_gap_m) {
+      r.lead_gap_m = s.h - h0;
+      r.lead_offset_m = d.norm();
+    }
+  }
+  if (!std::isfinite(r.lead_gap_m)) r.lead_gap_m = -1.0;  // nothing in the footprint at all
+  r.ok = r.lead_gap_m <= tolerance_m;
+  return r;
+}
+
+// ---- eq. (16) map ---------------------------------------------------------------------------
+
+Eq16Map compute_eq16_map(const ExperimentConfig& cfg, const Robot& robot, const MapPoint& point,
+                         const std::vector<MapDirection>& dirs, double max_elevation_deg, double leading_tolerance_m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Eq16Map map;
+  map.point = point;
+  map.rows = ratio_rows(cfg);
+  const Eigen::VectorXd& q_min = posture(cfg, "q_min");
+  const Eigen::VectorXd& q_max = posture(cfg, "q_max");
+  robot.check_posture(q_min, false);
+  robot.check_posture(q_max, false);
+  const PointOfInterest poi = robot.point(point.point);
+  RobotKinematics kin(robot);
+  const PostureMetrics pm_min = posture_metrics(kin, q_min, poi), pm_max = posture_metrics(kin, q_max, poi);
+  if (pm_min.status == MetricsStatus::kSingular || pm_max.status == MetricsStatus::kSingular)
+    throw InputError("point '" + point.point + "': a posture is singular there");
+  const LeadingGeometry lead_min(cfg, robot, q_min, point.point), lead_max(cfg, robot, q_max, point.point);
+
+  // the pendulum's effective mass depends on the rig's orientation only through the latitude
+  // (the device turns about the vertical with the azimuth): one rig per latitude row
+  std::map<double, double> m_pend_at_lat;
+  auto m_pendulum = [&](const MapDirection& d) {
+    const auto it = m_pend_at_lat.find(d.lat_deg);
+    if (it != m_pend_at_lat.end()) return it->second;
+    const double m = build_rig(with_strike(cfg, point.point, d.u_W), robot, q_min).pendulum_effective_mass_kg;
+    ++map.rig_builds;
+    m_pend_at_lat[d.lat_deg] = m;
+    return m;
+  };
+  map.m_pendulum_x0_kg = build_rig(with_strike(cfg, point.point, Eigen::Vector3d::UnitX()), robot, q_min).pendulum_effective_mass_kg;
+  ++map.rig_builds;
+
+  map.cells.resize(dirs.size());
+  double mu_lo = INFINITY, mu_hi = 0.0;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    Eq16MapRow& c = map.cells[i];
+    c.dir = dirs[i];
+    const Eigen::Vector3d& u = dirs[i].u_W;
+    c.rig_ok = rig_accepts(u, max_elevation_deg);
+    c.lead_min = lead_min.check(u, leading_tolerance_m);
+    c.lead_max = lead_max.check(u, leading_tolerance_m);
+    c.m_u_min_kg = reflected_mass(pm_min.Lambda_v_inv, u);
+    c.m_u_max_kg = reflected_mass(pm_max.Lambda_v_inv, u);
+    c.m_pendulum_kg = c.rig_ok ? m_pendulum(dirs[i]) : NAN;
+    const double mp = map.m_pendulum_x0_kg;
+    c.linear_ratio_fixed = std::sqrt(reduced_mass_kg(c.m_u_max_kg, mp) / reduced_mass_kg(c.m_u_min_kg, mp));
+    if (c.rig_ok) {
+      for (double m_r : {c.m_u_min_kg, c.m_u_max_kg}) {
+        const double mu = reduced_mass_kg(m_r, c.m_pendulum_kg);
+        mu_lo = std::min(mu_lo, mu);
+        mu_hi = std::max(mu_hi, mu);
+      }
+    }
+  }
+  const CoverLaw law(cover_law_params(cfg));
+  std::vector<ForceTable> tables;
+  if (mu_hi > 0.0)
+    for (double v : map.rows.velocity_mps) tables.emplace_back(law, v, mu_lo, mu_hi);
+  for (Eq16MapRow& c : map.cells) {
+    c.ratio.assign(map.rows.scenarios.size(), NAN);
+    if (!c.rig_ok) continue;
+    const double mu_min = reduced_mass_kg(c.m_u_min_kg, c.m_pendulum_kg);
+    const double mu_max = reduced_mass_kg(c.m_u_max_kg, c.m_pendulum_kg);
+    for (size_t s = 0; s < tables.size(); ++s) c.ratio[s] = tables[s].force_N(mu_max) / tables[s].force_N(mu_min);
+  }
+  map.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return map;
+}
+
+std::string eq16_map_csv(const Eq16Map& map) {
+  std::ostringstream s;
+  s << "index,lat_deg,lon_deg,u_x,u_y,u_z,rig_ok,leading_ok_q_min,leading_ok_q_max,lead_gap_q_min_m,lead_gap_q_max_m,"
+       "lead_offset_q_min_m,lead_offset_q_max_m,m_u_q_min_kg,m_u_q_max_kg,m_u_ratio,m_pendulum_kg,"
+       "linear_ratio_fixed_pendulum";
+  for (const auto& sc : map.rows.scenarios) s << ",eq16_ratio_" << sc;
+  s << "\n";
+  for (const Eq16MapRow& c : map.cells) {
+    s << c.dir.index << "," << g9(c.dir.lat_deg) << "," << g9(c.dir.lon_deg) << "," << g9(c.dir.u_W.x()) << ","
+      << g9(c.dir.u_W.y()) << "," << g9(c.dir.u_W.z()) << "," << c.rig_ok << "," << c.lead_min.ok << "," << c.lead_max.ok
+      << "," << g9(c.lead_min.lead_gap_m) << "," << g9(c.lead_max.lead_gap_m) << "," << g9(c.lead_min.lead_offset_m) << ","
+      << g9(c.lead_max.lead_offset_m) << "," << g9(c.m_u_min_kg) << "," << g9(c.m_u_max_kg) << ","
+      << g9(c.m_u_max_kg / c.m_u_min_kg) << "," << g9(c.m_pendulum_kg) << "," << g9(c.linear_ratio_fixed);
+    for (double r : c.ratio) s << "," << g9(r);
+    s << "\n";
+  }
+  return s.str();
+}
+
+// ---- simulated map ----------------------------------------------------------------------
+
+std::vector<SimMapRow> compute_sim_map(const ExperimentConfig& cfg, const Robot& robot, const DirectionMapConfig& mc,
+                                       const std::vector<MapDirection>& dirs, const SimMapOptions& o) {
+  if (o.threads < 1) throw InputError("--threads: expected a count >= 1, got " + std::to_string(o.threads));
+  const workspace::ShardRange range = workspace::shard_range(static_cast<int>(dirs.size()), o.shard, o.shard_count);
+  const RatioRows rr = ratio_rows(cfg);
+  const auto pit = std::find_if(mc.points.begin(), mc.points.end(), [&](const MapPoint& p) { return p.name == mc.sim_point; });
+  MRMS_CHECK(pit != mc.points.end(), "sim_point is validated by the config loader");
+  const std::string point = pit->point;
+  const Eigen::VectorXd& q_min = posture(cfg, "q_min");
+  const Eigen::VectorXd& q_max = posture(cfg, "q_max");
+  const LeadingGeometry lead_min(cfg, robot, q_min, point), lead_max(cfg, robot, q_max, point);
+  const int n = range.end - range.begin;
+  const int n_sc = static_cast<int>(rr.scenarios.size());
+  std::vector<SimMapRow> rows(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    SimMapRow& r = rows[static_cast<size_t>(i)];
+    r.dir = dirs[static_cast<size_t>(range.begin + i)];
+    r.rig_ok = rig_accepts(r.dir.u_W, mc.max_elevation_deg);
+    r.lead_min = lead_min.check(r.dir.u_W, mc.leading_tolerance_m);
+    r.lead_max = lead_max.check(r.dir.u_W, mc.leading_tolerance_m);
+    r.q_min.resize(static_cast<size_t>(n_sc));
+    r.q_max.resize(static_cast<size_t>(n_sc));
+  }
+  // one task per replay (direction x posture x scenario), handed out by an atomic counter
+  const int tasks = n * 2 * n_sc;
+  std::atomic<int> next{0}, done{0};
+  std::mutex progress_mutex;
+  ReplayOptions ro;
+  ro.log_series = false;
+  ro.log_states = false;
+  auto worker = [&] {
+    for (int t = next++; t < tasks; t = next++) {
+      const int i = t / (2 * n_sc), k = t % (2 * n_sc), s = k / 2;
+      const bool high = k % 2 == 1;
+      SimMapRow& row = rows[static_cast<size_t>(i)];
+      SimCell& cell = high ? row.q_max[static_cast<size_t>(s)] : row.q_min[static_cast<size_t>(s)];
+      if (!row.rig_ok) {
+        cell.status = "outside the rig's band";
+      } else {
+        try {
+          const ReplayResult r =
+              run_replay(with_strike(cfg, point, row.dir.u_W), robot, high ? q_max : q_min, rr.velocity_mps[static_cast<size_t>(s)], ro);
+          cell.ran = true;
+          cell.peak_300hz_N = r.peak_sensor_300hz_N;
+          cell.peak_full_N = r.peak_force_N;
+          cell.predicted_mu_N = r.predicted_mu.force_N;
+          cell.m_u_kg = r.reflected_mass_normal_kg;
+          cell.m_pendulum_kg = r.pendulum_effective_mass_kg;
+          cell.ok = r.contact && r.velocity_ok && r.posture_ok && r.separated && r.mujoco_contact_steps == 0;
+          cell.status = cell.ok ? "ok" : (r.warnings.empty() ? "checks failed" : r.warnings.front());
+        } catch (const InputError& e) {
+          cell.status = std::string("refused: ") + e.what();
+        }
+      }
+      const int d = ++done;
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        std::fprintf(stderr, "\rcollide map: %d / %d replays", d, tasks);
+        if (d == tasks) std::fprintf(stderr, "\n");
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int threads = std::max(1, std::min(o.threads, tasks));
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return rows;
+}
+
+namespace {
+std::vector<std::string> sim_columns(const RatioRows& rr) {
+  std::vector<std::string> c{"index", "lat_deg", "lon_deg", "u_x", "u_y", "u_z", "rig_ok", "leading_ok_q_min",
+                             "leading_ok_q_max", "lead_gap_q_min_m", "lead_gap_q_max_m"};
+  for (const auto& sc : rr.scenarios) {
+    for (const char* conf : {"q_min", "q_max"}) {
+      const std::string p = sc + "_" + conf + "_";
+      for (const char* f : {"ok", "peak_300hz_N", "peak_full_N", "eq16_mu_N", "m_u_kg", "m_pendulum_kg"})
+        c.push_back(p + f);
+    }
+    for (const char* f : {"ratio_300hz_", "ratio_full_", "ratio_eq16_"}) c.push_back(f + sc);
+  }
+  c.push_back("status");
+  return c;
+}
+std::string csv_text_field(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '\n' || ch == '\r') ch = ';';
+  return s;
+}
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string f;
+  std::istringstream in(line);
+  while (std::getline(in, f, ',')) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+}  // namespace
+
+std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr, const std::string& header_json,
+                        int total, int shard, int shard_count) {
+  SimMapCsv csv;
+  csv.header_json = header_json;
+  csv.total = total;
+  csv.shard = shard;
+  csv.shard_count = shard_count;
+  csv.columns = sim_columns(rr);
+  for (const SimMapRow& r : rows) {
+    std::vector<std::string> f{std::to_string(r.dir.index), g17(r.dir.lat_deg), g17(r.dir.lon_deg), g17(r.dir.u_W.x()),
+                               g17(r.dir.u_W.y()), g17(r.dir.u_W.z()), r.rig_ok ? "1" : "0", r.lead_min.ok ? "1" : "0",
+                               r.lead_max.ok ? "1" : "0", g17(r.lead_min.lead_gap_m), g17(r.lead_max.lead_gap_m)};
+    std::string status;
+    for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+      for (const SimCell* c : {&r.q_min[s], &r.q_max[s]}) {
+        f.push_back(c->ok ? "1" : "0");
+        for (double x : {c->peak_300hz_N, c->peak_full_N, c->predicted_mu_N, c->m_u_kg, c->m_pendulum_kg}) f.push_back(g17(x));
+        if (!c->ok && status.empty()) status = c->status;
+      }
+      f.push_back(g17(r.q_max[s].peak_300hz_N / r.q_min[s].peak_300hz_N));
+      f.push_back(g17(r.q_max[s].peak_full_N / r.q_min[s].peak_full_N));
+      f.push_back(g17(r.q_max[s].predicted_mu_N / r.q_min[s].predicted_mu_N));
+    }
+    f.push_back(csv_text_field(status.empty() ? "ok" : status));
+    csv.rows.push_back(f);
+  }
+  return sim_map_csv_text(csv);
+}
+
+std::string sim_map_csv_text(const SimMapCsv& csv) {
+  std::ostringstream out;
+  out << "# format: " << kSimFormat << "\n# directions: " << csv.total << "\n# config: " << csv.header_json << "\n";
+  if (csv.shard_count != 1) out << "# shard: " << csv.shard << "/" << csv.shard_count << "\n";
+  for (size_t i = 0; i < csv.columns.size(); ++i) out << (i ? "," : "") << csv.columns[i];
+  out << "\n";
+  for (const auto& r : csv.rows) {
+    for (size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << r[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+SimMapCsv read_sim_map_csv(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError("cannot read map part '" + path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parse_sim_map_csv(text.str(), path);
+}
+
+int sim_column(const SimMapCsv& csv, const std::string& name) {
+  const auto it = std::find(csv.columns.begin(), csv.columns.end(), name);
+  MRMS_CHECK(it != csv.columns.end(), "simulated map column missing");
+  return static_cast<int>(it - csv.columns.begin());
+}
+
+double sim_number(const SimMapCsv& csv, size_t row, const std::string& column) {
+  const std::string& f = csv.rows.at(row)[static_cast<size_t>(sim_column(csv, column))];
+  if (f == "nan") return NAN;
+  return parse_number(f, "simulated map column " + column);
+}
+
+SimMapCsv parse_sim_map_csv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  SimMapCsv csv;
+  std::map<std::string, std::string> meta;
+  std::string line;
+  int no = 0;
+  while (std::getline(in, line)) {
+    ++no;
+    const std::string where = path + ":" + std::to_string(no);
+    if (line.rfind("# ", 0) == 0) {
+      const size_t colon = line.find(": ");
+      if (colon == std::string::npos) throw InputError(where + ": expected '# key: value'");
+      meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
+      continue;
+    }
+    const auto f = split_csv(line);
+    if (csv.columns.empty()) {
+      if (f.empty() || f[0] != "index") throw InputError(where + ": expected the column line");
+      csv.columns = f;
+      continue;
+    }
+    if (f.size() != csv.columns.size())
+      throw InputError(where + ": expected " + std::to_string(csv.columns.size()) + " fields, got " + std::to_string(f.size()));
+    csv.rows.push_back(f);
+  }
+  if (meta["format"] != kSimFormat) throw InputError(path + ": expected '# format: " + kSimFormat + "' (not a map part?)");
+  if (csv.columns.empty()) throw InputError(path + ": no column line");
+  for (const char* c : {"index", "lat_deg", "lon_deg", "rig_ok", "leading_ok_q_min", "leading_ok_q_max", "status"})
+    if (std::find(csv.columns.begin(), csv.columns.end(), c) == csv.columns.end())
+      throw InputError(path + ": expected a column '" + c + "' (not a map part of this version)");
+  csv.header_json = meta["config"];
+  try {
+    csv.total = static_cast<int>(parse_number(meta["directions"], path + ": directions"));
+    if (meta.count("shard")) {
+      const std::string& s = meta["shard"];
+      const size_t slash = s.find('/');
+      if (slash == std::string::npos) throw InputError(path + ": expected '# shard: K/N'");
+      csv.shard = static_cast<int>(parse_number(s.substr(0, slash), path + ": shard"));
+      csv.shard_count = static_cast<int>(parse_number(s.substr(slash + 1), path + ": shard"));
+    }
+  } catch (const InputError&) {
+    throw InputError(path + ": bad '# directions' or '# shard' header");
+  }
+  return csv;
+}
+
+SimMapCsv merge_sim_map_parts(const std::vector<SimMapCsv>& parts) {
+  if (parts.empty()) throw InputError("map merge: expected at least one part file");
+  SimMapCsv out = parts[0];
+  out.rows.clear();
+  out.shard = out.shard_count = 1;
+  const int count = parts[0].shard_count;
+  std::vector<int> seen(static_cast<size_t>(count) + 1, 0);
+  for (const SimMapCsv& p : parts) {
+    if (p.header_json != parts[0].header_json || p.total != parts[0].total || p.columns != parts[0].columns)
+      throw InputError("map merge: shard " + std::to_string(p.shard) + " comes from a different map (config differs)");
+    if (p.shard_count != count)
+      throw InputError("map merge: parts of different splits (" + std::to_string(count) + " and " +
+                       std::to_string(p.shard_count) + " shards)");
+    if (p.shard < 1 || p.shard > count || seen[static_cast<size_t>(p.shard)]++)
+      throw InputError("map merge: shard " + std::to_string(p.shard) + "/" + std::to_string(count) +
+                       " given twice or out of range");
+    const workspace::ShardRange range = workspace::shard_range(p.total, p.shard, count);
+    if (static_cast<int>(p.rows.size()) != range.end - range.begin)
+      throw InputError("map merge: shard " + std::to_string(p.shard) + " is incomplete (" + std::to_string(p.rows.size()) +
+                       " of " + std::to_string(range.end - range.begin) + " directions)");
+    for (size_t i = 0; i < p.rows.size(); ++i)
+      if (p.rows[i][0] != std::to_string(range.begin + static_cast<int>(i)))
+        throw InputError("map merge: shard " + std::to_string(p.shard) + " has direction " + p.rows[i][0] + " where " +
+                         std::to_string(range.begin + static_cast<int>(i)) + " belongs");
+  }
+  for (int k = 1; k <= count; ++k)
+    if (!seen[static_cast<size_t>(k)])
+      throw InputError("map merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+  // shards in order: contiguous ranges concatenate to index order
+  for (int k = 1; k <= count; ++k)
+    for (const SimMapCsv& p : parts)
+      if (p.shard == k) out.rows.insert(out.rows.end(), p.rows.begin(), p.rows.end());
+  return out;
+}
+
+// ---- verdict ------------------------------------------------------------------------------
+
+MapVerdict map_verdict(const std::string& what, const std::vector<MapDirection>& dirs,
+                       const std::vector<std::vector<double>>& values, const std::vector<bool>& feasible,
+                       const RatioRows& rr, double tol) {
+  MRMS_CHECK(values.size() == dirs.size() && feasible.size() == dirs.size(), "one value row per direction");
+  MapVerdict v;
+  v.what = what;
+  const size_t n_sc = rr.scenarios.size();
+  v.max_ratio.assign(n_sc, NAN);
+  v.argmax.resize(n_sc);
+  v.ratio_at_x0.assign(n_sc, NAN);
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    if (dirs[i].lat_deg == 0.0 && dirs[i].lon_deg == 0.0)
+      for (size_t s = 0; s < n_sc; ++s) v.ratio_at_x0[s] = values[i][s];
+    if (!feasible[i]) continue;
+    bool all_finite = true;
+    for (size_t s = 0; s < n_sc; ++s) all_finite = all_finite && std::isfinite(values[i][s]);
+    if (!all_finite) continue;
+    ++v.directions;
+    bool match = true;
+    for (size_t s = 0; s < n_sc; ++s) {
+      const double x = values[i][s];
+      if (!(x <= v.max_ratio[s])) {
+        v.max_ratio[s] = x;
+        v.argmax[s] = dirs[i];
+      }
+      match = match && std::abs(x - rr.paper_ratio[s]) <= tol;
+    }
+    if (match) v.matches.push_back(dirs[i]);
+  }
+  return v;
+}
+
+}  // namespace mrms::collide

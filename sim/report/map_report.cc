@@ -1,0 +1,458 @@
+#include "sim/report/map_report.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "sim/render/plot.h"
+#include "sim/tools/tool_common.h"
+#include "sim/workspace/output_dir.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+
+namespace mrms::report {
+namespace {
+
+namespace fs = std::filesystem;
+using collide::DirectionMapConfig;
+using collide::Eq16Map;
+using collide::MapDirection;
+using collide::MapVerdict;
+using collide::SimMapCsv;
+
+std::string f(double x, const char* fmt = "%.3f") {
+  if (std::isnan(x)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, x);
+  return b;
+}
+std::string where(const MapDirection& d) {
+  return "lat " + f(d.lat_deg, "%.0f") + " deg, lon " + f(d.lon_deg, "%.0f") + " deg (u = [" + f(d.u_W.x(), "%.2f") +
+         ", " + f(d.u_W.y(), "%.2f") + ", " + f(d.u_W.z(), "%.2f") + "], " +
+         f(std::acos(std::clamp(d.u_W.x(), -1.0, 1.0)) * 180.0 / M_PI, "%.0f") + " deg from +x0)";
+}
+
+void parse_shard(const std::string& text, int* k, int* n) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw InputError("--shard: expected K/N (e.g. 3/8), got '" + text + "'");
+  const double kk = parse_number(text.substr(0, slash), "--shard K");
+  const double nn = parse_number(text.substr(slash + 1), "--shard N");
+  if (kk != std::floor(kk) || nn != std::floor(nn) || nn < 1 || kk < 1 || kk > nn || nn > 1e6)
+    throw InputError("--shard: expected integers 1 <= K <= N, got '" + text + "'");
+  *k = static_cast<int>(kk);
+  *n = static_cast<int>(nn);
+}
+
+// directions of the simulated map as recorded in its CSV (checked against the config's grid)
+std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector<MapDirection>& dirs) {
+  if (csv.rows.size() != dirs.size())
+    throw InputError("simulated map: expected " + std::to_string(dirs.size()) + " directions from the map config, got " +
+                     std::to_string(csv.rows.size()));
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    if (std::abs(collide::sim_number(csv, i, "lat_deg") - dirs[i].lat_deg) > 1e-9 ||
+        std::abs(collide::sim_number(csv, i, "lon_deg") - dirs[i].lon_deg) > 1e-9)
+      throw InputError("simulated map: direction " + std::to_string(i) + " is not the map config's grid");
+  }
+  return dirs;
+}
+
+bool sim_ok(const SimMapCsv& csv, size_t i, const collide::RatioRows& rr, bool leading) {
+  if (collide::sim_number(csv, i, "rig_ok") != 1.0) return false;
+  if (leading && (collide::sim_number(csv, i, "leading_ok_q_min") != 1.0 || collide::sim_number(csv, i, "leading_ok_q_max") != 1.0))
+    return false;
+  for (const auto& sc : rr.scenarios)
+    for (const char* conf : {"_q_min_ok", "_q_max_ok"})
+      if (collide::sim_number(csv, i, sc + conf) != 1.0) return false;
+  return true;
+}
+
+std::vector<std::vector<double>> sim_values(const SimMapCsv& csv, const collide::RatioRows& rr, const std::string& prefix) {
+  std::vector<std::vector<double>> v(csv.rows.size());
+  for (size_t i = 0; i < csv.rows.size(); ++i)
+    for (const auto& sc : rr.scenarios) v[i].push_back(collide::sim_number(csv, i, prefix + sc));
+  return v;
+}
+
+MapVerdict eq16_verdict(const Eq16Map& m, bool leading, double tol) {
+  std::vector<MapDirection> dirs;
+  std::vector<std::vector<double>> values;
+  std::vector<bool> feasible;
+  for (const auto& c : m.cells) {
+    dirs.push_back(c.dir);
+    values.push_back(c.ratio);
+    feasible.push_back(c.rig_ok && (!leading || (c.lead_min.ok && c.lead_max.ok)));
+  }
+  return collide::map_verdict("eq. (16), point " + m.point.name + (leading ? ", rig and leading checks" : ", rig check only"),
+                              dirs, values, feasible, m.rows, tol);
+}
+
+MapVerdict sim_verdict(const SimMapCsv& csv, const std::vector<MapDirection>& dirs, const collide::RatioRows& rr,
+                       bool leading, double tol) {
+  std::vector<bool> feasible;
+  for (size_t i = 0; i < dirs.size(); ++i) feasible.push_back(sim_ok(csv, i, rr, leading));
+  return collide::map_verdict(std::string("simulation, 300 Hz sensor") + (leading ? ", all checks" : ", rig and replay checks"),
+                              dirs, sim_values(csv, rr, "ratio_300hz_"), feasible, rr, tol);
+}
+
+nlohmann::json verdict_json(const MapVerdict& v, const collide::RatioRows& rr) {
+  nlohmann::json j;
+  j["what"] = v.what;
+  j["directions"] = v.directions;
+  nlohmann::json per = nlohmann::json::array();
+  for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+    per.push_back({{"scenario", rr.scenarios[s]},
+                   {"paper_ratio", rr.paper_ratio[s]},
+                   {"max_ratio", v.max_ratio[s]},
+                   {"max_at_lat_deg", v.argmax[s].lat_deg},
+                   {"max_at_lon_deg", v.argmax[s].lon_deg},
+                   {"ratio_at_x0", v.ratio_at_x0[s]}});
+  }
+  j["scenarios"] = per;
+  nlohmann::json m = nlohmann::json::array();
+  for (const auto& d : v.matches) m.push_back({{"lat_deg", d.lat_deg}, {"lon_deg", d.lon_deg}});
+  j["directions_reproducing_both_ratios"] = m;
+  return j;
+}
+
+std::vector<std::string> verdict_row(const MapVerdict& v, const collide::RatioRows& rr) {
+  std::vector<std::string> r{v.what, std::to_string(v.directions)};
+  for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+    r.push_back(f(v.ratio_at_x0[s]));
+    r.push_back(f(v.max_ratio[s]) + (std::isnan(v.max_ratio[s]) ? "" : " at " + where(v.argmax[s])));
+  }
+  r.push_back(v.matches.empty() ? "none" : std::to_string(v.matches.size()) + ", e.g. " + where(v.matches.front()));
+  return r;
+}
+
+// heat map of one value per direction of a lat-lon grid
+render::HeatMap heat_map(const std::string& title, const std::string& value_label, const std::vector<MapDirection>& dirs,
+                         const std::vector<double>& values, const std::vector<bool>& dimmed) {
+  render::HeatMap h;
+  h.title = title;
+  h.x_label = "longitude (azimuth from +x0 about +z0) [deg]";
+  h.y_label = "latitude (elevation) [deg]";
+  h.value_label = value_label;
+  for (const auto& d : dirs) {
+    if (h.y.empty() || d.lat_deg != h.y.back()) h.y.push_back(d.lat_deg);
+    if (h.y.size() == 1) h.x.push_back(d.lon_deg);
+  }
+  MRMS_CHECK(h.x.size() * h.y.size() == dirs.size(), "a lat-lon grid");
+  h.values = values;
+  h.dimmed = dimmed;
+  h.markers.push_back({"+x0: our default direction (tool z at both postures)", 0.0, 0.0});
+  return h;
+}
+
+}  // namespace
+
+ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
+                                   const std::vector<MapDirection>& sim_dirs, const std::vector<ReportFigure>& figures) {
+  ExplanationSection w;
+  MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
+  const collide::RatioRows& rr = eq16.front().rows;
+  std::string paper;
+  for (size_t s = 0; s < rr.scenarios.size(); ++s)
+    paper += (s ? ", " : "") + rr.scenarios[s] + " " + f(rr.paper_ratio[s]);
+  w.intro.push_back(
+      "The paper measured q_max / q_min force ratios of " + paper +
+      " (Table I means); the replay, striking along +x0 with the TCP, gives far less. This section asks which "
+      "unknowns of the real experiment could make the postures differ as measured. The paper does not state the "
+      "striking point or direction, so the first question is whether any direction or point would do it.");
+  ExplanationPart& p = w.direction_map;
+  p.heading = "Direction and point map";
+  p.paragraphs.push_back(
+      "How the rig is turned for a direction u: the robot approaches on a straight line along u; the pendulum's hinge "
+      "stays horizontal and perpendicular to the horizontal part of u, its plate normal follows u (the cover faces "
+      "the approaching point), and the pivot is placed so that the pendulum hangs at rest with the cover centre "
+      "touching the striking point at the contact posture. A direction is physically possible when (rig) it is "
+      "within " + f(mc.max_elevation_deg, "%.0f") +
+      " deg of horizontal (a pendulum on a horizontal hinge cannot be struck from above or below), (leading) the "
+      "named point is what touches the cover first - no other part of the robot's collision geometry in the plate's "
+      "footprint lies more than " + f(1e3 * mc.leading_tolerance_m, "%.0f") +
+      " mm further along u - and, for the simulated map, (approach) the straight approach is reachable within the "
+      "joint limits and the replay's contact checks pass. Faded cells fail a check.");
+  // the observations, at the TCP-like sim point
+  const Eq16Map* tcp = &eq16.front();
+  for (const auto& m : eq16)
+    if (m.point.name == mc.sim_point) tcp = &m;
+  {
+    const collide::Eq16MapRow *x0 = nullptr, *best_mu = nullptr, *best_lin = nullptr;
+    for (const auto& c : tcp->cells) {
+      if (c.dir.lat_deg == 0.0 && c.dir.lon_deg == 0.0) x0 = &c;
+      if (!best_mu || c.m_u_max_kg / c.m_u_min_kg > best_mu->m_u_max_kg / best_mu->m_u_min_kg) best_mu = &c;
+      if (!best_lin || c.linear_ratio_fixed > best_lin->linear_ratio_fixed) best_lin = &c;
+    }
+    std::string s = "Reflected mass at point " + tcp->point.name + ": ";
+    if (x0)
+      s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at q_min and " + f(x0->m_u_max_kg, "%.2f") +
+           " kg at q_max (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
+           "linear cover's force ratio would be at most sqrt of that, " + f(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg)) + ". ";
+    s += "Over the whole sphere the m_u ratio between the postures reaches " +
+         f(best_mu->m_u_max_kg / best_mu->m_u_min_kg) + " at " + where(best_mu->dir) + ": " +
+         f(best_mu->m_u_min_kg, "%.2f") + " vs " + f(best_mu->m_u_max_kg, "%.2f") + " kg. With the pendulum's effective "
+         "mass held at its +x0 value (" + f(tcp->m_pendulum_x0_kg, "%.2f") + " kg) a linear cover's force ratio "
+         "sqrt(mu_max / mu_min) stays at or below " + f(best_lin->linear_ratio_fixed) + " in every direction (largest at " +
+         where(best_lin->dir) + "): the struck mass caps the ratio.";
+    p.paragraphs.push_back(s);
+  }
+  // verdict tables
+  std::vector<std::string> head{"map", "directions counted"};
+  for (const auto& sc : rr.scenarios) {
+    head.push_back("ratio " + sc + " at +x0");
+    head.push_back("max ratio " + sc + " (where)");
+  }
+  head.push_back("directions reproducing both paper ratios within " + f(mc.match_tolerance, "%.2f"));
+  ReportTable t;
+  t.caption = "Verdict of each map (ratio = q_max / q_min peak force; paper: " + paper + "):";
+  t.rows.push_back(head);
+  for (const auto& m : eq16) {
+    t.rows.push_back(verdict_row(eq16_verdict(m, true, mc.match_tolerance), rr));
+    t.rows.push_back(verdict_row(eq16_verdict(m, false, mc.match_tolerance), rr));
+  }
+  bool any_match = false, any_match_rig = false;
+  for (const auto& m : eq16) {
+    any_match = any_match || !eq16_verdict(m, true, mc.match_tolerance).matches.empty();
+    any_match_rig = any_match_rig || !eq16_verdict(m, false, mc.match_tolerance).matches.empty();
+  }
+  bool sim_match = false, sim_match_rig = false;
+  MapVerdict sv, sv_rig;
+  if (sim) {
+    sv = sim_verdict(*sim, sim_dirs, rr, true, mc.match_tolerance);
+    sv_rig = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
+    t.rows.push_back(verdict_row(sv, rr));
+    t.rows.push_back(verdict_row(sv_rig, rr));
+    sim_match = !sv.matches.empty();
+    sim_match_rig = !sv_rig.matches.empty();
+  }
+  p.tables.push_back(t);
+  // the simulation against eq. (16), direction by direction
+  if (sim) {
+    double worst = 0.0, sum = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < sim_dirs.size(); ++i) {
+      if (!sim_ok(*sim, i, rr, false)) continue;
+      for (const auto& sc : rr.scenarios) {
+        for (const char* conf : {"_q_min_", "_q_max_"}) {
+          const double e = collide::sim_number(*sim, i, sc + conf + "peak_full_N") /
+                               collide::sim_number(*sim, i, sc + conf + "eq16_mu_N") - 1.0;
+          worst = std::max(worst, std::abs(e));
+          sum += std::abs(e);
+          ++n;
+        }
+      }
+    }
+    if (n)
+      p.paragraphs.push_back("The simulation agrees with eq. (16) direction by direction: over the " + std::to_string(n) +
+                             " replays that passed their checks, the full-rate cover peak differs from eq. (16) with m_u "
+                             "and the pendulum's effective mass by " + f(100 * sum / n, "%.1f") + " % on average and at most " +
+                             f(100 * worst, "%.1f") + " %, so the fast map is a faithful guide to the slow one.");
+  }
+  p.figures = figures;
+  // conclusion in plain words
+  std::string c;
+  if (!any_match && !sim_match)
+    c = "No striking direction the rig allows, at any of the mapped points of the hand and flange, reproduces both "
+        "measured ratios: with the pendulum as modelled (" + f(tcp->m_pendulum_x0_kg, "%.2f") +
+        " kg effective at the plate) the largest ratios stay well below the paper's. The direction alone does not "
+        "explain Table I; the struck mass, the cover's rate behaviour and the robot's own reaction are the remaining "
+        "suspects (sensitivity and candidates below).";
+  else
+    c = "Some directions reproduce both measured ratios within " + f(mc.match_tolerance, "%.2f") +
+        " (see the table); whether the real experiment struck that way is not stated by the paper, so this is a "
+        "candidate explanation, not a finding.";
+  if (!any_match && any_match_rig)
+    c += " Directions that would match exist only where another part of the hand, not the named point, would touch the "
+         "cover first.";
+  if (!sim_match && sim_match_rig)
+    c += " In the simulated map, matching directions exist only where the leading-point check fails.";
+  w.conclusion.push_back(c);
+  return w;
+}
+
+int run_map_command(const MapCommand& a) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const collide::ExperimentConfig cfg =
+      collide::load_experiment(a.experiment.empty() ? tools::default_experiment_path() : a.experiment);
+  const DirectionMapConfig mc =
+      collide::load_direction_map_config(a.map_config.empty() ? collide::default_direction_map_path() : a.map_config);
+  const Robot robot(cfg.robot);
+  for (const auto& p : mc.points) robot.point(p.point);  // validate every point before the long run
+  collide::SimMapOptions so;
+  so.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (a.threads < 0) throw InputError("--threads: expected a count >= 1, got " + std::to_string(a.threads));
+  if (!a.shard.empty()) parse_shard(a.shard, &so.shard, &so.shard_count);
+  if (!a.merge.empty() && (so.shard_count > 1 || a.no_sim))
+    throw InputError("--merge combines parts into the full folder: drop --shard and --no-sim");
+  if (so.shard_count > 1 && a.no_sim) throw InputError("--shard splits the simulated map: drop --no-sim");
+  so.progress = !a.quiet && isatty(2);
+  const fs::path out = a.out.empty() ? fs::path("results") / "map" : fs::path(a.out);
+  const std::vector<MapDirection> sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  const collide::RatioRows rr = collide::ratio_rows(cfg);
+  const std::string header = "{\"map\":" + collide::to_json_line(mc) + ",\"experiment\":" +
+                             nlohmann::json(fs::path(cfg.source).filename().string()).dump() + ",\"robot\":" +
+                             tools::robot_json(robot).dump() + "}";
+
+  // a part of a split map: only its CSV
+  if (so.shard_count > 1) {
+    const fs::path part = out / ("shard-" + std::to_string(so.shard) + "-of-" + std::to_string(so.shard_count) + ".csv");
+    if (fs::exists(part) && !a.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fs::create_directories(out);
+    workspace::write_file_atomically(
+        part, collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count), a.force);
+    if (!a.quiet)
+      std::printf("collide map: %zu directions x %zu rows simulated in %.1f s with %d threads -> %s\n", rows.size(),
+                  2 * rr.scenarios.size(), s, so.threads, part.string().c_str());
+    return 0;
+  }
+  const bool plots = !a.no_plots;
+  if (plots) {
+    const render::ToolStatus st = render::check_plotter_available();
+    if (!st.available) throw InputError("collide map draws its maps with gnuplot: " + st.message + " (or pass --no-plots)");
+  }
+  if (fs::exists(out) && !a.force) throw InputError("output '" + out.string() + "' exists (pass --force to replace it)");
+
+  // the simulated map: merged parts or a full run, both through the same CSV text
+  SimMapCsv sim;
+  bool have_sim = false;
+  double sim_s = 0.0;
+  if (!a.merge.empty()) {
+    std::vector<SimMapCsv> parts;
+    for (const auto& f : a.merge) parts.push_back(collide::read_sim_map_csv(f));
+    sim = collide::merge_sim_map_parts(parts);
+    if (sim.header_json != header)
+      throw InputError("--merge: the parts come from another map config, experiment or robot than this run's");
+    have_sim = true;
+  } else if (!a.no_sim) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+    sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim = collide::parse_sim_map_csv(collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size())), "simulated map");
+    have_sim = true;
+  }
+  if (have_sim) check_sim_dirs(sim, sim_dirs);
+
+  // the eq. (16) maps, one per point
+  const std::vector<MapDirection> fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
+  std::vector<Eq16Map> eq16;
+  for (const auto& p : mc.points)
+    eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
+
+  workspace::StagedDirectory dir(out, a.force, "summary.json");
+  std::vector<ReportFigure> figures;
+  std::vector<std::string> files;
+  for (const auto& m : eq16) {
+    const std::string name = "map_eq16_" + m.point.name + ".csv";
+    dir.write(name, collide::eq16_map_csv(m));
+    files.push_back(name);
+  }
+  if (have_sim) {
+    dir.write("map_sim.csv", collide::sim_map_csv_text(sim));
+    files.push_back("map_sim.csv");
+  }
+  if (plots) {
+    fs::create_directories(dir.file("plots"));
+    auto draw = [&](render::HeatMap h, const std::string& stem, const std::string& caption) {
+      render::write_heat_map(h, dir.file(stem));
+      figures.push_back({caption, stem + ".png", stem + ".svg"});
+    };
+    for (const auto& m : eq16) {
+      std::vector<MapDirection> dirs;
+      std::vector<bool> dim;
+      for (const auto& c : m.cells) {
+        dirs.push_back(c.dir);
+        dim.push_back(!(c.rig_ok && c.lead_min.ok && c.lead_max.ok));
+      }
+      for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+        std::vector<double> v;
+        for (const auto& c : m.cells) v.push_back(c.ratio[s]);
+        render::HeatMap h = heat_map("Eq. (16) force ratio q_max/q_min, scenario " + rr.scenarios[s] + ", point " +
+                                         m.point.name + " (faded: not possible)",
+                                     "q_max / q_min peak force", dirs, v, dim);
+        h.contour_levels = {rr.paper_ratio[s]};
+        h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+        draw(h, "plots/map_eq16_" + m.point.name + "_" + rr.scenarios[s],
+             "Eq. (16) force ratio, scenario " + rr.scenarios[s] + ", point " + m.point.name);
+      }
+      if (m.point.name == mc.sim_point) {
+        std::vector<double> v;
+        for (const auto& c : m.cells) v.push_back(c.m_u_max_kg / c.m_u_min_kg);
+        render::HeatMap h = heat_map("Reflected-mass ratio m_u(q_max)/m_u(q_min), point " + m.point.name + ", whole sphere",
+                                     "m_u ratio", dirs, v, {});
+        draw(h, "plots/map_mu_ratio_" + m.point.name, "Reflected-mass ratio between the postures, point " + m.point.name);
+      }
+    }
+    if (have_sim) {
+      std::vector<bool> dim;
+      for (size_t i = 0; i < sim_dirs.size(); ++i) dim.push_back(!sim_ok(sim, i, rr, true));
+      const auto values = sim_values(sim, rr, "ratio_300hz_");
+      for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+        std::vector<double> v;
+        for (const auto& row : values) v.push_back(row[s]);
+        render::HeatMap h = heat_map("Simulated force ratio q_max/q_min (300 Hz sensor), scenario " + rr.scenarios[s] +
+                                         ", point " + mc.sim_point + " (faded: a check failed)",
+                                     "q_max / q_min peak force", sim_dirs, v, dim);
+        h.contour_levels = {rr.paper_ratio[s]};
+        h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+        draw(h, "plots/map_sim_" + rr.scenarios[s], "Simulated force ratio (300 Hz), scenario " + rr.scenarios[s]);
+      }
+    }
+  }
+  // summary and report
+  nlohmann::json summary;
+  summary["map_config"] = nlohmann::json::parse(collide::to_json_line(mc));
+  summary["experiment"] = fs::path(cfg.source).filename().string();
+  nlohmann::json verdicts = nlohmann::json::array();
+  for (const auto& m : eq16) {
+    verdicts.push_back(verdict_json(eq16_verdict(m, true, mc.match_tolerance), rr));
+    verdicts.push_back(verdict_json(eq16_verdict(m, false, mc.match_tolerance), rr));
+  }
+  if (have_sim) {
+    verdicts.push_back(verdict_json(sim_verdict(sim, sim_dirs, rr, true, mc.match_tolerance), rr));
+    verdicts.push_back(verdict_json(sim_verdict(sim, sim_dirs, rr, false, mc.match_tolerance), rr));
+  }
+  summary["verdicts"] = verdicts;
+  dir.write("summary.json", summary.dump(2) + "\n");
+  files.push_back("summary.json");
+  ReportInputs in;
+  in.title = "Why the replay differs from Table I: direction and point map";
+  in.suite_version = suite_version();
+  in.mujoco_version = mj_versionString();
+  in.command_line = a.command_line;
+  in.data_files = files;
+  in.why = map_explanation(mc, eq16, have_sim ? &sim : nullptr, sim_dirs, figures);
+  in.parameters = {{"experiment file", cfg.source},
+                   {"map file", mc.source},
+                   {"eq. (16) grid", std::to_string(mc.eq16_latitudes) + " latitudes x " + std::to_string(mc.eq16_longitudes) +
+                                         " longitudes = " + std::to_string(fine.size()) + " directions"},
+                   {"simulated grid", std::to_string(mc.sim_latitudes) + " x " + std::to_string(mc.sim_longitudes) + " = " +
+                                          std::to_string(sim_dirs.size()) + " directions in |lat| <= " +
+                                          f(mc.max_elevation_deg, "%.0f") + " deg, x " +
+                                          std::to_string(2 * rr.scenarios.size()) + " Table I rows"}};
+  for (const auto& p : mc.points) in.parameters.push_back({"point " + p.name, p.point + ": " + p.note});
+  if (!plots) in.notes.push_back("maps not drawn (--no-plots)");
+  if (!have_sim) in.notes.push_back("no simulated map (--no-sim): eq. (16) maps only");
+  dir.write("report.md", report_markdown(in));
+  dir.write("report.html", report_html(in));
+  dir.commit();
+  if (!a.quiet) {
+    for (const auto& m : eq16)
+      std::printf("eq. (16) map, point %s: %zu directions in %.3f s (%d rig builds)\n", m.point.name.c_str(),
+                  m.cells.size(), m.wall_s, m.rig_builds);
+    if (have_sim && a.merge.empty())
+      std::printf("simulated map: %zu directions x %zu rows in %.1f s with %d threads\n", sim_dirs.size(),
+                  2 * rr.scenarios.size(), sim_s, so.threads);
+    std::printf("map written to %s (%.1f s)\n", out.string().c_str(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  }
+  return 0;
+}
+
+}  // namespace mrms::report

@@ -1,0 +1,45 @@
+#pragma once
+// The folder `collide map` writes: the eq. (16) map per striking point and the simulated map
+// as CSV, their latitude-longitude heat maps (gnuplot) with the paper's ratio as a contour
+// and our default direction marked, summary.json with the verdicts, and report.md/.html whose
+// section "Why the replay differs from Table I" holds the maps and the conclusion.
+//
+// Layout (relative to the output folder):
+//   map_eq16_<point>.csv, map_sim.csv, summary.json, report.md, report.html
+//   plots/map_eq16_<point>_<scenario>.png|svg, plots/map_mu_ratio_<point>.png|svg,
+//   plots/map_sim_<scenario>.png|svg
+// A sharded run (--shard K/N, N > 1) writes only OUT/shard-K-of-N.csv; `--merge` combines
+// the parts into the same folder a single run writes (byte-identical map_sim.csv).
+
+#include <string>
+#include <vector>
+
+#include "sim/collide/direction_map.h"
+#include "sim/report/report_writer.h"
+
+namespace mrms::report {
+
+struct MapCommand {
+  std::string experiment;    // experiment file (empty: the shipped table1.yaml)
+  std::string map_config;    // map file (empty: the shipped direction_map.yaml)
+  std::string out;           // output folder (empty: results/map)
+  std::string shard;         // "K/N" or empty
+  std::vector<std::string> merge;  // part files to merge instead of simulating
+  int threads{0};            // 0: hardware concurrency
+  bool no_sim{false};        // eq. (16) maps only
+  bool no_plots{false};
+  bool force{false};
+  bool quiet{false};
+  std::string command_line;
+};
+
+// Runs `collide map`. Throws InputError for bad input before anything is written.
+int run_map_command(const MapCommand& c);
+
+// The "Why the replay differs from Table I" part of the direction map, from the maps (pure
+// text; figure paths relative to the folder). sim may be empty (no simulated map).
+ExplanationSection map_explanation(const collide::DirectionMapConfig& mc, const std::vector<collide::Eq16Map>& eq16,
+                                   const collide::SimMapCsv* sim, const std::vector<collide::MapDirection>& sim_dirs,
+                                   const std::vector<ReportFigure>& figures);
+
+}  // namespace mrms::report

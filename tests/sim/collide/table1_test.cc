@@ -1,0 +1,62 @@
+// Tests sim/collide/table1.h writers: the paper's stated MRM sits next to ours in every
+// output, labelled as the paper's, and a missing one is shown as missing (not as zero).
+#include "sim/collide/table1.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace mrms::collide {
+namespace {
+
+Table1 two_rows(double paper_mrm_min, double paper_mrm_max) {
+  Table1 t;
+  TableRow lo, hi;
+  lo.scenario = hi.scenario = "I";
+  lo.configuration = "q_min";
+  hi.configuration = "q_max";
+  lo.mrm_kg = 1.689;
+  hi.mrm_kg = 2.466;
+  lo.paper_force_N = 121.84;
+  hi.paper_force_N = 149.05;
+  lo.paper_mrm_kg = paper_mrm_min;
+  hi.paper_mrm_kg = paper_mrm_max;
+  t.rows = {lo, hi};
+  Ratio r;
+  r.scenario = "I";
+  r.paper_mrm = paper_mrm_max / paper_mrm_min;
+  r.mrm = hi.mrm_kg / lo.mrm_kg;
+  t.ratios = {r};
+  return t;
+}
+
+TEST(collide_Table1, PapersMrmInJsonCsvAndMarkdown) {
+  const Table1 t = two_rows(1.38, 2.75);
+  ExperimentConfig cfg;
+  cfg.source = "experiments/table1.yaml";
+  const nlohmann::json j = nlohmann::json::parse(table1_json(t, cfg));
+  EXPECT_DOUBLE_EQ(j["rows"][0]["paper_mrm_kg"].get<double>(), 1.38);
+  EXPECT_DOUBLE_EQ(j["rows"][1]["paper_mrm_kg"].get<double>(), 2.75);
+  EXPECT_NEAR(j["ratios_qmax_over_qmin"][0]["paper_mrm"].get<double>(), 2.75 / 1.38, 1e-12);
+  EXPECT_NE(j["paper_mrm_note"].get<std::string>().find("not computed here"), std::string::npos);
+  const std::string csv = table1_csv(t);
+  EXPECT_NE(csv.find("paper_sd_N,paper_mrm_kg,"), std::string::npos);
+  EXPECT_NE(csv.find(",1.38,"), std::string::npos);
+  const std::string md = table1_md(t);
+  EXPECT_NE(md.find("| paper's MRM [kg] |"), std::string::npos);
+  EXPECT_NE(md.find("| 1.69 | 0.00 | 1.38 |"), std::string::npos) << md;  // ours, m_u, the paper's
+  EXPECT_NE(md.find("| 1.993 |"), std::string::npos) << md;              // the paper's MRM ratio
+}
+
+TEST(collide_Table1, MissingPapersMrmIsShownAsMissing) {
+  const Table1 t = two_rows(NAN, NAN);
+  ExperimentConfig cfg;
+  cfg.source = "x.yaml";
+  const nlohmann::json j = nlohmann::json::parse(table1_json(t, cfg));
+  EXPECT_TRUE(j["rows"][0]["paper_mrm_kg"].is_null());
+  EXPECT_NE(table1_md(t).find("| n/a |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrms::collide
