@@ -40,6 +40,7 @@
 //                               value positive and within a factor of 3 of the nominal
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,6 +56,9 @@ struct PaperRow {
   std::string configuration;  // posture name, "q_min" or "q_max"
   double force_N{0.0};        // mean peak force of 3 repetitions
   double sd_N{0.0};           // their standard deviation
+  // The paper's stated MRM of this configuration "at the point of collision" [kg] (its own
+  // model and point), for display next to ours only; NaN when the file does not give it.
+  double mrm_kg{std::numeric_limits<double>::quiet_NaN()};
 };
 
 // A sphere of the hand (fingertip, hand body) that can strike the cover, fixed in the

@@ -5,3 +5,5 @@ mrms_add_test(experiment_config_test experiment_config_test.cc LIBS mrms_collide
 mrms_add_test(replay_test replay_test.cc LIBS mrms_collide)
 mrms_add_test(elastic_joints_test elastic_joints_test.cc LIBS mrms_collide)
 mrms_add_test(collide_cli_test collide_cli_test.cc LIBS mrms_collide)
+mrms_add_test(direction_map_test direction_map_test.cc LIBS mrms_collide_map mrms_tool_common)
+mrms_add_test(table1_test table1_test.cc LIBS mrms_collide)
