@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "tests/support/yaml_edit.h"
 
 namespace mrms::collide {
 namespace {
@@ -70,6 +71,51 @@ TEST(collide_ExperimentConfig, BadValuesAreNamed) {
                                            "configuration: q_mid, force_N: 149.05");
   EXPECT_NE(error_of(p).find("paper[1].configuration: no posture named 'q_mid'"), std::string::npos) << error_of(p);
   EXPECT_NE(error_of("postures: [1, 2").find("not valid YAML"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrms::collide
+
+namespace mrms::collide {
+namespace {
+
+std::string variant_error(const std::string& path, const std::string& value) {
+  return error_of(mrms::testing::with_yaml_value(shipped_text(), path, value));
+}
+
+TEST(collide_ExperimentConfig, RangesAreClosedAtTheirDocumentedBounds) {
+  // each bound of experiment_config.h is accepted, the next value beyond it refused naming
+  // the key (the sensor rate is 300 Hz in the shipped file)
+  const struct {
+    const char* path;
+    const char* inside;
+    const char* outside;
+  } cases[] = {
+      {"scenarios.I.velocity_mps", "2.0", "2.001"},
+      {"scenarios.II.velocity_mps", "0.001", "0.0009"},
+      {"rig.sensor.filter_cutoff_hz", "150", "150.001"},
+      {"rig.sensor.filter_cutoff_hz", "0", "-1"},
+      {"simulation.timestep_s", "1e-6", "9e-7"},
+      {"simulation.timestep_s", "3.3e-4", "3.4e-4"},  // 1 / (10 * 300 Hz) = 3.33e-4 s
+      {"simulation.ik_step_m", "1e-6", "9e-7"},
+      {"perturb.modulus_rel", "0.5", "0.51"},
+      {"rig.cover.damping_s_per_m", "10", "10.5"},
+      {"approach.after_contact_s", "1.0", "1.1"},
+      {"robot.armature_kgm2", "10", "11"},
+      {"paper[0].sd_N", "121.84", "121.85"},  // at most the row's force
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(variant_error(c.path, c.inside), "") << c.path << " = " << c.inside;
+    EXPECT_NE(variant_error(c.path, c.outside).find(std::string("test.yaml: ") + c.path + ": expected"), std::string::npos)
+        << c.path << " = " << c.outside << ": " << variant_error(c.path, c.outside);
+  }
+}
+
+TEST(collide_ExperimentConfig, DuplicateKeysAreRefusedWhereverTheyAre) {
+  EXPECT_NE(error_of(shipped_text() + "\nperturb: {velocity_rel: 0.5}\n").find("test.yaml: perturb: duplicate key"),
+            std::string::npos);
+  const std::string nested = mrms::testing::with_yaml_value(shipped_text(), "rig.sensor", "{rate_hz: 300, rate_hz: 100, filter_cutoff_hz: 50, phase_s: 0}");
+  EXPECT_NE(error_of(nested).find("test.yaml: rig.sensor.rate_hz: duplicate key"), std::string::npos) << error_of(nested);
 }
 
 }  // namespace
