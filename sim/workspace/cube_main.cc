@@ -222,6 +222,8 @@ bool posture_from_args(const PostureArgs& a, const mrms::Robot& robot, mrms::Vec
 mrms::EndEffectorPose tcp_pose(const PostureArgs& a) {
   const auto v = mrms::parse_number_list(a.tcp_text, "--tcp");
   if (v.size() != 3) throw InputError("--tcp: expected x,y,z [m], got " + std::to_string(v.size()) + " numbers");
+  // the Panda reaches 0.855 m: beyond 2 m a point is a typo, not a task
+  for (int i = 0; i < 3; ++i) mrms::check_range(v[i], "--tcp (item " + std::to_string(i + 1) + ")", -2.0, 2.0, "m");
   mrms::EndEffectorPose pose;
   pose.p_tcp_W = Eigen::Vector3d(v[0], v[1], v[2]);
   pose.R_WF = tool_orientation_W(

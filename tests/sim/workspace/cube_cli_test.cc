@@ -198,6 +198,7 @@ TEST(CubeCliTest, HostileValuesExit2NamingTheOption) {
            "minima database '{out}/empty_dir' is a directory"},
           {"optimise --json --tcp 0.515,0,0.226 --database {out}/notes.txt", 2, "notes.txt: not a minima database"},
           {"optimise --json --posture q_min --manipulability-weight nan", 2, "--manipulability-weight"},
+          {"optimise --json --tcp 1e300,0,0.2", 2, "--tcp (item 1): expected a value in [-2, 2] m, got 1e+300"},
           {"optimise --json --posture \"$(printf 'q_min\\377')\"", 2, "expected UTF-8 text, got 'q_min\\xFF'"},
           {"sweep --no-plots --out \"$(printf '{out}/c\\376')\"", 2, "expected UTF-8 text"},
           {"correlate --no-plots --n 1000000000 --out {out}/c", 2, "--n: expected a count in [3, 1000]"},
