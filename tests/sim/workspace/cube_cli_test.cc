@@ -245,3 +245,32 @@ TEST(CubeCliTest, CorruptShardHeadersAreRefusedByName) {
 }
 
 }  // namespace hostile
+
+namespace hostile {
+
+// A gnuplot that passes the terminal check and then fails: the sweep fails after its
+// staging folder holds files, and must leave the output folder as it was (exit 4).
+TEST(CubeCliTest, FailingPlotterLeavesTheOutputFolderAsItWas) {
+  const fs::path out = watched_folder("cube_cli_failing_plotter");
+  ASSERT_EQ(run("sweep --no-plots --grid 2 --q7-samples 4 --threads 1 --out " + (out / "c").string()).status, 0);
+  const fs::path bin = fresh_dir("cube_cli_fake_gnuplot");
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\n"
+                                    "if [ \"$1\" = -e ] && [ \"$2\" = 'set terminal pngcairo; set terminal svg' ]; then exit 0; fi\n"
+                                    "echo 'fake gnuplot: failing on purpose' >&2\nexit 1\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  ::setenv("PATH", (bin.string() + ":" + path).c_str(), 1);
+  mrms::testing::expect_hostile_cases(
+      "cube",
+      {
+          {"sweep --grid 2 --q7-samples 4 --threads 1 --out {out}/new", 4, "fake gnuplot: failing on purpose"},
+          {"sweep --grid 2 --q7-samples 4 --threads 1 --force --out {out}/c", 4, "gnuplot failed"},
+      },
+      out);
+  ::setenv("PATH", path.c_str(), 1);
+  fs::remove_all(bin);
+  fs::remove_all(out);
+}
+
+}  // namespace hostile
