@@ -198,6 +198,7 @@ TEST(CubeCliTest, HostileValuesExit2NamingTheOption) {
            "minima database '{out}/empty_dir' is a directory"},
           {"optimise --json --tcp 0.515,0,0.226 --database {out}/notes.txt", 2, "notes.txt: not a minima database"},
           {"optimise --json --posture q_min --manipulability-weight nan", 2, "--manipulability-weight"},
+          {"optimise --json --tcp 1e300,0,0.2", 2, "--tcp (item 1): expected a value in [-2, 2] m, got 1e+300"},
           {"optimise --json --posture \"$(printf 'q_min\\377')\"", 2, "expected UTF-8 text, got 'q_min\\xFF'"},
           {"sweep --no-plots --out \"$(printf '{out}/c\\376')\"", 2, "expected UTF-8 text"},
           {"correlate --no-plots --n 1000000000 --out {out}/c", 2, "--n: expected a count in [3, 1000]"},
@@ -240,6 +241,35 @@ TEST(CubeCliTest, CorruptShardHeadersAreRefusedByName) {
         "cube", {{"merge --no-plots --out {out}/merged " + (parts / "bad.csv").string(), 2, c.message}}, out);
   }
   fs::remove_all(parts);
+  fs::remove_all(out);
+}
+
+}  // namespace hostile
+
+namespace hostile {
+
+// A gnuplot that passes the terminal check and then fails: the sweep fails after its
+// staging folder holds files, and must leave the output folder as it was (exit 4).
+TEST(CubeCliTest, FailingPlotterLeavesTheOutputFolderAsItWas) {
+  const fs::path out = watched_folder("cube_cli_failing_plotter");
+  ASSERT_EQ(run("sweep --no-plots --grid 2 --q7-samples 4 --threads 1 --out " + (out / "c").string()).status, 0);
+  const fs::path bin = fresh_dir("cube_cli_fake_gnuplot");
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\n"
+                                    "if [ \"$1\" = -e ] && [ \"$2\" = 'set terminal pngcairo; set terminal svg' ]; then exit 0; fi\n"
+                                    "echo 'fake gnuplot: failing on purpose' >&2\nexit 1\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  ::setenv("PATH", (bin.string() + ":" + path).c_str(), 1);
+  mrms::testing::expect_hostile_cases(
+      "cube",
+      {
+          {"sweep --grid 2 --q7-samples 4 --threads 1 --out {out}/new", 4, "fake gnuplot: failing on purpose"},
+          {"sweep --grid 2 --q7-samples 4 --threads 1 --force --out {out}/c", 4, "gnuplot failed"},
+      },
+      out);
+  ::setenv("PATH", path.c_str(), 1);
+  fs::remove_all(bin);
   fs::remove_all(out);
 }
 
