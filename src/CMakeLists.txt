@@ -4,6 +4,7 @@
 add_library(mrms_metrics STATIC
   common/errors.cc
   common/parse.cc
+  common/utf8.cc
   common/xml_escape.cc
   metrics/carlson.cc
   metrics/quadrature.cc
@@ -26,4 +27,4 @@ add_library(mrms_robot STATIC
   robot/self_motion.cc
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES})
+target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2)

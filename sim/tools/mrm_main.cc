@@ -11,10 +11,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/utf8.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/iso15066.h"
 #include "src/robot/posture_metrics.h"
@@ -31,9 +33,57 @@ struct Args {
   mrms::tools::RobotArgs robot;
 };
 
+// Relative speed of a strike [m/s]: the fastest robots (delta pickers) move their TCP at
+// ~10 m/s, cobots at under 2 m/s; 20 m/s bounds them all.
+constexpr double kMaxVelocity_mps = 20.0;
+
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
+// The last check before anything is printed: no number may be inf or NaN (the JSON writer
+// would print a NaN as null, the text form as "nan"), and only a singular posture may
+// leave its unbounded values null. A failure here is a bug (an input range that lets an
+// overflow through), not bad input: it is reported as an internal error, never printed.
+void check_output(const json& j, const std::string& path = "") {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    throw std::runtime_error("internal error: mrm computed a non-finite " + path + "; nothing printed");
+  }
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) check_output(value, path + "/" + key);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) check_output(j[i], path + "/" + std::to_string(i));
+  }
+}
+
+void check_bounded_when_regular(const json& j) {
+  if (j["status"] == "singular") return;
+  std::vector<json> values = {j["mrm_kg"], j["gim"]};
+  for (const json& m : j["principal_masses_kg"]) values.push_back(m);
+  if (j.contains("reflected_mass_kg")) values.push_back(j["reflected_mass_kg"]);
+  for (const json& v : values) {
+    if (v.is_null()) {
+      throw std::runtime_error("internal error: mrm computed an unbounded mass at a posture that is not singular; "
+                               "nothing printed");
+    }
+  }
+}
+
+// Unit vector along v, any finite non-zero v. Where the squared norm would overflow (1e200)
+// or underflow (1e-200), v is scaled by its largest component first; otherwise it is
+// normalised as it always was (the same bits).
+Eigen::Vector3d unit_direction(const Eigen::Vector3d& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) throw InputError("--direction: expected a non-zero vector, got 0,0,0");
+  const double n = v.norm();
+  if (std::isfinite(n) && n > 1e-100) return v.normalized();
+  const Eigen::Vector3d s = v / scale;
+  return s / s.norm();
+}
+
 int run(const Args& a) {
+  // all of these are written into the JSON result
+  mrms::require_utf8(a.posture, "--posture");
+  mrms::require_utf8(a.postures_file, "--postures");
+  mrms::require_utf8(a.point, "--point");
   const mrms::Robot robot(mrms::tools::robot_options(a.robot));
   if (a.q_text.empty() == a.posture.empty()) throw InputError("give exactly one of --q and --posture");
   Eigen::VectorXd q;
@@ -54,15 +104,16 @@ int run(const Args& a) {
   if (!a.direction_text.empty()) {
     const auto v = mrms::parse_number_list(a.direction_text, "--direction");
     if (v.size() != 3) throw InputError("--direction: expected 3 comma-separated numbers (x,y,z), got " + std::to_string(v.size()));
-    const Eigen::Vector3d u(v[0], v[1], v[2]);
-    if (!(u.norm() > 0.0)) throw InputError("--direction: expected a non-zero vector, got 0,0,0");
-    u_W = u.normalized();
+    u_W = unit_direction(Eigen::Vector3d(v[0], v[1], v[2]));
   }
   const mrms::BodyRegion* region = a.region.empty() ? nullptr : &mrms::iso15066_body_region(a.region);
   std::optional<double> velocity_mps;
   if (!a.velocity_text.empty()) {
     velocity_mps = mrms::parse_number(a.velocity_text, "--velocity");
-    if (*velocity_mps < 0.0) throw InputError("--velocity: expected a speed >= 0 in m/s, got " + a.velocity_text);
+    if (*velocity_mps < 0.0 || *velocity_mps > kMaxVelocity_mps) {
+      throw InputError("--velocity: expected a speed in [0, " + std::to_string(static_cast<int>(kMaxVelocity_mps)) +
+                       "] m/s, got " + a.velocity_text);
+    }
     if (!region) throw InputError("--velocity needs --region (the body part struck)");
   }
 
@@ -113,6 +164,8 @@ int run(const Args& a) {
     j["region"] = r;
   }
 
+  check_output(j);
+  check_bounded_when_regular(j);
   if (a.json_out) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -159,13 +212,13 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   CLI::App app{"mrm: reflected-mass metrics (MRM, principal masses, GIM, manipulability) of a robot posture"};
   Args a;
-  app.add_option("--q", a.q_text, "joint angles, comma-separated [rad] (e.g. --q=-1.8,0.3,...)");
+  app.add_option("--q", a.q_text, "joint angles, comma-separated [rad] (e.g. --q=-1.8,0.3,...), each within the joint's limits and +-100");
   app.add_option("--posture", a.posture, "a named posture from --postures (e.g. q_min, q_max)");
   app.add_option("--postures", a.postures_file, "YAML file with a 'postures' mapping (default: experiments/table1.yaml)");
-  app.add_option("--point", a.point, "point of interest: tcp, flange, LINK or LINK:x,y,z (a URDF link; offset in the link frame, m)");
-  app.add_option("--direction", a.direction_text, "direction x,y,z in the base frame for the reflected mass");
+  app.add_option("--point", a.point, "point of interest: tcp, flange, LINK or LINK:x,y,z (a URDF link; offset in the link frame, m, each within +-10)");
+  app.add_option("--direction", a.direction_text, "direction x,y,z in the base frame for the reflected mass (any finite non-zero vector; normalised)");
   app.add_option("--region", a.region, "ISO/TS 15066 body region struck: " + mrms::iso15066_region_keys());
-  app.add_option("--velocity", a.velocity_text, "relative speed for the collision force [m/s] (needs --region)");
+  app.add_option("--velocity", a.velocity_text, "relative speed for the collision force [m/s], 0..20 (needs --region)");
   app.add_flag("--json", a.json_out, "print one JSON object");
   app.add_flag("--allow-outside-limits", a.allow_outside_limits, "evaluate postures outside the joint limits");
   mrms::tools::add_robot_options(app, &a.robot);

@@ -5,33 +5,50 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/utf8.h"
 
 namespace mrms::tools {
 
 void add_robot_options(CLI::App& app, RobotArgs* a) {
+  std::ostringstream armature, offset;
+  armature << "rotor inertia added to every joint [kg m^2], 0.." << kMaxArmature << " (default 0; Menagerie uses 0.1)";
+  offset << "TCP in the flange frame x,y,z [m], each within +-" << kMaxPointOffset_m << " (default 0,0,0.1034)";
   app.add_option("--robot", a->urdf, "robot URDF file (default: the shipped Panda, models/panda/panda.urdf)");
   app.add_flag("--no-hand", a->no_hand, "drop the Franka Hand (the subtree of link panda_hand)");
-  app.add_option("--armature", a->armature, "rotor inertia added to every joint [kg m^2] (default 0; Menagerie uses 0.1)");
-  app.add_option("--tcp-offset", a->tcp_offset, "TCP in the flange frame x,y,z [m] (default 0,0,0.1034)");
+  app.add_option("--armature", a->armature, armature.str());
+  app.add_option("--tcp-offset", a->tcp_offset, offset.str());
   app.add_option("--flange", a->flange, "flange link of the robot (default panda_link8)");
 }
 
+// The ranges are Robot's (robot.h, urdf_to_mjcf.h); checked here first to name the flag.
 RobotOptions robot_options(const RobotArgs& a) {
   RobotOptions o;
   o.urdf_path = a.urdf;
+  require_utf8(a.urdf, "--robot");
+  require_utf8(a.flange, "--flange");
   o.hand = !a.no_hand;
   if (!a.armature.empty()) {
     o.armature_kgm2 = parse_number(a.armature, "--armature");
-    if (o.armature_kgm2 < 0.0) throw InputError("--armature: expected a value >= 0 kg m^2, got " + a.armature);
+    if (o.armature_kgm2 < 0.0 || o.armature_kgm2 > kMaxArmature) {
+      std::ostringstream s;
+      s << "--armature: expected a rotor inertia in [0, " << kMaxArmature << "] kg m^2, got " << a.armature;
+      throw InputError(s.str());
+    }
   }
   if (!a.tcp_offset.empty()) {
     const auto v = parse_number_list(a.tcp_offset, "--tcp-offset");
     if (v.size() != 3) throw InputError("--tcp-offset: expected 3 comma-separated numbers (x,y,z in m), got " + std::to_string(v.size()));
     o.tcp_offset_F = Eigen::Vector3d(v[0], v[1], v[2]);
+    if (o.tcp_offset_F.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
+      std::ostringstream s;
+      s << "--tcp-offset: expected x,y,z within +-" << kMaxPointOffset_m << " m of the flange, got " << a.tcp_offset;
+      throw InputError(s.str());
+    }
   }
   if (!a.flange.empty()) o.flange_link = a.flange;
   return o;

@@ -3,21 +3,51 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/utf8.h"
 
 namespace mrms {
 namespace {
 
-std::string read_text_file(const std::string& path, const char* what) {
+std::string read_urdf_file(const std::string& path) {
+  const std::string what = "robot URDF '" + path + "'";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(what + " is a directory; expected a URDF file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string("cannot read ") + what + " '" + path + "' (missing or unreadable)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (!in) throw InputError("cannot read " + what + " (missing or unreadable)");
+  // read in chunks up to the bound: the file may be a pipe (a URDF made by xacro on the fly)
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (static_cast<long long>(text.size()) > kMaxUrdfBytes) {
+      throw InputError(what + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB; expected a URDF file");
+    }
+  }
+  if (in.bad()) throw InputError("cannot read " + what + " (read error)");
+  return text;
+}
+
+void check_options(const RobotOptions& o) {
+  require_utf8(o.urdf_path, "robot URDF path");
+  require_utf8(o.flange_link, "flange link");
+  require_utf8(o.hand_link, "hand link");
+  if (!std::isfinite(o.armature_kgm2) || o.armature_kgm2 < 0.0 || o.armature_kgm2 > kMaxArmature) {
+    std::ostringstream s;
+    s << "armature_kgm2: expected a value in [0, " << kMaxArmature << "] kg m^2, got " << o.armature_kgm2;
+    throw InputError(s.str());
+  }
+  if (!o.tcp_offset_F.allFinite() || o.tcp_offset_F.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
+    std::ostringstream s;
+    s << "TCP offset: expected three finite numbers within +-" << kMaxPointOffset_m << " m, got "
+      << o.tcp_offset_F.transpose();
+    throw InputError(s.str());
+  }
 }
 
 }  // namespace
@@ -29,14 +59,18 @@ std::string default_panda_urdf_path() {
 
 Robot::Robot(const RobotOptions& options) : options_(options) {
   if (options_.urdf_path.empty()) options_.urdf_path = default_panda_urdf_path();
-  if (!options_.tcp_offset_F.allFinite()) throw InputError("TCP offset must be three finite numbers");
+  check_options(options_);
   MjcfOptions mo;
   mo.armature = options_.armature_kgm2;
   if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
-  const std::string urdf = read_text_file(options_.urdf_path, "robot URDF");
-  mjcf_ = urdf_to_mjcf(urdf, mo);
-  mo.form = MjcfForm::kDynamics;
-  dynamics_ = urdf_to_mjcf(urdf, mo);
+  const std::string urdf = read_urdf_file(options_.urdf_path);
+  try {
+    mjcf_ = urdf_to_mjcf(urdf, mo);
+    mo.form = MjcfForm::kDynamics;
+    dynamics_ = urdf_to_mjcf(urdf, mo);
+  } catch (const InputError& e) {
+    throw InputError("robot URDF '" + options_.urdf_path + "': " + e.what());
+  }
   mjcf_text_ = standalone_mjcf(dynamics_);
   model_ = load_model_from_xml(mjcf_text_);
   if (model_->nq != model_->nv) throw InputError("robot has joints with nq != nv; expected 1-DoF joints only");
@@ -82,6 +116,11 @@ PointOfInterest Robot::point(std::string_view spec) const {
                          std::to_string(v.size()));
       }
       poi.p_L = Eigen::Vector3d(v[0], v[1], v[2]);
+      if (poi.p_L.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
+        std::ostringstream s;
+        s << "point offset of '" << poi.label << "': expected x,y,z within +-" << kMaxPointOffset_m << " m of the link";
+        throw InputError(s.str());
+      }
     }
   }
   const LinkFrame& f = *link_frame(poi.link);
@@ -101,6 +140,12 @@ void Robot::check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) c
   for (int i = 0; i < dof(); ++i) {
     const JointInfo& j = mjcf_.joints[i];
     if (!std::isfinite(q[i])) throw InputError("posture: joint " + j.name + " is not a finite number");
+    if (std::abs(q[i]) > kMaxJointValue) {
+      std::ostringstream s;
+      s << "posture: joint " << j.name << " = " << q[i] << " is outside +-" << kMaxJointValue
+        << (j.prismatic ? " m" : " rad") << ", the range of any joint value";
+      throw InputError(s.str());
+    }
     // a 1e-9 rad margin accepts limits that were printed and read back in decimal
     constexpr double kLimitSlack = 1e-9;
     if (!allow_outside_limits && j.limited && (q[i] < j.lower - kLimitSlack || q[i] > j.upper + kLimitSlack)) {

@@ -18,16 +18,31 @@
 
 namespace mrms {
 
+// Offsets of the TCP and of named points from their link [m], per component: a tool or a
+// point on the robot lies within a few metres of the link it is fixed in; 10 m keeps the
+// lever arms in the metrics (J ~ offset, Lambda_v^-1 ~ offset^2) far from overflow.
+inline constexpr double kMaxPointOffset_m = 10.0;
+// Joint values [rad] or [m], also where the limits are not enforced (continuous joints,
+// --allow-outside-limits): 100 rad is 16 turns, beyond which an angle means nothing new,
+// and 100 m of a prismatic joint is beyond any robot.
+inline constexpr double kMaxJointValue = 100.0;
+
 // Robot model options; the defaults describe the shipped Panda as in Gaz et al. 2019 and
-// franka_description (see models/panda/README.md).
+// franka_description (see models/panda/README.md). Robot checks them (InputError naming the
+// field): strings UTF-8 (they are written into results), the numbers within the ranges
+// given.
 struct RobotOptions {
   std::string urdf_path;                  // empty: the shipped models/panda/panda.urdf
   bool hand{true};                        // false drops the subtree rooted at hand_link
   std::string hand_link{"panda_hand"};
-  double armature_kgm2{0.0};              // rotor inertia per joint; 0 as Gaz et al. (Menagerie: 0.1)
+  double armature_kgm2{0.0};              // rotor inertia per joint, [0, kMaxArmature]; 0 as Gaz et al. (Menagerie: 0.1)
   std::string flange_link{"panda_link8"}; // frame F of the "flange" and "tcp" points
-  Eigen::Vector3d tcp_offset_F{0.0, 0.0, 0.1034};  // TCP in F [m] (franka_description hand_tcp)
+  Eigen::Vector3d tcp_offset_F{0.0, 0.0, 0.1034};  // TCP in F [m], |x|,|y|,|z| <= kMaxPointOffset_m (franka_description hand_tcp)
 };
+
+// Largest URDF file read [bytes]: URDFs are kilobytes (the Panda's: 9 kB; meshes are
+// separate files); the bound keeps a device or a wrong file from being read without end.
+inline constexpr long long kMaxUrdfBytes = 64ll << 20;
 
 // Path of the shipped Panda URDF (MRMS_MODELS_DIR overrides the source-tree default).
 std::string default_panda_urdf_path();
@@ -47,7 +62,9 @@ struct PointOfInterest {
 class Robot {
  public:
   // Reads the URDF, converts it (both forms) and compiles the dynamics form. Throws
-  // InputError for a missing or bad file, a bad option, or a model MuJoCo rejects.
+  // InputError for a missing, unreadable or bad file (a directory, more than
+  // kMaxUrdfBytes, what urdf_to_mjcf rejects: the message names the file), a bad option,
+  // or a model MuJoCo rejects.
   explicit Robot(const RobotOptions& options);
 
   // The metrics model: the dynamics form (welded links merged, no geoms; its body ids are
@@ -61,12 +78,12 @@ class Robot {
   int dof() const { return model_->nv; }
   const std::vector<JointInfo>& joints() const { return mjcf_.joints; }
 
-  // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link; offset in the link frame, m).
-  // Throws InputError naming the valid choices.
+  // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link; offset in the link frame,
+  // m, each within kMaxPointOffset_m). Throws InputError naming the valid choices.
   PointOfInterest point(std::string_view spec) const;
 
-  // Checks a posture: n finite values, inside the joint limits unless allowed. Throws
-  // InputError naming the joint, its value and its range.
+  // Checks a posture: n finite values within +-kMaxJointValue, inside the joint limits
+  // unless allowed. Throws InputError naming the joint, its value and its range.
   void check_posture(const Eigen::VectorXd& q, bool allow_outside_limits) const;
 
   // Names of all links (for messages).

@@ -1,14 +1,20 @@
 #include "src/robot/urdf_to_mjcf.h"
 
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
 #include "src/common/errors.h"
+#include "src/common/utf8.h"
 #include "src/common/xml_escape.h"
 #include "src/metrics/symmetric_eigen3.h"
 
@@ -28,6 +34,298 @@ std::string quat(const urdf::Rotation& r) { return num(r.w) + " " + num(r.x) + "
 
 std::string pose_attrs(const urdf::Pose& p) {
   return "pos=\"" + vec3(p.position.x, p.position.y, p.position.z) + "\" quat=\"" + quat(p.rotation) + "\"";
+}
+
+// ---- reading: well-formed XML, urdfdom's log captured ----
+
+// urdfdom parses with tinyxml (1), which recurses once per nested element and so runs out
+// of stack on hostile nesting; tinyxml2 (what MuJoCo reads MJCF with) stops at 100 levels.
+// A first pass with it also gives XML errors with their line.
+void check_xml(const std::string& text) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLError e = doc.Parse(text.data(), text.size());
+  if (e == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+    throw InputError("URDF: XML elements nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                     " levels (line " + std::to_string(doc.ErrorLineNum()) + "); a URDF needs about 6");
+  }
+  if (e != tinyxml2::XML_SUCCESS) {
+    throw InputError(std::string("not a valid URDF robot description: not well-formed XML (") +
+                     tinyxml2::XMLDocument::ErrorIDToName(e) + " at line " + std::to_string(doc.ErrorLineNum()) + ")");
+  }
+}
+
+// What urdfdom logged during one parse.
+struct UrdfdomLog {
+  std::vector<std::string> errors, warnings;
+};
+
+// The console_bridge handler in use while urdfdom parses. One object for the process
+// (never freed): console_bridge remembers the handler it replaces as "previous", and a
+// later restorePreviousOutputHandler() by anyone must not find a dangling pointer there.
+// Outside a parse it has no sink and drops what it is given.
+class UrdfdomCapture : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (!sink) return;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      sink->errors.push_back(text);
+    } else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      sink->warnings.push_back("urdfdom: " + text);
+    }
+  }
+  UrdfdomLog* sink{nullptr};
+};
+
+// urdfdom reports a broken <inertial>, <visual> or <collision> only in its log and returns
+// a model with the element zeroed (a link silently massless), so every error it logs is an
+// error of ours. console_bridge has one process-wide handler and level: parses are
+// serialised, both are set for the parse and given back after it (also when it throws).
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& text, UrdfdomLog* log) {
+  static std::mutex mutex;
+  static UrdfdomCapture* const capture = new UrdfdomCapture;
+  const std::lock_guard<std::mutex> lock(mutex);
+  struct Scope {
+    explicit Scope(UrdfdomLog* log) : handler(console_bridge::getOutputHandler()), level(console_bridge::getLogLevel()) {
+      capture->sink = log;
+      console_bridge::useOutputHandler(capture);
+      console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
+    }
+    ~Scope() {
+      console_bridge::useOutputHandler(handler);
+      console_bridge::setLogLevel(level);
+      capture->sink = nullptr;
+    }
+    console_bridge::OutputHandler* handler;
+    console_bridge::LogLevel level;
+  } scope(log);
+  try {
+    return urdf::parseURDF(text);
+  } catch (const std::exception& e) {  // e.g. a malformed version attribute
+    log->errors.push_back(e.what());
+    return nullptr;
+  }
+}
+
+// Breaks the links' shared ownership of their children before the model goes: otherwise a
+// long chain is freed by one destructor calling the next, as deep as the chain.
+struct ModelReleaser {
+  urdf::ModelInterfaceSharedPtr model;
+  ~ModelReleaser() {
+    if (!model) return;
+    for (auto& entry : model->links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+  }
+};
+
+// ---- checks of the model urdfdom returns ----
+
+// numbers in messages: 10 digits tell typed values apart without round-off noise
+std::string msg_num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+std::string msg_vec3(double x, double y, double z) { return msg_num(x) + " " + msg_num(y) + " " + msg_num(z); }
+
+std::string link_what(const urdf::Link& link) { return "URDF link '" + link.name + "'"; }
+std::string joint_what(const urdf::Joint& joint) { return "URDF joint '" + joint.name + "'"; }
+
+bool finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void check_vector(const urdf::Vector3& v, double max_abs, const std::string& what, const char* unit) {
+  if (!finite(v) || std::abs(v.x) > max_abs || std::abs(v.y) > max_abs || std::abs(v.z) > max_abs) {
+    throw InputError(what + ": expected finite values within +-" + msg_num(max_abs) + " " + unit + ", got " +
+                     msg_vec3(v.x, v.y, v.z));
+  }
+}
+
+void check_pose(const urdf::Pose& p, const std::string& what) {
+  check_vector(p.position, kMaxLength_m, what + " xyz", "m");
+  const urdf::Rotation& r = p.rotation;
+  // urdfdom turns rpy into a unit quaternion: finite rpy give a finite one
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) || !std::isfinite(r.w)) {
+    throw InputError(what + " rpy: expected finite angles [rad]");
+  }
+}
+
+// Names go into MJCF attributes and JSON strings.
+void check_name(const std::string& name, const std::string& what) {
+  if (name.empty()) throw InputError(what + ": expected a non-empty name");
+  require_utf8(name, what + " '" + name + "'");
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) throw InputError(what + " '" + name + "': control characters are not allowed in names");
+  }
+}
+
+// An <inertial> present must be physically possible (see urdf_to_mjcf.h).
+void check_inertial(const urdf::Link& link) {
+  if (!link.inertial) return;
+  const urdf::Inertial& in = *link.inertial;
+  const std::string what = link_what(link) + " <inertial>";
+  if (!std::isfinite(in.mass) || !(in.mass > 0.0) || in.mass > kMaxLinkMass_kg) {
+    throw InputError(what + " mass: expected a finite value in (0, " + msg_num(kMaxLinkMass_kg) + "] kg, got " +
+                     msg_num(in.mass) + " (a massless link has no <inertial> element)");
+  }
+  check_pose(in.origin, what + " <origin>");
+  const double v[6] = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
+  // a tensor of at most kMaxLinkMass_kg spread over kMaxLength_m
+  const double max_inertia = kMaxLinkMass_kg * kMaxLength_m * kMaxLength_m;
+  for (const double x : v) {
+    if (!std::isfinite(x) || std::abs(x) > max_inertia) {
+      throw InputError(what + " <inertia>: expected finite values within +-" + msg_num(max_inertia) +
+                       " kg m^2, got ixx=" + msg_num(in.ixx) + " iyy=" + msg_num(in.iyy) + " izz=" + msg_num(in.izz) +
+                       " ixy=" + msg_num(in.ixy) + " ixz=" + msg_num(in.ixz) + " iyz=" + msg_num(in.iyz));
+    }
+  }
+  // six values: symmetric by construction; what is left is its principal moments
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  Eigen::Vector3d m;
+  Eigen::Matrix3d V;
+  symmetric_eigen_3x3(I, &m, &V);
+  std::sort(m.data(), m.data() + 3);
+  const double tol = kInertiaTolerance * std::abs(m.sum());
+  if (m[0] < -tol || m[0] + m[1] < m[2] - tol) {
+    throw InputError(what + " <inertia>: not the inertia of a body: principal moments " + msg_vec3(m[0], m[1], m[2]) +
+                     " kg m^2 must be >= 0 and satisfy the triangle inequality I1 + I2 >= I3 (to " +
+                     msg_num(kInertiaTolerance) + " of their sum)");
+  }
+}
+
+void check_geometry(const urdf::Link& link) {
+  auto check = [&](const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const std::string& what) {
+    check_pose(origin, what + " <origin>");
+    if (!g) return;
+    auto size = [&](double x, const char* attr) {
+      if (!std::isfinite(x) || !(x > 0.0) || x > kMaxLength_m) {
+        throw InputError(what + " " + attr + ": expected a finite value in (0, " + msg_num(kMaxLength_m) + "] m, got " + msg_num(x));
+      }
+    };
+    switch (g->type) {
+      case urdf::Geometry::SPHERE:
+        size(static_cast<const urdf::Sphere&>(*g).radius, "sphere radius");
+        break;
+      case urdf::Geometry::BOX: {
+        const auto& d = static_cast<const urdf::Box&>(*g).dim;
+        size(d.x, "box size x");
+        size(d.y, "box size y");
+        size(d.z, "box size z");
+        break;
+      }
+      case urdf::Geometry::CYLINDER:
+        size(static_cast<const urdf::Cylinder&>(*g).radius, "cylinder radius");
+        size(static_cast<const urdf::Cylinder&>(*g).length, "cylinder length");
+        break;
+      default:  // meshes are skipped
+        break;
+    }
+  };
+  for (const auto& c : link.collision_array) check(c->geometry, c->origin, link_what(link) + " <collision>");
+  for (const auto& v : link.visual_array) check(v->geometry, v->origin, link_what(link) + " <visual>");
+}
+
+void check_joint(const urdf::Joint& j) {
+  const std::string what = joint_what(j);
+  check_pose(j.parent_to_joint_origin_transform, what + " <origin>");
+  if (j.type == urdf::Joint::FIXED) return;
+  if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS && j.type != urdf::Joint::PRISMATIC) {
+    throw InputError(what + ": floating, planar and unknown joints are not supported; expected revolute, "
+                     "continuous, prismatic or fixed");
+  }
+  const urdf::Vector3& a = j.axis;
+  if (!finite(a) || (a.x == 0.0 && a.y == 0.0 && a.z == 0.0)) {
+    throw InputError(what + " <axis>: expected a finite non-zero vector, got " + msg_vec3(a.x, a.y, a.z));
+  }
+  if (!j.limits) {
+    if (j.type == urdf::Joint::CONTINUOUS) return;
+    throw InputError(what + ": a revolute or prismatic joint needs a <limit> element");  // urdfdom checks it too
+  }
+  const urdf::JointLimits& l = *j.limits;
+  if (!std::isfinite(l.effort) || l.effort < 0.0) {
+    throw InputError(what + " <limit> effort: expected a finite value >= 0, got " + msg_num(l.effort));
+  }
+  if (!std::isfinite(l.velocity) || l.velocity < 0.0) {
+    throw InputError(what + " <limit> velocity: expected a finite value >= 0, got " + msg_num(l.velocity));
+  }
+  if (j.type == urdf::Joint::CONTINUOUS) return;  // lower and upper do not apply
+  if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
+    throw InputError(what + " <limit>: expected finite lower and upper, got " + msg_num(l.lower) + ", " + msg_num(l.upper));
+  }
+  if (!(l.lower < l.upper)) {
+    throw InputError(what + " <limit>: expected lower < upper, got lower = " + msg_num(l.lower) + ", upper = " +
+                     msg_num(l.upper) + " (an unlimited revolute joint is type=\"continuous\"; one that cannot move is "
+                     "type=\"fixed\")");
+  }
+}
+
+// A tree of bounded depth, so that every walk below ends (and within the stack): urdfdom
+// lets through a link that is the child of two joints (it keeps the last, and a cycle
+// through it) and links cut off from the root in a loop of their own.
+void check_tree(const urdf::ModelInterface& model) {
+  std::map<std::string, std::string> parent_joint_of;  // child link -> the joint naming it
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [it, fresh] = parent_joint_of.emplace(joint->child_link_name, name);
+    if (!fresh) {
+      throw InputError("URDF link '" + joint->child_link_name + "' is the child of two joints, '" + it->second +
+                       "' and '" + name + "'; a URDF is a tree (no loops): each link has at most one parent joint");
+    }
+    if (joint->child_link_name == joint->parent_link_name) {
+      throw InputError(joint_what(*joint) + " connects link '" + joint->child_link_name + "' to itself");
+    }
+  }
+  const urdf::LinkConstSharedPtr root = model.getRoot();
+  std::set<const urdf::Link*> seen{root.get()};
+  std::vector<std::pair<const urdf::Link*, int>> stack{{root.get(), 1}};
+  while (!stack.empty()) {
+    const auto [link, depth] = stack.back();
+    stack.pop_back();
+    if (depth > kMaxChainDepth) {
+      throw InputError("URDF link '" + link->name + "' is " + std::to_string(depth) +
+                       " links from the root; expected chains of at most " + std::to_string(kMaxChainDepth) + " links");
+    }
+    for (const auto& child : link->child_links) {
+      if (!seen.insert(child.get()).second) {
+        throw InputError("URDF link '" + child->name + "' is reached twice from the root; a URDF is a tree (no loops)");
+      }
+      stack.push_back({child.get(), depth + 1});
+    }
+  }
+  if (seen.size() != model.links_.size()) {
+    std::string cut;
+    for (const auto& [name, link] : model.links_) {
+      if (!seen.count(link.get())) cut += (cut.empty() ? "'" : ", '") + name + "'";
+    }
+    throw InputError("URDF links " + cut + " are not connected to the root link '" + root->name +
+                     "' (their joints form a loop)");
+  }
+}
+
+void check_model(const urdf::ModelInterface& model) {
+  require_utf8(model.getName(), "URDF robot name");
+  check_tree(model);
+  for (const auto& [name, link] : model.links_) {
+    check_name(name, "URDF link name");
+    check_inertial(*link);
+    check_geometry(*link);
+  }
+  for (const auto& [name, joint] : model.joints_) {
+    check_name(name, "URDF joint name");
+    check_joint(*joint);
+  }
+}
+
+// Unit joint axis of a finite non-zero axis. Axes whose squared norm would under- or
+// overflow (components beyond ~1e-150 or 1e150) are scaled by their largest component
+// first; every other axis is divided by its norm as it always was (the same bits).
+Eigen::Vector3d unit_axis(const urdf::Joint& j) {
+  const Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+  const double n = std::sqrt(a.x() * a.x() + a.y() * a.y() + a.z() * a.z());
+  if (std::isfinite(n) && n > 1e-100) return a / n;
+  const Eigen::Vector3d s = a / a.cwiseAbs().maxCoeff();
+  return s / s.norm();
 }
 
 
@@ -86,7 +384,7 @@ class Writer {
       out_->body_names.push_back(n.name);
     }
     out_->links.push_back({opt_.name_prefix + link.name, node < 0 ? "" : nodes_[static_cast<size_t>(node)].name, p_HL, q_HL});
-    if (link.inertial && link.inertial->mass > 0.0) {
+    if (link.inertial) {  // check_inertial: mass > 0
       const urdf::Inertial& in = *link.inertial;
       out_->total_mass_kg += in.mass;
       if (node >= 0) nodes_[static_cast<size_t>(node)].parts.push_back(mass_part(in, p_HL, q_HL, node != host));
@@ -147,26 +445,20 @@ class Writer {
   }
 
   void joint(const urdf::Joint& j, const std::string& ind) {
-    if (j.type == urdf::Joint::FIXED) return;
-    if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR || j.type == urdf::Joint::UNKNOWN) {
-      throw InputError("URDF joint '" + j.name +
-                       "': floating, planar and unknown joints are not supported; expected revolute, "
-                       "continuous, prismatic or fixed");
-    }
+    if (j.type == urdf::Joint::FIXED) return;  // check_joint: otherwise revolute, continuous or prismatic
     JointInfo info;
     info.name = opt_.name_prefix + j.name;
     info.prismatic = j.type == urdf::Joint::PRISMATIC;
-    info.limited = j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->upper > j.limits->lower;
+    info.limited = j.type != urdf::Joint::CONTINUOUS;  // check_joint: lower < upper, both finite
     if (j.limits) {
       info.lower = j.limits->lower;
       info.upper = j.limits->upper;
       info.velocity_limit = j.limits->velocity;
       info.effort_limit = j.limits->effort;
     }
-    const double n = std::sqrt(j.axis.x * j.axis.x + j.axis.y * j.axis.y + j.axis.z * j.axis.z);
-    if (!(n > 0.0)) throw InputError("URDF joint '" + j.name + "': axis must be non-zero");
+    const Eigen::Vector3d axis = unit_axis(j);  // checked finite and non-zero by check_joint
     s_ << ind << "<joint name=\"" << xml_escape(info.name) << "\" type=\"" << (info.prismatic ? "slide" : "hinge")
-       << "\" axis=\"" << vec3(j.axis.x / n, j.axis.y / n, j.axis.z / n) << "\"";
+       << "\" axis=\"" << vec3(axis.x(), axis.y(), axis.z()) << "\"";
     if (info.limited) {
       s_ << " limited=\"true\" range=\"" << num(info.lower) << " " << num(info.upper) << "\"";
     } else {
@@ -266,16 +558,26 @@ void collect_subtree(const urdf::Link& link, std::set<std::string>* names) {
 }  // namespace
 
 RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options) {
-  if (!(options.armature >= 0.0) || !std::isfinite(options.armature)) {
-    throw InputError("armature must be finite and >= 0, got " + num(options.armature));
+  if (!std::isfinite(options.armature) || !(options.armature >= 0.0) || options.armature > kMaxArmature) {
+    throw InputError("armature: expected a value in [0, " + msg_num(kMaxArmature) + "] kg m^2, got " +
+                     msg_num(options.armature));
   }
-  // urdfdom prints its parse errors through console_bridge; we report our own message
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_text);
+  check_xml(urdf_text);
+  UrdfdomLog log;
+  ModelReleaser held{parse_urdf(urdf_text, &log)};
+  const urdf::ModelInterfaceSharedPtr& model = held.model;
+  if (!log.errors.empty()) {
+    std::string all;
+    for (const auto& e : log.errors) all += (all.empty() ? "" : "; ") + e;
+    throw InputError("not a valid URDF robot description: urdfdom: " + all);
+  }
   if (!model || !model->getRoot()) {
     throw InputError("not a valid URDF robot description (urdfdom could not parse it)");
   }
+  check_model(*model);
   RobotMjcf out;
   out.robot_name = model->getName();
+  out.warnings = log.warnings;
   Writer w(options, &out);
   for (const auto& name : options.drop_links) {
     const auto link = model->getLink(name);
@@ -289,20 +591,24 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   for (const auto& [name, link] : model->links_) {
     if (gone.count(name)) continue;
     const auto& pj = link->parent_joint;
-    if (pj && pj->type != urdf::Joint::FIXED && (!link->inertial || !(link->inertial->mass > 0.0))) {
+    if (pj && pj->type != urdf::Joint::FIXED && !link->inertial) {
       bool child_mass = false;  // a massless link moved by a joint is fine if welded children carry mass
       std::vector<urdf::LinkSharedPtr> stack = link->child_links;
       while (!stack.empty()) {
         auto l = stack.back();
         stack.pop_back();
         if (gone.count(l->name) || l->parent_joint->type != urdf::Joint::FIXED) continue;
-        if (l->inertial && l->inertial->mass > 0.0) child_mass = true;
+        if (l->inertial) child_mass = true;
         stack.insert(stack.end(), l->child_links.begin(), l->child_links.end());
       }
-      if (!child_mass) throw InputError("URDF link '" + name + "' is moved by a joint but has no mass");
+      if (!child_mass) {
+        throw InputError("URDF link '" + name + "' is moved by a joint but has no mass (no <inertial>, on it or on "
+                         "the links welded to it)");
+      }
     }
   }
   out.form = options.form;
+  // recursive walks: check_tree bounds their depth by kMaxChainDepth
   w.walk(*model->getRoot(), -1, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
   for (int r : w.roots_) w.write(r, 2);
   out.worldbody_xml = w.s_.str();

@@ -67,12 +67,57 @@ struct RobotMjcf {
   std::vector<LinkFrame> links;         // every kept URDF link, in tree order
   double total_mass_kg{0.0};            // all kept links, those welded to the base included
   std::vector<JointInfo> joints;        // movable joints in tree order (prefixed names)
-  std::vector<std::string> warnings;    // e.g. skipped meshes
+  std::vector<std::string> warnings;    // e.g. skipped meshes, urdfdom's warnings
 };
 
-// Throws InputError for text that is not a valid URDF, for floating/planar joints, for a
-// drop_links entry naming no link, or for a movable link without mass.
+// What a URDF must satisfy (else InputError naming the link or joint and the attribute):
+//   - well-formed XML nested at most 100 elements deep (tinyxml2's limit, the parser MuJoCo
+//     uses; a URDF needs about 6), and no error from urdfdom: urdfdom logs a broken
+//     <inertial>, <visual> or <collision> and carries on with the element zeroed, which
+//     would make a link silently massless, so its log is captured during the parse (its
+//     warnings go to RobotMjcf::warnings);
+//   - a tree: every link the child of at most one joint, every link reachable from the one
+//     root (so no joint loops), at most kMaxChainDepth links from the root to any leaf;
+//   - names non-empty UTF-8 without control characters (they are written into MJCF and
+//     JSON);
+//   - every <inertial> present physically possible: mass finite, > 0 and at most
+//     kMaxLinkMass_kg (a massless link has no <inertial> element: then it carries no mass,
+//     and a link moved by a joint must carry mass itself or through welded children);
+//     centre of mass within kMaxLength_m; inertia tensor finite with principal moments
+//     (I1, I2, I3) >= 0 satisfying the triangle inequalities I1 + I2 >= I3 (and
+//     permutations) to a relative tolerance kInertiaTolerance of their sum. Zero moments
+//     (a point mass, a thin rod) are the physical limits and accepted;
+//   - joints: origins finite and within kMaxLength_m; revolute and prismatic joints with
+//     finite limits lower < upper (an inverted or empty range is an error, never a
+//     silently unlimited joint); effort and velocity limits >= 0; axes finite, non-zero;
+//     revolute, continuous, prismatic or fixed only;
+//   - primitive geometry sizes finite, > 0 and within kMaxLength_m.
+// Also throws InputError for a drop_links entry naming no link or the root, and for an
+// armature outside [0, kMaxArmature].
 RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options);
+
+// Bounds of the URDF check above. Beyond them a value is a typo or a unit error (not a
+// robot), and products of such values overflow in the metrics.
+// Links from the root to the deepest leaf, root included. MuJoCo 2.2.2 reads MJCF with
+// tinyxml2, which stops at 100 nested elements; a body tree sits under <mujoco> and
+// <worldbody> and its deepest body holds an <inertial>, so at most 97 nested bodies load.
+// 64 leaves room for scenes that mount the robot in bodies of their own and is far above
+// any serial arm (the Panda with its hand: 11).
+inline constexpr int kMaxChainDepth = 64;
+// Any length or position [m]: the longest robot arms (space manipulators) are ~17 m long.
+inline constexpr double kMaxLength_m = 100.0;
+// One link [kg]: the heaviest industrial arms weigh under 5 t in all.
+inline constexpr double kMaxLinkMass_kg = 1e5;
+// Triangle inequality and non-negativity of principal moments, relative to their sum:
+// inertias printed to 6 significant digits (a common exporter default) carry an error of
+// up to 5e-7 relative per entry, which moves each principal moment by at most the
+// Frobenius norm of the error (Weyl), 3 * 5e-7 of the sum, and a sum of three moments by
+// 4.5e-6: 1e-5 accepts rounded data and rejects every tensor that is wrong by more.
+inline constexpr double kInertiaTolerance = 1e-5;
+// Rotor inertia added to a joint [kg m^2] (or [kg] on a prismatic joint): reflected rotor
+// inertias are J_rotor N^2, ~0.1-1 kg m^2 on a cobot and up to a few hundred on the
+// largest industrial drives (J_rotor ~1e-2 kg m^2, N ~ 200); 1000 bounds them all.
+inline constexpr double kMaxArmature = 1e3;
 
 // A complete MJCF document holding just the robot (fixed base, no gravity compensation),
 // with the compiler settings the body tree needs.

@@ -1,3 +1,4 @@
+mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics nlohmann_json::nlohmann_json)
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
 mrms_add_test(reflected_mass_test metrics/reflected_mass_test.cc LIBS mrms_metrics)

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "src/robot/posture_metrics.h"
@@ -96,6 +98,127 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
   }
   // outside the limits is allowed on request
   EXPECT_EQ(run("--q 1.81,-1.76,-0.75,0.5,-2.35,1.86,-2.27 --allow-outside-limits").status, 0);
+}
+
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// The shipped Panda URDF with the first `from` replaced by `to` (which must be there).
+std::string panda_edit(const std::string& from, const std::string& to) {
+  std::string urdf = mrms::testing::read_file(mrms::default_panda_urdf_path());
+  const auto at = urdf.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? urdf : urdf.replace(at, from.size(), to);
+}
+
+// Hostile robot inputs: exit 2, a message naming the input, nothing on stdout (--json).
+TEST(MrmCliTest, HostileRobotInputExitsWith2NamingTheInput) {
+  struct Case {
+    std::string args;
+    std::vector<std::string> in_message;
+  };
+  const std::string q = std::string("--q ") + kQmin + " --json";
+  const std::string dir = ::testing::TempDir();
+  // the case: mass="nan" on a link used to give q_min an MRM of 1.19 kg, exit 0
+  const std::string nan_mass = write_temp("panda_nan_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"nan\"/>"));
+  const std::string neg_mass = write_temp("panda_neg_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"-0.6\"/>"));
+  const std::string inverted = write_temp("panda_inverted.urdf", panda_edit("lower=\"-3.0718\" upper=\"-0.0698\"", "lower=\"-0.0698\" upper=\"-3.0718\""));
+  const std::string bad_inertia = write_temp("panda_bad_inertia.urdf", panda_edit("ixx=\"0.70337\"", "ixx=\"-0.70337\""));
+  const std::string loop = write_temp("panda_loop.urdf", panda_edit("</robot>", "<joint name=\"back\" type=\"fixed\"><parent link=\"panda_link5\"/><child link=\"panda_link3\"/></joint></robot>"));
+  std::string chain = "<robot name='chain'><link name='l0'/>";
+  for (int i = 1; i < 2000; ++i) {
+    const std::string a = std::to_string(i - 1), b = std::to_string(i);
+    chain += "<link name='l" + b + "'><inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/>"
+             "</inertial></link><joint name='j" + b + "' type='fixed'><parent link='l" + a + "'/><child link='l" + b + "'/></joint>";
+  }
+  const std::string deep = write_temp("deep_chain.urdf", chain + "</robot>");
+  std::string nesting = "<robot name='n'>";
+  for (int i = 0; i < 100000; ++i) nesting += "<a>";
+  const std::string nested = write_temp("nested.urdf", nesting);
+  const std::vector<Case> cases = {
+      {q + " --armature 1e300", {"--armature", "[0, 1000] kg m^2", "1e300"}},
+      {q + " --armature 1000.001", {"--armature", "[0, 1000]"}},
+      {q + " --tcp-offset 0,0,1e300", {"--tcp-offset", "+-10 m"}},
+      {q + " --tcp-offset 0,-10.5,0", {"--tcp-offset", "+-10 m"}},
+      {q + " --point panda_link7:0,0,1e300", {"point offset of 'panda_link7:0,0,1e300'", "+-10 m"}},
+      {q + " --region chest --velocity 1e9", {"--velocity", "[0, 20] m/s", "1e9"}},
+      {q + " --region chest --velocity -1", {"--velocity", "[0, 20] m/s"}},
+      {"--q 1.81,-1.76,1e300,-2.43,-2.35,1.86,-2.27 --allow-outside-limits --json", {"panda_joint3", "+-100 rad"}},
+      {q + " --robot " + dir, {"robot URDF", "is a directory"}},
+      {q + " --robot '" + dir + "robot\xFF.urdf'", {"--robot", "UTF-8"}},
+      {q + " --flange 'link\xFF'", {"--flange", "UTF-8"}},
+      {"--posture 'q_min\xC3' --json", {"--posture", "UTF-8"}},
+      {"--posture q_min --postures '" + dir + "p\xE0.yaml' --json", {"--postures", "UTF-8"}},
+      {q + " --point 'panda_link7\xF5'", {"--point", "UTF-8"}},
+      {"--posture q_min --json --robot " + nan_mass, {"panda_nan_mass.urdf", "panda_link2", "mass [nan]"}},
+      {"--posture q_min --json --robot " + neg_mass, {"panda_neg_mass.urdf", "panda_link2", "mass", "got -0.6"}},
+      {"--posture q_min --json --robot " + inverted, {"panda_inverted.urdf", "panda_joint4", "lower < upper"}},
+      {"--posture q_min --json --robot " + bad_inertia, {"panda_bad_inertia.urdf", "panda_link1", "principal moments"}},
+      {"--posture q_min --json --robot " + loop, {"panda_loop.urdf", "panda_link3", "child of two joints"}},
+      {"--posture q_min --json --robot " + deep, {"deep_chain.urdf", "links from the root"}},
+      {"--posture q_min --json --robot " + nested, {"nested.urdf", "nested deeper than 100"}},
+  };
+  for (const Case& c : cases) {
+    const ToolRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args.substr(0, 200) << "\n" << r.err;
+    for (const std::string& s : c.in_message) {
+      EXPECT_NE(r.err.find(s), std::string::npos) << c.args.substr(0, 200) << "\nstderr: " << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << c.args.substr(0, 200);
+  }
+}
+
+// Walks a JSON result: every number finite (the writer prints a NaN as null, so a null
+// needs a reason: `allowed_null` lists the ones that may be).
+void expect_all_finite(const nlohmann::json& j, const std::string& path, const std::set<std::string>& allowed_null) {
+  if (j.is_null()) {
+    EXPECT_TRUE(allowed_null.count(path)) << path << " is null";
+  }
+  if (j.is_number()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
+  }
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) expect_all_finite(v, path + "/" + k, allowed_null);
+  }
+  if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) expect_all_finite(j[i], path + "/" + std::to_string(i), allowed_null);
+  }
+}
+
+// The largest values accepted never print inf or NaN with status ok.
+TEST(MrmCliTest, ExtremeAcceptedValuesPrintFiniteNumbers) {
+  const std::string args = std::string("--q ") + kQmin +
+                           " --armature 1000 --tcp-offset 10,-10,10 --direction 1e300,-1e300,1e-300 --region chest "
+                           "--velocity 20";
+  const ToolRun r = run(args + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  expect_all_finite(j, "", {});
+  const ToolRun text = run(args);
+  ASSERT_EQ(text.status, 0) << text.err;
+  for (const char* bad : {"inf", "nan", "INF", "NAN"}) EXPECT_EQ(text.out.find(bad), std::string::npos) << text.out;
+}
+
+// Only the direction of --direction matters: 1e200,0,0 (its squared norm overflows) and
+// 1e-200,0,0 (underflows) are the x axis.
+TEST(MrmCliTest, DirectionOfAnyFiniteSizeIsNormalised) {
+  auto reflected = [](const std::string& dir) {
+    const ToolRun r = run(std::string("--q ") + kQmin + " --json --direction " + dir);
+    EXPECT_EQ(r.status, 0) << dir << ": " << r.err;
+    return r.status == 0 ? nlohmann::json::parse(r.out)["reflected_mass_kg"].get<double>() : std::nan("");
+  };
+  const double x = reflected("1,0,0");
+  EXPECT_EQ(reflected("1e200,0,0"), x);
+  EXPECT_EQ(reflected("1e-200,0,0"), x);
+  // (3, 4, 0) / 5 by two routes: round-off only
+  const double d = reflected("0.6,0.8,0");
+  EXPECT_NEAR(reflected("3e200,4e200,0"), d, 1e-14 * d);
+  EXPECT_NEAR(reflected("3e-200,4e-200,0"), d, 1e-14 * d);
 }
 
 }  // namespace

@@ -239,5 +239,176 @@ TEST(RobotTest, BadInputIsRejectedWithAMessage) {
   EXPECT_THROW(Robot{o}, InputError);
 }
 
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string message_of(const RobotOptions& o) {
+  try {
+    const Robot robot(o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// The Panda's URDF with the mass of `link` set to `value`; empty if the link has no mass.
+std::string panda_with_mass(const std::string& link, const std::string& value) {
+  std::string urdf = read_file(default_panda_urdf_path());
+  const auto at = urdf.find("<link name=\"" + link + "\">");
+  const auto end = urdf.find("</link>", at);
+  const auto mass = urdf.find("<mass value=\"", at);
+  if (at == std::string::npos || mass == std::string::npos || mass > end) return "";
+  const auto v = mass + std::string("<mass value=\"").size();
+  return urdf.replace(v, urdf.find('"', v) - v, value);
+}
+
+// A broken inertial used to load as a massless link: with mass="nan" on a Panda link, the
+// q_min MRM at the TCP came out 1.19 kg instead of 1.69 kg (a lower mass looks safer).
+// Every link, every kind of broken mass: an error naming the file, the link and the mass.
+TEST(RobotTest, BrokenMassOnAnyPandaLinkIsAnErrorNamingFileLinkAndMass) {
+  const std::vector<std::string> links = {"panda_link0", "panda_link1", "panda_link2",    "panda_link3",
+                                          "panda_link4", "panda_link5", "panda_link6",    "panda_link7",
+                                          "panda_hand",  "panda_leftfinger", "panda_rightfinger"};
+  int cases = 0;
+  for (const std::string& link : links) {
+    for (const char* value : {"nan", "-0.5", "0", "", "1e999", "one"}) {
+      const std::string urdf = panda_with_mass(link, value);
+      ASSERT_FALSE(urdf.empty()) << link;
+      RobotOptions o;
+      o.urdf_path = write_file("broken_mass.urdf", urdf);
+      const std::string m = message_of(o);
+      EXPECT_NE(m.find("broken_mass.urdf"), std::string::npos) << link << " " << value << ": " << m;
+      EXPECT_NE(m.find(link), std::string::npos) << link << " " << value << ": " << m;
+      EXPECT_NE(m.find("mass"), std::string::npos) << link << " " << value << ": " << m;
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 66);
+  // the copy itself, unedited but for the written-back mass, is the shipped robot
+  RobotOptions o;
+  o.urdf_path = write_file("panda_copy.urdf", panda_with_mass("panda_link2", "0.646926"));
+  const Robot copy(o), shipped(RobotOptions{});
+  RobotKinematics kc(copy), ks(shipped);
+  EXPECT_EQ(posture_metrics(kc, kQmin, copy.point("tcp")).mrm_kg, posture_metrics(ks, kQmin, shipped.point("tcp")).mrm_kg);
+}
+
+TEST(RobotTest, AMasslessLinkHasNoInertialAndMustNotMove) {
+  // without its <inertial> the hand is a massless welded link: the total loses its 0.73 kg
+  std::string urdf = read_file(default_panda_urdf_path());
+  const auto hand = urdf.find("<link name=\"panda_hand\">");
+  const auto from = urdf.find("<inertial>", hand), to = urdf.find("</inertial>", hand) + std::string("</inertial>").size();
+  RobotOptions o;
+  o.urdf_path = write_file("massless_hand.urdf", std::string(urdf).erase(from, to - from));
+  EXPECT_NEAR(Robot(o).total_mass_kg(), 17.4519 - 0.73, 1e-4);  // panda-facts.md, the hand's 0.73 kg
+  // a moving link without mass of its own or welded to it
+  const auto link2 = urdf.find("<link name=\"panda_link2\">");
+  const auto f2 = urdf.find("<inertial>", link2), t2 = urdf.find("</inertial>", link2) + std::string("</inertial>").size();
+  o.urdf_path = write_file("massless_link2.urdf", std::string(urdf).erase(f2, t2 - f2));
+  const std::string m = message_of(o);
+  EXPECT_NE(m.find("'panda_link2' is moved by a joint but has no mass"), std::string::npos) << m;
+}
+
+TEST(RobotTest, OptionsOutsideTheirRangesAreRejected) {
+  struct Case {
+    std::string what;
+    RobotOptions options;
+    std::string in_message;
+  };
+  std::vector<Case> cases;
+  auto with = [](auto change) {
+    RobotOptions o;
+    change(o);
+    return o;
+  };
+  const std::string dir = ::testing::TempDir();
+  cases.push_back({"negative armature", with([](RobotOptions& o) { o.armature_kgm2 = -1.0; }), "armature_kgm2"});
+  cases.push_back({"huge armature", with([](RobotOptions& o) { o.armature_kgm2 = 1e300; }), "[0, 1000] kg m^2"});
+  cases.push_back({"armature above the bound", with([](RobotOptions& o) { o.armature_kgm2 = 1000.5; }), "armature_kgm2"});
+  cases.push_back({"armature nan", with([](RobotOptions& o) { o.armature_kgm2 = std::nan(""); }), "armature_kgm2"});
+  cases.push_back({"huge TCP", with([](RobotOptions& o) { o.tcp_offset_F = {0, 0, 1e300}; }), "TCP offset"});
+  cases.push_back({"TCP beyond 10 m", with([](RobotOptions& o) { o.tcp_offset_F = {0, -10.5, 0}; }), "within +-10 m"});
+  cases.push_back({"TCP nan", with([](RobotOptions& o) { o.tcp_offset_F = {0, std::nan(""), 0}; }), "TCP offset"});
+  cases.push_back({"flange not UTF-8", with([](RobotOptions& o) { o.flange_link = "panda_link8\xFF"; }), "flange link"});
+  cases.push_back({"path not UTF-8", with([&](RobotOptions& o) { o.urdf_path = dir + "robot\xC3.urdf"; }), "robot URDF path"});
+  cases.push_back({"a directory", with([&](RobotOptions& o) { o.urdf_path = dir; }), "is a directory"});
+  cases.push_back({"an endless file", with([](RobotOptions& o) { o.urdf_path = "/dev/zero"; }), "larger than 64 MiB"});
+  cases.push_back({"an empty file", with([&](RobotOptions& o) { o.urdf_path = write_file("empty.urdf", ""); }),
+                   "not well-formed XML"});
+  for (const Case& c : cases) {
+    const std::string m = message_of(c.options);
+    EXPECT_NE(m.find(c.in_message), std::string::npos) << c.what << ": " << m;
+  }
+  // the bounds themselves are accepted
+  RobotOptions edge;
+  edge.armature_kgm2 = kMaxArmature;
+  edge.tcp_offset_F = {kMaxPointOffset_m, -kMaxPointOffset_m, kMaxPointOffset_m};
+  EXPECT_NO_THROW(Robot{edge});
+}
+
+TEST(RobotTest, PointsAndPosturesOutsideTheirRangesAreRejected) {
+  const Robot robot(RobotOptions{});
+  EXPECT_NO_THROW(robot.point("panda_link7:10,-10,10"));
+  for (const char* spec : {"panda_link7:0,0,10.01", "panda_link7:1e300,0,0", "panda_link7:0,-11,0"}) {
+    try {
+      robot.point(spec);
+      ADD_FAILURE() << spec << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("within +-10 m"), std::string::npos) << e.what();
+    }
+  }
+  // limits not enforced: still a bound on what a joint value can mean
+  Eigen::VectorXd q = kQmin;
+  q[2] = 99.0;
+  EXPECT_NO_THROW(robot.check_posture(q, true));
+  for (double v : {100.5, -1e300}) {
+    q[2] = v;
+    try {
+      robot.check_posture(q, true);
+      ADD_FAILURE() << v << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("panda_joint3"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("+-100 rad"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The largest options and offsets accepted keep every metric finite (no overflow for the
+// output guard of the tools to catch): armature and TCP at their bounds, postures at the
+// joint limits and far outside them.
+TEST(RobotTest, ExtremeAcceptedOptionsGiveFiniteMetrics) {
+  RobotOptions o;
+  o.armature_kgm2 = kMaxArmature;
+  o.tcp_offset_F = {kMaxPointOffset_m, -kMaxPointOffset_m, kMaxPointOffset_m};
+  const Robot robot(o);
+  RobotKinematics kin(robot);
+  int regular = 0;
+  for (const Eigen::VectorXd& q : {kQmin, Eigen::VectorXd(Eigen::VectorXd::Constant(7, kMaxJointValue)),
+                                   Eigen::VectorXd(Eigen::VectorXd::Constant(7, -kMaxJointValue))}) {
+    for (const char* point : {"tcp", "panda_link1:10,10,-10", "flange"}) {
+      const PostureMetrics pm = posture_metrics(kin, q, robot.point(point));
+      if (pm.status == MetricsStatus::kSingular) continue;  // unbounded values are reported as such
+      ++regular;
+      EXPECT_TRUE(std::isfinite(pm.mrm_kg) && pm.mrm_kg > 0.0) << point;
+      EXPECT_TRUE(pm.principal.masses_kg.allFinite()) << point;
+      EXPECT_TRUE(std::isfinite(pm.gim_kg32)) << point;
+      EXPECT_TRUE(std::isfinite(pm.manipulability)) << point;
+      EXPECT_TRUE(std::isfinite(pm.coupled_manipulability)) << point;
+      EXPECT_TRUE(pm.Lambda_v_inv.allFinite()) << point;
+    }
+  }
+  EXPECT_GE(regular, 3);  // at least q_min, a regular posture, at all three points
+}
+
 }  // namespace
 }  // namespace mrms
