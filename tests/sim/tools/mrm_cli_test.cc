@@ -2,9 +2,11 @@
 // naming what was wrong, nothing on stdout).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
@@ -101,8 +103,16 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
 }
 
 
+// A folder of this test process under the temp dir: tests of other checkouts may run at
+// the same time and write files of the same names.
+std::string own_temp_dir() {
+  const std::string d = ::testing::TempDir() + "mrms_" + std::to_string(::getpid()) + "/";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = own_temp_dir() + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -247,8 +250,16 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
+// A folder of this test process under the temp dir: tests of other checkouts may run at
+// the same time and write files of the same names.
+std::string own_temp_dir() {
+  const std::string d = ::testing::TempDir() + "mrms_" + std::to_string(::getpid()) + "/";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = own_temp_dir() + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
