@@ -29,4 +29,4 @@ add_library(mrms_robot STATIC
   robot/self_motion.cc
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES})
+target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2)

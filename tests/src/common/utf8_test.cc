@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
 #include "src/common/errors.h"
 
 namespace mrms {
@@ -40,6 +44,31 @@ TEST(Utf8Test, MessagesShowTheBytesEscaped) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--out: expected UTF-8 text, got 'out\\xFE'");
   }
+}
+
+// An independent route: nlohmann's JSON writer has its own UTF-8 decoder, and it is the
+// writer these checks protect. Random short strings over the bytes that matter (ASCII,
+// continuation bytes, every lead byte), fixed seed.
+TEST(Utf8Test, AgreesWithTheJsonWriterOnRandomBytes) {
+  std::mt19937_64 rng(11);
+  const std::string alphabet = std::string("a/") + "\x80\x8F\x90\x9F\xA0\xBF\xC0\xC1\xC2\xDF\xE0\xE1\xED\xEE\xEF\xF0\xF1\xF4\xF5\xFF";
+  std::uniform_int_distribution<size_t> pick(0, alphabet.size() - 1), length(0, 6);
+  int valid = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::string s(length(rng), ' ');
+    for (char& ch : s) ch = alphabet[pick(rng)];
+    bool json_ok = true;
+    try {
+      (void)nlohmann::json(s).dump();
+    } catch (const nlohmann::json::type_error&) {
+      json_ok = false;
+    }
+    ASSERT_EQ(is_valid_utf8(s), json_ok) << ::testing::PrintToString(s);
+    valid += json_ok;
+  }
+  // both outcomes must be exercised for the agreement to mean anything
+  EXPECT_GT(valid, 1000);
+  EXPECT_LT(valid, 19000);
 }
 
 }  // namespace
