@@ -1,4 +1,3 @@
-mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics nlohmann_json::nlohmann_json)
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
 mrms_add_test(reflected_mass_test metrics/reflected_mass_test.cc LIBS mrms_metrics)
@@ -23,7 +22,7 @@ endif()
 
 # src/common: parsing, UTF-8, staged output
 mrms_add_test(parse_test common/parse_test.cc LIBS mrms_metrics)
-mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics)
+mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics nlohmann_json::nlohmann_json)
 mrms_add_test(staged_output_test common/staged_output_test.cc LIBS mrms_metrics)
 mrms_add_test(errors_test common/errors_test.cc LIBS mrms_metrics)
 # the MuJoCo guard every test runs under (tests/support/)
