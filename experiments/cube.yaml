@@ -6,7 +6,10 @@ grid_points: 9                  # points per axis: 9 x 9 x 9 = 729
 # flange frame Rx(pi) Rz(tool_yaw_rad): tool (flange z) along -z0, pointing down; pi/4
 # aligns the hand with the base x axis as at the Panda's ready posture
 tool_yaw_rad: 0.7853981633974483
-q7_samples: 72                  # self-motion samples per point (q7 grid over its range)
+# fixed_yaw: the full flange pose above (1-D self-motion); tool_axis: TCP position and
+# tool axis down, rotation about the tool free (2-D self-motion, tool_yaw_rad unused)
+task: fixed_yaw
+q7_samples: 72                  # bracketing grid of the exact minima (q7 values over its range)
 point: tcp                      # point of interest for MRM, GIM and the force
 region: paper_head              # M_H 4.5 kg, K_H 1000 N/mm; or an ISO/TS 15066 key
 velocity_mps: 1.0               # relative speed in eq. (16) [m/s]

@@ -12,6 +12,7 @@ add_library(mrms_metrics STATIC
   metrics/iso15066.cc
   metrics/chain_dynamics.cc
   metrics/symmetric_eigen3.cc
+  metrics/brent.cc
 )
 target_include_directories(mrms_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen mrms_options)

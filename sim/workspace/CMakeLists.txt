@@ -7,6 +7,7 @@
 add_library(mrms_workspace STATIC
   cube_config.cc
   cube_sweep.cc
+  manifold_minimum.cc
   cube_results.cc
   cube_plots.cc
   posture_optimiser.cc

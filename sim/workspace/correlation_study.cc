@@ -19,10 +19,8 @@ CorrelationResult run_correlation_study(const collide::ExperimentConfig& cfg, co
   const PandaSelfMotion sm(robot, smo);
   RobotKinematics kin(robot);
   const EndEffectorPose pose = end_effector_pose(kin, q_task);
-  std::vector<SelfMotionConfiguration> manifold = sm.enumerate(pose);
-  std::stable_sort(manifold.begin(), manifold.end(), [](const auto& a, const auto& b) {
-    return a.branch != b.branch ? a.branch < b.branch : a.q7_index < b.q7_index;
-  });
+  // the manifold's intervals (ends included) sampled on the q7 grid, ordered by branch, q7
+  std::vector<SelfMotionConfiguration> manifold = sm.sample_intervals(pose);
   CorrelationResult r;
   r.candidates = static_cast<int>(manifold.size());
   if (r.candidates < o.postures) {

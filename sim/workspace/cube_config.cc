@@ -33,6 +33,9 @@ void validate(const CubeConfig& c) {
   if (!(c.side_m >= 0.0) || !std::isfinite(c.side_m)) throw InputError("side_m: expected a length >= 0 m");
   if (c.grid_points < 1 || c.grid_points > 1000) throw InputError("grid_points: expected 1..1000");
   if (!std::isfinite(c.tool_yaw_rad)) throw InputError("tool_yaw_rad: expected a finite angle [rad]");
+  if (c.task != "fixed_yaw" && c.task != "tool_axis") {
+    throw InputError("task: expected fixed_yaw or tool_axis, got '" + c.task + "'");
+  }
   if (c.q7_samples < 2 || c.q7_samples > 100000) throw InputError("q7_samples: expected 2..100000");
   if (!(c.velocity_mps >= 0.0) || !std::isfinite(c.velocity_mps)) throw InputError("velocity_mps: expected >= 0 m/s");
   if (!(c.force_rel_tol > 0.0 && c.force_rel_tol < 1e-2)) throw InputError("force_rel_tol: expected 0 < tol < 1e-2");
@@ -45,7 +48,7 @@ CubeConfig load_cube_config(const std::string& path) {
   CubeConfig c;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");
-  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "q7_samples", "point",
+  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "task", "q7_samples", "point",
                                     "region", "velocity_mps", "force_rel_tol", "radial_bin_m"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
@@ -67,9 +70,9 @@ CubeConfig load_cube_config(const std::string& path) {
       c.tool_yaw_rad = number(v, what);
     } else if (key == "q7_samples") {
       c.q7_samples = integer(v, what);
-    } else if (key == "point" || key == "region") {
+    } else if (key == "point" || key == "region" || key == "task") {
       if (!v.IsScalar()) throw InputError(what + ": expected a string");
-      (key == "point" ? c.point : c.region) = v.Scalar();
+      (key == "point" ? c.point : key == "region" ? c.region : c.task) = v.Scalar();
     } else if (key == "velocity_mps") {
       c.velocity_mps = number(v, what);
     } else if (key == "force_rel_tol") {
@@ -121,6 +124,7 @@ CubeConfig cube_config_from_json_line(const std::string& line) {
     c.side_m = j.at("side_m").get<double>();
     c.grid_points = j.at("grid_points").get<int>();
     c.tool_yaw_rad = j.at("tool_yaw_rad").get<double>();
+    c.task = j.at("task").get<std::string>();
     c.q7_samples = j.at("q7_samples").get<int>();
     c.point = j.at("point").get<std::string>();
     c.region = j.at("region").get<std::string>();
@@ -140,6 +144,7 @@ std::string to_json_line(const CubeConfig& c) {
   j["side_m"] = c.side_m;
   j["grid_points"] = c.grid_points;
   j["tool_yaw_rad"] = c.tool_yaw_rad;
+  j["task"] = c.task;
   j["q7_samples"] = c.q7_samples;
   j["point"] = c.point;
   j["region"] = c.region;

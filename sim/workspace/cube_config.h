@@ -21,6 +21,10 @@ struct CubeConfig {
   // pi/4 aligns the hand frame (flange rotated by -pi/4) with the base x axis, as at the
   // Panda's ready posture.
   double tool_yaw_rad{0.7853981633974483};
+  // task definition: "fixed_yaw" (the full flange pose above, 1-D self-motion) or
+  // "tool_axis" (TCP position and tool axis down, yaw free: 2-D self-motion, tool_yaw_rad
+  // unused; about kTaskYawSamples times the cost)
+  std::string task{"fixed_yaw"};
   int q7_samples{72};            // self-motion samples (q7 grid) per point
   std::string point{"tcp"};      // point of interest for the metrics (Robot::point syntax)
   // body region struck: "paper_head" (M_H 4.5 kg, K_H 1000 N/mm, paper Sec. IV) or an

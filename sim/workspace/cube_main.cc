@@ -236,19 +236,39 @@ int run_enumerate(const PostureArgs& a, int q7_samples, const std::string& point
   mrms::RobotKinematics kin(robot);
   mrms::Vector7d q;
   const mrms::EndEffectorPose pose = posture_from_args(a, robot, &q) ? mrms::end_effector_pose(kin, q) : tcp_pose(a);
-  // mean collision force for the paper's head example (eq. 16), as in the sweep's default
-  std::printf("q7_index,branch,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,mrm_kg,gim_kg1.5,"
+  // the manifold as q7 intervals per IK branch: each interval's ends (why it ends) and the
+  // q7 grid samples inside; mean collision force for the paper's head example (eq. 16)
+  std::printf("interval,branch,point,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,mrm_kg,gim_kg1.5,"
               "mean_force_paper_head_N,status\n");
-  for (const auto& c : sm.enumerate(pose)) {
-    const mrms::PostureMetrics pm = mrms::posture_metrics(kin, c.q, poi);
-    std::printf("%d,%d", c.q7_index, c.branch);
-    for (int j = 0; j < 7; ++j) std::printf(",%.10f", c.q[j]);
-    const double force = pm.status == mrms::MetricsStatus::kSingular
-                             ? std::nan("")
-                             : mrms::mean_collision_force_N(pm.principal.masses_kg, mrms::PaperHeadExample::m_kg,
-                                                            mrms::PaperHeadExample::k_N_per_m,
-                                                            mrms::PaperHeadExample::v_mps);
-    std::printf(",%.10g,%.10g,%.10g,%s\n", pm.mrm_kg, pm.gim_kg32, force, mrms::to_string(pm.status));
+  const auto end_name = [](const char* side, mrms::IntervalEnd e, int joint) {
+    std::string s = std::string(side) + ":" + mrms::to_string(e);
+    if (e == mrms::IntervalEnd::kJointLimit) s += "_q" + std::to_string(joint + 1);
+    return s;
+  };
+  const Eigen::Isometry3d T_WF = sm.flange_pose_W(pose);
+  const std::vector<mrms::SelfMotionInterval> intervals = sm.intervals(pose);
+  for (size_t k = 0; k < intervals.size(); ++k) {
+    const mrms::SelfMotionInterval& iv = intervals[k];
+    std::vector<std::pair<std::string, mrms::Vector7d>> rows{{end_name("lo", iv.lo_end, iv.lo_joint), iv.q_lo}};
+    for (int i = 0; i < sm.options().q7_samples; ++i) {
+      const double t = sm.q7_at(i);
+      mrms::Vector7d qs;
+      if (t > iv.q7_lo_rad && t < iv.q7_hi_rad && sm.branch_feasibility(T_WF, iv.branch, t, &qs) >= 0.0) {
+        rows.emplace_back("sample", qs);
+      }
+    }
+    rows.emplace_back(end_name("hi", iv.hi_end, iv.hi_joint), iv.q_hi);
+    for (const auto& [name, qr] : rows) {
+      const mrms::PostureMetrics pm = mrms::posture_metrics(kin, qr, poi);
+      std::printf("%zu,%d,%s", k, iv.branch, name.c_str());
+      for (int j = 0; j < 7; ++j) std::printf(",%.10f", qr[j]);
+      const double force = pm.status == mrms::MetricsStatus::kSingular
+                               ? std::nan("")
+                               : mrms::mean_collision_force_N(pm.principal.masses_kg, mrms::PaperHeadExample::m_kg,
+                                                              mrms::PaperHeadExample::k_N_per_m,
+                                                              mrms::PaperHeadExample::v_mps);
+      std::printf(",%.10g,%.10g,%.10g,%s\n", pm.mrm_kg, pm.gim_kg32, force, mrms::to_string(pm.status));
+    }
   }
   return 0;
 }
@@ -428,7 +448,7 @@ int main(int argc, char** argv) {
   PostureArgs en_args;
   int en_samples = 0;
   std::string en_point{"tcp"};
-  CLI::App* enumerate = app.add_subcommand("enumerate", "list the self-motion configurations of a pose (CSV on stdout)");
+  CLI::App* enumerate = app.add_subcommand("enumerate", "list the self-motion manifold of a pose as q7 intervals per IK branch: ends and grid samples (CSV on stdout)");
   add_posture_options(enumerate, &en_args, true);
   enumerate->add_option("--q7-samples", en_samples, "q7 grid size (default 72)");
   enumerate->add_option("--point", en_point, "point of interest for the metrics (default tcp)");

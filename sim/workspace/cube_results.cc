@@ -272,7 +272,7 @@ std::string summary_json(const SweepHeader& h, const std::vector<CubePointResult
 
 std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResult>& rows) {
   std::ostringstream out;
-  const Eigen::Matrix3d R = tool_orientation_W(config.tool_yaw_rad);
+  const Eigen::Matrix3d R_task = tool_orientation_W(config.tool_yaw_rad);
   out << "x_m,y_m,z_m";
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) out << ",R_WF_" << i << j;
@@ -280,6 +280,10 @@ std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResu
   out << ",mrm_kg\n";
   for (const CubePointResult& r : rows) {
     if (!reachable(r)) continue;
+    // the 5-D task leaves the yaw free: the minimiser's own flange orientation (DH model,
+    // which the self-motion checked against the robot to 1e-7)
+    const Eigen::Matrix3d R =
+        config.task == "tool_axis" ? Eigen::Matrix3d(panda_flange_pose_W(PandaDh{}, r.q_mrm_min).linear()) : R_task;
     out << g17(r.p_tcp_W.x()) << "," << g17(r.p_tcp_W.y()) << "," << g17(r.p_tcp_W.z());
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) out << "," << g17(R(i, j));

@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "sim/workspace/manifold_minimum.h"
 #include "src/common/errors.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
@@ -18,7 +19,6 @@
 namespace mrms::workspace {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion& self_motion,
@@ -32,55 +32,34 @@ CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion&
   EndEffectorPose pose;
   pose.p_tcp_W = r.p_tcp_W;
   pose.R_WF = tool_orientation_W(config.tool_yaw_rad);
-  const PointOfInterest tcp = robot.point("tcp");
-
-  const std::vector<SelfMotionConfiguration> configs = self_motion.enumerate(pose);
-  r.configurations = static_cast<int>(configs.size());
-  double mrm_min = kInf, mrm_max = -kInf, gim_min = kInf, force_min = kInf, force_max = -kInf;
-  for (const SelfMotionConfiguration& c : configs) {
-    const PostureMetrics pm = posture_metrics(kin, c.q, poi);
-    // the enumeration's pose, checked by the robot's own forward kinematics
-    const Eigen::Vector3d p_W = kin.point_position_W(tcp);
-    const Eigen::Matrix3d R_WF = kin.link_pose_W(tcp).linear();
-    r.pose_error_max_m = std::max(r.pose_error_max_m, (p_W - pose.p_tcp_W).norm());
-    r.pose_error_max_rad = std::max(r.pose_error_max_rad, Eigen::AngleAxisd(pose.R_WF.transpose() * R_WF).angle());
-    if (pm.status == MetricsStatus::kSingular) {
-      ++r.singular;
-      continue;
-    }
-    const double force =
-        mean_collision_force_N(pm.principal.masses_kg, body.m_kg, body.k_N_per_m, config.velocity_mps,
-                               config.force_rel_tol);
-    // strict < keeps the first (lowest q7 index, branch) of equal values: deterministic
-    if (pm.mrm_kg < mrm_min) {
-      mrm_min = pm.mrm_kg;
-      r.q_mrm_min = c.q;
-      r.force_at_mrm_min_N = force;
-    }
-    mrm_max = std::max(mrm_max, pm.mrm_kg);
-    force_max = std::max(force_max, force);
-    if (pm.gim_kg32 < gim_min) {
-      gim_min = pm.gim_kg32;
-      r.q_gim_min = c.q;
-      r.mrm_at_gim_min_kg = pm.mrm_kg;
-      r.force_at_gim_min_N = force;
-    }
-    if (force < force_min) {
-      force_min = force;
-      r.q_force_min = c.q;
-      r.mrm_at_force_min_kg = pm.mrm_kg;
-    }
-  }
-  if (r.configurations - r.singular == 0) {
+  ManifoldMinimaOptions mo;
+  mo.body = body;
+  mo.velocity_mps = config.velocity_mps;
+  mo.force_rel_tol = config.force_rel_tol;
+  const ManifoldMinima mm = config.task == "tool_axis"
+                                ? manifold_minima_tool_axis(kin, self_motion, pose.p_tcp_W, poi, mo)
+                                : manifold_minima(kin, self_motion, pose, poi, mo);
+  r.configurations = mm.samples;
+  r.singular = mm.singular;
+  r.pose_error_max_m = mm.pose_error_max_m;
+  r.pose_error_max_rad = mm.pose_error_max_rad;
+  if (mm.mrm_min.branch < 0) {
     r.mrm_min_kg = r.mrm_max_kg = r.gim_min = r.mrm_at_gim_min_kg = kNaN;
     r.force_min_N = r.force_max_N = r.force_at_mrm_min_N = r.force_at_gim_min_N = r.mrm_at_force_min_kg = kNaN;
-  } else {
-    r.mrm_min_kg = mrm_min;
-    r.mrm_max_kg = mrm_max;
-    r.gim_min = gim_min;
-    r.force_min_N = force_min;
-    r.force_max_N = force_max;
+    return r;
   }
+  r.mrm_min_kg = mm.mrm_min.mrm_kg;
+  r.q_mrm_min = mm.mrm_min.q;
+  r.force_at_mrm_min_N = mm.mrm_min.force_N;
+  r.mrm_max_kg = mm.mrm_max_kg;
+  r.gim_min = mm.gim_min.gim_kg32;
+  r.q_gim_min = mm.gim_min.q;
+  r.mrm_at_gim_min_kg = mm.gim_min.mrm_kg;
+  r.force_at_gim_min_N = mm.gim_min.force_N;
+  r.force_min_N = mm.force_min.force_N;
+  r.q_force_min = mm.force_min.q;
+  r.mrm_at_force_min_kg = mm.force_min.mrm_kg;
+  r.force_max_N = mm.force_max_N;
   return r;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The cube sweep: at every grid point of the ISO 9283 cube, all self-motion configurations
-// of the tool pose, their MRM, GIM and mean collision force (16), and each metric's
-// minimiser. Multi-threaded with one RobotKinematics (mjData) per thread; every point is
+// The cube sweep: at every grid point of the ISO 9283 cube, the exact minima of the MRM,
+// the GIM and the mean collision force (16) over the tool pose's self-motion manifold
+// (manifold_minimum.h) and their minimisers. Multi-threaded with one RobotKinematics (mjData) per thread; every point is
 // computed independently into its own slot, so results do not depend on the thread count.
 
 #include <Eigen/Core>
@@ -19,9 +19,9 @@ struct CubePointResult {
   int index{0};                                // grid index (grid_point_W)
   Eigen::Vector3d p_tcp_W{Eigen::Vector3d::Zero()};  // [m]
   double radius_m{0.0};                        // distance from the base z axis [m]
-  int configurations{0};                       // self-motion configurations found
+  int configurations{0};                       // bracketing samples evaluated (interval ends + grid)
   int singular{0};                             // of which translationally singular (skipped)
-  double mrm_min_kg{0}, mrm_max_kg{0};         // over the configurations
+  double mrm_min_kg{0}, mrm_max_kg{0};         // exact minimum, largest sample
   double gim_min{0};                           // min GIM [kg^1.5]
   double mrm_at_gim_min_kg{0};                 // MRM at the GIM minimiser (Fig. 7)
   double force_min_N{0};                       // min mean collision force (Fig. 6 reference)

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/workspace/manifold_minimum.h"
 #include "src/common/errors.h"
+#include "src/metrics/collision_force.h"
 #include "src/robot/mrm_gradient.h"
 #include "src/robot/posture_metrics.h"
 
@@ -188,6 +190,11 @@ OptimiserResult PostureOptimiser::for_pose(RobotKinematics& kin, const PandaSelf
     }
   }
   if (std::isfinite(best)) seeds.push_back(q_best);
+  // seed 0: the exact MRM minimum of the manifold (intervals, Brent; manifold_minimum.h)
+  ManifoldMinimaOptions mo;
+  mo.body = {"paper_head", PaperHeadExample::m_kg, PaperHeadExample::k_N_per_m};
+  const ManifoldMinima mm = manifold_minima(kin, self_motion, pose, poi_, mo);
+  if (mm.mrm_min.branch >= 0) seeds.insert(seeds.begin(), mm.mrm_min.q);
   // seed 2: the nearest database minimum with the same flange orientation
   if (database) {
     const MinimaEntry* nearest = nullptr;

@@ -59,8 +59,9 @@ class PostureOptimiser {
   // Local descent from q_start, holding the given pose (q_start is first moved onto it).
   OptimiserResult descend(RobotKinematics& kin, const Vector7d& q_start, const EndEffectorPose& pose) const;
 
-  // Best of descents from seeds: the MRM-minimal configuration of the discretised
-  // self-motion at the pose, and the nearest database entry of the same orientation (if a
+  // Best of descents from seeds: the exact MRM minimum of the self-motion manifold
+  // (manifold_minimum.h), the objective-minimal q7 grid sample (differs from it with a
+  // manipulability weight), and the nearest database entry of the same orientation (if a
   // database is given). status kLostPose with q zero if the pose is unreachable.
   OptimiserResult for_pose(RobotKinematics& kin, const PandaSelfMotion& self_motion, const EndEffectorPose& pose,
                            const std::vector<MinimaEntry>* database) const;

@@ -1,5 +1,6 @@
 #include "src/robot/panda_inverse_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mrms {
@@ -39,6 +40,12 @@ int solve_trig(double A, double B, double C, double roots[2]) {
   return 2;
 }
 
+// existence margin 1 - |C| / hypot(A, B) of A cos x + B sin x = C (-1 if A = B = 0)
+double existence_margin(double A, double B, double C) {
+  const double R = std::hypot(A, B);
+  return R > 0.0 ? 1.0 - std::abs(C) / R : -1.0;
+}
+
 }  // namespace
 
 Eigen::Isometry3d panda_flange_pose_W(const PandaDh& dh, const Vector7d& q) {
@@ -61,8 +68,13 @@ PoseError pose_error(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_ref)
   return e;
 }
 
-std::vector<PandaIkSolution> panda_ik_fixed_q7(const PandaDh& dh, const Eigen::Isometry3d& T_WF, double q7) {
-  std::vector<PandaIkSolution> out;
+double PandaIkBranches::existence(int branch) const {
+  if (q4_existence < 0.0) return q4_existence;
+  return std::min(q4_existence, psi_existence[static_cast<size_t>((branch >> 1) & 1)]);
+}
+
+PandaIkBranches panda_ik_branches(const PandaDh& dh, const Eigen::Isometry3d& T_WF, double q7) {
+  PandaIkBranches out;
   // frame 7 and frame 6 from the flange pose and q7
   const Eigen::Matrix3d R_W7 = T_WF.linear();
   const Eigen::Vector3d p_W7 = T_WF.translation() - dh.d_flange_m * R_W7.col(2);
@@ -85,6 +97,7 @@ std::vector<PandaIkSolution> panda_ik_fixed_q7(const PandaDh& dh, const Eigen::I
   const double B4 = p_45.x() * v.y() - p_45.y() * v.x();
   const double C4 = 0.5 * (L * L - p_45.squaredNorm() - v.squaredNorm() - 2.0 * p_45.z() * v.z());
   double q4_roots[2];
+  out.q4_existence = existence_margin(A4, B4, C4);
   const int n4 = solve_trig(A4, B4, C4, q4_roots);
 
   // a world basis (g1 = d/|d|, g2, g3) to turn the triangle about the line O2-P
@@ -112,6 +125,7 @@ std::vector<PandaIkSolution> panda_ik_fixed_q7(const PandaDh& dh, const Eigen::I
     const double Bp = b * g3.dot(z6_W) - c * g2.dot(z6_W);
     const double Cp = -a * g1.dot(z6_W);
     double psi_roots[2];
+    out.psi_existence[static_cast<size_t>(i4)] = existence_margin(Ap, Bp, Cp);
     const int np = solve_trig(Ap, Bp, Cp, psi_roots);
     for (int ip = 0; ip < np; ++ip) {
       const double cp = std::cos(psi_roots[ip]), sp = std::sin(psi_roots[ip]);
@@ -128,19 +142,33 @@ std::vector<PandaIkSolution> panda_ik_fixed_q7(const PandaDh& dh, const Eigen::I
       const double s2 = std::hypot(R_W3(0, 2), R_W3(1, 2));
       for (int is = 0; is < 2; ++is) {
         const double sign = is == 0 ? 1.0 : -1.0;
-        PandaIkSolution sol;
-        sol.q[0] = std::atan2(sign * R_W3(1, 2), sign * R_W3(0, 2));
-        sol.q[1] = std::atan2(sign * s2, R_W3(2, 2));
-        sol.q[2] = std::atan2(sign * R_W3(2, 1), -sign * R_W3(2, 0));
-        sol.q[3] = wrap(q4);
-        sol.q[4] = q5;
-        sol.q[5] = q6;
-        sol.q[6] = q7;
-        sol.branch = ip | (i4 << 1) | (is << 2);
-        const PoseError err = pose_error(panda_flange_pose_W(dh, sol.q), T_WF);
-        if (err.position_m <= kResidualTol && err.rotation_rad <= kResidualTol) out.push_back(sol);
+        const size_t branch = static_cast<size_t>(ip | (i4 << 1) | (is << 2));
+        out.valid[branch] = true;
+        Vector7d& q = out.q[branch];
+        q[0] = std::atan2(sign * R_W3(1, 2), sign * R_W3(0, 2));
+        q[1] = std::atan2(sign * s2, R_W3(2, 2));
+        q[2] = std::atan2(sign * R_W3(2, 1), -sign * R_W3(2, 0));
+        q[3] = wrap(q4);
+        q[4] = q5;
+        q[5] = q6;
+        q[6] = q7;
       }
     }
+  }
+  return out;
+}
+
+std::vector<PandaIkSolution> panda_ik_fixed_q7(const PandaDh& dh, const Eigen::Isometry3d& T_WF, double q7) {
+  std::vector<PandaIkSolution> out;
+  const PandaIkBranches all = panda_ik_branches(dh, T_WF, q7);
+  // the order of the nested loops of the derivation: q4 root, psi root, shoulder sign
+  for (const int branch : {0, 4, 1, 5, 2, 6, 3, 7}) {
+    if (!all.exists(branch)) continue;
+    PandaIkSolution sol;
+    sol.q = all.q[static_cast<size_t>(branch)];
+    sol.branch = branch;
+    const PoseError err = pose_error(panda_flange_pose_W(dh, sol.q), T_WF);
+    if (err.position_m <= kResidualTol && err.rotation_rad <= kResidualTol) out.push_back(sol);
   }
   return out;
 }

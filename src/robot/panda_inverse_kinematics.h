@@ -43,6 +43,21 @@ struct PandaIkSolution {
   int branch{0};
 };
 
+// The 8 branches at one q7 before any filtering: each branch's configuration and how far
+// its two trigonometric equations are from losing their roots. The existence margin of
+// an equation A cos x + B sin x = C is 1 - |C| / hypot(A, B): its two roots exist (and
+// coincide at 0) where it is >= 0; margins within -1e-12 of 0 count as a double root.
+struct PandaIkBranches {
+  double q4_existence{-1.0};                 // q4's equation (all branches)
+  std::array<double, 2> psi_existence{-1.0, -1.0};  // psi's, per q4 root (bit 1 of the branch)
+  std::array<Vector7d, 8> q{};               // valid where exists(branch); q1..q6 in (-pi, pi]
+  std::array<bool, 8> valid{};               // the branch's roots were computed
+  // Existence margin of one branch: q4's where it is negative, else min(q4's, psi's).
+  double existence(int branch) const;
+  bool exists(int branch) const { return valid[static_cast<size_t>(branch)]; }
+};
+PandaIkBranches panda_ik_branches(const PandaDh& dh, const Eigen::Isometry3d& T_WF, double q7_rad);
+
 // All real solutions for the flange pose T_WF at the given q7, not checked against joint
 // limits, not deduplicated (coinciding roots appear twice). Solutions whose DH forward
 // kinematics misses the pose by more than 1e-9 m / 1e-9 rad (only at the shoulder

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "src/common/errors.h"
+#include "src/metrics/brent.h"
 
 namespace mrms {
 namespace {
@@ -14,13 +15,45 @@ constexpr double kPi = 3.14159265358979323846;
 // URDFs printed with fewer digits (1.570796327 is 2e-10 rad off) and still rejects any
 // real difference in geometry (a different arm or TCP differs by millimetres)
 constexpr double kModelTol = 1e-7;
+// interval ends are refined until their bracket is 2 * 1e-14 rad wide (plus 4 eps |q7|):
+// round-off of q7 itself
+constexpr double kEndTol = 1e-14;
+// a hidden extremum is searched to 1e-9 rad in q7: enough to see a sign change whose
+// piece is wider than that, the refinement of its ends then goes to round-off
+constexpr double kExtremumTol = 1e-9;
+
+// signed angular distance of angle theta to the nearest limit of [lo, hi] on the circle:
+// >= 0 inside (distance to the nearer limit), < 0 outside; continuous in theta
+double joint_margin(double theta, double lo, double hi, double* fitted) {
+  if (hi - lo >= 2.0 * kPi) {
+    if (fitted) *fitted = theta >= lo && theta <= hi ? theta : theta + 2.0 * kPi * std::round((0.5 * (lo + hi) - theta) / (2.0 * kPi));
+    return kPi;
+  }
+  const double v = lo + std::fmod(std::fmod(theta - lo, 2.0 * kPi) + 2.0 * kPi, 2.0 * kPi);  // in [lo, lo + 2 pi)
+  if (fitted) *fitted = v;
+  if (v <= hi) return std::min(v - lo, hi - v);
+  return -std::min(v - hi, lo + 2.0 * kPi - v);
+}
+
 }  // namespace
+
+const char* to_string(IntervalEnd end) {
+  switch (end) {
+    case IntervalEnd::kQ7Limit: return "q7_limit";
+    case IntervalEnd::kJointLimit: return "joint_limit";
+    case IntervalEnd::kBranchEnd: return "branch_end";
+  }
+  return "?";
+}
 
 PandaSelfMotion::PandaSelfMotion(const Robot& robot, const SelfMotionOptions& options) : options_(options) {
   if (options_.q7_samples < 2) {
     throw InputError("q7 samples: expected an integer >= 2, got " + std::to_string(options_.q7_samples));
   }
   if (!(options_.duplicate_tol_rad >= 0.0)) throw InputError("duplicate tolerance: expected >= 0 rad");
+  if (options_.interval_refinement < 1 || options_.interval_refinement > 1000) {
+    throw InputError("interval refinement: expected 1..1000, got " + std::to_string(options_.interval_refinement));
+  }
   if (robot.dof() != 7 || robot.joints().size() != 7) {
     throw InputError("self-motion enumeration needs the 7-joint Panda, got a robot with " +
                      std::to_string(robot.dof()) + " degrees of freedom");
@@ -100,6 +133,130 @@ std::vector<SelfMotionConfiguration> PandaSelfMotion::enumerate(const EndEffecto
       c.q7_index = i;
       out.push_back(c);
     }
+  }
+  return out;
+}
+
+namespace {
+
+// f of one branch from the closed form's output; the active constraint in *active
+// (-1 existence, 0..5 joint) and the fitted posture in *q
+double feasibility_of(const PandaIkBranches& all, int branch, const Vector7d& lower, const Vector7d& upper,
+                      Vector7d* q, int* active) {
+  const double e = all.existence(branch);
+  if (active) *active = -1;
+  if (e < 0.0) return e;
+  if (!all.exists(branch)) return -1.0;  // unreachable: e >= 0 means the roots were computed
+  double f = e;
+  const Vector7d& raw = all.q[static_cast<size_t>(branch)];
+  Vector7d fitted = raw;
+  for (int j = 0; j < 6; ++j) {
+    const double m = joint_margin(raw[j], lower[j], upper[j], &fitted[j]);
+    if (m < f) {
+      f = m;
+      if (active) *active = j;
+    }
+  }
+  if (q) *q = fitted;
+  return f;
+}
+
+}  // namespace
+
+double PandaSelfMotion::branch_feasibility(const Eigen::Isometry3d& T_WF, int branch, double q7, Vector7d* q) const {
+  const PandaIkBranches all = panda_ik_branches(dh_, T_WF, q7);
+  Vector7d fitted;
+  const double f = feasibility_of(all, branch, lower_, upper_, &fitted, nullptr);
+  if (q && f >= 0.0) *q = fitted;
+  return f;
+}
+
+std::vector<SelfMotionInterval> PandaSelfMotion::intervals(const EndEffectorPose& pose) const {
+  const Eigen::Isometry3d T_WF = flange_pose_W(pose);
+  const double lo7 = lower_[6], hi7 = upper_[6];
+  const int n = (options_.q7_samples - 1) * options_.interval_refinement + 1;
+  struct Sample {
+    double t, f;
+  };
+  std::vector<std::vector<Sample>> samples(8);
+  for (auto& s : samples) s.reserve(static_cast<size_t>(n) + 8);
+  for (int k = 0; k < n; ++k) {
+    const double t = k == n - 1 ? hi7 : lo7 + (hi7 - lo7) * static_cast<double>(k) / static_cast<double>(n - 1);
+    const PandaIkBranches all = panda_ik_branches(dh_, T_WF, t);
+    for (int b = 0; b < 8; ++b) samples[static_cast<size_t>(b)].push_back({t, feasibility_of(all, b, lower_, upper_, nullptr, nullptr)});
+  }
+  std::vector<SelfMotionInterval> out;
+  for (int b = 0; b < 8; ++b) {
+    const auto f = [&](double t) { return branch_feasibility(T_WF, b, t); };
+    std::vector<Sample>& s = samples[static_cast<size_t>(b)];
+    // hidden pieces and gaps: discrete extrema on the wrong side of 0, near 0
+    std::vector<Sample> extra;
+    for (int k = 0; k < n; ++k) {
+      const double fk = s[static_cast<size_t>(k)].f;
+      const double fl = k > 0 ? s[static_cast<size_t>(k - 1)].f : fk;
+      const double fr = k < n - 1 ? s[static_cast<size_t>(k + 1)].f : fk;
+      const bool hidden_piece = fk < 0.0 && fk >= fl && fk >= fr;
+      const bool hidden_gap = fk >= 0.0 && fk <= fl && fk <= fr;
+      if (!hidden_piece && !hidden_gap) continue;
+      const double diff = std::max(std::abs(fk - fl), std::abs(fk - fr));
+      if (std::abs(fk) > 4.0 * diff) continue;  // too far from 0 for the cell's variation
+      const double a = s[static_cast<size_t>(std::max(k - 1, 0))].t, c = s[static_cast<size_t>(std::min(k + 1, n - 1))].t;
+      const double x0 = k == 0 || k == n - 1 ? 0.5 * (a + c) : s[static_cast<size_t>(k)].t;
+      const double sign = hidden_piece ? -1.0 : 1.0;  // minimise -f for a maximum
+      const BrentMinimum m = brent_minimise([&](double t) { return sign * f(t); }, a, c, x0, kExtremumTol, 100);
+      if ((hidden_piece && -m.f >= 0.0) || (hidden_gap && m.f < 0.0)) extra.push_back({m.x, sign * m.f});
+    }
+    if (!extra.empty()) {
+      s.insert(s.end(), extra.begin(), extra.end());
+      std::sort(s.begin(), s.end(), [](const Sample& x, const Sample& y) { return x.t < y.t; });
+    }
+    // runs of samples with f >= 0, their ends refined
+    const size_t m = s.size();
+    for (size_t k = 0; k < m; ++k) {
+      if (s[k].f < 0.0 || (k > 0 && s[k - 1].f >= 0.0)) continue;
+      size_t e = k;
+      while (e + 1 < m && s[e + 1].f >= 0.0) ++e;
+      SelfMotionInterval iv;
+      iv.branch = b;
+      int active = -1;
+      if (k == 0) {
+        iv.q7_lo_rad = s[0].t;
+      } else {
+        iv.q7_lo_rad = brent_root(f, s[k - 1].t, s[k].t, s[k - 1].f, s[k].f, kEndTol).x_b;
+      }
+      if (e == m - 1) {
+        iv.q7_hi_rad = s[m - 1].t;
+      } else {
+        iv.q7_hi_rad = brent_root(f, s[e].t, s[e + 1].t, s[e].f, s[e + 1].f, kEndTol).x_a;
+      }
+      PandaIkBranches all = panda_ik_branches(dh_, T_WF, iv.q7_lo_rad);
+      feasibility_of(all, b, lower_, upper_, &iv.q_lo, &active);
+      iv.lo_end = k == 0 ? IntervalEnd::kQ7Limit : active < 0 ? IntervalEnd::kBranchEnd : IntervalEnd::kJointLimit;
+      iv.lo_joint = k == 0 ? -1 : active;
+      all = panda_ik_branches(dh_, T_WF, iv.q7_hi_rad);
+      feasibility_of(all, b, lower_, upper_, &iv.q_hi, &active);
+      iv.hi_end = e == m - 1 ? IntervalEnd::kQ7Limit : active < 0 ? IntervalEnd::kBranchEnd : IntervalEnd::kJointLimit;
+      iv.hi_joint = e == m - 1 ? -1 : active;
+      out.push_back(iv);
+      k = e;
+    }
+  }
+  return out;
+}
+
+std::vector<SelfMotionConfiguration> PandaSelfMotion::sample_intervals(const EndEffectorPose& pose) const {
+  const Eigen::Isometry3d T_WF = flange_pose_W(pose);
+  std::vector<SelfMotionConfiguration> out;
+  for (const SelfMotionInterval& iv : intervals(pose)) {
+    out.push_back({iv.q_lo, -1, iv.branch});
+    for (int i = 0; i < options_.q7_samples; ++i) {
+      const double t = q7_at(i);
+      SelfMotionConfiguration c;
+      c.q7_index = i;
+      c.branch = iv.branch;
+      if (t > iv.q7_lo_rad && t < iv.q7_hi_rad && branch_feasibility(T_WF, iv.branch, t, &c.q) >= 0.0) out.push_back(c);
+    }
+    if (iv.q7_hi_rad > iv.q7_lo_rad) out.push_back({iv.q_hi, -1, iv.branch});
   }
   return out;
 }

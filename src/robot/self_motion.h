@@ -1,12 +1,21 @@
 #pragma once
-// The self-motion manifold of the Panda at an end-effector pose, discretised by q7: every
-// joint configuration inside the joint limits that puts the TCP at p_tcp_W with the flange
-// orientation R_WF, for q7 on a uniform grid over its range.
+// The self-motion manifold of the Panda at an end-effector pose: every joint configuration
+// inside the joint limits that puts the TCP at p_tcp_W with the flange orientation R_WF.
+// With q7 as the parameter, each of the 8 IK branches (panda_inverse_kinematics.h) is a
+// continuous curve q(q7) wherever it exists, so the manifold is a union of q7 intervals,
+// one list per branch (intervals()), and a uniform q7 grid samples it (enumerate()).
 //
-// Completeness: for each q7 the closed form (panda_inverse_kinematics.h) returns every
-// real root of the two trigonometric equations and both shoulder branches, so the
-// enumeration at a grid value is complete by construction; tests/sim/workspace/
-// self_motion_test.cc checks it against a dense random-seed numeric IK search.
+// Interval ends: a branch leaves the manifold where one of its functions
+//   f(q7) = min(existence margin of its trigonometric equations, joint margins q1..q6)
+// (each joint's margin is its signed angular distance to the nearest limit, on the circle,
+// so it has no jump where atan2 wraps) changes sign, or at the q7 range ends. f is sampled
+// on a fine q7 grid; each sign change is refined by Brent's zero finder to round-off (the
+// end returned lies on the feasible side). A piece narrower than the grid step shows up as
+// a sample that is a discrete local maximum of f below 0 (a gap: a local minimum above 0);
+// where such an extremum is within 4 of its neighbours' differences of 0, Brent's
+// minimiser finds the extremum inside the two adjacent cells and adds it as a sample.
+// This is complete for any f that has at most one extremum per grid cell; the tests
+// compare against a q7-free random-restart IK (tests/sim/workspace/manifold_minimum_test.cc).
 
 #include <Eigen/Core>
 #include <vector>
@@ -28,12 +37,32 @@ struct SelfMotionOptions {
   int q7_samples{72};
   // two roots closer than this in every joint are one configuration (double roots) [rad]
   double duplicate_tol_rad{1e-9};
+  // intervals(): the feasibility grid has (q7_samples - 1) * this + 1 values (72 -> step
+  // 0.020 rad); it only costs closed-form IK, no metrics
+  int interval_refinement{4};
+};
+
+// How an interval of the manifold ends.
+enum class IntervalEnd {
+  kQ7Limit,     // q7's own range ends
+  kJointLimit,  // joint `joint` (0-based, 0..5) reaches a limit
+  kBranchEnd,   // the branch's roots merge with a neighbour branch's (discriminant 0)
+};
+const char* to_string(IntervalEnd end);
+
+// One q7 interval on which an IK branch exists and respects every joint limit.
+struct SelfMotionInterval {
+  int branch{0};                        // IK branch 0..7
+  double q7_lo_rad{0.0}, q7_hi_rad{0.0};  // closed interval [rad], lo <= hi
+  IntervalEnd lo_end{IntervalEnd::kQ7Limit}, hi_end{IntervalEnd::kQ7Limit};
+  int lo_joint{-1}, hi_joint{-1};       // joint at its limit for kJointLimit ends, else -1
+  Vector7d q_lo{Vector7d::Zero()}, q_hi{Vector7d::Zero()};  // end postures, inside the limits
 };
 
 // One configuration on the manifold.
 struct SelfMotionConfiguration {
   Vector7d q{Vector7d::Zero()};  // [rad], inside the joint limits
-  int q7_index{0};               // grid index of q7
+  int q7_index{0};               // grid index of q7 (-1: an interval end, not on the grid)
   int branch{0};                 // IK branch 0..7 (panda_inverse_kinematics.h)
 };
 
@@ -55,6 +84,17 @@ class PandaSelfMotion {
 
   // All configurations at the pose, ordered by q7 index then branch. Empty if unreachable.
   std::vector<SelfMotionConfiguration> enumerate(const EndEffectorPose& pose) const;
+
+  // The manifold as intervals, ordered by branch then q7. Empty if unreachable.
+  std::vector<SelfMotionInterval> intervals(const EndEffectorPose& pose) const;
+
+  // The intervals sampled: per interval its lower end, the q7 grid values inside, its
+  // upper end (ordered by branch, then q7).
+  std::vector<SelfMotionConfiguration> sample_intervals(const EndEffectorPose& pose) const;
+
+  // Feasibility function f of the header comment for one branch at q7 (>= 0: the branch
+  // exists and is inside the limits there). Fills *q (fitted to the limits) if f >= 0.
+  double branch_feasibility(const Eigen::Isometry3d& T_WF, int branch, double q7_rad, Vector7d* q = nullptr) const;
 
   // Solutions at one given q7 (not necessarily on the grid), within limits, deduplicated.
   std::vector<SelfMotionConfiguration> solve_at_q7(const EndEffectorPose& pose, double q7_rad) const;

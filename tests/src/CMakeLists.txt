@@ -1,5 +1,6 @@
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
+mrms_add_test(brent_test metrics/brent_test.cc LIBS mrms_metrics)
 mrms_add_test(reflected_mass_test metrics/reflected_mass_test.cc LIBS mrms_metrics)
 mrms_add_test(symmetric_eigen3_test metrics/symmetric_eigen3_test.cc LIBS mrms_metrics)
 mrms_add_test(collision_force_test metrics/collision_force_test.cc LIBS mrms_metrics)

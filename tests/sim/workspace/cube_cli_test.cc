@@ -115,8 +115,15 @@ TEST(CubeCliTest, OptimiseFromQmaxLowersTheMrm) {
 TEST(CubeCliTest, EnumerateListsConfigurations) {
   const ToolRun r = run("enumerate --posture q_min");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("q7_index,branch,q1_rad", 0), 0u);
+  EXPECT_EQ(r.out.rfind("interval,branch,point,q1_rad", 0), 0u);
   EXPECT_GT(std::count(r.out.begin(), r.out.end(), '\n'), 50);
+  // every interval is listed with both ends
+  EXPECT_NE(r.out.find(",lo:"), std::string::npos);
+  size_t lo = 0, hi = 0;
+  for (size_t p = r.out.find(",lo:"); p != std::string::npos; p = r.out.find(",lo:", p + 1)) ++lo;
+  for (size_t p = r.out.find(",hi:"); p != std::string::npos; p = r.out.find(",hi:", p + 1)) ++hi;
+  EXPECT_EQ(lo, hi);
+  EXPECT_GT(lo, 0u);
 }
 
 }  // namespace

@@ -81,8 +81,10 @@ TEST(CubeSweepTest, ShardRangesPartitionTheGrid) {
   EXPECT_THROW(shard_range(729, 5, 4), InputError);
 }
 
-// The minimisers and values against a separate pass: the mean force from the MRM route
-// (principal masses of posture_metrics) by a coarser, independent quadrature tolerance.
+// The minimisers and values against a separate pass over the q7 grid samples (every one
+// lies on an interval, so the exact minima can only be lower): the mean force from the
+// MRM route (principal masses of posture_metrics) by a coarser, independent quadrature
+// tolerance.
 TEST(CubeSweepTest, MinimisersAgreeWithABruteForcePass) {
   const Robot robot{RobotOptions{}};
   RobotKinematics kin(robot);
@@ -105,16 +107,18 @@ TEST(CubeSweepTest, MinimisersAgreeWithABruteForcePass) {
       f_min = std::min(f_min, f);
       f_max = std::max(f_max, f);
     }
-    ASSERT_EQ(r.configurations, n);
+    // the samples are the grid's plus the interval ends
+    ASSERT_GE(r.configurations, n);
     ASSERT_GT(n, 0);
-    EXPECT_DOUBLE_EQ(r.mrm_min_kg, mrm_min);
-    EXPECT_NEAR(r.force_min_N, f_min, 1e-6 * f_min);
-    EXPECT_NEAR(r.force_max_N, f_max, 1e-6 * f_max);
+    EXPECT_LE(r.mrm_min_kg, mrm_min);
+    EXPECT_LE(r.force_min_N, f_min * (1.0 + 1e-6));
+    EXPECT_GE(r.force_max_N, f_max * (1.0 - 1e-6));
     EXPECT_GE(r.force_at_mrm_min_N, r.force_min_N);
     EXPECT_GE(r.force_at_gim_min_N, r.force_min_N);
     EXPECT_GE(r.mrm_at_gim_min_kg, r.mrm_min_kg);
     // the recorded minimiser reproduces the recorded minimum
     EXPECT_DOUBLE_EQ(posture_metrics(kin, r.q_mrm_min, tcp).mrm_kg, r.mrm_min_kg);
+    EXPECT_DOUBLE_EQ(posture_metrics(kin, r.q_gim_min, tcp).gim_kg32, r.gim_min);
     EXPECT_LT(r.pose_error_max_m, 1e-6);
     EXPECT_LT(r.pose_error_max_rad, 1e-6);
   }
@@ -153,6 +157,7 @@ TEST(CubeConfigTest, UnknownKeyAndBadValuesAreRejectedByName) {
   EXPECT_NE(message("centre_m: [1, 2]\n").find("centre_m"), std::string::npos);
   EXPECT_NE(message("region: elbow\n").find("region"), std::string::npos);
   EXPECT_NE(message("side_m: abc\n").find("side_m"), std::string::npos);
+  EXPECT_NE(message("task: free\n").find("task"), std::string::npos);
   std::ofstream(path) << "grid_points: 5\nregion: chest\n";
   const CubeConfig c = load_cube_config(path.string());
   EXPECT_EQ(c.grid_points, 5);

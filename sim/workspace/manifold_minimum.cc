@@ -1,0 +1,241 @@
+#include "sim/workspace/manifold_minimum.h"
+
+#include <cmath>
+#include <limits>
+
+#include "src/metrics/brent.h"
+#include "src/metrics/collision_force.h"
+#include "src/robot/posture_metrics.h"
+
+namespace mrms::workspace {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+// Brent's absolute tolerance in q7 [rad] (on top of sqrt(eps) |q7|): the metrics' error
+// is quadratic in it, ~1e-16 relative for curvatures of order one
+constexpr double kQ7Tol = 1e-10;
+// ... and in the tool yaw of the 5-D task [rad]
+constexpr double kYawTol = 1e-8;
+constexpr int kBrentEvaluations = 80;
+
+enum Metric { kMrm = 0, kGim = 1, kForce = 2 };
+
+double metric_of(const ManifoldPoint& p, int m) { return m == kMrm ? p.mrm_kg : m == kGim ? p.gim_kg32 : p.force_N; }
+
+struct Evaluator {
+  RobotKinematics& kin;
+  const PandaSelfMotion& sm;
+  const EndEffectorPose& pose;
+  Eigen::Isometry3d T_WF;
+  const PointOfInterest& poi;
+  PointOfInterest tcp;
+  const ManifoldMinimaOptions& o;
+
+  // metrics of branch b at q7; false if the branch is not on the manifold there
+  bool at(int b, double q7, bool with_force, ManifoldPoint* p, bool* singular) {
+    Vector7d q;
+    if (sm.branch_feasibility(T_WF, b, q7, &q) < 0.0) return false;
+    const PostureMetrics pm = posture_metrics(kin, q, poi);
+    p->q = q;
+    p->branch = b;
+    *singular = pm.status == MetricsStatus::kSingular;
+    if (*singular) {
+      p->mrm_kg = p->gim_kg32 = p->force_N = kInf;
+      return true;
+    }
+    p->mrm_kg = pm.mrm_kg;
+    p->gim_kg32 = pm.gim_kg32;
+    p->force_N = with_force ? mean_collision_force_N(pm.principal.masses_kg, o.body.m_kg, o.body.k_N_per_m,
+                                                     o.velocity_mps, o.force_rel_tol)
+                            : kInf;
+    return true;
+  }
+
+  void record_pose_error(ManifoldMinima* r) {
+    // the posture set by the last posture_metrics call, by the robot's own kinematics
+    const Eigen::Vector3d p_W = kin.point_position_W(tcp);
+    const Eigen::Matrix3d R_WF = kin.link_pose_W(tcp).linear();
+    r->pose_error_max_m = std::max(r->pose_error_max_m, (p_W - pose.p_tcp_W).norm());
+    r->pose_error_max_rad = std::max(r->pose_error_max_rad, Eigen::AngleAxisd(pose.R_WF.transpose() * R_WF).angle());
+  }
+};
+
+struct Candidate {
+  int branch{-1};
+  double q7{0.0}, value{kInf};
+};
+
+// a discrete local minimum of the samples: (a, c) brackets a minimum, sampled value at x0
+struct Bracket {
+  int branch{-1};
+  double a{0.0}, c{0.0}, x0{0.0}, value{kInf}, lower_bound{-kInf};
+};
+
+}  // namespace
+
+ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, const EndEffectorPose& pose,
+                               const PointOfInterest& poi, const ManifoldMinimaOptions& o) {
+  ManifoldMinima r;
+  Evaluator ev{kin, sm, pose, sm.flange_pose_W(pose), poi, kin.robot().point("tcp"), o};
+  r.intervals = sm.intervals(pose);
+  r.mrm_max_kg = r.force_max_N = -kInf;
+  Candidate best[3];
+  std::vector<Bracket> brackets[3];
+  const int n_grid = sm.options().q7_samples;
+  for (const SelfMotionInterval& iv : r.intervals) {
+    // bracketing samples: the ends and the grid values inside (at least one inner point)
+    std::vector<double> ts{iv.q7_lo_rad};
+    for (int i = 0; i < n_grid; ++i) {
+      const double t = sm.q7_at(i);
+      if (t > iv.q7_lo_rad && t < iv.q7_hi_rad) ts.push_back(t);
+    }
+    if (iv.q7_hi_rad > iv.q7_lo_rad) {
+      if (ts.size() == 1) ts.push_back(0.5 * (iv.q7_lo_rad + iv.q7_hi_rad));
+      ts.push_back(iv.q7_hi_rad);
+    }
+    std::vector<ManifoldPoint> pts(ts.size());
+    std::vector<bool> ok(ts.size(), false);
+    for (size_t k = 0; k < ts.size(); ++k) {
+      bool singular = false;
+      ok[k] = ev.at(iv.branch, ts[k], true, &pts[k], &singular);
+      if (!ok[k]) continue;  // an inner gap narrower than the feasibility search resolves
+      ev.record_pose_error(&r);
+      ++r.samples;
+      if (singular) {
+        ++r.singular;
+        continue;
+      }
+      r.mrm_max_kg = std::max(r.mrm_max_kg, pts[k].mrm_kg);
+      r.force_max_N = std::max(r.force_max_N, pts[k].force_N);
+    }
+    const size_t n = ts.size();
+    for (int m = 0; m < 3; ++m) {
+      const auto value = [&](size_t k) { return ok[k] ? metric_of(pts[k], m) : kInf; };
+      for (size_t k = 0; k < n; ++k) {
+        const double v = value(k);
+        if (!std::isfinite(v)) continue;
+        if (v < best[m].value) best[m] = {iv.branch, ts[k], v};
+        const double vl = k > 0 ? value(k - 1) : v, vr = k + 1 < n ? value(k + 1) : v;
+        if (vl < v || vr < v) continue;  // not a discrete minimum
+        const double a = ts[k > 0 ? k - 1 : 0], c = ts[k + 1 < n ? k + 1 : n - 1];
+        if (!(c > a)) continue;
+        Bracket br;
+        br.branch = iv.branch;
+        br.a = a;
+        br.c = c;
+        br.x0 = k == 0 || k == n - 1 ? 0.5 * (a + c) : ts[k];
+        br.value = v;
+        // a function with one minimum x* in the bracket, sampled at t_k, cannot lie lower
+        // there than f(t_k) minus the larger neighbour difference (exact for a parabola
+        // whatever the position of t_k; below that for the flatter or kinked shapes)
+        const double dl = std::isfinite(vl) ? vl - v : 0.0, dr = std::isfinite(vr) ? vr - v : 0.0;
+        br.lower_bound = v - std::max(dl, dr);
+        brackets[m].push_back(br);
+      }
+    }
+  }
+  // refine the brackets, most promising first, skipping those whose bound cannot beat the
+  // best value so far
+  for (int m = 0; m < 3; ++m) {
+    std::stable_sort(brackets[m].begin(), brackets[m].end(),
+                     [](const Bracket& x, const Bracket& y) { return x.value < y.value; });
+    for (const Bracket& br : brackets[m]) {
+      if (br.lower_bound >= best[m].value) continue;
+      const BrentMinimum bm = brent_minimise(
+          [&](double t) {
+            ManifoldPoint p;
+            bool singular = false;
+            return ev.at(br.branch, t, m == kForce, &p, &singular) ? metric_of(p, m) : kInf;
+          },
+          br.a, br.c, br.x0, kQ7Tol, kBrentEvaluations);
+      if (bm.f < best[m].value) best[m] = {br.branch, bm.x, bm.f};
+    }
+  }
+  // the minimisers with all their metrics
+  ManifoldPoint* out[3] = {&r.mrm_min, &r.gim_min, &r.force_min};
+  for (int m = 0; m < 3; ++m) {
+    if (best[m].branch < 0) continue;
+    bool singular = false;
+    ev.at(best[m].branch, best[m].q7, true, out[m], &singular);
+    ev.record_pose_error(&r);
+  }
+  if (r.mrm_min.branch < 0) r.mrm_max_kg = r.force_max_N = kInf;
+  return r;
+}
+
+ManifoldMinima manifold_minima_tool_axis(RobotKinematics& kin, const PandaSelfMotion& sm, const Eigen::Vector3d& p_tcp_W,
+                                         const PointOfInterest& poi, const ManifoldMinimaOptions& o) {
+  const auto at_yaw = [&](double yaw) {
+    EndEffectorPose pose;
+    pose.p_tcp_W = p_tcp_W;
+    pose.R_WF = tool_orientation_W(yaw);
+    return manifold_minima(kin, sm, pose, poi, o);
+  };
+  const int n = kTaskYawSamples;
+  const double step = 2.0 * kPi / n;
+  std::vector<ManifoldMinima> grid;
+  for (int k = 0; k < n; ++k) grid.push_back(at_yaw(-kPi + step * k));
+  ManifoldMinima r;
+  r.mrm_max_kg = r.force_max_N = -kInf;
+  for (const ManifoldMinima& g : grid) {
+    r.samples += g.samples;
+    r.singular += g.singular;
+    r.pose_error_max_m = std::max(r.pose_error_max_m, g.pose_error_max_m);
+    r.pose_error_max_rad = std::max(r.pose_error_max_rad, g.pose_error_max_rad);
+    if (g.mrm_min.branch >= 0) {
+      r.mrm_max_kg = std::max(r.mrm_max_kg, g.mrm_max_kg);
+      r.force_max_N = std::max(r.force_max_N, g.force_max_N);
+    }
+  }
+  ManifoldPoint ManifoldMinima::*field[3] = {&ManifoldMinima::mrm_min, &ManifoldMinima::gim_min, &ManifoldMinima::force_min};
+  for (int m = 0; m < 3; ++m) {
+    const auto value = [&](const ManifoldMinima& g) {
+      const ManifoldPoint& p = g.*field[m];
+      return p.branch >= 0 ? metric_of(p, m) : kInf;
+    };
+    ManifoldPoint best;
+    double best_value = kInf;
+    const auto consider = [&](const ManifoldMinima& g) {
+      if (value(g) < best_value) {
+        best_value = value(g);
+        best = g.*field[m];
+      }
+    };
+    std::vector<Bracket> brackets;
+    for (int k = 0; k < n; ++k) {
+      const double v = value(grid[static_cast<size_t>(k)]);
+      if (!std::isfinite(v)) continue;
+      consider(grid[static_cast<size_t>(k)]);
+      // periodic neighbours
+      const double vl = value(grid[static_cast<size_t>((k + n - 1) % n)]);
+      const double vr = value(grid[static_cast<size_t>((k + 1) % n)]);
+      if (vl < v || vr < v) continue;
+      const double yaw_k = -kPi + step * k;
+      Bracket br;
+      br.a = yaw_k - step;
+      br.c = yaw_k + step;
+      br.x0 = yaw_k;
+      br.value = v;
+      // as for q7 (manifold_minima): below f(yaw_k) by at most the larger neighbour difference
+      br.lower_bound = v - std::max(std::isfinite(vl) ? vl - v : 0.0, std::isfinite(vr) ? vr - v : 0.0);
+      brackets.push_back(br);
+    }
+    std::stable_sort(brackets.begin(), brackets.end(), [](const Bracket& x, const Bracket& y) { return x.value < y.value; });
+    for (const Bracket& br : brackets) {
+      if (br.lower_bound >= best_value) continue;
+      brent_minimise(
+          [&](double yaw) {
+            const ManifoldMinima g = at_yaw(yaw);
+            consider(g);
+            return value(g);
+          },
+          br.a, br.c, br.x0, kYawTol, kBrentEvaluations);
+    }
+    r.*field[m] = best;
+  }
+  if (r.mrm_min.branch < 0) r.mrm_max_kg = r.force_max_N = kInf;
+  return r;
+}
+
+}  // namespace mrms::workspace
