@@ -11,12 +11,14 @@ namespace mrms::workspace {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
-// Brent's absolute tolerance in q7 [rad] (on top of sqrt(eps) |q7|): the metrics' error
-// is quadratic in it, ~1e-16 relative for curvatures of order one
-constexpr double kQ7Tol = 1e-10;
-// ... and in the tool yaw of the 5-D task [rad]
-constexpr double kYawTol = 1e-8;
+// Brent's tolerance in q7 [rad]: the error of a smooth minimum's value is quadratic in
+// it, f'' tol^2 / 2 < 1e-11 relative for the metrics' curvatures (below 1e3 per rad^2
+// relative to the value, also near singularities of the sweep's cube)
+constexpr double kQ7Tol = 1e-7;
+// ... and in the tool yaw of the 5-D task [rad] (same argument)
+constexpr double kYawTol = 1e-7;
 constexpr int kBrentEvaluations = 80;
 
 enum Metric { kMrm = 0, kGim = 1, kForce = 2 };
@@ -69,7 +71,8 @@ struct Candidate {
 // a discrete local minimum of the samples: (a, c) brackets a minimum, sampled value at x0
 struct Bracket {
   int branch{-1};
-  double a{0.0}, c{0.0}, x0{0.0}, value{kInf}, lower_bound{-kInf};
+  double a{0.0}, c{0.0}, x0{0.0}, value{kInf};
+  bool x0_known{false};  // value is f(x0)
 };
 
 }  // namespace
@@ -124,31 +127,32 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
         br.branch = iv.branch;
         br.a = a;
         br.c = c;
-        br.x0 = k == 0 || k == n - 1 ? 0.5 * (a + c) : ts[k];
+        br.x0_known = k != 0 && k != n - 1;
+        br.x0 = br.x0_known ? ts[k] : 0.5 * (a + c);
         br.value = v;
-        // a function with one minimum x* in the bracket, sampled at t_k, cannot lie lower
-        // there than f(t_k) minus the larger neighbour difference (exact for a parabola
-        // whatever the position of t_k; below that for the flatter or kinked shapes)
-        const double dl = std::isfinite(vl) ? vl - v : 0.0, dr = std::isfinite(vr) ? vr - v : 0.0;
-        br.lower_bound = v - std::max(dl, dr);
+        if (!br.x0_known) {
+          // an interval end lower than its neighbour sample: the minimum is the end itself
+          // unless f first decreases into the cell (one extremum per cell, as for the
+          // intervals); one evaluation a hair inside tells
+          const double t_in = k == 0 ? ts[0] + 1e-6 * (c - a) : ts[n - 1] - 1e-6 * (c - a);
+          ManifoldPoint p;
+          bool singular = false;
+          if (!ev.at(iv.branch, t_in, m == kForce, &p, &singular) || metric_of(p, m) >= v) continue;
+        }
         brackets[m].push_back(br);
       }
     }
   }
-  // refine the brackets, most promising first, skipping those whose bound cannot beat the
-  // best value so far
+  // refine every bracket
   for (int m = 0; m < 3; ++m) {
-    std::stable_sort(brackets[m].begin(), brackets[m].end(),
-                     [](const Bracket& x, const Bracket& y) { return x.value < y.value; });
     for (const Bracket& br : brackets[m]) {
-      if (br.lower_bound >= best[m].value) continue;
       const BrentMinimum bm = brent_minimise(
           [&](double t) {
             ManifoldPoint p;
             bool singular = false;
             return ev.at(br.branch, t, m == kForce, &p, &singular) ? metric_of(p, m) : kInf;
           },
-          br.a, br.c, br.x0, kQ7Tol, kBrentEvaluations);
+          br.a, br.c, br.x0, kQ7Tol, kBrentEvaluations, 0.0, br.x0_known ? br.value : kNaN);
       if (bm.f < best[m].value) best[m] = {br.branch, bm.x, bm.f};
     }
   }
@@ -217,20 +221,16 @@ ManifoldMinima manifold_minima_tool_axis(RobotKinematics& kin, const PandaSelfMo
       br.c = yaw_k + step;
       br.x0 = yaw_k;
       br.value = v;
-      // as for q7 (manifold_minima): below f(yaw_k) by at most the larger neighbour difference
-      br.lower_bound = v - std::max(std::isfinite(vl) ? vl - v : 0.0, std::isfinite(vr) ? vr - v : 0.0);
       brackets.push_back(br);
     }
-    std::stable_sort(brackets.begin(), brackets.end(), [](const Bracket& x, const Bracket& y) { return x.value < y.value; });
     for (const Bracket& br : brackets) {
-      if (br.lower_bound >= best_value) continue;
       brent_minimise(
           [&](double yaw) {
             const ManifoldMinima g = at_yaw(yaw);
             consider(g);
             return value(g);
           },
-          br.a, br.c, br.x0, kYawTol, kBrentEvaluations);
+          br.a, br.c, br.x0, kYawTol, kBrentEvaluations, 0.0, br.value);
     }
     r.*field[m] = best;
   }

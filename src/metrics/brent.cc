@@ -11,14 +11,14 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 }  // namespace
 
 BrentMinimum brent_minimise(const std::function<double(double)>& f, double a, double b, double x0, double abs_tol,
-                            int max_evaluations) {
-  MRMS_CHECK(a < b && x0 > a && x0 < b && abs_tol > 0.0, "brent_minimise: expected a < x0 < b and abs_tol > 0");
+                            int max_evaluations, double rel, double f_x0) {
+  MRMS_CHECK(a < b && x0 > a && x0 < b && abs_tol > 0.0 && rel >= 0.0,
+             "brent_minimise: expected a < x0 < b, abs_tol > 0 and rel_tol >= 0");
   const double golden = 0.5 * (3.0 - std::sqrt(5.0));
-  const double rel = std::sqrt(kEps);
   BrentMinimum r;
   double x = x0, w = x0, v = x0;
-  double fx = f(x);
-  r.evaluations = 1;
+  double fx = std::isnan(f_x0) ? f(x) : f_x0;
+  r.evaluations = std::isnan(f_x0) ? 1 : 0;
   double fw = fx, fv = fx, d = 0.0, e = 0.0;
   while (r.evaluations < max_evaluations) {
     const double m = 0.5 * (a + b);

@@ -9,6 +9,7 @@
 // simplex methods, PRAXIS ignores bounds), and these two are short.
 
 #include <functional>
+#include <limits>
 
 namespace mrms {
 
@@ -20,10 +21,11 @@ struct BrentMinimum {
 
 // A local minimum of f on the open interval (a, b), a < b, started at x0 in (a, b) (best
 // when f(x0) <= f(a), f(b), i.e. x0 brackets a minimum). Stops when the bracket around
-// the best point is below 2 (sqrt(eps) |x| + abs_tol) or after max_evaluations; the ends
-// a and b themselves are never evaluated.
+// the best point is below 2 (rel_tol |x| + abs_tol) or after max_evaluations; the ends
+// a and b themselves are never evaluated. f_x0, if not NaN, is f(x0) already known.
 BrentMinimum brent_minimise(const std::function<double(double)>& f, double a, double b, double x0, double abs_tol,
-                            int max_evaluations = 200);
+                            int max_evaluations = 200, double rel_tol = 1.4901161193847656e-08,
+                            double f_x0 = std::numeric_limits<double>::quiet_NaN());
 
 struct BrentRoot {
   double x_a{0.0}, f_a{0.0};  // bracket end on the side of a: sign(f_a) = sign(f(a)) or 0

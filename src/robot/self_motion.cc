@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "src/common/errors.h"
@@ -140,11 +141,16 @@ std::vector<SelfMotionConfiguration> PandaSelfMotion::enumerate(const EndEffecto
 namespace {
 
 // f of one branch from the closed form's output; the active constraint in *active
-// (-1 existence, 0..5 joint) and the fitted posture in *q
+// (-1 existence, 0..5 joint), the fitted posture in *q, and every constraint's value in
+// c[0] (existence), c[1 + j] (joint j's margin; NaN where the branch does not exist)
 double feasibility_of(const PandaIkBranches& all, int branch, const Vector7d& lower, const Vector7d& upper,
-                      Vector7d* q, int* active) {
+                      Vector7d* q, int* active, double* c = nullptr) {
   const double e = all.existence(branch);
   if (active) *active = -1;
+  if (c) {
+    c[0] = e;
+    for (int j = 0; j < 6; ++j) c[1 + j] = std::numeric_limits<double>::quiet_NaN();
+  }
   if (e < 0.0) return e;
   if (!all.exists(branch)) return -1.0;  // unreachable: e >= 0 means the roots were computed
   double f = e;
@@ -152,6 +158,7 @@ double feasibility_of(const PandaIkBranches& all, int branch, const Vector7d& lo
   Vector7d fitted = raw;
   for (int j = 0; j < 6; ++j) {
     const double m = joint_margin(raw[j], lower[j], upper[j], &fitted[j]);
+    if (c) c[1 + j] = m;
     if (m < f) {
       f = m;
       if (active) *active = j;
@@ -177,34 +184,56 @@ std::vector<SelfMotionInterval> PandaSelfMotion::intervals(const EndEffectorPose
   const int n = (options_.q7_samples - 1) * options_.interval_refinement + 1;
   struct Sample {
     double t, f;
+    double c[7];  // the constraints (feasibility_of)
   };
   std::vector<std::vector<Sample>> samples(8);
   for (auto& s : samples) s.reserve(static_cast<size_t>(n) + 8);
   for (int k = 0; k < n; ++k) {
     const double t = k == n - 1 ? hi7 : lo7 + (hi7 - lo7) * static_cast<double>(k) / static_cast<double>(n - 1);
     const PandaIkBranches all = panda_ik_branches(dh_, T_WF, t);
-    for (int b = 0; b < 8; ++b) samples[static_cast<size_t>(b)].push_back({t, feasibility_of(all, b, lower_, upper_, nullptr, nullptr)});
+    for (int b = 0; b < 8; ++b) {
+      Sample smp{t, 0.0, {}};
+      smp.f = feasibility_of(all, b, lower_, upper_, nullptr, nullptr, smp.c);
+      samples[static_cast<size_t>(b)].push_back(smp);
+    }
   }
   std::vector<SelfMotionInterval> out;
   for (int b = 0; b < 8; ++b) {
     const auto f = [&](double t) { return branch_feasibility(T_WF, b, t); };
     std::vector<Sample>& s = samples[static_cast<size_t>(b)];
-    // hidden pieces and gaps: discrete extrema on the wrong side of 0, near 0
+    // hidden pieces: discrete maxima of f below 0, near 0; hidden gaps: discrete minima of
+    // one constraint above 0, near 0 (a constraint that is not the active one at the
+    // samples can still dip below 0 between them, so f's own samples need not show it)
     std::vector<Sample> extra;
-    for (int k = 0; k < n; ++k) {
-      const double fk = s[static_cast<size_t>(k)].f;
-      const double fl = k > 0 ? s[static_cast<size_t>(k - 1)].f : fk;
-      const double fr = k < n - 1 ? s[static_cast<size_t>(k + 1)].f : fk;
-      const bool hidden_piece = fk < 0.0 && fk >= fl && fk >= fr;
-      const bool hidden_gap = fk >= 0.0 && fk <= fl && fk <= fr;
-      if (!hidden_piece && !hidden_gap) continue;
+    const auto search = [&](int k, int which) {  // which: -1 f (maximum), 0..6 constraint (minimum)
+      const auto value = [&](const Sample& x) { return which < 0 ? x.f : x.c[which]; };
+      const double fk = value(s[static_cast<size_t>(k)]);
+      if (std::isnan(fk)) return;
+      double fl = k > 0 ? value(s[static_cast<size_t>(k - 1)]) : fk;
+      double fr = k < n - 1 ? value(s[static_cast<size_t>(k + 1)]) : fk;
+      if (std::isnan(fl)) fl = fk;
+      if (std::isnan(fr)) fr = fk;
+      if (which < 0 ? !(fk < 0.0 && fk >= fl && fk >= fr) : !(fk >= 0.0 && fk <= fl && fk <= fr)) return;
       const double diff = std::max(std::abs(fk - fl), std::abs(fk - fr));
-      if (std::abs(fk) > 4.0 * diff) continue;  // too far from 0 for the cell's variation
+      if (std::abs(fk) > 4.0 * diff) return;  // too far from 0 for the cell's variation
       const double a = s[static_cast<size_t>(std::max(k - 1, 0))].t, c = s[static_cast<size_t>(std::min(k + 1, n - 1))].t;
       const double x0 = k == 0 || k == n - 1 ? 0.5 * (a + c) : s[static_cast<size_t>(k)].t;
-      const double sign = hidden_piece ? -1.0 : 1.0;  // minimise -f for a maximum
-      const BrentMinimum m = brent_minimise([&](double t) { return sign * f(t); }, a, c, x0, kExtremumTol, 100);
-      if ((hidden_piece && -m.f >= 0.0) || (hidden_gap && m.f < 0.0)) extra.push_back({m.x, sign * m.f});
+      const auto objective = [&](double t) {
+        const PandaIkBranches all = panda_ik_branches(dh_, T_WF, t);
+        double cs[7];
+        const double ft = feasibility_of(all, b, lower_, upper_, nullptr, nullptr, cs);
+        if (which < 0) return -ft;
+        return std::isnan(cs[which]) ? cs[0] : std::min(cs[0], cs[which]);
+      };
+      const BrentMinimum m = brent_minimise(objective, a, c, x0, kExtremumTol, 100);
+      if ((which < 0 && -m.f >= 0.0) || (which >= 0 && m.f < 0.0)) {
+        Sample smp{m.x, 0.0, {}};
+        smp.f = feasibility_of(panda_ik_branches(dh_, T_WF, m.x), b, lower_, upper_, nullptr, nullptr, smp.c);
+        extra.push_back(smp);
+      }
+    };
+    for (int k = 0; k < n; ++k) {
+      for (int which = -1; which < 7; ++which) search(k, which);
     }
     if (!extra.empty()) {
       s.insert(s.end(), extra.begin(), extra.end());

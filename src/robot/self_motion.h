@@ -38,8 +38,10 @@ struct SelfMotionOptions {
   // two roots closer than this in every joint are one configuration (double roots) [rad]
   double duplicate_tol_rad{1e-9};
   // intervals(): the feasibility grid has (q7_samples - 1) * this + 1 values (72 -> step
-  // 0.020 rad); it only costs closed-form IK, no metrics
-  int interval_refinement{4};
+  // 0.041 rad); it only costs closed-form IK, no metrics. 2 halves the spacing at which
+  // two extrema of the feasibility function could share a cell and hide a piece; on the
+  // 9 x 9 x 9 cube 1, 2 and 4 give the same intervals (README)
+  int interval_refinement{2};
 };
 
 // How an interval of the manifold ends.

@@ -116,7 +116,18 @@ TEST_F(ManifoldMinimumTest, FindsTheShortIntervalTheGridSteppedOver) {
   double grid_min = INFINITY;
   for (const auto& c : sm.enumerate(pose)) grid_min = std::min(grid_min, mrm(c.q));
   std::printf("grid minimum %.4f kg, known posture %.4f kg\n", grid_min, m_known);
-  // an interval of some branch contains the known posture's q7
+  // an interval of some branch contains the known posture's q7, also when the feasibility
+  // grid is the 72-value grid itself (step 0.082 rad, wider than the interval): then the
+  // search for hidden extrema has to find it
+  SelfMotionOptions coarse;
+  coarse.interval_refinement = 1;
+  const PandaSelfMotion sm_coarse(robot, coarse);
+  bool covered_coarse = false;
+  for (const SelfMotionInterval& iv : sm_coarse.intervals(pose)) {
+    covered_coarse = covered_coarse || (q[6] >= iv.q7_lo_rad && q[6] <= iv.q7_hi_rad && iv.branch == 7);
+    if (iv.branch == 7) EXPECT_LT(iv.q7_hi_rad - iv.q7_lo_rad, sm.q7_at(1) - sm.q7_at(0));
+  }
+  EXPECT_TRUE(covered_coarse);
   bool covered = false;
   for (const SelfMotionInterval& iv : sm.intervals(pose)) {
     if (q[6] < iv.q7_lo_rad || q[6] > iv.q7_hi_rad) continue;
