@@ -146,6 +146,29 @@ TEST_F(ManifoldMinimumTest, FindsTheShortIntervalTheGridSteppedOver) {
   EXPECT_LE(mm.mrm_min.mrm_kg, descend(pose, &q) * (1.0 + 1e-6));
 }
 
+// The 5-D task contains every fixed-yaw task at the same TCP: its minimum is no higher
+// than theirs at the yaw grid's values and at pi/4, and its minimiser keeps the TCP and
+// the tool axis (to 1e-9) inside the limits.
+TEST_F(ManifoldMinimumTest, ToolAxisTaskIsNoWorseThanAnyFixedYaw) {
+  CubeConfig cube;
+  cube.grid_points = 5;
+  for (const int index : {31, 62}) {
+    const Eigen::Vector3d p = grid_point_W(cube, index);
+    const ManifoldMinima free_yaw = manifold_minima_tool_axis(kin, sm, p, tcp, mo);
+    ASSERT_GE(free_yaw.mrm_min.branch, 0);
+    for (const double yaw : {M_PI / 4, -M_PI / 2, 1.0, 2.5}) {
+      const ManifoldMinima fixed = manifold_minima(kin, sm, {p, tool_orientation_W(yaw)}, tcp, mo);
+      if (fixed.mrm_min.branch < 0) continue;
+      EXPECT_LE(free_yaw.mrm_min.mrm_kg, fixed.mrm_min.mrm_kg * (1.0 + 1e-12)) << "yaw " << yaw;
+      EXPECT_LE(free_yaw.gim_min.gim_kg32, fixed.gim_min.gim_kg32 * (1.0 + 1e-12)) << "yaw " << yaw;
+    }
+    const EndEffectorPose e = end_effector_pose(kin, free_yaw.mrm_min.q);
+    EXPECT_LT((e.p_tcp_W - p).norm(), 1e-9);
+    EXPECT_LT((e.R_WF.col(2) + Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+    EXPECT_TRUE(in_limits(free_yaw.mrm_min.q));
+  }
+}
+
 // 31 poses: 12 of random postures, 9 of postures with a joint within 1e-3 rad of a limit,
 // 6 near singularities (shoulder q2 ~ 0, elbow stretched q4 at its upper limit, wrist q6
 // ~ 0), 4 points of the 5 x 5 x 5 cube with the study's tool orientation. At each, 40
