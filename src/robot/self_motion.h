@@ -11,10 +11,12 @@
 // so it has no jump where atan2 wraps) changes sign, or at the q7 range ends. f is sampled
 // on a fine q7 grid; each sign change is refined by Brent's zero finder to round-off (the
 // end returned lies on the feasible side). A piece narrower than the grid step shows up as
-// a sample that is a discrete local maximum of f below 0 (a gap: a local minimum above 0);
-// where such an extremum is within 4 of its neighbours' differences of 0, Brent's
-// minimiser finds the extremum inside the two adjacent cells and adds it as a sample.
-// This is complete for any f that has at most one extremum per grid cell; the tests
+// a sample that is a discrete local maximum of f below 0; a gap as a discrete local
+// minimum above 0 of one constraint (not necessarily the active one at the samples);
+// where such an extremum is within 4 neighbour differences of 0, Brent's minimiser finds
+// it inside the two adjacent cells and adds it as a sample. This is complete for
+// constraints with at most one extremum per grid cell (what it leaves on the cube:
+// sim/workspace/README.md); the tests
 // compare against a q7-free random-restart IK (tests/sim/workspace/manifold_minimum_test.cc).
 
 #include <Eigen/Core>
