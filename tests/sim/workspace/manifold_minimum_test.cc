@@ -125,7 +125,9 @@ TEST_F(ManifoldMinimumTest, FindsTheShortIntervalTheGridSteppedOver) {
   bool covered_coarse = false;
   for (const SelfMotionInterval& iv : sm_coarse.intervals(pose)) {
     covered_coarse = covered_coarse || (q[6] >= iv.q7_lo_rad && q[6] <= iv.q7_hi_rad && iv.branch == 7);
-    if (iv.branch == 7) EXPECT_LT(iv.q7_hi_rad - iv.q7_lo_rad, sm.q7_at(1) - sm.q7_at(0));
+    if (iv.branch == 7) {
+      EXPECT_LT(iv.q7_hi_rad - iv.q7_lo_rad, sm.q7_at(1) - sm.q7_at(0));
+    }
   }
   EXPECT_TRUE(covered_coarse);
   bool covered = false;
