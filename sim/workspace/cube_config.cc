@@ -35,6 +35,9 @@ void validate(const CubeConfig& c) {
   check_range(c.side_m, "side_m", 0.0, 2.0, "m");
   if (c.grid_points < 1 || c.grid_points > 1000) throw InputError("grid_points: expected 1..1000");
   check_range(c.tool_yaw_rad, "tool_yaw_rad", -2.0 * M_PI, 2.0 * M_PI, "rad");
+  if (c.task != "fixed_yaw" && c.task != "tool_axis") {
+    throw InputError("task: expected fixed_yaw or tool_axis, got '" + c.task + "'");
+  }
   if (c.q7_samples < 2 || c.q7_samples > 100000) throw InputError("q7_samples: expected 2..100000");
   check_range(c.velocity_mps, "velocity_mps", 0.0, 5.0, "m/s");
   if (!(c.force_rel_tol >= 1e-13 && c.force_rel_tol < 1e-2)) throw InputError("force_rel_tol: expected 1e-13 <= tol < 1e-2");
@@ -48,7 +51,7 @@ CubeConfig load_cube_config(const std::string& path) {
   CubeConfig c;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");
-  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "q7_samples", "point",
+  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "task", "q7_samples", "point",
                                     "region", "velocity_mps", "force_rel_tol", "radial_bin_m"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
@@ -70,9 +73,9 @@ CubeConfig load_cube_config(const std::string& path) {
       c.tool_yaw_rad = number(v, what);
     } else if (key == "q7_samples") {
       c.q7_samples = integer(v, what);
-    } else if (key == "point" || key == "region") {
+    } else if (key == "point" || key == "region" || key == "task") {
       if (!v.IsScalar()) throw InputError(what + ": expected a string");
-      (key == "point" ? c.point : c.region) = v.Scalar();
+      (key == "point" ? c.point : key == "region" ? c.region : c.task) = v.Scalar();
     } else if (key == "velocity_mps") {
       c.velocity_mps = number(v, what);
     } else if (key == "force_rel_tol") {
@@ -131,6 +134,7 @@ CubeConfig cube_config_from_json_line(const std::string& line) {
     };
     c.grid_points = integer_at("grid_points");
     c.tool_yaw_rad = j.at("tool_yaw_rad").get<double>();
+    c.task = j.at("task").get<std::string>();
     c.q7_samples = integer_at("q7_samples");
     c.point = j.at("point").get<std::string>();
     c.region = j.at("region").get<std::string>();
@@ -150,6 +154,7 @@ std::string to_json_line(const CubeConfig& c) {
   j["side_m"] = c.side_m;
   j["grid_points"] = c.grid_points;
   j["tool_yaw_rad"] = c.tool_yaw_rad;
+  j["task"] = c.task;
   j["q7_samples"] = c.q7_samples;
   j["point"] = c.point;
   j["region"] = c.region;
