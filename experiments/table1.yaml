@@ -102,3 +102,33 @@ perturb:
   damping_rel: 0.20
   pendulum_mass_rel: 0.02    # arm, sensor and plate masses (the 1 kg load is known)
   sensor_phase: true         # where the 300 Hz samples fall relative to the peak
+
+# What the paper does not state: the range each unknown may plausibly take, and why.
+# `collide sensitivity` varies these over their ranges; `collide calibrate --free NAME,...`
+# fits any subset (bounded to these ranges) on named rows and reports the held-out rows.
+# Every parameter of the registry (sim/collide/unknowns.h) must be listed; the values
+# above are the nominal ones and must lie inside. scale: linear | log (sampled in log
+# space) | boolean (a switch, 0 = false). Relative parameters (*_scale) multiply the values
+# above (nominal 1).
+unknowns:
+  free: []                   # what `collide calibrate --global` fits: nothing (the prior is fitted on nothing)
+  ranges:
+    strike.azimuth_deg: {low: -30, high: 30, scale: linear, source: "direction of motion about z0 from +x0 (the tool axis at both postures); the paper states none; +-30 deg spans a hand-aligned plate and the direction of the largest m_u ratio between the postures (~24 deg)"}
+    strike.elevation_deg: {low: -20, high: 20, scale: linear, source: "direction above/below the x0-y0 plane; the paper states none; a pendulum struck far off horizontal swings up out of the plate"}
+    strike.tcp_offset_z_m: {low: 0.09, high: 0.115, scale: linear, source: "striking point on the tool axis, about the fingertip centre (0.1034 m, franka_description hand_tcp); below ~0.085 m the fingers and hand reach the pendulum first (the replay reports no cover contact)"}
+    strike.impactor_radius_m: {low: 0.005, high: 0.05, scale: log, source: "radius of the striking surface: a fingertip edge (~5 mm) to a flat face of the hand (~50 mm); 12.5 mm is the paper's safety-curve impactor (Haddadin et al. 2012)"}
+    pendulum.length_m: {low: 0.3, high: 1.0, scale: linear, source: "pivot to plate centre of the CSM device (Kirschner et al. 2021), geometry not published: bench-top devices of 0.3-1 m"}
+    pendulum.arm_mass_kg: {low: 0.1, high: 1.0, scale: log, source: "arm of the pendulum: a light aluminium tube (0.1 kg) to a steel bar (1 kg); not published"}
+    pendulum.sensor_mass_kg: {low: 0.1, high: 0.6, scale: linear, source: "6-DoF F/T sensor with adapter plates: ATI Mini45 (0.09 kg) to Gamma-class sensors (~0.3 kg) plus adapters; not published"}
+    plate.mass_kg: {low: 0.1, high: 0.8, scale: linear, source: "collision plate 100 x 100 mm: aluminium 4 mm (0.11 kg) to steel 10 mm (0.79 kg); not published"}
+    cover.modulus_scale: {low: 0.92, high: 1.89, scale: log, source: "Young's modulus of 75 ShA over Gent's 7.05 MPa: Qi et al. 2003 (6.5 MPa) to Ruess / BS 903 (13.3 MPa)"}
+    cover.thickness_m: {low: 0.003, high: 0.02, scale: log, source: "cover thickness: common damping-cover sheets of 3-20 mm; not published"}
+    cover.damping_s_per_m: {low: 0.0, high: 2.0, scale: linear, source: "Hunt-Crossley alpha, restitution e ~ 1 - (2/3) alpha v: elastic (0) to e ~ 0.6 at 0.3 m/s (rebound resilience of 75 ShA compounds 30-60 %)"}
+    cover.layer_correction: {low: 0, high: 1, scale: boolean, source: "bonded thin-layer stiffening (Dimitriadis et al. 2002) on, or plain Hertz (a thick or unbonded cover)"}
+    controller.stiffness_scale: {low: 0.1, high: 1.5, scale: log, source: "factor on the joint stiffness above: the experiment's gains are not published; user-set joint impedances are often well below libfranka's default behaviour"}
+    controller.damping_ratio: {low: 0.3, high: 1.5, scale: linear, source: "joint damping ratio; libfranka's internal damping is not published"}
+    controller.feedforward: {low: 0, high: 1, scale: boolean, source: "model feed-forward M qdd_d + c + g on, or gravity compensation and impedance only"}
+    robot.armature_kgm2: {low: 0.0, high: 0.1, scale: linear, source: "rotor inertia per joint: none identified by Gaz et al. 2019 (0) to MuJoCo Menagerie's Panda (0.1)"}
+    sensor.filter_cutoff_hz: {low: 30, high: 1000, scale: log, source: "anti-alias filter of the F/T sensor's 300 Hz output: configurable in the sensor's firmware; the paper states none"}
+    sensor.phase_fraction: {low: 0.0, high: 0.99, scale: linear, source: "where the 300 Hz samples fall relative to the contact, as a fraction of the period (phase_s x rate_hz)"}
+    scenarios.velocity_scale: {low: 0.98, high: 1.02, scale: linear, source: "factor on the collision speeds: the robot's speed accuracy (checked to 1 % at contact)"}

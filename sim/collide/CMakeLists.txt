@@ -10,9 +10,13 @@ add_library(mrms_collide STATIC
   replay.cc
   table1.cc
   calibrate.cc
+  unknowns.cc
+  peak_model.cc
+  sensitivity.cc
+  identification.cc
 )
 target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads)
 
-add_executable(collide collide_main.cc)
+add_executable(collide collide_main.cc study_commands.cc)
 target_link_libraries(collide PRIVATE mrms_collide mrms_report mrms_tool_common)

@@ -7,6 +7,8 @@
 //   collide --print-mjcf --posture q_min  # the compiled rig's scene (for mujoco-testspeed)
 //   collide --scenario I --render         # plus clips and stills (ffmpeg, gnuplot)
 //   collide calibrate --fit I:q_min       # fit the free cover parameters on named rows
+//   collide calibrate --free a,b --loo    # fit documented unknowns (NLopt), held-out rows
+//   collide sensitivity                   # one-at-a-time + Morris over every unknown
 //
 // Every compare run also writes plots (when gnuplot is present) and report.md/.html
 // (sim/report/run_report.h).
@@ -26,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/collide/calibrate.h"
+#include "sim/collide/study_commands.h"
 #include "sim/collide/table1.h"
 #include "sim/report/run_report.h"
 #include "sim/tools/tool_common.h"
@@ -259,5 +262,14 @@ int main(int argc, char** argv) {
   cal->add_option("--out", a.out, "write calibration.json and fitted_cover.yaml to DIR");
   cal->add_option("--experiment", a.experiment, "experiment file (default: experiments/table1.yaml)");
   cal->add_flag("--force", a.force, "overwrite existing output files");
-  return mrms::tools::run_tool(app, argc, argv, [&] { return cal->parsed() ? run_calibrate(a) : run_compare(a, argc, argv); });
+  IdentifyArgs identify;
+  add_identify_options(cal, &identify);
+  SensitivityArgs sensitivity;
+  CLI::App* sens = add_sensitivity_command(app, &sensitivity);
+  return mrms::tools::run_tool(app, argc, argv, [&] {
+    if (sens->parsed()) return run_sensitivity_command(sensitivity, argc, argv);
+    if (cal->parsed() && identify.active())
+      return run_identify_command(identify, a.experiment, a.out, a.force, a.fit, argc, argv);
+    return cal->parsed() ? run_calibrate(a) : run_compare(a, argc, argv);
+  });
 }

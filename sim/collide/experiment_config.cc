@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/collide/unknowns.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 
@@ -313,6 +314,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     c.perturb.sensor_phase = s.boolean("sensor_phase");
     s.finish();
   }
+  if (top.has("unknowns")) c.unknowns = parse_unknowns(top.take("unknowns"), c, "unknowns");
   top.finish();
   return c;
 }

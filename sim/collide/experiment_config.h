@@ -96,6 +96,20 @@ struct PerturbConfig {
   bool sensor_phase{true};
 };
 
+// The documented range of one unknown of the experiment (YAML `unknowns.ranges`), read
+// strictly; the parameters themselves are the registry of sim/collide/unknowns.h.
+struct UnknownRange {
+  std::string name;      // registry name, e.g. "pendulum.length_m"
+  double low{0}, high{0};
+  std::string scale;     // "linear", "log" (sampled in log space) or "boolean" (0/1)
+  std::string source;    // where the range comes from, or why it was chosen
+};
+
+struct UnknownsConfig {
+  std::vector<UnknownRange> ranges;  // empty when the file has no `unknowns` section
+  std::vector<std::string> free;     // what `collide calibrate --free` fits by default
+};
+
 struct ExperimentConfig {
   std::string source;  // file it came from (for messages)
   std::map<std::string, Eigen::VectorXd> postures;
@@ -110,6 +124,7 @@ struct ExperimentConfig {
   ApproachConfig approach;
   SimConfig sim;
   PerturbConfig perturb;
+  UnknownsConfig unknowns;  // optional section; sim/collide/unknowns.h applies it
 };
 
 // Reads and validates an experiment file. Throws InputError naming the key.

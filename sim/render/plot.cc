@@ -363,4 +363,78 @@ void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_
   run_gnuplot(body(options.png_font_pt), body(options.svg_font_pt), output_stem, options, data);
 }
 
+void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path& output_stem,
+                         const PlotOutputOptions& options) {
+  const std::size_t n = chart.bars.size();
+  if (n == 0) {
+    throw std::invalid_argument("TornadoChart '" + chart.title + "': expected at least one bar");
+  }
+  double x_min = chart.nominal;
+  double x_max = chart.nominal;
+  for (const TornadoBar& bar : chart.bars) {
+    for (const double v : {bar.at_low, bar.at_high}) {
+      if (!std::isfinite(v)) {
+        throw std::invalid_argument("TornadoChart bar '" + bar.label + "': expected finite values");
+      }
+      x_min = std::min(x_min, v);
+      x_max = std::max(x_max, v);
+    }
+  }
+  for (const PlotLine& line : chart.lines) {
+    x_min = std::min(x_min, line.y);
+    x_max = std::max(x_max, line.y);
+  }
+  const double pad = x_max > x_min ? 0.05 * (x_max - x_min) : 0.5;
+  const std::string y_lo = "-0.7";
+  const std::string y_hi = number(static_cast<double>(n) - 0.3);
+  ScratchDir data;
+  std::ostringstream gp;
+  gp << preamble(chart.title, chart.x_label, "");
+  // bar i at y = n - 1 - i: the first bar on top
+  gp << "set xrange [" << number(x_min - pad) << ":" << number(x_max + pad) << "]\n"
+     << "set yrange [" << y_lo << ":" << y_hi << "]\n"
+     << "set grid noytics xtics\n"
+     << "set style fill solid 0.85 border lc rgb '#333333'\n"
+     << "set ytics scale 0 (";
+  for (std::size_t i = 0; i < n; ++i) {
+    gp << (i > 0 ? ", " : "") << gnuplot_quote(chart.bars[i].label) << " " << (n - 1 - i);
+  }
+  gp << ")\n";
+  // rows "x y xlow xhigh ylow yhigh" for boxxyerror: nominal -> each end's value
+  constexpr double kHalfHeight = 0.35;
+  std::string low_rows;
+  std::string high_rows;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = static_cast<double>(n - 1 - i);
+    auto row = [&](double end) {
+      return number(0.5 * (chart.nominal + end)) + " " + number(y) + " " + number(std::min(chart.nominal, end)) + " " +
+             number(std::max(chart.nominal, end)) + " " + number(y - kHalfHeight) + " " + number(y + kHalfHeight) + "\n";
+    };
+    low_rows += row(chart.bars[i].at_low);
+    high_rows += row(chart.bars[i].at_high);
+  }
+  std::vector<std::string> items;
+  items.push_back(data_file(data.path(), "low.dat", low_rows) + " using 1:2:3:4:5:6 with boxxyerror fc rgb '" +
+                  kSeriesColors[0] + "' title " + gnuplot_quote(chart.low_label));
+  // the high end drawn translucent over the low end: overlapping bars stay readable
+  items.push_back(data_file(data.path(), "high.dat", high_rows) + " using 1:2:3:4:5:6 with boxxyerror fc rgb '" +
+                  kSeriesColors[1] + "' fs transparent solid 0.6 title " + gnuplot_quote(chart.high_label));
+  for (std::size_t i = 0; i < chart.lines.size(); ++i) {
+    const PlotLine& line = chart.lines[i];
+    const std::string rows = number(line.y) + " " + y_lo + "\n" + number(line.y) + " " + y_hi + "\n";
+    items.push_back(data_file(data.path(), "vline" + std::to_string(i) + ".dat", rows) + " using 1:2 with lines lw 2 dt " +
+                    std::to_string(2 + i % 4) + " lc rgb '" + kLineColors[i % kLineColors.size()] + "' title " +
+                    gnuplot_quote(line.label));
+  }
+  const std::string nominal_rows = number(chart.nominal) + " " + y_lo + "\n" + number(chart.nominal) + " " + y_hi + "\n";
+  items.push_back(data_file(data.path(), "nominal.dat", nominal_rows) +
+                  " using 1:2 with lines lw 1.5 lc rgb '#444444' title 'nominal'");
+  gp << "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    gp << (i > 0 ? ", \\\n     " : "") << items[i];
+  }
+  gp << "\n";
+  run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
+}
+
 }  // namespace mrms::render

@@ -61,6 +61,25 @@ struct BarChart {
   bool show_values{true};  // print each bar's value above it
 };
 
+// One bar of a tornado chart: the output with one parameter at the low and at the high end
+// of its range, all others nominal.
+struct TornadoBar {
+  std::string label;      // the parameter, e.g. "pendulum.length_m"
+  double at_low{0.0};     // output value with the parameter at its low end
+  double at_high{0.0};    // ... at its high end
+};
+
+// Horizontal bars from the nominal output to each end's value, one row per parameter, in
+// the order given (top first); vertical reference lines (e.g. the paper's value).
+struct TornadoChart {
+  std::string title;
+  std::string x_label;
+  double nominal{0.0};
+  std::vector<TornadoBar> bars;
+  std::vector<PlotLine> lines;  // drawn vertically at x = y
+  std::string low_label{"parameter at low end"}, high_label{"parameter at high end"};
+};
+
 // Output sizes and fonts. The PNG is sized for a report column at ~150 dpi.
 struct PlotOutputOptions {
   int png_width_px{1200};
@@ -85,6 +104,10 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
 // As write_force_time_plot, for a grouped bar chart.
 void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
                      const PlotOutputOptions& options = {});
+
+// As write_force_time_plot, for a tornado chart.
+void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path& output_stem,
+                         const PlotOutputOptions& options = {});
 
 // text as a gnuplot single-quoted string literal: quotes doubled, control characters
 // replaced by spaces. Labels are drawn with enhanced text off, so '_' and '^' stay literal.

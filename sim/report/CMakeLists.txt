@@ -4,6 +4,7 @@ add_library(mrms_report STATIC
   replay_clip.cc
   replay_plots.cc
   report_writer.cc
-  run_report.cc)
+  run_report.cc
+  identification_report.cc)
 target_include_directories(mrms_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_report PUBLIC mrms_collide mrms_render PRIVATE mrms_options)

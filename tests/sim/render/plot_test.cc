@@ -128,6 +128,29 @@ TEST(PlotTest, BarChartRejectsMismatchedSeries) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+TEST(PlotTest, TornadoChartWritesPngAndSvgWithLabelsAndRejectsBadBars) {
+  const ScratchDirectory dir("tornado");
+  TornadoChart chart;
+  chart.title = "One at a time: ratio II";
+  chart.x_label = "q_max / q_min force ratio";
+  chart.nominal = 1.06;
+  chart.bars = {{"strike.azimuth_deg", 1.0, 1.08}, {"cover.thickness_m", 1.04, 1.05}};
+  chart.lines = {{"paper", 1.44}};
+  write_tornado_chart(chart, dir.path() / "tornado");
+  const testing::PngHeader png = testing::read_png_header(dir.path() / "tornado.png");
+  ASSERT_TRUE(png.valid) << png.error;
+  EXPECT_EQ(svg_root_element(dir.path() / "tornado.svg"), "svg");
+  std::ifstream in(dir.path() / "tornado.svg");
+  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(svg.find("strike.azimuth_deg"), std::string::npos);
+  EXPECT_NE(svg.find("paper"), std::string::npos);
+  chart.bars.push_back({"broken", NAN, 1.0});
+  EXPECT_THROW(write_tornado_chart(chart, dir.path() / "bad"), std::invalid_argument);
+  chart.bars.clear();
+  EXPECT_THROW(write_tornado_chart(chart, dir.path() / "bad"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.png"));
+}
+
 TEST(PlotTest, MissingGnuplotFailsClearlyAndWritesNothing) {
   const ScratchDirectory dir("plot-missing");
   PlotOutputOptions options;

@@ -1,0 +1,37 @@
+#pragma once
+// The quantity every identification study compares with the paper: the emulated 300 Hz
+// sensor peak of named Table I rows for a given experiment config, and the q_max / q_min
+// ratios built from them. A PeakModel is a function so that studies can be tested on
+// analytic models, and so that a fit can be shown to ask only for its fit rows.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/collide/experiment_config.h"
+#include "sim/collide/table1.h"
+
+namespace mrms::collide {
+
+// 300 Hz peak [N] of each row, in the order given; NaN for a run that is not the experiment
+// (no cover contact, or the robot touching the pendulum elsewhere than at the plate).
+using PeakModel = std::function<std::vector<double>(const ExperimentConfig&, const std::vector<RowSpec>&)>;
+
+// The replay (NaN where it reports no cover contact or a robot-pendulum MuJoCo contact): builds the robot from cfg.robot (armature and TCP may differ between configs)
+// and runs run_replay per row without logs. Safe to call from several threads at once.
+PeakModel replay_peak_model();
+
+// Every paper row in file order, and the scenarios that have both q_min and q_max.
+std::vector<RowSpec> all_paper_rows(const ExperimentConfig& cfg);
+std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg);
+
+// q_max / q_min per scenario of ratio_scenarios, from peaks of all_paper_rows order.
+std::vector<double> qmax_qmin_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows);
+// The same from the paper's forces.
+std::vector<double> paper_ratios(const ExperimentConfig& cfg);
+
+// Evaluates fn(i) for i in [0, n) on `threads` threads (strided), results in index order.
+// The first exception thrown by any call is rethrown after all threads joined.
+std::vector<std::vector<double>> parallel_map(int n, int threads, const std::function<std::vector<double>(int)>& fn);
+
+}  // namespace mrms::collide

@@ -1,0 +1,299 @@
+#include "sim/collide/sensitivity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "sim/collide/unknowns.h"
+#include "src/common/errors.h"
+
+namespace mrms::collide {
+namespace {
+
+// splitmix64: portable and seedable (std distributions differ between libraries)
+std::uint64_t splitmix(std::uint64_t* s) {
+  std::uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+int below(std::uint64_t* s, int n) { return static_cast<int>(splitmix(s) % static_cast<std::uint64_t>(n)); }
+
+std::string g(double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> morris_design(int k, int r, int levels, std::uint64_t seed) {
+  MRMS_CHECK(k >= 1 && r >= 1 && levels >= 2 && levels % 2 == 0, "validated by run_sensitivity");
+  const double delta = levels / (2.0 * (levels - 1));
+  std::uint64_t s = seed * 0x9E3779B97F4A7C15ull + 12345;
+  std::vector<std::vector<double>> pts;
+  for (int t = 0; t < r; ++t) {
+    std::vector<double> x(static_cast<size_t>(k));
+    for (auto& v : x) v = static_cast<double>(below(&s, levels)) / (levels - 1);
+    std::vector<int> order(static_cast<size_t>(k));
+    std::iota(order.begin(), order.end(), 0);
+    for (int i = k - 1; i > 0; --i) std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(below(&s, i + 1))]);
+    pts.push_back(x);
+    // the lower half of the grid steps up, the upper half down: every point stays on the grid
+    for (int j : order) {
+      double& v = x[static_cast<size_t>(j)];
+      v = v < 0.5 ? v + delta : v - delta;
+      pts.push_back(x);
+    }
+  }
+  return pts;
+}
+
+SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& model, const SensitivityOptions& o) {
+  if (cfg.unknowns.ranges.empty())
+    throw InputError(cfg.source + ": no `unknowns` section: the sensitivity study needs documented ranges");
+  if (o.morris_trajectories < 1)
+    throw InputError("--trajectories: expected a count >= 1, got " + std::to_string(o.morris_trajectories));
+  if (o.morris_levels < 2 || o.morris_levels % 2)
+    throw InputError("--levels: expected an even count >= 2, got " + std::to_string(o.morris_levels));
+  if (o.threads < 1) throw InputError("--threads: expected >= 1, got " + std::to_string(o.threads));
+  SensitivityResult res;
+  res.seed = o.seed;
+  if (o.params.empty()) {
+    for (const auto& p : unknown_registry()) res.params.push_back(p.name);
+  } else {
+    for (const auto& p : o.params) {
+      unknown_range(cfg, p);
+      if (std::count(res.params.begin(), res.params.end(), p)) throw InputError("--params: '" + p + "' named twice");
+      res.params.push_back(p);
+    }
+  }
+  const std::vector<RowSpec> rows = all_paper_rows(cfg);
+  for (const auto& r : rows) res.outputs.push_back(r.name());
+  for (const auto& sc : ratio_scenarios(cfg)) res.outputs.push_back("ratio " + sc);
+  for (const auto& p : cfg.paper) res.y_paper.push_back(p.force_N);
+  for (double r : paper_ratios(cfg)) res.y_paper.push_back(r);
+  const size_t n_out = res.outputs.size(), k = res.params.size();
+  std::vector<UnknownRange> ranges;
+  for (const auto& p : res.params) ranges.push_back(unknown_range(cfg, p));
+
+  auto outputs = [&](const ExperimentConfig& c) {
+    std::vector<double> y = model(c, rows);
+    MRMS_CHECK(y.size() == rows.size(), "the model returns one peak per row");
+    for (double r : qmax_qmin_ratios(cfg, y)) y.push_back(r);
+    return y;
+  };
+  res.y_min.assign(n_out, INFINITY);
+  res.y_max.assign(n_out, -INFINITY);
+  auto track = [&](const std::vector<double>& y) {
+    for (size_t j = 0; j < n_out; ++j)
+      if (std::isfinite(y[j]) && y[j] > 0) res.y_min[j] = std::min(res.y_min[j], y[j]), res.y_max[j] = std::max(res.y_max[j], y[j]);
+    ++res.runs;
+    if (std::count_if(y.begin(), y.end(), [](double v) { return !std::isfinite(v); })) ++res.runs_without_contact;
+  };
+  res.y_nominal = outputs(cfg);
+  track(res.y_nominal);
+
+  if (o.oat) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto ys = parallel_map(static_cast<int>(2 * k), o.threads, [&](int i) {
+      const size_t p = static_cast<size_t>(i / 2);
+      return outputs(apply_unknowns(cfg, {res.params[p]}, {i % 2 ? ranges[p].high : ranges[p].low}));
+    });
+    for (size_t p = 0; p < k; ++p) {
+      OatEntry e;
+      e.param = res.params[p];
+      e.nominal = unknown_nominal(cfg, e.param);
+      e.low = ranges[p].low;
+      e.high = ranges[p].high;
+      e.y_low = ys[2 * p];
+      e.y_high = ys[2 * p + 1];
+      track(e.y_low);
+      track(e.y_high);
+      res.oat.push_back(e);
+    }
+    res.oat_wall_s = seconds_since(t0);
+  }
+  if (o.morris) {
+    const auto t0 = std::chrono::steady_clock::now();
+    res.morris_trajectories = o.morris_trajectories;
+    res.morris_levels = o.morris_levels;
+    const auto pts = morris_design(static_cast<int>(k), o.morris_trajectories, o.morris_levels, o.seed);
+    const auto ys = parallel_map(static_cast<int>(pts.size()), o.threads, [&](int i) {
+      std::vector<double> v;
+      for (size_t p = 0; p < k; ++p) v.push_back(from_unit(ranges[p], pts[static_cast<size_t>(i)][p]));
+      return outputs(apply_unknowns(cfg, res.params, v));
+    });
+    for (const auto& y : ys) track(y);
+    // elementary effects: consecutive points of a trajectory differ in one coordinate
+    std::vector<std::vector<std::vector<double>>> ee(k, std::vector<std::vector<double>>(n_out));
+    for (int t = 0; t < o.morris_trajectories; ++t) {
+      for (size_t s = 0; s < k; ++s) {
+        const size_t a = static_cast<size_t>(t) * (k + 1) + s, b = a + 1;
+        size_t p = k;
+        for (size_t q = 0; q < k; ++q)
+          if (pts[a][q] != pts[b][q]) p = q;
+        MRMS_CHECK(p < k, "a Morris step changes one coordinate");
+        const double du = pts[b][p] - pts[a][p];
+        const bool sw = ranges[p].scale == "boolean";
+        for (size_t j = 0; j < n_out; ++j) {
+          const double dy = ys[b][j] - ys[a][j];
+          // per full range; a switch's effect is the switch itself (false -> true)
+          ee[p][j].push_back(sw ? (du > 0 ? dy : -dy) : dy / du);
+        }
+      }
+    }
+    for (size_t p = 0; p < k; ++p) {
+      MorrisEntry m;
+      m.param = res.params[p];
+      for (size_t j = 0; j < n_out; ++j) {
+        // effects across a run without contact (no peak) are left out
+        std::vector<double> e;
+        for (double v : ee[p][j])
+          if (std::isfinite(v)) e.push_back(v);
+        if (e.empty()) e.push_back(NAN);
+        double mu = 0, mu_star = 0;
+        for (double v : e) mu += v, mu_star += std::fabs(v);
+        mu /= e.size();
+        mu_star /= e.size();
+        double var = 0;
+        for (double v : e) var += (v - mu) * (v - mu);
+        m.mu.push_back(mu);
+        m.mu_star.push_back(mu_star);
+        m.sigma.push_back(e.size() > 1 ? std::sqrt(var / (e.size() - 1)) : 0.0);
+      }
+      res.morris.push_back(m);
+    }
+    res.morris_wall_s = seconds_since(t0);
+  }
+  return res;
+}
+
+std::string sensitivity_oat_csv(const SensitivityResult& s) {
+  std::ostringstream o;
+  o << "parameter,nominal,low,high,output,y_nominal,y_low,y_high,span\n";
+  for (const auto& e : s.oat)
+    for (size_t j = 0; j < s.outputs.size(); ++j)
+      o << e.param << "," << g(e.nominal) << "," << g(e.low) << "," << g(e.high) << "," << s.outputs[j] << ","
+        << g(s.y_nominal[j]) << "," << g(e.y_low[j]) << "," << g(e.y_high[j]) << "," << g(std::fabs(e.y_high[j] - e.y_low[j]))
+        << "\n";
+  return o.str();
+}
+
+std::string sensitivity_morris_csv(const SensitivityResult& s) {
+  std::ostringstream o;
+  o << "parameter,output,mu,mu_star,sigma\n";
+  for (const auto& m : s.morris)
+    for (size_t j = 0; j < s.outputs.size(); ++j)
+      o << m.param << "," << s.outputs[j] << "," << g(m.mu[j]) << "," << g(m.mu_star[j]) << "," << g(m.sigma[j]) << "\n";
+  return o.str();
+}
+
+std::string sensitivity_json(const SensitivityResult& s, const ExperimentConfig& cfg) {
+  using nlohmann::json;
+  json j;
+  j["experiment"] = cfg.source.substr(cfg.source.find_last_of('/') + 1);
+  j["outputs"] = s.outputs;
+  j["y_nominal"] = s.y_nominal;
+  j["y_paper"] = s.y_paper;
+  j["y_min_over_runs"] = s.y_min;
+  j["y_max_over_runs"] = s.y_max;
+  j["runs"] = s.runs;
+  j["runs_without_contact"] = s.runs_without_contact;
+  j["seed"] = s.seed;
+  json ranges = json::array();
+  for (const auto& p : s.params) {
+    const UnknownRange& r = unknown_range(cfg, p);
+    ranges.push_back({{"parameter", p}, {"low", r.low}, {"high", r.high}, {"scale", r.scale}, {"source", r.source},
+                      {"nominal", unknown_nominal(cfg, p)}, {"sets", find_unknown(p).config_path}});
+  }
+  j["parameters"] = ranges;
+  json oat = json::array();
+  for (const auto& e : s.oat)
+    oat.push_back({{"parameter", e.param}, {"nominal", e.nominal}, {"low", e.low}, {"high", e.high}, {"y_low", e.y_low},
+                   {"y_high", e.y_high}});
+  j["one_at_a_time"] = oat;
+  if (!s.morris.empty()) {
+    json m = json::array();
+    for (const auto& e : s.morris)
+      m.push_back({{"parameter", e.param}, {"mu", e.mu}, {"mu_star", e.mu_star}, {"sigma", e.sigma}});
+    j["morris"] = {{"trajectories", s.morris_trajectories},
+                   {"levels", s.morris_levels},
+                   {"delta", s.morris_levels / (2.0 * (s.morris_levels - 1))},
+                   {"model_runs", s.morris_trajectories * (static_cast<int>(s.params.size()) + 1)},
+                   {"units", "output units per full range (switches: effect of the switch)"},
+                   {"effects", m}};
+  }
+  j["wall_time_s"] = {{"one_at_a_time", s.oat_wall_s}, {"morris", s.morris_wall_s}};
+  return j.dump(2) + "\n";
+}
+
+namespace {
+std::string fx(double x, int d) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", d, x);
+  return b;
+}
+int digits(const std::string& output) { return output.rfind("ratio", 0) == 0 ? 3 : 1; }
+}  // namespace
+
+std::string sensitivity_md(const SensitivityResult& s) {
+  std::ostringstream o;
+  const size_t n = s.outputs.size();
+  o << s.runs << " model runs, " << s.runs_without_contact
+    << " of them with a row without cover contact (no peak; left out of the effects).\n\n";
+  o << "| output | paper | nominal | min over runs | max over runs |\n|---|---|---|---|---|\n";
+  for (size_t j = 0; j < n; ++j) {
+    const int d = digits(s.outputs[j]);
+    o << "| " << s.outputs[j] << " | " << fx(s.y_paper[j], d) << " | " << fx(s.y_nominal[j], d) << " | "
+      << fx(s.y_min[j], d) << " | " << fx(s.y_max[j], d) << " |\n";
+  }
+  if (!s.oat.empty()) {
+    o << "\nOne at a time (output at the parameter's low / high end, others nominal):\n\n| parameter | range |";
+    for (const auto& out : s.outputs) o << " " << out << " |";
+    o << "\n|---|---|";
+    for (size_t j = 0; j < n; ++j) o << "---|";
+    o << "\n";
+    for (const auto& e : s.oat) {
+      o << "| " << e.param << " | " << g(e.low) << " .. " << g(e.high) << " |";
+      for (size_t j = 0; j < n; ++j) {
+        const int d = digits(s.outputs[j]);
+        o << " " << fx(e.y_low[j], d) << " / " << fx(e.y_high[j], d) << " |";
+      }
+      o << "\n";
+    }
+  }
+  if (!s.morris.empty()) {
+    o << "\nMorris elementary effects, r = " << s.morris_trajectories << " trajectories, p = " << s.morris_levels
+      << " levels, " << s.morris_trajectories * (s.params.size() + 1)
+      << " model runs (each all rows); mu* (sigma) per full range, sorted by mu* of the last ratio:\n\n| parameter |";
+    for (const auto& out : s.outputs) o << " " << out << " |";
+    o << "\n|---|";
+    for (size_t j = 0; j < n; ++j) o << "---|";
+    o << "\n";
+    std::vector<size_t> idx(s.morris.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](size_t a, size_t b) { return s.morris[a].mu_star[n - 1] > s.morris[b].mu_star[n - 1]; });
+    for (size_t i : idx) {
+      const auto& m = s.morris[i];
+      o << "| " << m.param << " |";
+      for (size_t j = 0; j < n; ++j) {
+        const int d = digits(s.outputs[j]) + 1;
+        o << " " << fx(m.mu_star[j], d) << " (" << fx(m.sigma[j], d) << ") |";
+      }
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace mrms::collide

@@ -1,0 +1,251 @@
+#include "sim/collide/study_commands.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "sim/collide/identification.h"
+#include "sim/collide/sensitivity.h"
+#include "sim/collide/unknowns.h"
+#include "sim/report/identification_report.h"
+#include "sim/render/plot.h"
+#include "sim/tools/tool_common.h"
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+
+namespace mrms::collide {
+namespace {
+
+namespace fs = std::filesystem;
+
+void refuse_existing(const fs::path& dir, const std::vector<std::string>& names, bool force) {
+  for (const auto& n : names)
+    if (!force && fs::exists(dir / n))
+      throw InputError("output file '" + (dir / n).string() + "' exists; use --force to overwrite or choose --out");
+}
+
+// All files or none: staged to temporaries, renamed when every one is written.
+void write_all(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.first);
+  refuse_existing(dir, names, force);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create output directory '" + dir.string() + "': " + ec.message());
+  std::vector<fs::path> staged;
+  for (const auto& [name, text] : files) {
+    const fs::path tmp = dir / ("." + name + ".tmp");
+    std::ofstream o(tmp, std::ios::binary);
+    o << text;
+    o.close();
+    if (!o) {
+      for (const auto& p : staged) fs::remove(p, ec);
+      fs::remove(tmp, ec);
+      throw InputError("cannot write '" + tmp.string() + "'");
+    }
+    staged.push_back(tmp);
+  }
+  for (size_t i = 0; i < files.size(); ++i) fs::rename(staged[i], dir / files[i].first);
+}
+
+std::string manifest(int argc, char** argv, double wall_s) {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char when[64];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::string cmd;
+  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+  nlohmann::json j = {{"tool", "collide"}, {"version", MRMS_VERSION}, {"host", host},
+                      {"time_utc", when},  {"command", cmd},          {"wall_time_s", wall_s}};
+  return j.dump(2) + "\n";
+}
+
+std::string experiment_path(const std::string& e) { return e.empty() ? mrms::tools::default_experiment_path() : e; }
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  while (a <= s.size()) {
+    const size_t b = s.find(sep, a);
+    out.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
+  CLI::App* s = app.add_subcommand("sensitivity", "vary every documented unknown: one-at-a-time and Morris elementary effects");
+  s->add_option("--experiment", a->experiment, "experiment file (default: experiments/table1.yaml)");
+  s->add_option("--out", a->out, "output directory (default results/sensitivity)");
+  s->add_flag("--force", a->force, "overwrite existing output files");
+  s->add_option("--params", a->params, "parameters to vary (default: every documented unknown)")->delimiter(',');
+  s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs");
+  s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)");
+  s->add_option("--seed", a->seed, "seed of the Morris design (default 1)");
+  s->add_option("--threads", a->threads, "worker threads (default 2)");
+  s->add_flag("--no-oat", a->no_oat, "skip the one-at-a-time study (and the tornado charts)");
+  s->add_flag("--no-morris", a->no_morris, "skip the Morris study");
+  s->add_flag("--no-plots", a->no_plots, "do not draw the tornado charts");
+  s->add_flag("--quiet", a->quiet, "print nothing on success");
+  return s;
+}
+
+int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
+  SensitivityOptions o;
+  o.params = a.params;
+  o.oat = !a.no_oat;
+  o.morris = !a.no_morris;
+  o.morris_trajectories = a.trajectories;
+  o.morris_levels = a.levels;
+  o.seed = a.seed;
+  o.threads = a.threads;
+  if (o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  const fs::path out = a.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.out);
+  const std::vector<std::string> names = {"sensitivity.json", "sensitivity_oat.csv", "sensitivity_morris.csv",
+                                          "sensitivity.md", "report.md", "manifest.json"};
+  refuse_existing(out, names, a.force);
+  bool plots = !a.no_plots && o.oat;
+  std::string note;
+  if (plots) {
+    const auto st = render::check_plotter_available();
+    if (!st.available) plots = false, note = "tornado charts not drawn: " + st.message;
+  }
+  const SensitivityResult s = run_sensitivity(cfg, replay_peak_model(), o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::string> pngs;
+  int rc = 0;
+  if (plots) {
+    try {
+      pngs = report::write_tornado_charts(out, s);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "collide: error: tornado charts failed (results are written): %s\n", e.what());
+      rc = 4;
+    }
+  }
+  std::string report = "# Sensitivity of the Table I replay to its unknowns\n\n" + report::sensitivity_report_part(s, pngs);
+  if (!note.empty()) report += "Note: " + note + "\n";
+  write_all(out,
+            {{"sensitivity.json", sensitivity_json(s, cfg)},
+             {"sensitivity_oat.csv", sensitivity_oat_csv(s)},
+             {"sensitivity_morris.csv", sensitivity_morris_csv(s)},
+             {"sensitivity.md", sensitivity_md(s)},
+             {"report.md", report},
+             {"manifest.json", manifest(argc, argv, wall)}},
+            a.force);
+  if (!a.quiet) {
+    std::cout << sensitivity_md(s);
+    std::printf("\n%d model runs (all rows each) on %d threads: one-at-a-time %.1f s, Morris %.1f s, total %.1f s\n", s.runs,
+                o.threads, s.oat_wall_s, s.morris_wall_s, wall);
+    std::printf("results written to %s\n", out.string().c_str());
+  }
+  return rc;
+}
+
+void add_identify_options(CLI::App* cal, IdentifyArgs* a) {
+  cal->add_option("--free", a->free, "fit these documented unknowns (registry route, NLopt multi-start)")->delimiter(',');
+  cal->add_option("--free-set", a->free_sets, "a named parameter set NAME=a,b,... (repeatable): one candidate each");
+  cal->add_flag("--global", a->global, "registry route with the experiment's unknowns.free");
+  cal->add_flag("--loo", a->loo, "also leave-one-row-out: one fit per row on all the others");
+  cal->add_option("--starts", a->starts, "multi-start count (default 6)");
+  cal->add_option("--max-evals", a->max_evals, "objective evaluations per start (default 60)");
+  cal->add_option("--seed", a->seed, "seed of the starts (default 1)");
+  cal->add_option("--threads", a->threads, "worker threads (default 2)");
+  cal->add_option("--synthetic", a->synthetic,
+                  "name=value,...: replace the paper's forces by the model's at these values (a recovery test)")
+      ->delimiter(',');
+}
+
+int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
+                         const std::vector<std::string>& fit, int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentConfig cfg = load_experiment(experiment_path(experiment));
+  if (cfg.unknowns.ranges.empty()) throw InputError(cfg.source + ": no `unknowns` section: nothing is documented to fit");
+  // parameter sets
+  std::vector<std::pair<std::string, std::vector<std::string>>> sets;
+  if (!a.free.empty()) sets.push_back({"free", a.free});
+  for (const auto& fs_text : a.free_sets) {
+    const size_t eq = fs_text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == fs_text.size())
+      throw InputError("--free-set: expected NAME=a,b,..., got '" + fs_text + "'");
+    sets.push_back({fs_text.substr(0, eq), split(fs_text.substr(eq + 1), ',')});
+  }
+  if (a.global || sets.empty()) {
+    if (cfg.unknowns.free.empty())
+      throw InputError(cfg.source + ": unknowns.free is empty; name the parameters with --free or --free-set");
+    sets.push_back({"unknowns.free", cfg.unknowns.free});
+  }
+  for (const auto& [name, params] : sets)
+    for (const auto& p : params) unknown_range(cfg, p);
+  // row sets
+  std::vector<std::vector<RowSpec>> row_sets;
+  if (!fit.empty() || !a.loo) {
+    std::vector<RowSpec> r;
+    for (const auto& f : fit) r.push_back(parse_row(cfg, f));
+    if (r.empty()) r.push_back(parse_row(cfg, "I:q_min"));
+    row_sets.push_back(r);
+  }
+  if (a.loo)
+    for (const auto& r : leave_one_out_row_sets(cfg)) row_sets.push_back(r);
+  FitOptions o;
+  o.starts = a.starts;
+  o.max_evals_per_start = a.max_evals;
+  o.seed = a.seed;
+  o.threads = a.threads;
+  if (o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
+  const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "manifest.json"};
+  refuse_existing(out, names, force);
+  const PeakModel model = replay_peak_model();
+  std::string synthetic_note;
+  if (!a.synthetic.empty()) {
+    std::vector<std::string> sn;
+    std::vector<double> sv;
+    for (const auto& kv : a.synthetic) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw InputError("--synthetic: expected name=value, got '" + kv + "'");
+      sn.push_back(kv.substr(0, eq));
+      sv.push_back(parse_number(kv.substr(eq + 1), "--synthetic " + kv.substr(0, eq)));
+      unknown_range(cfg, sn.back());
+    }
+    const ExperimentConfig truth = apply_unknowns(cfg, sn, sv);
+    const std::vector<double> peaks = model(truth, all_paper_rows(cfg));
+    for (size_t i = 0; i < cfg.paper.size(); ++i) cfg.paper[i].force_N = peaks[i];
+    synthetic_note = "SYNTHETIC rows: the paper's forces are replaced by the model's at";
+    for (const auto& kv : a.synthetic) synthetic_note += " " + kv;
+  }
+  std::vector<FitResult> fits;
+  fits.push_back(fit_unknowns(cfg, "prior", {}, {}, model, o));
+  for (const auto& [name, params] : sets)
+    for (const auto& rows : row_sets) {
+      fits.push_back(fit_unknowns(cfg, name, params, rows, model, o));
+      const FitResult& f = fits.back();
+      std::fprintf(stderr, "collide: fitted %s on %zu rows: %d evaluations, %.1f s\n", name.c_str(), rows.size(),
+                   f.evaluations, f.wall_s);
+    }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string md = candidates_md(fits, cfg);
+  if (!synthetic_note.empty()) md = synthetic_note + "\n\n" + md;
+  write_all(out,
+            {{"candidates.csv", candidates_csv(fits)},
+             {"candidates.json", candidates_json(fits, cfg, o)},
+             {"candidates.md", (synthetic_note.empty() ? "" : "") + md},
+             {"manifest.json", manifest(argc, argv, wall)}},
+            force);
+  std::cout << md;
+  std::printf("\n%zu fits in %.1f s; results written to %s\n", fits.size(), wall, out.string().c_str());
+  return 0;
+}
+
+}  // namespace mrms::collide

@@ -1,0 +1,286 @@
+#include "sim/collide/unknowns.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "src/common/errors.h"
+#include "src/common/parse.h"
+
+namespace mrms::collide {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// Direction of motion as azimuth (about z0, from +x0) and elevation (from the x0-y0 plane)
+// in degrees. tool_z counts as +x0 (the flange z axis at q_min and q_max, panda-facts.md e).
+void direction_angles(const ExperimentConfig& c, double* az_deg, double* el_deg) {
+  if (c.strike.direction_mode != "vector") {
+    *az_deg = *el_deg = 0.0;
+    return;
+  }
+  const Eigen::Vector3d& u = c.strike.direction_W;
+  *az_deg = std::atan2(u.y(), u.x()) * kDegPerRad;
+  *el_deg = std::asin(std::clamp(u.z() / u.norm(), -1.0, 1.0)) * kDegPerRad;
+}
+void set_direction(ExperimentConfig& c, double az_deg, double el_deg) {
+  const double az = az_deg / kDegPerRad, el = el_deg / kDegPerRad;
+  c.strike.direction_mode = "vector";
+  c.strike.direction_W = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+}
+
+UnknownParam field(std::string name, std::string path, double& (*ref)(ExperimentConfig&)) {
+  UnknownParam p;
+  p.name = std::move(name);
+  p.config_path = std::move(path);
+  p.get = [ref](const ExperimentConfig& c) { return ref(const_cast<ExperimentConfig&>(c)); };
+  p.set = [ref](ExperimentConfig& c, double x) { ref(c) = x; };
+  return p;
+}
+
+// A plain double field of the config.
+#define MRMS_UNKNOWN_FIELD(NAME, MEMBER) \
+  field(NAME, #MEMBER, [](ExperimentConfig& c) -> double& { return c.MEMBER; })
+
+std::vector<UnknownParam> make_registry() {
+  std::vector<UnknownParam> r;
+  {  // striking direction (the paper states none)
+    UnknownParam az;
+    az.name = "strike.azimuth_deg";
+    az.config_path = "strike.direction (vector; azimuth about z0 from +x0)";
+    az.get = [](const ExperimentConfig& c) { double a, e; direction_angles(c, &a, &e); return a; };
+    az.set = [](ExperimentConfig& c, double x) { double a, e; direction_angles(c, &a, &e); set_direction(c, x, e); };
+    r.push_back(az);
+    UnknownParam el;
+    el.name = "strike.elevation_deg";
+    el.config_path = "strike.direction (vector; elevation from the x0-y0 plane)";
+    el.get = [](const ExperimentConfig& c) { double a, e; direction_angles(c, &a, &e); return e; };
+    el.set = [](ExperimentConfig& c, double x) { double a, e; direction_angles(c, &a, &e); set_direction(c, a, x); };
+    r.push_back(el);
+  }
+  {  // striking point along the tool axis (strike.point tcp)
+    UnknownParam p;
+    p.name = "strike.tcp_offset_z_m";
+    p.config_path = "robot.tcp_offset_m[2]";
+    p.get = [](const ExperimentConfig& c) { return c.robot.tcp_offset_F.z(); };
+    p.set = [](ExperimentConfig& c, double x) { c.robot.tcp_offset_F.z() = x; };
+    r.push_back(p);
+  }
+  r.push_back(MRMS_UNKNOWN_FIELD("strike.impactor_radius_m", strike.impactor_radius_m));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.length_m", pendulum.length_m));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.arm_mass_kg", pendulum.arm_mass_kg));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.sensor_mass_kg", pendulum.sensor_mass_kg));
+  r.push_back(MRMS_UNKNOWN_FIELD("plate.mass_kg", pendulum.plate_mass_kg));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.modulus_scale", cover.modulus_scale));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.thickness_m", cover.thickness_m));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.damping_s_per_m", cover.damping_s_per_m));
+  {
+    UnknownParam p;
+    p.name = "cover.layer_correction";
+    p.config_path = "rig.cover.layer_correction";
+    p.boolean = true;
+    p.get = [](const ExperimentConfig& c) { return c.cover.layer_correction ? 1.0 : 0.0; };
+    p.set = [](ExperimentConfig& c, double x) { c.cover.layer_correction = x >= 0.5; };
+    r.push_back(p);
+  }
+  {
+    UnknownParam p;
+    p.name = "controller.stiffness_scale";
+    p.config_path = "controller.stiffness_Nm_per_rad[*] x";
+    p.relative = true;
+    p.get = [](const ExperimentConfig&) { return 1.0; };
+    p.set = [](ExperimentConfig& c, double x) {
+      for (double& k : c.controller.stiffness_Nm_per_rad) k *= x;
+    };
+    r.push_back(p);
+  }
+  r.push_back(MRMS_UNKNOWN_FIELD("controller.damping_ratio", controller.damping_ratio));
+  {
+    UnknownParam p;
+    p.name = "controller.feedforward";
+    p.config_path = "controller.feedforward";
+    p.boolean = true;
+    p.get = [](const ExperimentConfig& c) { return c.controller.feedforward ? 1.0 : 0.0; };
+    p.set = [](ExperimentConfig& c, double x) { c.controller.feedforward = x >= 0.5; };
+    r.push_back(p);
+  }
+  {
+    UnknownParam p;
+    p.name = "robot.armature_kgm2";
+    p.config_path = "robot.armature_kgm2";
+    p.get = [](const ExperimentConfig& c) { return c.robot.armature_kgm2; };
+    p.set = [](ExperimentConfig& c, double x) { c.robot.armature_kgm2 = x; };
+    r.push_back(p);
+  }
+  r.push_back(MRMS_UNKNOWN_FIELD("sensor.filter_cutoff_hz", sensor.filter_cutoff_hz));
+  {
+    UnknownParam p;
+    p.name = "sensor.phase_fraction";
+    p.config_path = "rig.sensor.phase_s x rate_hz";
+    p.get = [](const ExperimentConfig& c) { return c.sensor.phase_s * c.sensor.rate_hz; };
+    p.set = [](ExperimentConfig& c, double x) { c.sensor.phase_s = x / c.sensor.rate_hz; };
+    r.push_back(p);
+  }
+  {
+    UnknownParam p;
+    p.name = "scenarios.velocity_scale";
+    p.config_path = "scenarios.*.velocity_mps x";
+    p.relative = true;
+    p.get = [](const ExperimentConfig&) { return 1.0; };
+    p.set = [](ExperimentConfig& c, double x) {
+      for (auto& [name, v] : c.scenario_velocity_mps) v *= x;
+    };
+    r.push_back(p);
+  }
+  return r;
+}
+
+#undef MRMS_UNKNOWN_FIELD
+
+std::string registry_names() {
+  std::string s;
+  for (const auto& p : unknown_registry()) s += (s.empty() ? "" : ", ") + p.name;
+  return s;
+}
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+const std::vector<UnknownParam>& unknown_registry() {
+  static const std::vector<UnknownParam> r = make_registry();
+  return r;
+}
+
+const UnknownParam& find_unknown(const std::string& name) {
+  for (const auto& p : unknown_registry())
+    if (p.name == name) return p;
+  throw InputError("unknown parameter '" + name + "'; expected one of: " + registry_names());
+}
+
+const UnknownRange& unknown_range(const ExperimentConfig& cfg, const std::string& name) {
+  find_unknown(name);
+  for (const auto& r : cfg.unknowns.ranges)
+    if (r.name == name) return r;
+  throw InputError(cfg.source + ": unknowns.ranges documents no range for '" + name + "'");
+}
+
+double unknown_nominal(const ExperimentConfig& cfg, const std::string& name) { return find_unknown(name).get(cfg); }
+
+double from_unit(const UnknownRange& r, double u) {
+  if (r.scale == "boolean") return u >= 0.5 ? 1.0 : 0.0;
+  if (r.scale == "log") return std::exp(std::log(r.low) + u * (std::log(r.high) - std::log(r.low)));
+  return r.low + u * (r.high - r.low);
+}
+
+double to_unit(const UnknownRange& r, double x) {
+  if (r.scale == "boolean") return x >= 0.5 ? 1.0 : 0.0;
+  if (r.scale == "log") return (std::log(x) - std::log(r.low)) / (std::log(r.high) - std::log(r.low));
+  return (x - r.low) / (r.high - r.low);
+}
+
+ExperimentConfig apply_unknowns(const ExperimentConfig& base, const std::vector<std::string>& names,
+                                const std::vector<double>& values) {
+  if (names.size() != values.size())
+    throw InputError("apply_unknowns: " + std::to_string(names.size()) + " names but " + std::to_string(values.size()) +
+                     " values");
+  ExperimentConfig c = base;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const UnknownParam& p = find_unknown(names[i]);
+    if (p.get(c) != values[i]) p.set(c, values[i]);
+  }
+  return c;
+}
+
+UnknownsConfig parse_unknowns(const YAML::Node& node, const ExperimentConfig& cfg, const std::string& path) {
+  const std::string& src = cfg.source;
+  auto fail = [&](const std::string& key, const std::string& what) -> void {
+    throw InputError(src + ": " + key + ": " + what);
+  };
+  if (!node.IsMap()) fail(path, "expected a mapping with keys ranges and free");
+  for (const auto& kv : node) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "ranges" && k != "free") fail(path + "." + k, "unknown key (valid here: free, ranges)");
+  }
+  UnknownsConfig out;
+  const YAML::Node ranges = node["ranges"];
+  if (!ranges) fail(path + ".ranges", "missing (required)");
+  if (!ranges.IsMap()) fail(path + ".ranges", "expected a mapping of parameter name -> {low, high, scale, source}");
+  std::set<std::string> seen;
+  for (const auto& kv : ranges) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string key = path + ".ranges." + name;
+    const UnknownParam* param = nullptr;
+    for (const auto& p : unknown_registry())
+      if (p.name == name) param = &p;
+    if (!param) fail(key, "unknown parameter (valid: " + registry_names() + ")");
+    const YAML::Node e = kv.second;
+    if (!e.IsMap()) fail(key, "expected a mapping with keys low, high, scale, source");
+    for (const auto& f : e) {
+      const std::string k = f.first.as<std::string>();
+      if (k != "low" && k != "high" && k != "scale" && k != "source")
+        fail(key + "." + k, "unknown key (valid here: high, low, scale, source)");
+    }
+    auto num = [&](const char* k) {
+      const YAML::Node n = e[k];
+      if (!n) fail(key + "." + k, "missing (required)");
+      if (!n.IsScalar()) fail(key + "." + k, "expected a number");
+      try {
+        return parse_number(n.Scalar(), key + "." + k);
+      } catch (const InputError&) {
+        fail(key + "." + k, "expected a number, got '" + n.Scalar() + "'");
+      }
+      return 0.0;
+    };
+    auto str = [&](const char* k) {
+      const YAML::Node n = e[k];
+      if (!n) fail(key + "." + k, "missing (required)");
+      if (!n.IsScalar()) fail(key + "." + k, "expected a string");
+      return n.Scalar();
+    };
+    UnknownRange r;
+    r.name = name;
+    r.low = num("low");
+    r.high = num("high");
+    r.scale = str("scale");
+    r.source = str("source");
+    if (r.scale != "linear" && r.scale != "log" && r.scale != "boolean")
+      fail(key + ".scale", "expected one of linear, log, boolean, got '" + r.scale + "'");
+    if (param->boolean != (r.scale == "boolean"))
+      fail(key + ".scale", param->boolean ? "expected boolean (the parameter is a switch)"
+                                          : "expected linear or log (the parameter is continuous)");
+    if (r.scale == "boolean" && !(r.low == 0.0 && r.high == 1.0)) fail(key, "expected low 0 and high 1 for a boolean");
+    if (!(r.low < r.high)) fail(key, "expected low < high, got " + fmt(r.low) + " and " + fmt(r.high));
+    if (r.scale == "log" && !(r.low > 0.0)) fail(key + ".low", "expected a value > 0 for scale log");
+    if (r.source.find_first_not_of(" \t") == std::string::npos) fail(key + ".source", "expected a non-empty source");
+    const double nominal = param->get(cfg);
+    if (!(nominal >= r.low && nominal <= r.high))
+      fail(key, "the file's value " + fmt(nominal) + " (" + param->config_path + ") lies outside [" + fmt(r.low) + ", " +
+                    fmt(r.high) + "]");
+    seen.insert(name);
+    out.ranges.push_back(r);
+  }
+  for (const auto& p : unknown_registry())
+    if (!seen.count(p.name)) fail(path + ".ranges." + p.name, "missing: every unknown of the registry needs a range and a source");
+  const YAML::Node free = node["free"];
+  if (!free) fail(path + ".free", "missing (required; [] for none)");
+  if (!free.IsSequence()) fail(path + ".free", "expected a list of parameter names");
+  for (size_t i = 0; i < free.size(); ++i) {
+    const std::string key = path + ".free[" + std::to_string(i) + "]";
+    if (!free[i].IsScalar()) fail(key, "expected a parameter name");
+    const std::string name = free[i].Scalar();
+    if (!seen.count(name)) fail(key, "'" + name + "' is not a documented unknown (valid: " + registry_names() + ")");
+    if (find_unknown(name).boolean) fail(key, "'" + name + "' is a switch; only continuous parameters can be fitted");
+    for (const auto& f : out.free)
+      if (f == name) fail(key, "'" + name + "' named twice");
+    out.free.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace mrms::collide

@@ -1,0 +1,130 @@
+// Tests sim/collide/identification.h: on rows generated from a model at known parameter
+// values the multi-start fit recovers them; the held-out rows never enter the fit.
+#include "sim/collide/identification.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "sim/collide/unknowns.h"
+#include "src/common/errors.h"
+
+namespace mrms::collide {
+namespace {
+
+const ExperimentConfig& shipped() {
+  static const ExperimentConfig c = load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
+  return c;
+}
+
+// eq. (16)-like: F = v sqrt(K mu) with K from the modulus scale and a row-dependent mass that
+// the plate mass shifts differently per posture (so two parameters are identifiable from 3 rows)
+double analytic_peak(const ExperimentConfig& c, const RowSpec& r) {
+  const double k = 2.0e5 * c.cover.modulus_scale;
+  const double m = (r.configuration == "q_min" ? 1.0 : 1.6) + (r.configuration == "q_min" ? 0.5 : 2.0) * c.pendulum.plate_mass_kg;
+  return c.scenario_velocity_mps.at(r.scenario) * std::sqrt(k * m);
+}
+PeakModel analytic_model() {
+  return [](const ExperimentConfig& c, const std::vector<RowSpec>& rows) {
+    std::vector<double> y;
+    for (const auto& r : rows) y.push_back(analytic_peak(c, r));
+    return y;
+  };
+}
+
+ExperimentConfig with_rows_from(const ExperimentConfig& truth, const ExperimentConfig& base) {
+  ExperimentConfig c = base;
+  for (auto& p : c.paper) p.force_N = analytic_peak(truth, {p.scenario, p.configuration});
+  return c;
+}
+
+TEST(collide_Identification, RecoversKnownParametersFromSyntheticRows) {
+  const std::vector<std::string> free = {"cover.modulus_scale", "plate.mass_kg"};
+  const ExperimentConfig truth = apply_unknowns(shipped(), free, {1.4, 0.55});
+  const ExperimentConfig cfg = with_rows_from(truth, shipped());
+  FitOptions o;
+  o.starts = 4;
+  o.max_evals_per_start = 400;
+  o.xtol_unit = 1e-7;
+  const auto rows = all_paper_rows(cfg);
+  const FitResult f = fit_unknowns(cfg, "synthetic", free, {rows[0], rows[1], rows[2]}, analytic_model(), o);
+  // the simplex stops at 1e-7 in the unit cube: values to ~1e-6 relative
+  EXPECT_NEAR(f.values[0], 1.4, 1e-5);
+  EXPECT_NEAR(f.values[1], 0.55, 1e-5);
+  EXPECT_FALSE(f.any_at_bound());
+  ASSERT_EQ(f.held_out_rows.size(), 1u);
+  EXPECT_EQ(f.held_out_rows[0].name(), rows[3].name());
+  EXPECT_LT(f.max_abs_held_out_error(), 1e-5);
+  EXPECT_TRUE(f.reproduces());
+}
+
+TEST(collide_Identification, HeldOutRowsNeverEnterTheFit) {
+  const std::vector<std::string> free = {"cover.modulus_scale", "plate.mass_kg"};
+  const ExperimentConfig truth = apply_unknowns(shipped(), free, {1.2, 0.3});
+  ExperimentConfig cfg = with_rows_from(truth, shipped());
+  const auto rows = all_paper_rows(cfg);
+  const std::vector<RowSpec> fit = {rows[0], rows[2]};
+  std::vector<std::vector<std::string>> calls;
+  std::mutex m;
+  const PeakModel base = analytic_model();
+  PeakModel recording = [&](const ExperimentConfig& c, const std::vector<RowSpec>& r) {
+    std::lock_guard<std::mutex> lock(m);
+    std::vector<std::string> names;
+    for (const auto& x : r) names.push_back(x.name());
+    calls.push_back(names);
+    return base(c, r);
+  };
+  FitOptions o;
+  o.starts = 3;
+  o.max_evals_per_start = 50;
+  o.threads = 1;  // calls in order
+  const FitResult f1 = fit_unknowns(cfg, "a", free, fit, recording, o);
+  // every call but the last asks for exactly the fit rows; the last for exactly the held-out ones
+  ASSERT_GE(calls.size(), 3u);
+  for (size_t i = 0; i + 1 < calls.size(); ++i)
+    EXPECT_EQ(calls[i], (std::vector<std::string>{rows[0].name(), rows[2].name()})) << "call " << i;
+  EXPECT_EQ(calls.back(), (std::vector<std::string>{rows[1].name(), rows[3].name()}));
+  // absurd paper values on the held-out rows change nothing in the fit
+  cfg.paper[1].force_N *= 50;
+  cfg.paper[3].force_N *= 0.01;
+  const FitResult f2 = fit_unknowns(cfg, "a", free, fit, base, o);
+  EXPECT_EQ(f1.values, f2.values);
+  EXPECT_EQ(f1.evaluations, f2.evaluations);
+  EXPECT_GT(f2.max_abs_held_out_error(), 0.9);
+  EXPECT_FALSE(f2.reproduces());
+}
+
+TEST(collide_Identification, PriorFitsNothingAndHoldsOutEveryRow) {
+  const FitResult f = fit_unknowns(shipped(), "prior", {}, {}, analytic_model(), FitOptions{});
+  EXPECT_TRUE(f.free.empty());
+  EXPECT_EQ(f.held_out_rows.size(), 4u);
+  EXPECT_EQ(f.evaluations, 0);
+  EXPECT_EQ(f.ratio.size(), 2u);
+}
+
+TEST(collide_Identification, AtBoundIsFlaggedAndNotPlausible) {
+  // the truth lies beyond the documented range: the fit ends at the bound
+  ExperimentConfig cfg = with_rows_from(apply_unknowns(shipped(), {"cover.modulus_scale"}, {3.0}), shipped());
+  FitOptions o;
+  o.starts = 2;
+  o.max_evals_per_start = 80;
+  const auto rows = all_paper_rows(cfg);
+  const FitResult f = fit_unknowns(cfg, "beyond", {"cover.modulus_scale"}, {rows[0]}, analytic_model(), o);
+  EXPECT_NEAR(f.values[0], unknown_range(cfg, "cover.modulus_scale").high, 1e-9);
+  EXPECT_TRUE(f.any_at_bound());
+  EXPECT_FALSE(f.plausible());
+  EXPECT_NE(candidates_verdict({f}).find("no plausible set fits"), std::string::npos);
+}
+
+TEST(collide_Identification, BadRequestsAreInputErrors) {
+  const auto rows = all_paper_rows(shipped());
+  EXPECT_THROW(fit_unknowns(shipped(), "x", {"controller.feedforward"}, {rows[0]}, analytic_model(), {}), InputError);
+  EXPECT_THROW(fit_unknowns(shipped(), "x", {"cover.modulus_scale"}, {rows[0], rows[0]}, analytic_model(), {}), InputError);
+  EXPECT_THROW(fit_unknowns(shipped(), "x", {"cover.modulus_scale", "cover.modulus_scale"}, {rows[0]}, analytic_model(), {}),
+               InputError);
+  EXPECT_THROW(fit_unknowns(shipped(), "x", {"cover.modulus_scale"}, {}, analytic_model(), {}), InputError);
+}
+
+}  // namespace
+}  // namespace mrms::collide
