@@ -205,7 +205,8 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   o.threads = a.threads;
   if (o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
   const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
-  const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "manifest.json"};
+  const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "report.md",
+                                          "manifest.json"};
   refuse_existing(out, names, force);
   const PeakModel model = replay_peak_model();
   std::string synthetic_note;
@@ -240,7 +241,10 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   write_all(out,
             {{"candidates.csv", candidates_csv(fits)},
              {"candidates.json", candidates_json(fits, cfg, o)},
-             {"candidates.md", (synthetic_note.empty() ? "" : "") + md},
+             {"candidates.md", md},
+             {"report.md", "# Calibration candidates for Table I\n\n" +
+                               (synthetic_note.empty() ? "" : synthetic_note + "\n\n") +
+                               report::candidates_report_part(fits, cfg, o)},
              {"manifest.json", manifest(argc, argv, wall)}},
             force);
   std::cout << md;
