@@ -8,6 +8,8 @@
 //   collide --scenario I --render         # plus clips and stills (ffmpeg, gnuplot)
 //   collide calibrate --fit I:q_min       # fit the free cover parameters on named rows
 //   collide map --threads 2               # force ratio over striking directions and points
+//   collide calibrate --free a,b --loo    # fit documented unknowns (NLopt), held-out rows
+//   collide sensitivity                   # one-at-a-time + Morris over every unknown
 //
 // Every compare run also writes plots (when gnuplot is present) and report.md/.html
 // (sim/report/run_report.h).
@@ -28,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/collide/calibrate.h"
+#include "sim/collide/study_commands.h"
 #include "sim/collide/table1.h"
 #include "sim/report/map_report.h"
 #include "sim/report/run_report.h"
@@ -267,8 +270,15 @@ int main(int argc, char** argv) {
   map->add_flag("--force", mapc.force, "replace existing output");
   map->add_flag("--quiet", mapc.quiet, "print nothing on success");
   for (int i = 0; i < argc; ++i) mapc.command_line += (i ? " " : "") + std::string(argv[i]);
+  IdentifyArgs identify;
+  add_identify_options(cal, &identify);
+  SensitivityArgs sensitivity;
+  CLI::App* sens = add_sensitivity_command(app, &sensitivity);
   return mrms::tools::run_tool(app, argc, argv, [&] {
     if (map->parsed()) return mrms::report::run_map_command(mapc);
+    if (sens->parsed()) return run_sensitivity_command(sensitivity, argc, argv);
+    if (cal->parsed() && identify.active())
+      return run_identify_command(identify, a.experiment, a.out, a.force, a.fit, argc, argv);
     return cal->parsed() ? run_calibrate(a) : run_compare(a, argc, argv);
   });
 }

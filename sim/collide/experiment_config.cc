@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/tools/yaml_file.h"
+#include "sim/collide/unknowns.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/text_file.h"
@@ -420,6 +421,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     c.perturb.sensor_phase = s.boolean("sensor_phase");
     s.finish();
   }
+  if (top.has("unknowns")) c.unknowns = parse_unknowns(top.take("unknowns"), c, "unknowns");
   top.finish();
   return c;
 }
