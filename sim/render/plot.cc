@@ -445,6 +445,9 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
   }
   gp << "plot ";
   for (std::size_t i = 0; i < items.size(); ++i) gp << (i ? ", \\\n     " : "") << items[i];
+  gp << "\n";
+  run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
+}
 
 void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path& output_stem,
                          const PlotOutputOptions& options) {
