@@ -15,6 +15,8 @@ namespace mrms::workspace {
 namespace {
 
 constexpr const char* kFormat = "mrms-cube-sweep-1";
+// bound of counts and indices in a file (a grid has at most 1000^3 points)
+constexpr double kMaxCount = 1e9;
 
 std::string g17(double x) {
   char buf[40];
@@ -81,6 +83,16 @@ double parse_field(const std::string& s, const std::string& where) {
   return x;
 }
 
+// a count or index of the file: an integer in [lo, hi] (converting anything else to int
+// would be undefined)
+int parse_int_field(const std::string& s, const std::string& where, double lo, double hi) {
+  const double x = parse_field(s, where);
+  if (!(x >= lo && x <= hi) || x != std::floor(x)) {
+    throw InputError(where + ": expected an integer in " + g17(lo) + ".." + g17(hi) + ", got '" + s + "'");
+  }
+  return static_cast<int>(x);
+}
+
 bool reachable(const CubePointResult& r) { return r.configurations - r.singular > 0; }
 
 }  // namespace
@@ -136,7 +148,16 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
                        std::to_string(fields.size()));
     }
     std::vector<double> v;
-    for (size_t i = 0; i < fields.size(); ++i) v.push_back(parse_field(fields[i], where + " column " + names[i]));
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const std::string what = where + " column " + names[i];
+      if (i == 0 || i == 5 || i == 6) {  // index, configurations, singular
+        v.push_back(parse_int_field(fields[i], what, 0, kMaxCount));
+      } else {
+        v.push_back(parse_field(fields[i], what));
+        // the grid point and its radius are always finite (radial bins are made from them)
+        if (i <= 4 && !std::isfinite(v.back())) throw InputError(what + ": expected a finite number");
+      }
+    }
     csv.rows.push_back(row_from_values(v));
   }
   if (meta["format"] != kFormat) {
@@ -145,12 +166,17 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
   if (!have_columns) throw InputError(path.string() + ": no column line");
   csv.header.config_json = meta["config"];
   csv.header.robot_json = meta["robot"];
-  csv.header.total_points = static_cast<int>(parse_field(meta["points"], path.string() + ": points"));
+  csv.header.total_points = parse_int_field(meta["points"], path.string() + ": points", 1, kMaxCount);
   if (meta.count("shard")) {
     const auto parts = split(meta["shard"], '/');
     if (parts.size() != 2) throw InputError(path.string() + ": expected '# shard: K/N'");
-    csv.shard = static_cast<int>(parse_field(parts[0], path.string() + ": shard"));
-    csv.shard_count = static_cast<int>(parse_field(parts[1], path.string() + ": shard"));
+    csv.shard = parse_int_field(parts[0], path.string() + ": shard", 1, kMaxCount);
+    csv.shard_count = parse_int_field(parts[1], path.string() + ": shard", 1, kMaxCount);
+  }
+  // summary.json embeds the robot record: it must be JSON (the config line is read back
+  // and checked by cube_config_from_json_line)
+  if (!nlohmann::json::accept(csv.header.robot_json)) {
+    throw InputError(path.string() + ": '# robot:' is not a JSON record");
   }
   return csv;
 }
@@ -160,6 +186,10 @@ CubeCsv merge_cube_parts(const std::vector<CubeCsv>& parts) {
   CubeCsv out;
   out.header = parts[0].header;
   const int count = parts[0].shard_count;
+  if (static_cast<size_t>(count) > parts.size()) {
+    throw InputError("merge: shard(s) missing: the parts are of a " + std::to_string(count) + "-way split, " +
+                     std::to_string(parts.size()) + " file(s) given");
+  }
   std::vector<int> seen_shard(static_cast<size_t>(count) + 1, 0);
   for (const CubeCsv& p : parts) {
     if (p.header.config_json != out.header.config_json || p.header.robot_json != out.header.robot_json ||
@@ -199,7 +229,12 @@ std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows,
   std::map<long, RadialBin> bins;
   for (const CubePointResult& r : rows) {
     if (!reachable(r)) continue;
-    RadialBin& b = bins[static_cast<long>(std::floor(r.radius_m / bin_m))];
+    const double bin = std::floor(r.radius_m / bin_m);
+    if (!(std::abs(bin) < 1e15)) {
+      throw InputError("point " + std::to_string(r.index) + ": radius " + g17(r.radius_m) + " m is out of range of bins of " +
+                       g17(bin_m) + " m");
+    }
+    RadialBin& b = bins[static_cast<long>(bin)];
     ++b.points;
     b.radius_m += r.radius_m;
     b.force_min_N += r.force_min_N;

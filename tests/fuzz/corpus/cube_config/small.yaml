@@ -1,0 +1,4 @@
+grid_points: 1
+q7_samples: 2
+region: chest
+velocity_mps: 0.5
