@@ -147,6 +147,8 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
       // reach a cast to int
       v.push_back(integral_column(i) ? static_cast<double>(parse_integer(fields[i], what, 0, kMaxPoints))
                                      : parse_field(fields[i], what));
+      // the grid point and its radius are always finite (radial bins are made from them)
+      if (i >= 1 && i <= 4 && !std::isfinite(v.back())) throw InputError(what + ": expected a finite number");
     }
     csv.rows.push_back(row_from_values(v));
   }
@@ -171,6 +173,11 @@ CubeCsv read_cube_csv(const std::filesystem::path& path) {
     csv.shard_count = static_cast<int>(parse_integer(parts[1], path.string() + ": shard N", 1, 1000000));
     csv.shard = static_cast<int>(parse_integer(parts[0], path.string() + ": shard K", 1, csv.shard_count));
   }
+  // summary.json embeds the robot record: it must be JSON (the config line is read back
+  // and checked by cube_config_from_json_line)
+  if (!nlohmann::json::accept(csv.header.robot_json)) {
+    throw InputError(path.string() + ": '# robot:' is not a JSON record");
+  }
   for (const CubePointResult& r : csv.rows)
     if (r.index >= csv.header.total_points)
       throw InputError(path.string() + ": point index " + std::to_string(r.index) + " beyond the grid's " +
@@ -183,6 +190,10 @@ CubeCsv merge_cube_parts(const std::vector<CubeCsv>& parts) {
   CubeCsv out;
   out.header = parts[0].header;
   const int count = parts[0].shard_count;
+  if (static_cast<size_t>(count) > parts.size()) {
+    throw InputError("merge: shard(s) missing: the parts are of a " + std::to_string(count) + "-way split, " +
+                     std::to_string(parts.size()) + " file(s) given");
+  }
   std::vector<int> seen_shard(static_cast<size_t>(count) + 1, 0);
   for (const CubeCsv& p : parts) {
     if (p.header.config_json != out.header.config_json || p.header.robot_json != out.header.robot_json ||
@@ -222,7 +233,12 @@ std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows,
   std::map<long, RadialBin> bins;
   for (const CubePointResult& r : rows) {
     if (!reachable(r)) continue;
-    RadialBin& b = bins[static_cast<long>(std::floor(r.radius_m / bin_m))];
+    const double bin = std::floor(r.radius_m / bin_m);
+    if (!(std::abs(bin) < 1e15)) {
+      throw InputError("point " + std::to_string(r.index) + ": radius " + g17(r.radius_m) + " m is out of range of bins of " +
+                       g17(bin_m) + " m");
+    }
+    RadialBin& b = bins[static_cast<long>(bin)];
     ++b.points;
     b.radius_m += r.radius_m;
     b.force_min_N += r.force_min_N;
