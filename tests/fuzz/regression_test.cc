@@ -1,8 +1,7 @@
 // Regression test of one fuzz target (MRMS_FUZZ_TARGET), in the normal build: every seed
 // of corpus/TARGET/ and every input a fuzzer once crashed on (regressions/TARGET/) must be
 // accepted or rejected with an InputError; anything else (another exception, a signal, an
-// MRMS_CHECK abort) fails. Inputs under regressions/pending/ are known bugs being fixed
-// elsewhere and are not run here (see tests/fuzz/README.md).
+// MRMS_CHECK abort) fails.
 #include <gtest/gtest.h>
 
 #include <algorithm>
