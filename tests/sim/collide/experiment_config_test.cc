@@ -7,6 +7,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "src/common/errors.h"
 #include "tests/support/yaml_edit.h"
@@ -98,9 +99,14 @@ TEST(collide_ExperimentConfig, RobotPhysicsValuesAreCheckedAndNamed) {
                                            "stiffness_Nm_per_rad: [1.0e4, 1.0e4, -5");
   EXPECT_NE(error_of(k).find("robot_physics.joint_elasticity.stiffness_Nm_per_rad[2]: expected a value in"), std::string::npos)
       << error_of(k);
+  // a rate above the documented range, and one inside it that the timestep cannot resolve
   const std::string r = std::regex_replace(shipped_text(), std::regex("rate_hz: 0\n"), "rate_hz: 20000\n");
-  EXPECT_NE(error_of(r).find("robot_physics.control_loop.rate_hz: expected a control period no shorter"), std::string::npos)
+  EXPECT_NE(error_of(r).find("robot_physics.control_loop.rate_hz: expected a value in [500, 10000]"), std::string::npos)
       << error_of(r);
+  const std::string r2 = std::regex_replace(std::regex_replace(shipped_text(), std::regex("rate_hz: 0\n"), "rate_hz: 5000\n"),
+                                            std::regex("timestep_s: 1.0e-4"), "timestep_s: 3.0e-4");
+  EXPECT_NE(error_of(r2).find("robot_physics.control_loop.rate_hz: expected a control period no shorter"), std::string::npos)
+      << error_of(r2);
   const std::string u = std::regex_replace(shipped_text(), std::regex("    force_threshold_N: 20"),
                                            "    force_threshold_N: 20\n    retract: true");
   EXPECT_NE(error_of(u).find("robot_physics.reflex.retract: unknown key"), std::string::npos) << error_of(u);
@@ -124,7 +130,7 @@ TEST(collide_ExperimentConfig, StrikingSpheresAreReadAndChecked) {
   EXPECT_NE(e.find("strike.primitives[1].name: duplicate"), std::string::npos) << e;
   const std::string big = std::regex_replace(two, std::regex("radius_m: 0.008\\}\n    - \\{name: b"), "radius_m: 0.5}\n    - {name: b");
   const std::string e2 = error_of(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), big));
-  EXPECT_NE(e2.find("strike.primitives[0].radius_m: expected a radius in (0, 0.1]"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("strike.primitives[0].radius_m: expected a value in [0.001, 0.1] m"), std::string::npos) << e2;
 }
 
 }  // namespace
@@ -141,7 +147,7 @@ TEST(collide_ExperimentConfig, PapersStatedMrmIsReadPerConfiguration) {
   const std::string clash = std::regex_replace(shipped_text(), std::regex("sd_N: 1.28, mrm_kg: 2.75"), "sd_N: 1.28, mrm_kg: 2.5");
   EXPECT_NE(error_of(clash).find("paper[3].mrm_kg: expected the same value"), std::string::npos) << error_of(clash);
   const std::string negative = std::regex_replace(shipped_text(), std::regex("sd_N: 1.72, mrm_kg: 1.38"), "sd_N: 1.72, mrm_kg: -1");
-  EXPECT_NE(error_of(negative).find("paper[0].mrm_kg: expected a value > 0"), std::string::npos) << error_of(negative);
+  EXPECT_NE(error_of(negative).find("paper[0].mrm_kg: expected a value in [0.001, 1000] kg"), std::string::npos) << error_of(negative);
   // without the key (every row): not given, NaN
   const std::string absent = std::regex_replace(shipped_text(), std::regex(", mrm_kg: [0-9.]+"), "");
   const ExperimentConfig a = parse_experiment(absent, "test.yaml");
@@ -154,8 +160,20 @@ TEST(collide_ExperimentConfig, PapersStatedMrmIsReadPerConfiguration) {
 namespace mrms::collide {
 namespace {
 
+// the shipped file without its optional unknowns section, whose study ranges (narrower
+// than the parser's) would otherwise refuse the parser's own bounds
+std::string without_unknowns(const std::string& text) {
+  const auto a = text.find("\nunknowns:\n");
+  if (a == std::string::npos) throw std::logic_error("the shipped experiment has no unknowns section");
+  // the section ends where the next top-level key starts (or at the end of the file)
+  std::smatch next;
+  const std::string rest = text.substr(a + 1 + std::string("unknowns:\n").size());
+  const bool more = std::regex_search(rest, next, std::regex("(^|\n)[A-Za-z_]"));
+  return text.substr(0, a + 1) + (more ? rest.substr(static_cast<std::size_t>(next.position(0)) + (next[1].length() ? 1 : 0)) : "");
+}
+
 std::string variant_error(const std::string& path, const std::string& value) {
-  return error_of(mrms::testing::with_yaml_value(shipped_text(), path, value));
+  return error_of(mrms::testing::with_yaml_value(without_unknowns(shipped_text()), path, value));
 }
 
 TEST(collide_ExperimentConfig, RangesAreClosedAtTheirDocumentedBounds) {

@@ -252,7 +252,7 @@ TEST(MrmCliTest, HostilePosturesFilesAndArgumentsExit2) {
            "non_utf8_name.yaml: postures: key 'q_\\xC3(': expected UTF-8 text"},
           {"--json --posture q_min --postures {out}/empty_dir", 2, "postures file '{out}/empty_dir' is a directory"},
           {"--json --posture short --postures {data}/postures/short_posture.yaml", 2, "expected 7"},
-          {"--json --posture \"$(printf 'q_\\377')\"", 2, "argument 3: expected UTF-8 text, got 'q_\\xFF'"},
+          {"--json --posture \"$(printf 'q_\\377')\"", 2, "value of --posture (argument 3): expected UTF-8 text, got 'q_\\xFF'"},
           {"--json --robot \"$(printf '/tmp/\\377.urdf')\" --posture q_min", 2, "expected UTF-8 text"},
       },
       out);
