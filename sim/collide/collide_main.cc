@@ -55,29 +55,11 @@ struct Args {
   std::vector<std::string> fit;
 };
 
-// Writes all files or none: refuses existing files unless force, stages them into partial
-// files renamed into place when all are complete (src/common/staged_output.h).
 void write_files(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
-  for (const auto& [name, text] : files) {
-    if (!force && fs::exists(dir / name))
-      throw InputError("output file '" + (dir / name).string() + "' exists; use --force to overwrite or choose --out");
-  }
-  mrms::write_files_atomically(dir, files);
+  mrms::tools::write_output_files(dir, files, force);
 }
 
-std::string manifest(int argc, char** argv, double wall_s) {
-  char host[256] = "";
-  gethostname(host, sizeof host - 1);
-  const std::time_t now = std::time(nullptr);
-  char when[64];
-  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::string cmd;
-  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-  nlohmann::json j = {{"tool", "collide"}, {"version", MRMS_VERSION}, {"mujoco", mj_versionString()},
-                      {"host", host},      {"time_utc", when},        {"command", cmd},
-                      {"wall_time_s", wall_s}};
-  return j.dump(2) + "\n";
-}
+std::string manifest(int argc, char** argv, double wall_s) { return mrms::tools::run_manifest_json("collide", argc, argv, wall_s); }
 
 mrms::RobotOptions robot_options(const ExperimentConfig& cfg) { return cfg.robot; }
 

@@ -12,17 +12,11 @@
 
 #include "sim/collide/unknowns.h"
 #include "src/common/errors.h"
+#include "src/common/splitmix.h"
 
 namespace mrms::collide {
 namespace {
 
-std::uint64_t splitmix(std::uint64_t* s) {
-  std::uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-double uniform01(std::uint64_t* s) { return static_cast<double>(splitmix(s) >> 11) * 0x1.0p-53; }
 
 std::string g(double x, int digits = 9) {
   char b[64];

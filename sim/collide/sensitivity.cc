@@ -10,17 +10,11 @@
 
 #include "sim/collide/unknowns.h"
 #include "src/common/errors.h"
+#include "src/common/splitmix.h"
 
 namespace mrms::collide {
 namespace {
 
-// splitmix64: portable and seedable (std distributions differ between libraries)
-std::uint64_t splitmix(std::uint64_t* s) {
-  std::uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 int below(std::uint64_t* s, int n) { return static_cast<int>(splitmix(s) % static_cast<std::uint64_t>(n)); }
 
 std::string g(double x) {

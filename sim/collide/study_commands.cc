@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -24,48 +26,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// checked before a long study starts, and again when its files are written
 void refuse_existing(const fs::path& dir, const std::vector<std::string>& names, bool force) {
   for (const auto& n : names)
     if (!force && fs::exists(dir / n))
       throw InputError("output file '" + (dir / n).string() + "' exists; use --force to overwrite or choose --out");
 }
 
-// All files or none: staged to temporaries, renamed when every one is written.
 void write_all(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
-  std::vector<std::string> names;
-  for (const auto& f : files) names.push_back(f.first);
-  refuse_existing(dir, names, force);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("cannot create output directory '" + dir.string() + "': " + ec.message());
-  std::vector<fs::path> staged;
-  for (const auto& [name, text] : files) {
-    const fs::path tmp = dir / ("." + name + ".tmp");
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();
-    if (!o) {
-      for (const auto& p : staged) fs::remove(p, ec);
-      fs::remove(tmp, ec);
-      throw InputError("cannot write '" + tmp.string() + "'");
-    }
-    staged.push_back(tmp);
-  }
-  for (size_t i = 0; i < files.size(); ++i) fs::rename(staged[i], dir / files[i].first);
+  tools::write_output_files(dir, files, force);
 }
 
-std::string manifest(int argc, char** argv, double wall_s) {
-  char host[256] = "";
-  gethostname(host, sizeof host - 1);
-  const std::time_t now = std::time(nullptr);
-  char when[64];
-  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::string cmd;
-  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-  nlohmann::json j = {{"tool", "collide"}, {"version", MRMS_VERSION}, {"host", host},
-                      {"time_utc", when},  {"command", cmd},          {"wall_time_s", wall_s}};
-  return j.dump(2) + "\n";
-}
+std::string manifest(int argc, char** argv, double wall_s) { return tools::run_manifest_json("collide", argc, argv, wall_s); }
 
 std::string experiment_path(const std::string& e) { return e.empty() ? mrms::tools::default_experiment_path() : e; }
 
@@ -89,10 +61,10 @@ CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
   s->add_option("--out", a->out, "output directory (default results/sensitivity)");
   s->add_flag("--force", a->force, "overwrite existing output files");
   s->add_option("--params", a->params, "parameters to vary (default: every documented unknown)")->delimiter(',');
-  s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs");
-  s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)");
+  s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs")->check(CLI::Range(1, 1000));
+  s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)")->check(CLI::Range(2, 100));
   s->add_option("--seed", a->seed, "seed of the Morris design (default 1)");
-  s->add_option("--threads", a->threads, "worker threads (default 2)");
+  s->add_option("--threads", a->threads, "worker threads (default 2)")->check(CLI::Range(1, 256));
   s->add_flag("--no-oat", a->no_oat, "skip the one-at-a-time study (and the tornado charts)");
   s->add_flag("--no-morris", a->no_morris, "skip the Morris study");
   s->add_flag("--no-plots", a->no_plots, "do not draw the tornado charts");
@@ -109,9 +81,9 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   o.morris = !a.no_morris;
   o.morris_trajectories = a.trajectories;
   o.morris_levels = a.levels;
-  o.seed = a.seed;
+  o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
   o.threads = a.threads;
-  if (o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
   const fs::path out = a.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.out);
   const std::vector<std::string> names = {"sensitivity.json", "sensitivity_oat.csv", "sensitivity_morris.csv",
                                           "sensitivity.md", "report.md", "manifest.json"};
@@ -158,10 +130,10 @@ void add_identify_options(CLI::App* cal, IdentifyArgs* a) {
   cal->add_option("--free-set", a->free_sets, "a named parameter set NAME=a,b,... (repeatable): one candidate each");
   cal->add_flag("--global", a->global, "registry route with the experiment's unknowns.free");
   cal->add_flag("--loo", a->loo, "also leave-one-row-out: one fit per row on all the others");
-  cal->add_option("--starts", a->starts, "multi-start count (default 6)");
-  cal->add_option("--max-evals", a->max_evals, "objective evaluations per start (default 60)");
+  cal->add_option("--starts", a->starts, "multi-start count (default 6)")->check(CLI::Range(1, 1000));
+  cal->add_option("--max-evals", a->max_evals, "objective evaluations per start (default 60)")->check(CLI::Range(1, 100000));
   cal->add_option("--seed", a->seed, "seed of the starts (default 1)");
-  cal->add_option("--threads", a->threads, "worker threads (default 2)");
+  cal->add_option("--threads", a->threads, "worker threads (default 2)")->check(CLI::Range(1, 256));
   cal->add_option("--synthetic", a->synthetic,
                   "name=value,...: replace the paper's forces by the model's at these values (a recovery test)")
       ->delimiter(',');
@@ -201,9 +173,9 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   FitOptions o;
   o.starts = a.starts;
   o.max_evals_per_start = a.max_evals;
-  o.seed = a.seed;
+  o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
   o.threads = a.threads;
-  if (o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
   const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
   const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "report.md",
                                           "manifest.json"};

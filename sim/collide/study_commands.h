@@ -15,7 +15,7 @@ struct SensitivityArgs {
   bool force{false}, no_plots{false}, no_oat{false}, no_morris{false}, quiet{false};
   std::vector<std::string> params;
   int trajectories{10}, levels{4}, threads{2};
-  unsigned long long seed{1};
+  std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
 };
 CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a);
 int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv);
@@ -25,7 +25,7 @@ struct IdentifyArgs {
   std::vector<std::string> free_sets;  // --free-set NAME=a,b (repeatable)
   bool loo{false}, global{false}, no_plots{false};
   int starts{6}, max_evals{60}, threads{2};
-  unsigned long long seed{1};
+  std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
   std::vector<std::string> synthetic;  // name=value: replace the paper rows by the model's
   bool active() const { return !free.empty() || !free_sets.empty() || loo || global || !synthetic.empty(); }
 };

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/common/splitmix.h"
 
 namespace mrms::collide {
 namespace {
@@ -24,14 +25,6 @@ std::string g(double x, int digits = 9) {
   return b;
 }
 
-// splitmix64: a tiny, portable generator (std distributions differ between libraries)
-std::uint64_t splitmix(std::uint64_t* s) {
-  std::uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-double uniform01(std::uint64_t* s) { return static_cast<double>(splitmix(s) >> 11) * 0x1.0p-53; }
 double uniform_pm(std::uint64_t* s) { return 2.0 * uniform01(s) - 1.0; }
 
 void mean_sd(const std::vector<double>& x, double* mean, double* sd) {

@@ -1,15 +1,19 @@
 #include "sim/tools/tool_common.h"
 
+#include <mujoco/mujoco.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <sstream>
 
 #include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/staged_output.h"
 #include "src/common/utf8.h"
 
 namespace mrms::tools {
@@ -123,6 +127,29 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
     // one policy for every tool (errors.h): nothing escapes as an uncaught exception
     return report_current_exception(name);
   }
+}
+
+void write_output_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files, bool force) {
+  for (const auto& [name, text] : files) {
+    if (!force && std::filesystem::exists(dir / name))
+      throw InputError("output file '" + (dir / name).string() + "' exists; use --force to overwrite or choose --out");
+  }
+  write_files_atomically(dir, files);
+}
+
+std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s) {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char when[64];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::string cmd;
+  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+  nlohmann::json j = {{"tool", tool},  {"version", MRMS_VERSION}, {"mujoco", mj_versionString()},
+                      {"host", host},  {"time_utc", when},        {"command", cmd},
+                      {"wall_time_s", wall_s}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace mrms::tools

@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <filesystem>
 #include <functional>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -42,5 +45,14 @@ Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::stri
 // failing external program returns 4, anything else is an internal error (1); --help
 // returns 0.
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// Writes all files or none into dir: refuses existing files unless force (InputError naming
+// the file), stages them into partial files renamed into place when all are complete
+// (src/common/staged_output.h).
+void write_output_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files, bool force);
+
+// manifest.json of a run: the only result file that holds time, host and command line.
+std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s);
 
 }  // namespace mrms::tools
