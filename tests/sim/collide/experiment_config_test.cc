@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/experiment_text.h"
+
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -15,21 +17,9 @@
 namespace mrms::collide {
 namespace {
 
-std::string shipped_text() {
-  std::ifstream in(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string shipped_text() { return mrms::testing::shipped_experiment_text(); }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_experiment(text, "test.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return mrms::testing::experiment_error(text); }
 
 TEST(collide_ExperimentConfig, ShippedFileLoadsWithThePapersNumbers) {
   const ExperimentConfig c = load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/experiment_text.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,12 +15,7 @@
 namespace mrms::collide {
 namespace {
 
-std::string shipped_text() {
-  std::ifstream in(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string shipped_text() { return mrms::testing::shipped_experiment_text(); }
 
 // The shipped text with the first occurrence of `from` replaced (the test fails if absent).
 std::string edited(const std::string& from, const std::string& to) {
@@ -29,14 +26,7 @@ std::string edited(const std::string& from, const std::string& to) {
   return t;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_experiment(text, "test.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return mrms::testing::experiment_error(text); }
 
 TEST(collide_Unknowns, ShippedFileDocumentsEveryRegistryEntryWithSourceAndNominalInside) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "table1.yaml");
