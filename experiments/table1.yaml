@@ -170,6 +170,18 @@ perturb:
 # above (nominal 1).
 unknowns:
   free: []                   # what `collide calibrate --global` fits: nothing (the prior is fitted on nothing)
+  # Candidate explanations that `collide --explain full` fits, each leave-one-row-out (a fit
+  # on three rows, judged on the fourth): one per group of unknowns that could make the
+  # postures differ - where and with what the robot struck, the struck mass, the cover's
+  # law, the robot's own joints and controller. Fitting is a search for an explanation, not
+  # a calibration of the prior: the prior above stays fitted on nothing.
+  candidates:
+    direction: [strike.azimuth_deg, strike.elevation_deg]
+    striking_point: [strike.tcp_offset_z_m, strike.impactor_radius_m]
+    struck_mass: [pendulum.length_m, pendulum.sensor_mass_kg, plate.mass_kg]
+    cover: [cover.modulus_scale, cover.thickness_m, cover.damping_s_per_m]
+    controller: [controller.stiffness_scale, controller.damping_ratio, robot.armature_kgm2]
+    sensor: [sensor.filter_cutoff_hz, sensor.phase_fraction]
   ranges:
     strike.azimuth_deg: {low: -30, high: 30, scale: linear, source: "direction of motion about z0 from +x0 (the tool axis at both postures); the paper states none; +-30 deg spans a hand-aligned plate and the direction of the largest m_u ratio between the postures (~24 deg)"}
     strike.elevation_deg: {low: -20, high: 20, scale: linear, source: "direction above/below the x0-y0 plane; the paper states none; a pendulum struck far off horizontal swings up out of the plate"}
@@ -190,3 +202,10 @@ unknowns:
     sensor.filter_cutoff_hz: {low: 30, high: 1000, scale: log, source: "anti-alias filter of the F/T sensor's 300 Hz output: configurable in the sensor's firmware; the paper states none"}
     sensor.phase_fraction: {low: 0.0, high: 0.99, scale: linear, source: "where the 300 Hz samples fall relative to the contact, as a fraction of the period (phase_s x rate_hz)"}
     scenarios.velocity_scale: {low: 0.98, high: 1.02, scale: linear, source: "factor on the collision speeds: the robot's speed accuracy (checked to 1 % at contact)"}
+    robot_physics.joint_elasticity: {low: 0, high: 1, scale: boolean, source: "rigid joints (0) or harmonic drives with joint torque sensors in series (1): the Panda has both (its tau_J sensors are read by libfranka); their stiffness is not published"}
+    robot_physics.joint_stiffness_scale: {low: 0.3, high: 10, scale: log, source: "factor on robot_physics.joint_elasticity.stiffness_Nm_per_rad (1e4): 3e3-1e5 Nm/rad, the Harmonic Drive CSF/CSG torsional-stiffness class lowered by the torque sensor in series (see that section); acts only with joint_elasticity 1"}
+    robot_physics.rotor_inertia_scale: {low: 0.05, high: 1, scale: log, source: "factor on robot_physics.joint_elasticity.rotor_inertia_kgm2 (the FR3's reflected motor inertias 0.206-0.606 kg m^2): 0.01-0.03 kg m^2 at 0.05 (small motors) to the FR3's values; the Panda's are not published; acts only with joint_elasticity 1"}
+    robot_physics.control_loop_1khz: {low: 0, high: 1, scale: boolean, source: "controller evaluated every physics step (0) or at the FCI's 1 kHz with the torque held between cycles (1; libfranka kDeltaT = 1 ms)"}
+    robot_physics.torque_rate_limit: {low: 0, high: 1, scale: boolean, source: "no bound (0) or libfranka's limitRate bound on commanded torques, kMaxTorqueRate = 1000 Nm/s per joint (1; include/franka/rate_limiting.h)"}
+    robot_physics.reflex: {low: 0, high: 1, scale: boolean, source: "no collision reaction (0) or stop and hold at the thresholds of robot_physics.reflex (1; libfranka setCollisionBehavior); whether the paper's runs triggered it is not stated"}
+    robot_physics.reflex_threshold_scale: {low: 0.25, high: 5, scale: log, source: "factor on the reflex thresholds (20 Nm, 20 N: libfranka examples_common.cpp setDefaultBehavior): 5-100 Nm and N; acts only with reflex 1"}

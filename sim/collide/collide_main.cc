@@ -53,6 +53,8 @@ struct Args {
   int repeat{1};
   std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
   std::vector<std::string> fit;
+  std::string explain{"fast"};
+  int threads{2};
 };
 
 void write_files(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
@@ -119,6 +121,12 @@ int run_compare(const Args& a, int argc, char** argv) {
   std::vector<std::string> planned = result_files;
   planned.push_back("manifest.json");
   for (const auto& f : mrms::report::report_output_files(rows, ro)) planned.push_back(f);
+  ro.explain.level = mrms::report::parse_explain_level(a.explain);
+  ro.explain.threads = a.threads;
+  ro.explain.seed = seed;
+  ro.explain.progress = !a.quiet && isatty(2);
+  mrms::report::check_explain_inputs(cfg, ro.explain);
+  for (const auto& f : mrms::report::explanation_output_files(cfg, ro.explain)) planned.push_back(f);
   for (const auto& f : planned) {
     if (!a.force && fs::exists(out / f))
       throw InputError("output file '" + (out / f).string() + "' exists; use --force to overwrite or choose --out");
@@ -166,8 +174,10 @@ int run_compare(const Args& a, int argc, char** argv) {
   desc.data_files.push_back("manifest.json");
   desc.notes = notes;
   try {
-    const auto timings = mrms::report::write_run_report(out, cfg, robot, rows, t, runs, desc, ro);
+    std::vector<std::string> explain_timings;
+    const auto timings = mrms::report::write_run_report(out, cfg, robot, rows, t, runs, desc, ro, &explain_timings);
     if (!a.quiet) {
+      for (const auto& line : explain_timings) std::printf("why the replay differs: %s\n", line.c_str());
       for (const auto& c : timings)
         std::printf("clip %s: %d frames %dx%d rendered and encoded in %.2f s = %.1f frames/s\n", c.row_name.c_str(),
                     c.frames, ro.clip.width_px, ro.clip.height_px, c.wall_s, c.frames / c.wall_s);
@@ -234,6 +244,10 @@ int main(int argc, char** argv) {
   app.add_option("--slow-motion", a.slow_motion, "slow-motion factor around the contact (default 20)");
   app.add_flag("--no-plots", a.no_plots, "do not draw the plots (report.md without figures)");
   app.add_flag("--quiet", a.quiet, "print nothing on success");
+  app.add_option("--explain", a.explain,
+                 "report section on why the replay differs from Table I: none, fast (default: eq. (16) map at the TCP, "
+                 "~1 s) or full (every map, sensitivity and candidate fits: minutes)");
+  app.add_option("--threads", a.threads, "threads of --explain full (default 2)")->check(CLI::Range(1, 256));
   CLI::App* cal = app.add_subcommand("calibrate", "fit the free cover parameters on named Table I rows");
   cal->add_option("--fit", a.fit, "rows to fit on, e.g. I:q_min (repeatable; default I:q_min)")->delimiter(',');
   cal->add_option("--out", a.out, "write calibration.json and fitted_cover.yaml to DIR");

@@ -496,7 +496,8 @@ std::vector<SimMapRow> compute_sim_map(const ExperimentConfig& cfg, const Robot&
           cell.predicted_mu_N = r.predicted_mu.force_N;
           cell.m_u_kg = r.reflected_mass_normal_kg;
           cell.m_pendulum_kg = r.pendulum_effective_mass_kg;
-          cell.ok = r.contact && r.velocity_ok && r.posture_ok && r.separated && r.mujoco_contact_steps == 0;
+          cell.ok = r.contact && r.velocity_ok && r.posture_ok && r.separated && r.mujoco_contact_steps == 0 &&
+                    r.mujoco_instabilities == 0;
           cell.status = cell.ok ? "ok" : (r.warnings.empty() ? "checks failed" : r.warnings.front());
         } catch (const InputError& e) {
           cell.status = std::string("refused: ") + e.what();
@@ -567,9 +568,16 @@ std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr,
         for (double x : {c->peak_300hz_N, c->peak_full_N, c->predicted_mu_N, c->m_u_kg, c->m_pendulum_kg}) f.push_back(g17(x));
         if (!c->ok && status.empty()) status = c->status;
       }
-      f.push_back(g17(r.q_max[s].peak_300hz_N / r.q_min[s].peak_300hz_N));
-      f.push_back(g17(r.q_max[s].peak_full_N / r.q_min[s].peak_full_N));
-      f.push_back(g17(r.q_max[s].predicted_mu_N / r.q_min[s].predicted_mu_N));
+      // a ratio exists only where both replays ran and the q_min force is positive (a run
+      // without contact or an unstable one has none); the reader takes "nan" as "no value"
+      const SimCell &lo = r.q_min[s], &hi = r.q_max[s];
+      const auto ratio = [&](double a, double b) {
+        const double x = a / b;
+        return lo.ran && hi.ran && b > 0.0 && std::isfinite(x) ? g17(x) : std::string("nan");
+      };
+      f.push_back(ratio(hi.peak_300hz_N, lo.peak_300hz_N));
+      f.push_back(ratio(hi.peak_full_N, lo.peak_full_N));
+      f.push_back(ratio(hi.predicted_mu_N, lo.predicted_mu_N));
     }
     f.push_back(csv_text_field(status.empty() ? "ok" : status));
     csv.rows.push_back(f);

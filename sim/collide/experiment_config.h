@@ -186,6 +186,9 @@ struct UnknownRange {
 struct UnknownsConfig {
   std::vector<UnknownRange> ranges;  // empty when the file has no `unknowns` section
   std::vector<std::string> free;     // what `collide calibrate --free` fits by default
+  // named parameter sets the full explanation (`collide --explain full`) fits, one candidate
+  // explanation each, leave-one-row-out; file order
+  std::vector<std::pair<std::string, std::vector<std::string>>> candidates;
 };
 
 struct ExperimentConfig {

@@ -17,11 +17,19 @@ PeakModel replay_peak_model() {
     ro.log_series = ro.log_states = false;
     std::vector<double> peaks;
     for (const auto& r : rows) {
-      const ReplayResult rr =
-          run_replay(cfg, robot, cfg.postures.at(r.configuration), cfg.scenario_velocity_mps.at(r.scenario), ro);
+      ReplayResult rr;
+      try {
+        rr = run_replay(cfg, robot, cfg.postures.at(r.configuration), cfg.scenario_velocity_mps.at(r.scenario), ro);
+      } catch (const InputError&) {
+        // a combination of values inside their ranges that the replay refuses (e.g. a
+        // joint mode the timestep cannot resolve): no peak, like a run without contact
+        peaks.push_back(NAN);
+        continue;
+      }
       // no cover contact, or robot geoms touching the pendulum's arm, load or sensor body
-      // (the hand reaches the pendulum elsewhere than at the plate): not the experiment
-      const bool valid = rr.contact && rr.peak_sensor_300hz_N > 0.0 && rr.mujoco_contact_steps == 0;
+      // (the hand reaches the pendulum elsewhere than at the plate), or an unstable simulation:
+      // not the experiment
+      const bool valid = rr.contact && rr.peak_sensor_300hz_N > 0.0 && rr.mujoco_contact_steps == 0 && rr.mujoco_instabilities == 0;
       peaks.push_back(valid ? rr.peak_sensor_300hz_N : NAN);
     }
     return peaks;

@@ -297,6 +297,7 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   r.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.mujoco_wall_s = std::chrono::duration<double>(in_mujoco).count();
   r.steps = steps;
+  for (const int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) r.mujoco_instabilities += d->warning[w].number;
   if (first_episode_open) r.impact_duration_s = d->time - t_first;
   for (const auto& s : sensor300.samples()) {
     if (s.t_s >= r.t_contact_s || !r.contact) r.peak_sensor_300hz_N = std::max(r.peak_sensor_300hz_N, s.force_N);
@@ -306,6 +307,9 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   // checks and loud warnings
   r.velocity_ok = r.contact && std::abs(r.v_contact_rel_error) <= kSpeedTolerance;
   r.posture_ok = r.contact && r.posture_error_rad <= kPostureToleranceRad;
+  if (r.mujoco_instabilities > 0)
+    r.warnings.push_back("the simulation was unstable: MuJoCo reset the state " + std::to_string(r.mujoco_instabilities) +
+                         " times after NaN/Inf or huge values in qpos/qvel/qacc; this run's numbers are meaningless");
   if (!r.contact) r.warnings.push_back("no contact: the striking point never reached the cover");
   if (r.contact && !r.velocity_ok)
     r.warnings.push_back("contact speed " + fmt(r.v_contact_mps) + " m/s misses v_r = " + fmt(v_r) + " m/s by " +

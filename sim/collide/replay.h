@@ -84,6 +84,9 @@ struct ReplayResult {
   int torque_clamped_steps{0};
   int mujoco_contact_steps{0};   // steps with any MuJoCo contact (robot vs pendulum arm)
   bool left_cover{false};
+  // MuJoCo found NaN/Inf or huge values in qpos/qvel/qacc and reset the state to the model's
+  // reference: every number of such a run is meaningless
+  int mujoco_instabilities{0};
   double path_error_m{0.0};
   double loop_wall_s{0.0};       // wall time of the stepping loop (not written to result files)
   double mujoco_wall_s{0.0};     // of which inside mj_step1/mj_step2 (not written to result files)

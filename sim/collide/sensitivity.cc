@@ -121,12 +121,18 @@ SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& 
     res.morris_trajectories = o.morris_trajectories;
     res.morris_levels = o.morris_levels;
     const auto pts = morris_design(static_cast<int>(k), o.morris_trajectories, o.morris_levels, o.seed);
-    const auto ys = parallel_map(static_cast<int>(pts.size()), o.threads, [&](int i) {
+    auto values_at = [&](size_t i) {
       std::vector<double> v;
-      for (size_t p = 0; p < k; ++p) v.push_back(from_unit(ranges[p], pts[static_cast<size_t>(i)][p]));
-      return outputs(apply_unknowns(cfg, res.params, v));
+      for (size_t p = 0; p < k; ++p) v.push_back(from_unit(ranges[p], pts[i][p]));
+      return v;
+    };
+    const auto ys = parallel_map(static_cast<int>(pts.size()), o.threads, [&](int i) {
+      return outputs(apply_unknowns(cfg, res.params, values_at(static_cast<size_t>(i))));
     });
-    for (const auto& y : ys) track(y);
+    for (size_t i = 0; i < ys.size(); ++i) {
+      track(ys[i]);
+      res.morris_runs.push_back({values_at(i), ys[i]});
+    }
     // elementary effects: consecutive points of a trajectory differ in one coordinate
     std::vector<std::vector<std::vector<double>>> ee(k, std::vector<std::vector<double>>(n_out));
     for (int t = 0; t < o.morris_trajectories; ++t) {
@@ -179,6 +185,21 @@ std::string sensitivity_oat_csv(const SensitivityResult& s) {
       o << e.param << "," << g(e.nominal) << "," << g(e.low) << "," << g(e.high) << "," << s.outputs[j] << ","
         << g(s.y_nominal[j]) << "," << g(e.y_low[j]) << "," << g(e.y_high[j]) << "," << g(std::fabs(e.y_high[j] - e.y_low[j]))
         << "\n";
+  return o.str();
+}
+
+std::string sensitivity_runs_csv(const SensitivityResult& s) {
+  std::ostringstream o;
+  o << "run";
+  for (const auto& p : s.params) o << "," << p;
+  for (const auto& y : s.outputs) o << "," << y;
+  o << "\n";
+  for (size_t i = 0; i < s.morris_runs.size(); ++i) {
+    o << i;
+    for (double v : s.morris_runs[i].values) o << "," << g(v);
+    for (double y : s.morris_runs[i].y) o << "," << g(y);
+    o << "\n";
+  }
   return o.str();
 }
 

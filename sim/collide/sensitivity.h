@@ -48,6 +48,11 @@ struct SensitivityResult {
   std::vector<OatEntry> oat;
   std::vector<MorrisEntry> morris;
   int morris_trajectories{0}, morris_levels{0};
+  // every Morris run: the parameters' values (own units, in params order) and the outputs
+  struct Sample {
+    std::vector<double> values, y;
+  };
+  std::vector<Sample> morris_runs;
   std::vector<double> y_min, y_max;  // over every run (OAT and Morris)
   int runs{0};                       // model evaluations (each = all paper rows)
   int runs_without_contact{0};       // of which some row had no cover contact (NaN outputs)
@@ -64,6 +69,8 @@ std::vector<std::vector<double>> morris_design(int k, int r, int levels, std::ui
 
 std::string sensitivity_oat_csv(const SensitivityResult& s);
 std::string sensitivity_morris_csv(const SensitivityResult& s);
+// One line per Morris run: the parameters' values and the outputs.
+std::string sensitivity_runs_csv(const SensitivityResult& s);
 std::string sensitivity_json(const SensitivityResult& s, const ExperimentConfig& cfg);
 std::string sensitivity_md(const SensitivityResult& s);
 

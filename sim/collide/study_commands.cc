@@ -86,7 +86,7 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
   const fs::path out = a.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.out);
   const std::vector<std::string> names = {"sensitivity.json", "sensitivity_oat.csv", "sensitivity_morris.csv",
-                                          "sensitivity.md", "report.md", "manifest.json"};
+                                          "sensitivity_runs.csv", "sensitivity.md", "report.md", "manifest.json"};
   refuse_existing(out, names, a.force);
   bool plots = !a.no_plots && o.oat;
   std::string note;
@@ -112,6 +112,7 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
             {{"sensitivity.json", sensitivity_json(s, cfg)},
              {"sensitivity_oat.csv", sensitivity_oat_csv(s)},
              {"sensitivity_morris.csv", sensitivity_morris_csv(s)},
+             {"sensitivity_runs.csv", sensitivity_runs_csv(s)},
              {"sensitivity.md", sensitivity_md(s)},
              {"report.md", report},
              {"manifest.json", manifest(argc, argv, wall)}},

@@ -39,6 +39,30 @@ UnknownParam field(std::string name, std::string path, double& (*ref)(Experiment
   return p;
 }
 
+// A switch of the config: 0 = false, 1 = true.
+UnknownParam flag(std::string name, std::string path, bool& (*ref)(ExperimentConfig&)) {
+  UnknownParam p;
+  p.name = std::move(name);
+  p.config_path = std::move(path);
+  p.boolean = true;
+  p.get = [ref](const ExperimentConfig& c) { return ref(const_cast<ExperimentConfig&>(c)) ? 1.0 : 0.0; };
+  p.set = [ref](ExperimentConfig& c, double x) { ref(c) = x >= 0.5; };
+  return p;
+}
+
+// A factor on every element of a per-joint list (nominal 1 whatever the file says).
+UnknownParam scale(std::string name, std::string path, std::vector<double>& (*ref)(ExperimentConfig&)) {
+  UnknownParam p;
+  p.name = std::move(name);
+  p.config_path = std::move(path);
+  p.relative = true;
+  p.get = [](const ExperimentConfig&) { return 1.0; };
+  p.set = [ref](ExperimentConfig& c, double x) {
+    for (double& v : ref(c)) v *= x;
+  };
+  return p;
+}
+
 // A plain double field of the config.
 #define MRMS_UNKNOWN_FIELD(NAME, MEMBER) \
   field(NAME, #MEMBER, [](ExperimentConfig& c) -> double& { return c.MEMBER; })
@@ -133,6 +157,45 @@ std::vector<UnknownParam> make_registry() {
     };
     r.push_back(p);
   }
+  // the physics a real Panda adds (robot_physics; all off in the shipped prior)
+  r.push_back(flag("robot_physics.joint_elasticity", "robot_physics.joint_elasticity.enabled",
+                   [](ExperimentConfig& c) -> bool& { return c.physics.elasticity.enabled; }));
+  r.push_back(scale("robot_physics.joint_stiffness_scale", "robot_physics.joint_elasticity.stiffness_Nm_per_rad[*] x",
+                    [](ExperimentConfig& c) -> std::vector<double>& { return c.physics.elasticity.stiffness_Nm_per_rad; }));
+  r.push_back(scale("robot_physics.rotor_inertia_scale", "robot_physics.joint_elasticity.rotor_inertia_kgm2[*] x",
+                    [](ExperimentConfig& c) -> std::vector<double>& { return c.physics.elasticity.rotor_inertia_kgm2; }));
+  {
+    // off: the controller runs every physics step; on: the FCI's 1 kHz with the torque held
+    UnknownParam p;
+    p.name = "robot_physics.control_loop_1khz";
+    p.config_path = "robot_physics.control_loop.rate_hz (0 or 1000)";
+    p.boolean = true;
+    p.get = [](const ExperimentConfig& c) { return c.physics.control_loop.rate_hz > 0.0 ? 1.0 : 0.0; };
+    p.set = [](ExperimentConfig& c, double x) { c.physics.control_loop.rate_hz = x >= 0.5 ? 1000.0 : 0.0; };
+    r.push_back(p);
+  }
+  {
+    // libfranka's limitRate bound on commanded torques (rate_limiting.h kMaxTorqueRate)
+    UnknownParam p;
+    p.name = "robot_physics.torque_rate_limit";
+    p.config_path = "robot_physics.control_loop.torque_rate_limit_Nm_per_s (0 or 1000)";
+    p.boolean = true;
+    p.get = [](const ExperimentConfig& c) { return c.physics.control_loop.torque_rate_limit_Nm_per_s > 0.0 ? 1.0 : 0.0; };
+    p.set = [](ExperimentConfig& c, double x) { c.physics.control_loop.torque_rate_limit_Nm_per_s = x >= 0.5 ? 1000.0 : 0.0; };
+    r.push_back(p);
+  }
+  r.push_back(flag("robot_physics.reflex", "robot_physics.reflex.enabled",
+                   [](ExperimentConfig& c) -> bool& { return c.physics.reflex.enabled; }));
+  {
+    UnknownParam p = scale("robot_physics.reflex_threshold_scale", "robot_physics.reflex thresholds (joint torques and force) x",
+                           [](ExperimentConfig& c) -> std::vector<double>& { return c.physics.reflex.joint_torque_threshold_Nm; });
+    const auto set_torques = p.set;
+    p.set = [set_torques](ExperimentConfig& c, double x) {
+      set_torques(c, x);
+      c.physics.reflex.force_threshold_N *= x;
+    };
+    r.push_back(p);
+  }
   return r;
 }
 
@@ -202,10 +265,11 @@ UnknownsConfig parse_unknowns(const YAML::Node& node, const ExperimentConfig& cf
   auto fail = [&](const std::string& key, const std::string& what) -> void {
     throw InputError(src + ": " + key + ": " + what);
   };
-  if (!node.IsMap()) fail(path, "expected a mapping with keys ranges and free");
+  if (!node.IsMap()) fail(path, "expected a mapping with keys ranges, free and (optional) candidates");
   for (const auto& kv : node) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "ranges" && k != "free") fail(path + "." + k, "unknown key (valid here: free, ranges)");
+    if (k != "ranges" && k != "free" && k != "candidates")
+      fail(path + "." + k, "unknown key (valid here: candidates, free, ranges)");
   }
   UnknownsConfig out;
   const YAML::Node ranges = node["ranges"];
@@ -279,6 +343,32 @@ UnknownsConfig parse_unknowns(const YAML::Node& node, const ExperimentConfig& cf
     for (const auto& f : out.free)
       if (f == name) fail(key, "'" + name + "' named twice");
     out.free.push_back(name);
+  }
+  // a list of continuous, documented parameters, each named once
+  auto parameter_list = [&](const YAML::Node& list, const std::string& key) {
+    if (!list.IsSequence() || list.size() == 0) fail(key, "expected a non-empty list of parameter names");
+    std::vector<std::string> names;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      if (!list[i].IsScalar()) fail(k, "expected a parameter name");
+      const std::string name = list[i].Scalar();
+      if (!seen.count(name)) fail(k, "'" + name + "' is not a documented unknown (valid: " + registry_names() + ")");
+      if (find_unknown(name).boolean) fail(k, "'" + name + "' is a switch; only continuous parameters can be fitted");
+      if (std::find(names.begin(), names.end(), name) != names.end()) fail(k, "'" + name + "' named twice");
+      names.push_back(name);
+    }
+    return names;
+  };
+  if (const YAML::Node cands = node["candidates"]) {
+    if (!cands.IsMap() || cands.size() == 0)
+      fail(path + ".candidates", "expected a mapping of candidate name -> list of parameter names");
+    for (const auto& kv : cands) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string key = path + ".candidates." + name;
+      if (name.empty() || name.find_first_of(" ,=") != std::string::npos)
+        fail(key, "expected a name without spaces, commas or '='");
+      out.candidates.push_back({name, parameter_list(kv.second, key)});
+    }
   }
   return out;
 }

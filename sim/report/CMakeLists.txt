@@ -6,6 +6,7 @@ add_library(mrms_report STATIC
   report_writer.cc
   run_report.cc
   map_report.cc
-  identification_report.cc)
+  identification_report.cc
+  explain_report.cc)
 target_include_directories(mrms_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_report PUBLIC mrms_collide mrms_collide_map mrms_render PRIVATE mrms_options mrms_tool_common)

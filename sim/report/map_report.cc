@@ -78,6 +78,8 @@ std::vector<std::vector<double>> sim_values(const SimMapCsv& csv, const collide:
   return v;
 }
 
+}  // namespace
+
 MapVerdict eq16_verdict(const Eq16Map& m, bool leading, double tol) {
   std::vector<MapDirection> dirs;
   std::vector<std::vector<double>> values;
@@ -98,6 +100,8 @@ MapVerdict sim_verdict(const SimMapCsv& csv, const std::vector<MapDirection>& di
   return collide::map_verdict(std::string("simulation, 300 Hz sensor") + (leading ? ", all checks" : ", rig and replay checks"),
                               dirs, sim_values(csv, rr, "ratio_300hz_"), feasible, rr, tol);
 }
+
+namespace {
 
 nlohmann::json verdict_json(const MapVerdict& v, const collide::RatioRows& rr) {
   nlohmann::json j;
@@ -247,10 +251,15 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
       }
     }
     if (n)
-      p.paragraphs.push_back("The simulation agrees with eq. (16) direction by direction: over the " + std::to_string(n) +
+      p.paragraphs.push_back("The simulation against eq. (16), direction by direction: over the " + std::to_string(n) +
                              " replays that passed their checks, the full-rate cover peak differs from eq. (16) with m_u "
                              "and the pendulum's effective mass by " + f(100 * sum / n, "%.1f") + " % on average and at most " +
-                             f(100 * worst, "%.1f") + " %, so the fast map is a faithful guide to the slow one.");
+                             f(100 * worst, "%.1f") + " %" +
+                             (sum / n <= 0.05 && worst <= 0.15
+                                  ? ", so the fast map is a faithful guide to the slow one."
+                                  : ": the fast map shows where the ratio is large, but not the simulated forces to "
+                                    "better than that (the controller, the approach and the 300 Hz sensor act in the "
+                                    "simulation and not in eq. (16))."));
   }
   p.figures = figures;
   // conclusion in plain words
@@ -272,6 +281,63 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
     c += " In the simulated map, matching directions exist only where the leading-point check fails.";
   w.conclusion.push_back(c);
   return w;
+}
+
+std::vector<ReportFigure> draw_map_figures(const fs::path& root, const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16,
+                                           const SimMapCsv* sim_csv, const std::vector<MapDirection>& sim_dirs) {
+  MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
+  const collide::RatioRows& rr = eq16.front().rows;
+  const bool have_sim = sim_csv != nullptr;
+  std::vector<ReportFigure> figures;
+  fs::create_directories(root / "plots");
+  auto draw = [&](render::HeatMap h, const std::string& stem, const std::string& caption) {
+    render::write_heat_map(h, root / stem);
+    figures.push_back({caption, stem + ".png", stem + ".svg"});
+  };
+  for (const auto& m : eq16) {
+    std::vector<MapDirection> dirs;
+    std::vector<bool> dim;
+    for (const auto& c : m.cells) {
+      dirs.push_back(c.dir);
+      dim.push_back(!(c.rig_ok && c.lead_min.ok && c.lead_max.ok));
+    }
+    for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+      std::vector<double> v;
+      for (const auto& c : m.cells) v.push_back(c.ratio[s]);
+      render::HeatMap h = heat_map("Eq. (16) force ratio q_max/q_min, scenario " + rr.scenarios[s] + ", point " +
+                                       m.point.name + " (faded: not possible)",
+                                   "q_max / q_min peak force", dirs, v, dim);
+      h.contour_levels = {rr.paper_ratio[s]};
+      h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+      draw(h, "plots/map_eq16_" + m.point.name + "_" + rr.scenarios[s],
+           "Eq. (16) force ratio, scenario " + rr.scenarios[s] + ", point " + m.point.name);
+    }
+    if (m.point.name == mc.sim_point) {
+      std::vector<double> v;
+      for (const auto& c : m.cells) v.push_back(c.m_u_max_kg / c.m_u_min_kg);
+      render::HeatMap h = heat_map("Reflected-mass ratio m_u(q_max)/m_u(q_min), point " + m.point.name + ", whole sphere",
+                                   "m_u ratio", dirs, v, {});
+      draw(h, "plots/map_mu_ratio_" + m.point.name, "Reflected-mass ratio between the postures, point " + m.point.name);
+    }
+  }
+  if (have_sim) {
+    std::vector<bool> dim;
+    for (size_t i = 0; i < sim_dirs.size(); ++i) dim.push_back(!sim_ok(*sim_csv, i, rr, true));
+    const auto values = sim_values(*sim_csv, rr, "ratio_300hz_");
+    for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+      // a direction whose replays failed a check (no contact, the hand touching the
+      // pendulum, an unstable run) has no meaningful ratio: blank, and out of the colour range
+      std::vector<double> v;
+      for (size_t i = 0; i < values.size(); ++i) v.push_back(sim_ok(*sim_csv, i, rr, false) ? values[i][s] : NAN);
+      render::HeatMap h = heat_map("Simulated force ratio q_max/q_min (300 Hz sensor), scenario " + rr.scenarios[s] +
+                                       ", point " + mc.sim_point + " (blank: a replay check failed; faded: the point does not lead)",
+                                   "q_max / q_min peak force", sim_dirs, v, dim);
+      h.contour_levels = {rr.paper_ratio[s]};
+      h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+      draw(h, "plots/map_sim_" + rr.scenarios[s], "Simulated force ratio (300 Hz), scenario " + rr.scenarios[s]);
+    }
+  }
+  return figures;
 }
 
 int run_map_command(const MapCommand& a) {
@@ -357,54 +423,7 @@ int run_map_command(const MapCommand& a) {
     dir.write("map_sim.csv", collide::sim_map_csv_text(sim));
     files.push_back("map_sim.csv");
   }
-  if (plots) {
-    fs::create_directories(dir.file("plots"));
-    auto draw = [&](render::HeatMap h, const std::string& stem, const std::string& caption) {
-      render::write_heat_map(h, dir.file(stem));
-      figures.push_back({caption, stem + ".png", stem + ".svg"});
-    };
-    for (const auto& m : eq16) {
-      std::vector<MapDirection> dirs;
-      std::vector<bool> dim;
-      for (const auto& c : m.cells) {
-        dirs.push_back(c.dir);
-        dim.push_back(!(c.rig_ok && c.lead_min.ok && c.lead_max.ok));
-      }
-      for (size_t s = 0; s < rr.scenarios.size(); ++s) {
-        std::vector<double> v;
-        for (const auto& c : m.cells) v.push_back(c.ratio[s]);
-        render::HeatMap h = heat_map("Eq. (16) force ratio q_max/q_min, scenario " + rr.scenarios[s] + ", point " +
-                                         m.point.name + " (faded: not possible)",
-                                     "q_max / q_min peak force", dirs, v, dim);
-        h.contour_levels = {rr.paper_ratio[s]};
-        h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
-        draw(h, "plots/map_eq16_" + m.point.name + "_" + rr.scenarios[s],
-             "Eq. (16) force ratio, scenario " + rr.scenarios[s] + ", point " + m.point.name);
-      }
-      if (m.point.name == mc.sim_point) {
-        std::vector<double> v;
-        for (const auto& c : m.cells) v.push_back(c.m_u_max_kg / c.m_u_min_kg);
-        render::HeatMap h = heat_map("Reflected-mass ratio m_u(q_max)/m_u(q_min), point " + m.point.name + ", whole sphere",
-                                     "m_u ratio", dirs, v, {});
-        draw(h, "plots/map_mu_ratio_" + m.point.name, "Reflected-mass ratio between the postures, point " + m.point.name);
-      }
-    }
-    if (have_sim) {
-      std::vector<bool> dim;
-      for (size_t i = 0; i < sim_dirs.size(); ++i) dim.push_back(!sim_ok(sim, i, rr, true));
-      const auto values = sim_values(sim, rr, "ratio_300hz_");
-      for (size_t s = 0; s < rr.scenarios.size(); ++s) {
-        std::vector<double> v;
-        for (const auto& row : values) v.push_back(row[s]);
-        render::HeatMap h = heat_map("Simulated force ratio q_max/q_min (300 Hz sensor), scenario " + rr.scenarios[s] +
-                                         ", point " + mc.sim_point + " (faded: a check failed)",
-                                     "q_max / q_min peak force", sim_dirs, v, dim);
-        h.contour_levels = {rr.paper_ratio[s]};
-        h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
-        draw(h, "plots/map_sim_" + rr.scenarios[s], "Simulated force ratio (300 Hz), scenario " + rr.scenarios[s]);
-      }
-    }
-  }
+  if (plots) figures = draw_map_figures(dir.file(""), mc, eq16, have_sim ? &sim : nullptr, sim_dirs);
   // summary and report
   nlohmann::json summary;
   summary["map_config"] = nlohmann::json::parse(collide::to_json_line(mc));

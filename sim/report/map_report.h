@@ -11,6 +11,7 @@
 // A sharded run (--shard K/N, N > 1) writes only OUT/shard-K-of-N.csv; `--merge` combines
 // the parts into the same folder a single run writes (byte-identical map_sim.csv).
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,18 @@ int run_map_command(const MapCommand& c);
 ExplanationSection map_explanation(const collide::DirectionMapConfig& mc, const std::vector<collide::Eq16Map>& eq16,
                                    const collide::SimMapCsv* sim, const std::vector<collide::MapDirection>& sim_dirs,
                                    const std::vector<ReportFigure>& figures);
+
+// The verdict of an eq. (16) map (leading: the named point must lead, else the rig check
+// only) and of the simulated map (leading: every check, else the rig and replay checks).
+collide::MapVerdict eq16_verdict(const collide::Eq16Map& m, bool leading, double tol);
+collide::MapVerdict sim_verdict(const collide::SimMapCsv& csv, const std::vector<collide::MapDirection>& dirs,
+                                const collide::RatioRows& rr, bool leading, double tol);
+
+// Draws the heat maps of the eq. (16) maps (per scenario; the m_u ratio at mc.sim_point) and,
+// when sim is given, of the simulated map, into root/plots/ (gnuplot, PNG + SVG); returns
+// the figures with paths relative to root. Throws ExternalToolError if gnuplot fails.
+std::vector<ReportFigure> draw_map_figures(const std::filesystem::path& root, const collide::DirectionMapConfig& mc,
+                                           const std::vector<collide::Eq16Map>& eq16, const collide::SimMapCsv* sim,
+                                           const std::vector<collide::MapDirection>& sim_dirs);
 
 }  // namespace mrms::report

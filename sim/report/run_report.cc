@@ -163,7 +163,7 @@ std::vector<std::string> report_output_files(const std::vector<RowSpec>& rows, c
 std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::ExperimentConfig& cfg, const Robot& robot,
                                          const std::vector<RowSpec>& rows, const collide::Table1& table,
                                          const std::vector<ReplayResult>& runs, const RunDescription& desc,
-                                         const ReportOptions& o) {
+                                         const ReportOptions& o, std::vector<std::string>* explain_timings) {
   MRMS_CHECK(runs.size() == rows.size() && table.rows.size() == rows.size(), "one replay and table row per row");
   std::vector<ClipTiming> timings;
   ReportInputs in;
@@ -214,6 +214,15 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
     write_table1_figure(table, out / bar_chart_stem());
     in.bar_chart_png = bar_chart_stem() + ".png";
     in.bar_chart_svg = bar_chart_stem() + ".svg";
+  }
+  {
+    ExplainOptions eo = o.explain;
+    eo.plots = eo.plots && o.plots;
+    const Explanation ex = write_explanation(out, cfg, robot, eo);
+    in.why = ex.section;
+    for (const auto& f : ex.data_files) in.data_files.push_back(f);
+    for (const auto& p : ex.parameters) in.parameters.push_back(p);
+    if (explain_timings) *explain_timings = ex.timings;
   }
   write_text(out / "report.md", report_markdown(in));
   write_text(out / "report.html", report_html(in));

@@ -14,6 +14,7 @@
 #include "sim/collide/experiment_config.h"
 #include "sim/collide/replay.h"
 #include "sim/collide/table1.h"
+#include "sim/report/explain_report.h"
 #include "sim/report/replay_clip.h"
 #include "src/robot/robot.h"
 
@@ -24,6 +25,7 @@ struct ReportOptions {
   bool clips{false};  // --render
   ClipOptions clip;
   bool plots_required{false};  // --render: a missing gnuplot is an error, not a note
+  ExplainOptions explain;      // the section "Why the replay differs from Table I" (--explain)
 };
 
 // Checks the external programs the options need, before any simulation: with clips, ffmpeg
@@ -31,7 +33,8 @@ struct ReportOptions {
 // package); without, a missing gnuplot turns plots off and returns a note for the report.
 std::vector<std::string> check_report_tools(ReportOptions* o);
 
-// Relative paths of the files write_run_report will create for rows.
+// Relative paths of the files write_run_report will create for rows (the explanation's:
+// explanation_output_files).
 std::vector<std::string> report_output_files(const std::vector<collide::RowSpec>& rows, const ReportOptions& o);
 
 inline std::string clip_path(const collide::RowSpec& r) { return "clips/" + r.scenario + "_" + r.configuration + ".mp4"; }
@@ -64,6 +67,7 @@ struct ClipTiming {
 std::vector<ClipTiming> write_run_report(const std::filesystem::path& out, const collide::ExperimentConfig& cfg,
                                          const Robot& robot, const std::vector<collide::RowSpec>& rows,
                                          const collide::Table1& table, const std::vector<collide::ReplayResult>& runs,
-                                         const RunDescription& desc, const ReportOptions& o);
+                                         const RunDescription& desc, const ReportOptions& o,
+                                         std::vector<std::string>* explain_timings = nullptr);
 
 }  // namespace mrms::report

@@ -157,4 +157,55 @@ TEST(collide_Cli, ExperimentValuesOutOfRangeExit2NamingTheKey) {
   fs::remove_all(in);
 }
 
+// The study commands and the report's explanation refuse bad values before any run and
+// leave the output folder as it was.
+TEST(collide_Cli, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
+  const fs::path out = watched_folder("hostile_study_cli");
+  mrms::testing::expect_hostile_cases(
+      "collide",
+      {
+          {"--scenario I --explain bogus --out {out}/r", 2, "--explain: expected none, fast or full, got 'bogus'"},
+          {"--scenario I --explain full --threads 0 --out {out}/r", 2, "--threads"},
+          {"--scenario I --explain fast --out {out}/r --experiment {out}/previous", 2, "is a directory"},
+          {"map --threads -1 --no-sim --out {out}/m", 2, "--threads: expected a count >= 1, got -1"},
+          {"map --shard 3/2 --out {out}/m", 2, "--shard: expected integers 1 <= K <= N, got '3/2'"},
+          {"map --shard 1/2 --no-sim --out {out}/m", 2, "--shard splits the simulated map: drop --no-sim"},
+          {"map --merge {out}/no-such-part.csv --out {out}/m", 2, "cannot read map part '{out}/no-such-part.csv'"},
+          {"map --map {out}/no-such-map.yaml --no-sim --out {out}/m", 2, "cannot read map file '{out}/no-such-map.yaml'"},
+          {"sensitivity --seed -1 --out {out}/s", 2, "--seed: expected an integer in [0, 9223372036854775807], got '-1'"},
+          {"sensitivity --params nope --out {out}/s", 2, "unknown parameter 'nope'; expected one of: strike.azimuth_deg"},
+          {"sensitivity --levels 3 --out {out}/s", 2, "--levels: expected an even count >= 2, got 3"},
+          {"sensitivity --trajectories 0 --out {out}/s", 2, "--trajectories"},
+          {"calibrate --free nope --out {out}/c", 2, "unknown parameter 'nope'"},
+          {"calibrate --free controller.feedforward --out {out}/c", 2, "'controller.feedforward' is a switch"},
+          {"calibrate --free cover.thickness_m,cover.thickness_m --out {out}/c", 2, "'cover.thickness_m' named twice"},
+          {"calibrate --free-set =a --out {out}/c", 2, "--free-set: expected NAME=a,b,..., got '=a'"},
+          {"calibrate --free cover.thickness_m --fit I:q_mid --out {out}/c", 2, "unknown Table I row 'I:q_mid'"},
+          {"calibrate --free cover.thickness_m --synthetic cover.thickness_m --out {out}/c", 2,
+           "--synthetic: expected name=value, got 'cover.thickness_m'"},
+          {"calibrate --free cover.thickness_m --starts 0 --out {out}/c", 2, "--starts"},
+      },
+      out);
+  fs::remove_all(out);
+}
+
+// The report's section "Why the replay differs from Table I": on by default (the fast
+// level), absent with --explain none; the Table I files are the same either way.
+TEST(collide_Cli, ReportExplainsTheRatiosUnlessAskedNotTo) {
+  const fs::path a = fresh_dir("explain_default"), b = fresh_dir("explain_none");
+  ASSERT_EQ(run("--scenario I --no-plots --quiet --out " + a.string()).status, 0);
+  ASSERT_EQ(run("--scenario I --no-plots --quiet --explain none --out " + b.string()).status, 0);
+  const std::string with = mrms::testing::read_file(a / "report.md"), without = mrms::testing::read_file(b / "report.md");
+  EXPECT_NE(with.find("## Why the replay differs from Table I"), std::string::npos);
+  EXPECT_NE(with.find("### Conclusion"), std::string::npos);
+  EXPECT_NE(with.find("why/map_eq16_tcp.csv"), std::string::npos) << "the map's data linked";
+  EXPECT_TRUE(fs::exists(a / "why" / "map_eq16_tcp.csv"));
+  EXPECT_EQ(without.find("Why the replay differs"), std::string::npos);
+  EXPECT_FALSE(fs::exists(b / "why"));
+  for (const char* f : {"table1.json", "table1.csv", "table1.md", "run_I_q_min.json", "run_I_q_max_300hz.csv"})
+    EXPECT_EQ(mrms::testing::read_file(a / f), mrms::testing::read_file(b / f)) << f;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 }  // namespace

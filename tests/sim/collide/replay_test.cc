@@ -2,6 +2,8 @@
 // timestep convergence, and that the checks do fire when the motion is poor.
 #include "sim/collide/replay.h"
 
+#include "sim/collide/peak_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -288,6 +290,42 @@ TEST(collide_Replay, FrontMostStrikingSphereTouchesAtTheContactPosture) {
   // the cover's surface sits 0.0974 + 0.008 m along flange z from the flange: 0.0020 m ahead of the TCP
   const ReplayResult today = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
   EXPECT_NEAR((r.p_contact_W - today.p_contact_W).norm(), 0.0974 + 0.008 - 0.1034, 1e-9);
+}
+
+}  // namespace
+}  // namespace mrms::collide
+
+namespace mrms::collide {
+namespace {
+
+int g_unstable_warnings = 0;
+void count_warning(const char*) { ++g_unstable_warnings; }
+
+// A run that MuJoCo resets after NaN or huge accelerations is flagged, and the studies'
+// peak model treats it as having no peak: its numbers are meaningless. A controller 1e5
+// times too stiff for the timestep (explicit torques, unclamped) makes one.
+TEST(collide_Replay, AnUnstableSimulationIsFlaggedAndHasNoPeak) {
+  ExperimentConfig c = config();
+  for (double& k : c.controller.stiffness_Nm_per_rad) k *= 1e5;
+  c.controller.clamp_torque = false;
+  g_unstable_warnings = 0;
+  void (*previous)(const char*) = mju_user_warning;
+  mju_user_warning = &count_warning;  // the test's guard would fail on the expected warnings
+  ReplayOptions ro;
+  ro.log_series = ro.log_states = false;
+  const ReplayResult r = run_replay(c, robot(), c.postures.at("q_min"), c.scenario_velocity_mps.at("I"), ro);
+  const std::vector<double> peaks = replay_peak_model()(c, {{"I", "q_min"}});
+  mju_user_warning = previous;
+  EXPECT_GT(g_unstable_warnings, 0);
+  EXPECT_GT(r.mujoco_instabilities, 0);
+  bool said = false;
+  for (const auto& w : r.warnings) said = said || w.find("the simulation was unstable") != std::string::npos;
+  EXPECT_TRUE(said);
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_TRUE(std::isnan(peaks[0]));
+  // and the shipped configuration is stable
+  const ReplayResult ok = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, ro);
+  EXPECT_EQ(ok.mujoco_instabilities, 0);
 }
 
 }  // namespace

@@ -122,3 +122,61 @@ TEST(collide_Unknowns, UnitMappingRoundTripsLinearAndLog) {
 
 }  // namespace
 }  // namespace mrms::collide
+
+namespace mrms::collide {
+namespace {
+
+TEST(collide_Unknowns, RobotPhysicsEntriesSetTheirOptions) {
+  const ExperimentConfig base = parse_experiment(shipped_text(), "table1.yaml");
+  // the shipped prior has every robot_physics option off
+  for (const char* n : {"robot_physics.joint_elasticity", "robot_physics.control_loop_1khz", "robot_physics.torque_rate_limit",
+                        "robot_physics.reflex"}) {
+    EXPECT_TRUE(find_unknown(n).boolean) << n;
+    EXPECT_EQ(unknown_nominal(base, n), 0.0) << n;
+  }
+  const ExperimentConfig c = apply_unknowns(
+      base,
+      {"robot_physics.joint_elasticity", "robot_physics.joint_stiffness_scale", "robot_physics.rotor_inertia_scale",
+       "robot_physics.control_loop_1khz", "robot_physics.torque_rate_limit", "robot_physics.reflex",
+       "robot_physics.reflex_threshold_scale"},
+      {1.0, 3.0, 0.5, 1.0, 1.0, 1.0, 2.0});
+  EXPECT_TRUE(c.physics.elasticity.enabled);
+  for (size_t i = 0; i < c.physics.elasticity.stiffness_Nm_per_rad.size(); ++i) {
+    EXPECT_DOUBLE_EQ(c.physics.elasticity.stiffness_Nm_per_rad[i], 3.0 * base.physics.elasticity.stiffness_Nm_per_rad[i]);
+    EXPECT_DOUBLE_EQ(c.physics.elasticity.rotor_inertia_kgm2[i], 0.5 * base.physics.elasticity.rotor_inertia_kgm2[i]);
+    EXPECT_DOUBLE_EQ(c.physics.reflex.joint_torque_threshold_Nm[i], 2.0 * base.physics.reflex.joint_torque_threshold_Nm[i]);
+  }
+  // libfranka's 1 kHz cycle and kMaxTorqueRate
+  EXPECT_EQ(c.physics.control_loop.rate_hz, 1000.0);
+  EXPECT_EQ(c.physics.control_loop.torque_rate_limit_Nm_per_s, 1000.0);
+  EXPECT_TRUE(c.physics.reflex.enabled);
+  EXPECT_DOUBLE_EQ(c.physics.reflex.force_threshold_N, 2.0 * base.physics.reflex.force_threshold_N);
+  // and back off
+  const ExperimentConfig d = apply_unknowns(c, {"robot_physics.control_loop_1khz", "robot_physics.torque_rate_limit"}, {0.0, 0.0});
+  EXPECT_EQ(d.physics.control_loop.rate_hz, 0.0);
+  EXPECT_EQ(d.physics.control_loop.torque_rate_limit_Nm_per_s, 0.0);
+}
+
+TEST(collide_Unknowns, CandidateSetsAreReadInFileOrderAndStrictly) {
+  const ExperimentConfig c = parse_experiment(shipped_text(), "table1.yaml");
+  ASSERT_FALSE(c.unknowns.candidates.empty());
+  EXPECT_EQ(c.unknowns.candidates.front().first, "direction");
+  EXPECT_EQ(c.unknowns.candidates.front().second, (std::vector<std::string>{"strike.azimuth_deg", "strike.elevation_deg"}));
+  for (const auto& [name, params] : c.unknowns.candidates)
+    for (const auto& p : params) EXPECT_FALSE(find_unknown(p).boolean) << name << ": " << p;
+  const std::string line = "    direction: [strike.azimuth_deg, strike.elevation_deg]";
+  EXPECT_NE(error_of(edited(line, "    direction: [strike.azimuth_deg, strike.azimut_deg]"))
+                .find("unknowns.candidates.direction[1]: 'strike.azimut_deg' is not a documented unknown"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(line, "    direction: [strike.azimuth_deg, strike.azimuth_deg]")).find("named twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(line, "    direction: [robot_physics.reflex]")).find("is a switch"), std::string::npos);
+  EXPECT_NE(error_of(edited(line, "    direction: []")).find("unknowns.candidates.direction: expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(line, "    \"a b\": [strike.azimuth_deg]")).find("expected a name without spaces"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("  candidates:\n", "  candidate:\n")).find("unknowns.candidate: unknown key"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrms::collide

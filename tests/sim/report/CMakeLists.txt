@@ -2,3 +2,4 @@
 # ffmpeg, ffprobe and gnuplot on PATH; renders with OSMesa, no display).
 mrms_add_test(report_writer_test report_writer_test.cc LIBS mrms_report)
 mrms_add_test(collide_render_test collide_render_test.cc LIBS mrms_report)
+mrms_add_test(explain_report_test explain_report_test.cc LIBS mrms_report mrms_tool_common)
