@@ -13,7 +13,7 @@ function(mrms_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
 endfunction()
 
-foreach(dir src sim/tools sim/render sim/collide sim/report sim/workspace)
+foreach(dir src sim/tools sim/render sim/collide sim/report sim/workspace sim/python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

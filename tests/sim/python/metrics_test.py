@@ -1,0 +1,154 @@
+"""Robot.metrics, reflected_mass, mrm_gradient, mrm_from_masses against `mrm --json` and
+independent routes.
+
+Equality is exact where Python and the tool run the same compiled function on the same
+input bits: `mrm --json` prints every double so that it reads back to the same bits, and a
+posture passed as repr(float) is read back exactly, so any difference would be a second
+code path."""
+
+import math
+import os
+import unittest
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+import mrms
+from tool_output import mrm_json, q_arg, random_postures
+
+SOURCE_DIR = os.path.join(os.path.dirname(__file__), "../../..")
+
+
+def finite_or_inf(x):
+    return math.inf if x is None else x
+
+
+class MetricsAgainstMrmTool(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.robot = mrms.Robot.from_urdf()
+        cls.postures = mrms.postures()
+
+    def assert_same_as_tool(self, m, j):
+        self.assertEqual(m.status, j["status"])
+        self.assertEqual(m.mrm_kg, finite_or_inf(j["mrm_kg"]))
+        self.assertEqual(list(m.principal_masses_kg), [finite_or_inf(x) for x in j["principal_masses_kg"]])
+        for i in range(3):  # the tool lists axis i as a row; Metrics holds it as column i
+            self.assertEqual(list(m.principal_axes[:, i]), j["principal_axes"][i])
+        self.assertEqual(m.gim, finite_or_inf(j["gim"]))
+        self.assertEqual(m.manipulability, j["manipulability"])
+        self.assertEqual(m.coupled_manipulability, j["coupled_manipulability"])
+        self.assertEqual(list(m.position_m), j["point"]["position_m"])
+
+    def test_named_postures_and_points(self):
+        for name in ("q_min", "q_max"):
+            for point in ("tcp", "flange", "panda_link5:0.01,-0.02,0.03"):
+                with self.subTest(posture=name, point=point):
+                    m = self.robot.metrics(self.postures[name], point=point)
+                    self.assert_same_as_tool(m, mrm_json("--posture", name, "--point", point))
+
+    def test_random_postures(self):
+        for q in random_postures(self.robot, 5, seed=14):
+            with self.subTest(q=list(q)):
+                self.assert_same_as_tool(self.robot.metrics(q), mrm_json(q_arg(q)))
+
+    def test_singular_point_on_the_first_joint_axis(self):
+        # a point of link 1 on joint 1's axis does not move at all: Lambda_v^-1 = 0
+        q = self.postures["q_min"]
+        m = self.robot.metrics(q, point="panda_link1")
+        self.assertEqual(m.status, "singular")
+        self.assertEqual(m.mrm_kg, math.inf)
+        self.assert_same_as_tool(m, mrm_json("--posture", "q_min", "--point", "panda_link1"))
+        self.assertIsNone(self.robot.mrm_gradient(q, point="panda_link1"))
+
+    def test_robot_options_as_the_tool_flags(self):
+        robot = mrms.Robot.from_urdf(hand=False, armature=0.1, tcp_offset=(0.01, 0.0, 0.05))
+        j = mrm_json("--posture", "q_max", "--no-hand", "--armature", "0.1", "--tcp-offset", "0.01,0,0.05")
+        self.assert_same_as_tool(robot.metrics(self.postures["q_max"]), j)
+        self.assertNotEqual(robot.metrics(self.postures["q_max"]).mrm_kg, self.robot.metrics(self.postures["q_max"]).mrm_kg)
+
+    def test_reflected_mass(self):
+        for direction in ((1.0, 0.0, 0.0), (0.3, -2.0, 0.7), (1e-3, 1e-3, -1e-3)):
+            with self.subTest(direction=direction):
+                got = self.robot.reflected_mass(self.postures["q_min"], direction)
+                j = mrm_json("--posture", "q_min", "--direction", ",".join(repr(x) for x in direction))
+                # the tool normalises the direction once more before the same function does:
+                # two roundings of u (1 ulp each) move u^T A u by at most ~4 ulp
+                self.assertAlmostEqual(got, j["reflected_mass_kg"], delta=8 * np.finfo(float).eps * got)
+                # and 1 / (u^T Lambda_v^-1 u) from the returned matrix (same quantity, numpy)
+                m = self.robot.metrics(self.postures["q_min"])
+                u = np.array(direction) / np.linalg.norm(direction)
+                self.assertAlmostEqual(got, 1.0 / (u @ m.lambda_v_inv @ u), delta=1e-13 * got)
+
+    def test_principal_axes_diagonalise_lambda(self):
+        m = self.robot.metrics(self.postures["q_max"])
+        V = m.principal_axes
+        np.testing.assert_allclose(V.T @ V, np.eye(3), atol=1e-14)
+        # Lambda_v^-1 = V diag(1/m) V^T (the eigen-solver is accurate to ~8 eps |lambda|_max)
+        A = V @ np.diag(1.0 / m.principal_masses_kg) @ V.T
+        np.testing.assert_allclose(A, m.lambda_v_inv, atol=1e-13 * np.abs(m.lambda_v_inv).max())
+
+    def test_gradient_against_central_differences(self):
+        q = self.postures["q_max"]
+        g = self.robot.mrm_gradient(q)
+        self.assertEqual(g.shape, (7,))
+        h = 1e-6  # truncation ~h^2 |MRM'''| ~ 1e-12 kg, round-off ~eps MRM / h ~ 1e-9 kg/rad
+        fd = np.empty(7)
+        for k in range(7):
+            e = np.zeros(7)
+            e[k] = h
+            fd[k] = (self.robot.metrics(q + e).mrm_kg - self.robot.metrics(q - e).mrm_kg) / (2 * h)
+        np.testing.assert_allclose(g, fd, atol=1e-7 * np.abs(g).max())
+
+
+class MrmFromMasses(unittest.TestCase):
+    def test_same_as_the_tool_on_its_principal_masses(self):
+        j = mrm_json("--posture", "q_max")
+        self.assertEqual(mrms.mrm_from_masses(*j["principal_masses_kg"]), j["mrm_kg"])
+
+    def test_isotropic(self):
+        for m in (1e-3, 1.0, 7.5, 1e3):
+            self.assertAlmostEqual(mrms.mrm_from_masses(m, m, m), m, delta=4 * np.finfo(float).eps * m)
+
+    def test_against_quadrature_over_the_sphere(self):
+        # mean of m_u = 1 / sum(u_i^2 / m_i) over the unit sphere: Gauss-Legendre in cos(theta)
+        # times the trapezoid rule in phi (spectrally accurate for this smooth periodic
+        # integrand: 200 x 400 nodes resolve mass ratios up to 1e2 to ~1e-13)
+        x, w = np.polynomial.legendre.leggauss(200)
+        phi = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+        ct, P = np.meshgrid(x, phi, indexing="ij")
+        st = np.sqrt(1 - ct**2)
+        u = np.stack([st * np.cos(P), st * np.sin(P), ct])
+        for masses in ((1.0, 2.0, 3.0), (0.946, 1.0, 6.468), (0.5, 5.0, 50.0)):
+            m = np.array(masses)[:, None, None]
+            mu = 1.0 / (u**2 / m).sum(axis=0)
+            mean = (w[:, None] * mu).sum() * (2 * np.pi / 400) / (4 * np.pi)
+            self.assertAlmostEqual(mrms.mrm_from_masses(*masses), mean, delta=1e-11 * mean)
+            self.assertEqual(mrms.mrm_from_masses(*masses), mrms.mrm_from_masses(*masses[::-1]))
+
+
+class RobotDescription(unittest.TestCase):
+    def test_dof_and_limits_from_the_urdf(self):
+        robot = mrms.Robot.from_urdf()
+        self.assertEqual(robot.dof, 7)
+        # the URDF read by a second parser (ElementTree): the revolute joints' limits in order
+        root = ET.parse(os.path.join(SOURCE_DIR, "models/panda/panda.urdf")).getroot()
+        limits = [
+            (float(j.find("limit").get("lower")), float(j.find("limit").get("upper")))
+            for j in root.iter("joint")
+            if j.get("type") == "revolute"
+        ]
+        self.assertEqual(robot.joint_limits.shape, (7, 2))
+        np.testing.assert_array_equal(robot.joint_limits, np.array(limits))
+        self.assertEqual(robot.joint_names[0].endswith("joint1"), True)
+
+    def test_help_has_units(self):
+        for f in (mrms.Robot.metrics, mrms.Robot.metrics_batch, mrms.Robot.reflected_mass, mrms.Robot.mrm_gradient,
+                  mrms.Robot.from_urdf, mrms.mrm_from_masses, mrms.transient_speed_limit, mrms.replay,
+                  mrms.iso15066.regions, mrms.postures, mrms.Robot.self_motion):
+            with self.subTest(f=f.__name__):
+                self.assertRegex(f.__doc__, r"\[(kg|rad|m/s|N|m)[^\]]*\]|\[s\]|rad")
+
+
+if __name__ == "__main__":
+    unittest.main()
