@@ -49,11 +49,14 @@ foreach(f ${mrms_python_files})
   configure_file(mrms/${f} ${MRMS_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
-# Debian's python3 reads /usr/lib/python3/dist-packages (relative: below the install prefix)
-set(MRMS_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "Where `cmake --install` puts the Python package mrms")
-install(TARGETS mrms_python LIBRARY DESTINATION ${MRMS_PYTHON_INSTALL_DIR}/mrms)
+# below the install prefix; Debian's python3 reads PREFIX/lib/python3.X/dist-packages for
+# both /usr and /usr/local
+set(MRMS_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where `cmake --install` puts the Python package mrms (relative to the prefix)")
+install(TARGETS mrms_python LIBRARY DESTINATION ${MRMS_PYTHON_INSTALL_DIR}/mrms COMPONENT python)
 list(TRANSFORM mrms_python_files PREPEND mrms/)
-install(FILES ${mrms_python_files} DESTINATION ${MRMS_PYTHON_INSTALL_DIR}/mrms)
+install(FILES ${mrms_python_files} DESTINATION ${MRMS_PYTHON_INSTALL_DIR}/mrms COMPONENT python)
 
 # for the tests (tests/sim/python) and the example
 set(MRMS_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "python3 the module is built for")
+set(MRMS_PYTHON_INSTALL_DIR_USED ${MRMS_PYTHON_INSTALL_DIR} CACHE INTERNAL "")

@@ -21,3 +21,10 @@ add_test(NAME python_example_q7_sweep
   COMMAND ${MRMS_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/sim/examples/python/q7_sweep.py
           --out ${CMAKE_CURRENT_BINARY_DIR}/q7_sweep.png)
 set_tests_properties(python_example_q7_sweep PROPERTIES ENVIRONMENT "${mrms_python_env}")
+
+# the installed tree: `cmake --install --component python` into a scratch prefix, then
+# import from there (not from the build tree: PYTHONPATH names only the installed folder)
+set(mrms_python_prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
+add_test(NAME python_installed_import
+  COMMAND sh -c "rm -rf '${mrms_python_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --component python --prefix '${mrms_python_prefix}' > /dev/null && cd / && PYTHONPATH='${mrms_python_prefix}/${MRMS_PYTHON_INSTALL_DIR_USED}' '${MRMS_PYTHON_EXECUTABLE}' -c 'import mrms, sys; assert mrms.__file__.startswith(sys.argv[1]), mrms.__file__; print(mrms.Robot.from_urdf().metrics(mrms.postures()[\"q_min\"]).mrm_kg)' '${mrms_python_prefix}'")
+set_tests_properties(python_installed_import PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
