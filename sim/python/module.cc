@@ -76,6 +76,13 @@ void check_readable_file(const std::string& path, const std::string& what) {
   if (::access(path.c_str(), R_OK) != 0) throw FileError{errno, what + " '" + path + "' cannot be read", path};
 }
 
+// The library's messages name the tools' flag; Python callers pass the keyword instead.
+std::string python_spelling(std::string message) {
+  const std::string flag = "--allow-outside-limits";
+  if (const auto at = message.find(flag); at != std::string::npos) message.replace(at, flag.size(), "allow_outside_limits=True");
+  return message;
+}
+
 // MuJoCo's warnings of this thread as Python RuntimeWarnings (after the call, GIL held).
 void reissue_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) {
@@ -107,7 +114,11 @@ class PyRobot {
                        " joint values [rad or m], got an array of shape " + shape_text(a));
     }
     Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
-    robot_->check_posture(q, allow_outside_limits);
+    try {
+      robot_->check_posture(q, allow_outside_limits);
+    } catch (const InputError& e) {
+      throw InputError(python_spelling(e.what()));
+    }
     return q;
   }
 
@@ -159,7 +170,8 @@ PyMetricsBatch metrics_batch(PyRobot& self, const DoubleArray& Q, const std::str
                      std::to_string(threads));
   }
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const PointOfInterest& poi = self.point(point);
+  // a copy: another Python thread may change the robot's point cache while this one runs
+  const PointOfInterest poi = self.point(point);
   const auto rows = static_cast<std::size_t>(Q.shape(0));
   const auto N = static_cast<py::ssize_t>(rows);
   PyMetricsBatch b;
@@ -185,7 +197,7 @@ PyMetricsBatch metrics_batch(PyRobot& self, const DoubleArray& Q, const std::str
       try {
         robot.check_posture(q, allow_outside_limits);
       } catch (const InputError& e) {
-        throw InputError("Q row " + std::to_string(k) + ": " + e.what());
+        throw InputError("Q row " + std::to_string(k) + ": " + python_spelling(e.what()));
       }
     }
     return mrms::python::metrics_batch(robot, poi, data, rows, threads, out);
@@ -659,4 +671,11 @@ PYBIND11_MODULE(_core, m) {
         }
       },
       "Makes MuJoCo report an error (raises mrms.MujocoError).");
+  testing.def(
+      "mujoco_warning",
+      [](const std::string& text) {
+        mju_warning(text.c_str());
+        reissue_warnings(take_mujoco_warnings());
+      },
+      py::arg("text"), "Makes MuJoCo report a warning (issued as a Python RuntimeWarning).");
 }

@@ -5,6 +5,7 @@ import math
 import os
 import tempfile
 import unittest
+import warnings
 
 import numpy as np
 
@@ -50,7 +51,7 @@ class BadInput(unittest.TestCase):
             self.robot.metrics(self.q[:6])
         with self.assertRaisesRegex(ValueError, "not a finite number"):
             self.robot.metrics(np.r_[self.q[:6], math.nan])
-        with self.assertRaisesRegex(ValueError, "outside its limits"):
+        with self.assertRaisesRegex(ValueError, "outside its limits .*allow_outside_limits=True"):
             self.robot.metrics(np.r_[self.q[:6], 3.0])
         self.robot.metrics(np.r_[self.q[:6], 3.0], allow_outside_limits=True)
         with self.assertRaisesRegex(ValueError, "outside \\+-100"):
@@ -128,6 +129,14 @@ class MujocoErrors(unittest.TestCase):
         self.assertTrue(issubclass(mrms.MujocoError, RuntimeError))
         # the interpreter and the module carry on
         self.assertEqual(robot.metrics(q).mrm_kg, before)
+
+    def test_warnings_become_python_warnings(self):
+        with self.assertWarnsRegex(RuntimeWarning, "mujoco warning: watch out"):
+            mrms._core._testing.mujoco_warning("watch out")
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with self.assertRaisesRegex(RuntimeWarning, "mujoco warning: again"):
+                mrms._core._testing.mujoco_warning("again")
 
 
 if __name__ == "__main__":
