@@ -1,12 +1,14 @@
 """Robot.metrics_batch: the same bits as single Robot.metrics calls, whatever the thread
 count or the memory layout of Q."""
 
+import csv
+import subprocess
 import unittest
 
 import numpy as np
 
 import mrms
-from tool_output import random_postures
+from tool_output import random_postures, tool
 
 FIELDS = ("mrm_kg", "principal_masses_kg", "principal_axes", "gim", "manipulability", "coupled_manipulability",
           "position_m")
@@ -89,6 +91,21 @@ class SelfMotion(unittest.TestCase):
         # q_min itself lies on an interval of its branch
         self.assertTrue(any(iv["branch"] == sm["branch_of_q"] and iv["q7_lo_rad"] <= q_min[6] <= iv["q7_hi_rad"]
                             for iv in sm["intervals"]))
+
+    def test_same_manifold_as_cube_enumerate(self):
+        robot = mrms.Robot.from_urdf()
+        sm = robot.self_motion(mrms.postures()["q_min"], q7_samples=72)
+        out = subprocess.run([tool("cube"), "enumerate", "--posture", "q_min", "--q7-samples", "72"], check=True,
+                             capture_output=True, text=True).stdout
+        rows = list(csv.DictReader(out.splitlines()))
+        self.assertEqual(len(rows), len(sm["q"]))
+        self.assertEqual([int(r["branch"]) for r in rows], list(sm["branch"]))
+        self.assertEqual(len({r["interval"] for r in rows}), len(sm["intervals"]))
+        q_cube = np.array([[float(r[f"q{j}_rad"]) for j in range(1, 8)] for r in rows])
+        np.testing.assert_allclose(sm["q"], q_cube, rtol=0, atol=5e-11)  # printed with 10 decimals
+        mrm = robot.metrics_batch(sm["q"]).mrm_kg
+        # printed with 10 significant digits (%.10g): half a unit of the 10th
+        np.testing.assert_allclose(mrm, [float(r["mrm_kg"]) for r in rows], rtol=5e-10, atol=0)
 
 
 if __name__ == "__main__":
