@@ -28,6 +28,8 @@ add_library(mrms_robot STATIC
   robot/mrm_gradient.cc
   robot/panda_inverse_kinematics.cc
   robot/self_motion.cc
+  robot/trajectory_check.cc
+  robot/mjcf_robot.cc
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2)

@@ -11,6 +11,7 @@
 #include "src/common/parse.h"
 #include "src/common/text_file.h"
 #include "src/common/utf8.h"
+#include "src/robot/mjcf_robot.h"
 
 namespace mrms {
 namespace {
@@ -48,12 +49,14 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   mo.armature = options_.armature_kgm2;
   if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
   const std::string urdf = read_urdf_file(options_.urdf_path);
+  // an MJCF file (root <mujoco>) takes the MJCF route (mjcf_robot.h), anything else is URDF
+  const bool mjcf = looks_like_mjcf(urdf);
   try {
-    mjcf_ = urdf_to_mjcf(urdf, mo);
+    mjcf_ = mjcf ? mjcf_to_robot_mjcf(urdf, mo) : urdf_to_mjcf(urdf, mo);
     mo.form = MjcfForm::kDynamics;
-    dynamics_ = urdf_to_mjcf(urdf, mo);
+    dynamics_ = mjcf ? mjcf_to_robot_mjcf(urdf, mo) : urdf_to_mjcf(urdf, mo);
   } catch (const InputError& e) {
-    throw InputError("robot URDF '" + options_.urdf_path + "': " + e.what());
+    throw InputError(std::string(mjcf ? "robot MJCF '" : "robot URDF '") + options_.urdf_path + "': " + e.what());
   }
   mjcf_text_ = standalone_mjcf(dynamics_);
   model_ = load_model_from_xml(mjcf_text_);

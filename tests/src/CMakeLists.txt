@@ -9,6 +9,8 @@ mrms_add_test(chain_dynamics_test metrics/chain_dynamics_test.cc LIBS mrms_robot
 mrms_add_test(urdf_to_mjcf_test robot/urdf_to_mjcf_test.cc LIBS mrms_robot)
 mrms_add_test(robot_test robot/robot_test.cc LIBS mrms_robot)
 mrms_add_test(mrm_gradient_test robot/mrm_gradient_test.cc LIBS mrms_robot)
+mrms_add_test(trajectory_check_test robot/trajectory_check_test.cc LIBS mrms_robot)
+mrms_add_test(mjcf_robot_test robot/mjcf_robot_test.cc LIBS mrms_robot)
 
 # Independent dynamics route: orocos-KDL fed from the same URDF by kdl_parser.
 # Debian's KDL is built without -march=native; this target must not use it either

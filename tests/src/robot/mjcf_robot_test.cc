@@ -1,0 +1,215 @@
+// Tests src/robot/mjcf_robot.h: a small MJCF arm written here (degrees, euler angles,
+// default classes, geom-derived inertia) against its hand-computed M(q) and Jacobian; the
+// shipped Panda exported to MJCF against the URDF route (the same metrics to 1e-12); and
+// hostile MJCF rejected with messages naming the element, body or joint.
+#include "src/robot/mjcf_robot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "src/common/errors.h"
+#include "src/robot/posture_metrics.h"
+#include "src/robot/robot.h"
+#include "tests/support/tool_run.h"
+
+namespace mrms {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  const fs::path d = testing::fresh_temp_dir("mjcf_robot_test");
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return d / name;
+}
+
+Robot load(const std::string& text, bool hand = true, const std::string& flange = "tip") {
+  RobotOptions o;
+  o.urdf_path = write_temp("arm.xml", text).string();
+  o.hand = hand;
+  o.flange_link = flange;
+  return Robot(o);
+}
+
+std::string error_of(const std::string& body) {
+  try {
+    load("<mujoco model=\"bad\">" + body + "</mujoco>");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A planar arm in the x-y plane: hinge j1 at the origin, hinge j2 at (1, 0, 0) in link1,
+// point-like masses m1 = 1 kg at 1 m, m2 = 2 kg at 0.5 m beyond j2 (izz 1e-9 each). In
+// degrees, with link2 placed by an euler rotation of 0 and a default class for the joints.
+const char* kPlanarArm = R"(<?xml version="1.0"?>
+<!-- a test arm -->
+<mujoco model="planar">
+  <compiler angle="degree" eulerseq="xyz"/>
+  <default><joint type="hinge" axis="0 0 1" armature="0"/><default class="wide"><joint range="-170 170"/></default></default>
+  <asset><mesh name="m" file="/nonexistent/link.stl"/></asset>
+  <worldbody>
+    <geom type="plane" size="1 1 0.1"/>
+    <body name="link1">
+      <joint name="j1" limited="false"/>
+      <inertial pos="1 0 0" mass="1" diaginertia="1e-9 1e-9 1e-9"/>
+      <geom type="capsule" fromto="0 0 0 1 0 0" size="0.02" mass="0"/>
+      <geom type="mesh" mesh="m"/>
+      <body name="link2" pos="1 0 0" euler="0 0 0">
+        <joint name="j2" class="wide" limited="true"/>
+        <inertial pos="0.5 0 0" mass="2" diaginertia="1e-9 1e-9 1e-9"/>
+        <body name="tip" pos="0.5 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><motor joint="j1"/></actuator>
+</mujoco>
+)";
+
+TEST(MjcfRobot, SmallArmMatchesItsHandComputedDynamics) {
+  const Robot r = load(kPlanarArm);
+  ASSERT_EQ(r.dof(), 2);
+  EXPECT_EQ(r.joints()[0].name, "j1");
+  EXPECT_FALSE(r.joints()[0].limited);
+  EXPECT_TRUE(r.joints()[1].limited);
+  EXPECT_NEAR(r.joints()[1].upper, 170.0 * M_PI / 180.0, 1e-12);  // degrees compiled to radians
+  EXPECT_NEAR(r.total_mass_kg(), 3.0, 1e-12);
+  EXPECT_FALSE(r.mjcf().warnings.empty());  // the mesh geom, the asset and the actuator
+  RobotKinematics kin(r);
+  const PointOfInterest p = r.point("tip");
+  for (double q2 : {0.0, 0.7, -2.1}) {
+    const double q1 = 0.4;
+    kin.set_posture(Eigen::Vector2d(q1, q2));
+    const Eigen::MatrixXd M = kin.mass_matrix();
+    const double m1 = 1, m2 = 2, l1 = 1, l2 = 0.5, izz = 1e-9;
+    EXPECT_NEAR(M(0, 0), m1 * l1 * l1 + m2 * (l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(q2)) + 2 * izz, 1e-12);
+    EXPECT_NEAR(M(0, 1), m2 * (l2 * l2 + l1 * l2 * std::cos(q2)) + izz, 1e-12);
+    EXPECT_NEAR(M(1, 1), m2 * l2 * l2 + izz, 1e-12);
+    Matrix3Xd Jv, Jw;
+    kin.point_jacobian(p, &Jv, &Jw);
+    EXPECT_NEAR(Jv(0, 0), -l1 * std::sin(q1) - l2 * std::sin(q1 + q2), 1e-12);
+    EXPECT_NEAR(Jv(1, 0), l1 * std::cos(q1) + l2 * std::cos(q1 + q2), 1e-12);
+    EXPECT_NEAR(Jv(0, 1), -l2 * std::sin(q1 + q2), 1e-12);
+    EXPECT_NEAR(Jv(1, 1), l2 * std::cos(q1 + q2), 1e-12);
+  }
+}
+
+// Agreement of two metrics values: the routes differ only in rounding (the exported text
+// carries 17 digits, MuJoCo re-diagonalises the inertias it reads back), ~10 ulp in M and
+// J. Lambda_v_inv and positions agree to 1e-12; a mass is an inverse eigenvalue of
+// Lambda_v_inv, whose rounding error grows with the principal-mass ratio (Weyl: relative
+// error <= |dLambda| / lambda_min = eps m3/m1): 1e-12 plus 1e-15 m3/m1 (~1e-12 at the TCP,
+// ratio ~10; 5e-9 at a point near panda_link4's axis, ratio ~5e6).
+void expect_same(double a, double b, const std::string& what, double mass_ratio = 0.0) {
+  EXPECT_NEAR(a, b, (1e-12 + 1e-15 * mass_ratio) * std::max(1.0, std::abs(b))) << what;
+}
+
+TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
+  for (bool hand : {true, false}) {
+    RobotOptions uo;
+    uo.hand = hand;
+    const Robot urdf(uo);
+    // the Panda's scene form (every link a body, with its geoms) as a standalone MJCF file
+    const Robot full{RobotOptions{}};
+    RobotOptions mo;
+    mo.urdf_path = write_temp("panda.xml", standalone_mjcf(full.mjcf())).string();
+    mo.hand = hand;
+    const Robot mjcf(mo);
+    ASSERT_EQ(mjcf.dof(), 7);
+    EXPECT_NEAR(mjcf.total_mass_kg(), urdf.total_mass_kg(), 1e-12);
+    for (int j = 0; j < 7; ++j) {
+      EXPECT_EQ(mjcf.joints()[j].name, urdf.joints()[j].name);
+      EXPECT_EQ(mjcf.joints()[j].lower, urdf.joints()[j].lower);
+      EXPECT_EQ(mjcf.joints()[j].upper, urdf.joints()[j].upper);
+    }
+    RobotKinematics ku(urdf), km(mjcf);
+    std::mt19937_64 rng(11);
+    for (const char* point : {"tcp", "flange", "panda_link4:0.05,0,0.1"}) {
+      if (!hand && std::string(point) == "tcp") continue;
+      const PointOfInterest pu = urdf.point(point), pm = mjcf.point(point);
+      for (int k = 0; k < 20; ++k) {
+        Eigen::VectorXd q(7);
+        for (int j = 0; j < 7; ++j)
+          q[j] = std::uniform_real_distribution<double>(urdf.joints()[j].lower, urdf.joints()[j].upper)(rng);
+        const PostureMetrics a = posture_metrics(ku, q, pu), b = posture_metrics(km, q, pm);
+        const double ratio = a.principal.mass_ratio;
+        expect_same(b.mrm_kg, a.mrm_kg, std::string(point) + " MRM", ratio);
+        for (int i = 0; i < 3; ++i) {
+          expect_same(b.principal.masses_kg[i], a.principal.masses_kg[i], "principal mass", ratio);
+          expect_same(b.p_W[i], a.p_W[i], "position");
+          for (int c = 0; c < 3; ++c) expect_same(b.Lambda_v_inv(i, c), a.Lambda_v_inv(i, c), "Lambda_v_inv");
+        }
+        expect_same(b.gim_kg32, a.gim_kg32, "GIM", ratio);
+        const Eigen::MatrixXd Mu = (ku.set_posture(q), ku.mass_matrix()), Mm = (km.set_posture(q), km.mass_matrix());
+        EXPECT_LE((Mu - Mm).cwiseAbs().maxCoeff(), 1e-12) << point;
+      }
+    }
+  }
+}
+
+TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
+  const std::string arm =
+      "<worldbody><body name=\"a\"><joint name=\"j\" axis=\"0 0 1\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>";
+  EXPECT_EQ(error_of(arm), "");
+  EXPECT_NE(error_of("<include file=\"/etc/passwd\"/>" + arm).find("<include> at line 1 is not accepted"), std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"><freejoint name=\"f\"/><inertial pos=\"0 0 0\" mass=\"1\" "
+                     "diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>")
+                .find("MJCF joint 'f' (body 'a'): a free or ball joint"),
+            std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body><joint name=\"j\"/><inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/>"
+                     "</body></worldbody>")
+                .find("MJCF body #1 has no name"),
+            std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"><joint/><inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/>"
+                     "</body></worldbody>")
+                .find("has no name; expected every joint named"),
+            std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"></worldbody>").find("MJCF: not well-formed XML"), std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"/></worldbody>").find("no joint"), std::string::npos);
+  // a moving body without mass: MuJoCo's own check, passed on
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"><joint name=\"j\"/></body></worldbody>").find("MuJoCo rejected the model"),
+            std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\" pos=\"1e3 0 0\"><joint name=\"j\"/><inertial pos=\"0 0 0\" mass=\"1\" "
+                     "diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>")
+                .find("MJCF body 'a': pos is not within 100 m"),
+            std::string::npos);
+  EXPECT_NE(error_of("<worldbody><body name=\"a\"><joint name=\"j\"/><inertial pos=\"0 0 0\" mass=\"1e7\" "
+                     "diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>")
+                .find("MJCF body 'a': mass 1e+07 kg"),
+            std::string::npos);
+  std::string deep = "<worldbody>";
+  for (int i = 0; i < 120; ++i) deep += "<body name=\"b" + std::to_string(i) + "\">";
+  for (int i = 0; i < 120; ++i) deep += "</body>";
+  EXPECT_NE(error_of(deep + "</worldbody>").find("nested deeper than"), std::string::npos);
+  try {
+    RobotOptions o;
+    o.urdf_path = write_temp("arm.xml", "<mujoco>" + arm + "</mujoco>").string();
+    o.flange_link = "a";
+    o.hand_link = "nothere";
+    o.hand = false;
+    Robot r(o);
+    ADD_FAILURE() << "dropping a body that does not exist was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot MJCF '"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no body named 'nothere'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MjcfRobot, MjcfIsRecognisedByItsRootElement) {
+  EXPECT_TRUE(looks_like_mjcf("<mujoco/>"));
+  EXPECT_TRUE(looks_like_mjcf("<?xml version=\"1.0\"?>\n<!-- c -->\n<mujoco model=\"x\">"));
+  EXPECT_FALSE(looks_like_mjcf("<?xml version=\"1.0\"?><robot name=\"r\">"));
+  EXPECT_FALSE(looks_like_mjcf("<mujocox>"));
+  EXPECT_FALSE(looks_like_mjcf(""));
+}
+
+}  // namespace
+}  // namespace mrms
