@@ -15,6 +15,9 @@ add_library(mrms_collide STATIC
   peak_model.cc
   sensitivity.cc
   identification.cc
+  body_region.cc
+  body_region_rig.cc
+  safety_check.cc
 )
 target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads)
@@ -25,5 +28,5 @@ add_library(mrms_collide_map STATIC direction_map.cc)
 target_include_directories(mrms_collide_map PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide_map PUBLIC mrms_collide mrms_workspace Threads::Threads PRIVATE mrms_options)
 
-add_executable(collide collide_main.cc study_commands.cc)
+add_executable(collide collide_main.cc study_commands.cc safety_commands.cc)
 target_link_libraries(collide PRIVATE mrms_collide mrms_collide_map mrms_report mrms_tool_common)

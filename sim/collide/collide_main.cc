@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/collide/calibrate.h"
+#include "sim/collide/safety_commands.h"
 #include "sim/collide/study_commands.h"
 #include "sim/collide/table1.h"
 #include "sim/report/map_report.h"
@@ -53,6 +54,7 @@ struct Args {
   int repeat{1};
   std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
   std::vector<std::string> fit;
+  mrms::tools::RobotArgs robot;  // --robot, --no-hand, --armature, --tcp-offset, --flange: override robot:
 };
 
 void write_files(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
@@ -61,7 +63,7 @@ void write_files(const fs::path& dir, const std::vector<std::pair<std::string, s
 
 std::string manifest(int argc, char** argv, double wall_s) { return mrms::tools::run_manifest_json("collide", argc, argv, wall_s); }
 
-mrms::RobotOptions robot_options(const ExperimentConfig& cfg) { return cfg.robot; }
+mrms::RobotOptions robot_options(const ExperimentConfig& cfg, const Args& a) { return collide_robot_options(cfg, a.robot); }
 
 // --clip-size WIDTHxHEIGHT, --fps, --slow-motion, --render, --no-plots -> report options
 mrms::report::ReportOptions report_options(const Args& a) {
@@ -91,7 +93,7 @@ int run_compare(const Args& a, int argc, char** argv) {
   if (a.repeat < 1 || a.repeat > 1000) throw InputError("--repeat: expected a count in [1, 1000], got " + std::to_string(a.repeat));
   const auto seed = static_cast<std::uint64_t>(mrms::parse_integer(a.seed, "--seed", 0, INT64_MAX));
   const ExperimentConfig cfg = load_experiment(a.experiment.empty() ? mrms::tools::default_experiment_path() : a.experiment);
-  const mrms::Robot robot(robot_options(cfg));
+  const mrms::Robot robot(robot_options(cfg, a));
   if (a.print_mjcf || !a.save_mjcf.empty()) {
     if (!cfg.postures.count(a.posture)) throw InputError("--posture: unknown posture '" + a.posture + "'");
     try {
@@ -184,7 +186,7 @@ int run_compare(const Args& a, int argc, char** argv) {
 
 int run_calibrate(const Args& a) {
   const ExperimentConfig cfg = load_experiment(a.experiment.empty() ? mrms::tools::default_experiment_path() : a.experiment);
-  const mrms::Robot robot(robot_options(cfg));
+  const mrms::Robot robot(robot_options(cfg, a));
   std::vector<RowSpec> fit;
   for (const auto& f : a.fit) fit.push_back(parse_row(cfg, f));
   if (fit.empty()) fit.push_back(parse_row(cfg, "I:q_min"));
@@ -234,11 +236,13 @@ int main(int argc, char** argv) {
   app.add_option("--slow-motion", a.slow_motion, "slow-motion factor around the contact (default 20)");
   app.add_flag("--no-plots", a.no_plots, "do not draw the plots (report.md without figures)");
   app.add_flag("--quiet", a.quiet, "print nothing on success");
+  mrms::tools::add_robot_options(app, &a.robot);
   CLI::App* cal = app.add_subcommand("calibrate", "fit the free cover parameters on named Table I rows");
   cal->add_option("--fit", a.fit, "rows to fit on, e.g. I:q_min (repeatable; default I:q_min)")->delimiter(',');
   cal->add_option("--out", a.out, "write calibration.json and fitted_cover.yaml to DIR");
   cal->add_option("--experiment", a.experiment, "experiment file (default: experiments/table1.yaml)");
   cal->add_flag("--force", a.force, "overwrite existing output files");
+  mrms::tools::add_robot_options(*cal, &a.robot);
   mrms::report::MapCommand mapc;
   CLI::App* map = app.add_subcommand("map", "q_max/q_min force ratio over striking directions and points (report in --out)");
   map->add_option("--experiment", mapc.experiment, "experiment file (default: experiments/table1.yaml)");
@@ -256,7 +260,12 @@ int main(int argc, char** argv) {
   add_identify_options(cal, &identify);
   SensitivityArgs sensitivity;
   CLI::App* sens = add_sensitivity_command(app, &sensitivity);
+  SafetyArgs check_args, vmax_args;
+  CLI::App* check = add_check_command(app, &check_args);
+  CLI::App* vmax = add_vmax_command(app, &vmax_args);
   return mrms::tools::run_tool(app, argc, argv, [&] {
+    if (check->parsed()) return run_check_command(check_args, argc, argv);
+    if (vmax->parsed()) return run_vmax_command(vmax_args, argc, argv);
     if (map->parsed()) return mrms::report::run_map_command(mapc);
     if (sens->parsed()) return run_sensitivity_command(sensitivity, argc, argv);
     if (cal->parsed() && identify.active())

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -161,6 +162,13 @@ constexpr double kMinTimestepS = 1e-6;
 constexpr double kMaxTimestepS = 1e-3;
 constexpr double kMaxPerturbRel = 0.5;
 
+// a path named in a file, relative to that file's folder (absolute paths unchanged)
+std::string resolve_beside(const std::string& file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.empty() || p.is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / p).string();
+}
+
 }  // namespace
 
 const char* to_string(CoverLawKind k) {
@@ -240,6 +248,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     for (int i = 0; i < 3; ++i) s.check("tcp_offset_m[" + std::to_string(i) + "]", t[i], -kMaxToolM, kMaxToolM, "m");
     c.robot.tcp_offset_F = Eigen::Vector3d(t[0], t[1], t[2]);
     c.robot.flange_link = s.text("flange_link");
+    // optional: the robot's URDF or MJCF, relative to the experiment file's folder
+    if (s.has("urdf")) c.robot.urdf_path = resolve_beside(source, s.text("urdf"));
     s.finish();
   }
   {
@@ -421,6 +431,20 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     c.perturb.sensor_phase = s.boolean("sensor_phase");
     s.finish();
   }
+  if (top.has("target")) {
+    Section s = top.sub("target");
+    c.target.kind = parse_target_kind(s.text("kind"), source + ": " + s.key("kind"));
+    if (is_body_region(c.target.kind)) {
+      const std::string region = s.text("region");
+      try {
+        iso15066_body_region(region);
+      } catch (const InputError& e) {
+        s.fail(s.key("region"), e.what());
+      }
+      c.target.region = region;
+    }
+    s.finish();
+  }
   if (top.has("unknowns")) c.unknowns = parse_unknowns(top.take("unknowns"), c, "unknowns");
   top.finish();
   return c;
@@ -429,6 +453,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
 ExperimentConfig load_experiment(const std::string& path) { return parse_experiment(read_text_file(path, "experiment file"), path); }
 
 CoverLawParams cover_law_params(const ExperimentConfig& cfg) {
+  if (is_body_region(cfg.target.kind)) return body_region_law(iso15066_body_region(cfg.target.region));
   CoverLawParams p;
   p.kind = cfg.cover.law;
   p.youngs_modulus_Pa = shore_a_to_modulus_Pa(cfg.cover.shore_a, cfg.cover.hardness_relation);

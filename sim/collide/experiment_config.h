@@ -45,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/collide/body_region.h"
 #include "sim/collide/cover_law.h"
 #include "src/robot/robot.h"
 
@@ -204,6 +205,10 @@ struct ExperimentConfig {
   SimConfig sim;
   PerturbConfig perturb;
   UnknownsConfig unknowns;  // optional section; sim/collide/unknowns.h applies it
+  // optional section target: {kind, region}; default the pendulum. A body-region target
+  // replaces the pendulum and its cover by the region (body_region.h), whose law
+  // cover_law_params then returns
+  TargetConfig target;
 };
 
 // Reads and validates an experiment file. Throws InputError naming the key.
@@ -211,7 +216,8 @@ ExperimentConfig load_experiment(const std::string& path);
 // Same from YAML text (source names it in messages).
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source);
 
-// Cover law parameters of the config (modulus from the hardness relation).
+// Cover law parameters of the config (modulus from the hardness relation); for a
+// body-region target the region's linear spring (body_region_law).
 CoverLawParams cover_law_params(const ExperimentConfig& cfg);
 
 const char* to_string(CoverLawKind k);

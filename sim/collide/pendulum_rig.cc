@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/collide/body_region_rig.h"
 #include "src/common/errors.h"
 #include "src/metrics/reflected_mass.h"
 
@@ -73,6 +74,8 @@ constexpr const char* kImpactorColour = "0.85 0.10 0.10 1";
 
 }  // namespace
 
+std::string elastic_rotor_xml(const ExperimentConfig& cfg, int n) { return rotor_xml(cfg, n); }
+
 namespace {
 // a point given in the striking link's frame, in the world at the contact posture
 Eigen::Vector3d kin_point_W(const StrikeFrame& sf, const Eigen::Vector3d& p_L) {
@@ -93,6 +96,7 @@ StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const 
 }
 
 Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact) {
+  if (is_body_region(cfg.target.kind)) return build_body_region_rig(cfg, robot, q_contact);
   const StrikeFrame sf = strike_frame(cfg, robot, q_contact);
   const PendulumConfig& pc = cfg.pendulum;
   const Eigen::Vector3d u = sf.u_W, z_W = Eigen::Vector3d::UnitZ();
