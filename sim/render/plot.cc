@@ -222,8 +222,16 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
   // forces are non-negative: anchor the axis at zero so magnitudes compare by eye
   gp << (y_min >= 0.0 ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
   gp << "set offsets 0, 0, graph 0.05, 0\n";
+  // spans behind the curves; a span of zero width still shows as a thin line
+  for (std::size_t i = 0; i < plot.spans.size(); ++i) {
+    gp << "set object " << (i + 1) << " rect from " << number(plot.spans[i].x_begin) << ", graph 0 to "
+       << number(plot.spans[i].x_end) << ", graph 1 behind fc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'\n";
+  }
 
   std::vector<std::string> items;
+  if (!plot.spans.empty()) {
+    items.push_back("keyentry with boxes fc rgb '#D55E00' fs transparent solid 0.2 title " + gnuplot_quote(plot.spans_label));
+  }
   for (std::size_t i = 0; i < plot.bands.size(); ++i) {
     const PlotBand& band = plot.bands[i];
     const std::string lo = number(band.center - band.half_width);

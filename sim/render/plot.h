@@ -34,7 +34,14 @@ struct PlotLine {
   double y;
 };
 
-// Force over time: curves on top of bands, with dashed reference lines.
+// Shaded vertical interval [x_begin, x_end], e.g. where a limit is exceeded.
+struct PlotSpan {
+  double x_begin;
+  double x_end;
+};
+
+// Force over time: curves on top of bands, with dashed reference lines; spans (if any)
+// shaded behind everything, with one legend entry spans_label.
 struct ForceTimePlot {
   std::string title;
   std::string x_label{"time [ms]"};
@@ -42,6 +49,8 @@ struct ForceTimePlot {
   std::vector<PlotSeries> series;
   std::vector<PlotBand> bands;
   std::vector<PlotLine> lines;
+  std::vector<PlotSpan> spans;
+  std::string spans_label;
 };
 
 // One series of a grouped bar chart: one value per group. NaN marks a missing bar.

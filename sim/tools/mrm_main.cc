@@ -10,10 +10,12 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
 #include "sim/tools/tool_common.h"
+#include "sim/tools/trajectory_command.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/utf8.h"
@@ -31,6 +33,8 @@ struct Args {
   std::string velocity_text;
   bool json_out{false}, allow_outside_limits{false};
   mrms::tools::RobotArgs robot;
+  mrms::tools::TrajectoryArgs trajectory;
+  std::string save_mjcf;  // --save-mjcf FILE: the robot (scene form) as a standalone MJCF file
 };
 
 // Relative speed of a strike [m/s]: the fastest robots (delta pickers) move their TCP at
@@ -79,12 +83,28 @@ Eigen::Vector3d unit_direction(const Eigen::Vector3d& v) {
   return s / s.norm();
 }
 
-int run(const Args& a) {
+int run(const Args& a, int argc, char** argv) {
   // all of these are written into the JSON result
   mrms::check_utf8(a.posture, "--posture");
   mrms::check_utf8(a.postures_file, "--postures");
   mrms::check_utf8(a.point, "--point");
   const mrms::Robot robot(mrms::tools::robot_options(a.robot));
+  if (!a.save_mjcf.empty()) {
+    const std::filesystem::path p(a.save_mjcf);
+    mrms::tools::write_output_files(p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path(),
+                                    {{p.filename().string(), mrms::standalone_mjcf(robot.mjcf())}}, a.trajectory.force);
+    return 0;
+  }
+  if (!a.trajectory.trajectory.empty()) {
+    if (!a.q_text.empty() || !a.posture.empty() || !a.direction_text.empty() || !a.velocity_text.empty() || a.json_out)
+      throw InputError("--trajectory takes its postures and velocities from the file: drop --q, --posture, --direction, --velocity, --json");
+    mrms::tools::TrajectoryArgs t = a.trajectory;
+    t.region = a.region;
+    t.allow_outside_limits = a.allow_outside_limits;
+    return mrms::tools::run_trajectory_command(t, robot, a.point, argc, argv);
+  }
+  if (!a.trajectory.out.empty() || a.trajectory.force || a.trajectory.no_plots || a.trajectory.quiet)
+    throw InputError("--out, --force, --no-plots and --quiet belong to --trajectory (--force also to --save-mjcf)");
   if (a.q_text.empty() == a.posture.empty()) throw InputError("give exactly one of --q and --posture");
   Eigen::VectorXd q;
   std::string q_source;
@@ -217,10 +237,16 @@ int main(int argc, char** argv) {
   app.add_option("--postures", a.postures_file, "YAML file with a 'postures' mapping (default: experiments/table1.yaml)");
   app.add_option("--point", a.point, "point of interest: tcp, flange, LINK or LINK:x,y,z (a URDF link; offset in the link frame, m, each within +-10)");
   app.add_option("--direction", a.direction_text, "direction x,y,z in the base frame for the reflected mass (any finite non-zero vector; normalised)");
-  app.add_option("--region", a.region, "ISO/TS 15066 body region struck: " + mrms::iso15066_region_keys());
+  app.add_option("--region", a.region, "ISO/TS 15066 body region struck: " + mrms::iso15066_region_keys() + " (with --trajectory also all, the default)");
   app.add_option("--velocity", a.velocity_text, "relative speed for the collision force [m/s], 0..20 (needs --region)");
   app.add_flag("--json", a.json_out, "print one JSON object");
   app.add_flag("--allow-outside-limits", a.allow_outside_limits, "evaluate postures outside the joint limits");
   mrms::tools::add_robot_options(app, &a.robot);
-  return mrms::tools::run_tool(app, argc, argv, [&] { return run(a); });
+  app.add_option("--trajectory", a.trajectory.trajectory, "check a joint trajectory (CSV: time,JOINT,...; or YAML) against the ISO/TS 15066 speed limits of --region (default all)");
+  app.add_option("--save-mjcf", a.save_mjcf, "write the robot as a standalone MJCF file (every link a body, with its geoms) and exit");
+  app.add_option("--out", a.trajectory.out, "output folder of --trajectory (default results/trajectory)");
+  app.add_flag("--force", a.trajectory.force, "overwrite existing output files (--trajectory, --save-mjcf)");
+  app.add_flag("--no-plots", a.trajectory.no_plots, "do not draw the speed plot (--trajectory)");
+  app.add_flag("--quiet", a.trajectory.quiet, "print nothing on success (--trajectory)");
+  return mrms::tools::run_tool(app, argc, argv, [&] { return run(a, argc, argv); });
 }

@@ -1,0 +1,121 @@
+// Tests `mrm --trajectory` (sim/tools/trajectory_command.h) as a user runs it: a CSV
+// trajectory gives per-sample results that agree with its summary, and bad input exits 2
+// naming the file or flag, with nothing written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/support/tool_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mrms::testing::ToolRun;
+ToolRun run(const std::string& args) { return mrms::testing::run_tool("mrm", args); }
+
+// q_min with joint 1 swung by 0.8 rad on a cosine profile over duration_s
+std::string csv(double duration_s, int n) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "time,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6,panda_joint7\n";
+  for (int i = 0; i < n; ++i) {
+    const double t = duration_s * i / (n - 1), a = 0.5 - 0.5 * std::cos(M_PI * t / duration_s);
+    s << t << "," << 1.81 - 0.8 * a << ",-1.76,-0.75,-2.43,-2.35,1.86,-2.27\n";
+  }
+  return s.str();
+}
+
+TEST(MrmTrajectoryCli, WritesPerSampleResultsThatAgreeWithTheSummary) {
+  const fs::path d = mrms::testing::fresh_temp_dir("mrm_traj_ok");
+  fs::create_directories(d);
+  std::ofstream(d / "t.csv") << csv(0.12, 301);
+  const ToolRun r = run("--trajectory " + (d / "t.csv").string() + " --region hand --no-plots --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(mrms::testing::read_file(d / "out/trajectory.json"));
+  EXPECT_EQ(j["samples"].get<int>(), 301);
+  const auto& hand = j["regions"][0];
+  EXPECT_EQ(hand["region"], "hand");
+  // count the violations in the CSV: speed (column 3) above the limit (column 5)
+  std::istringstream rows(mrms::testing::read_file(d / "out/trajectory.csv"));
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "t_s,mrm_kg,speed_mps,reflected_mass_along_velocity_kg,limit_hand_mps,violation_hand");
+  int violations = 0, flagged = 0, samples = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 6u) << line;
+    violations += std::stod(f[2]) > std::stod(f[4]);
+    flagged += f[5] == "1";
+    ++samples;
+  }
+  EXPECT_EQ(samples, 301);
+  EXPECT_EQ(violations, flagged);
+  EXPECT_EQ(hand["violations"].get<int>(), flagged);
+  EXPECT_GT(flagged, 0);  // 0.8 rad in 0.12 s: the TCP moves at several m/s mid-swing, above the hand's ~1.5 m/s
+  EXPECT_EQ(j["pass"].get<bool>(), false);
+}
+
+TEST(MrmTrajectoryCli, BadInputExits2AndWritesNothing) {
+  const fs::path d = mrms::testing::fresh_temp_dir("mrm_traj_bad");
+  fs::create_directories(d);
+  std::ofstream(d / "ok.csv") << csv(1.0, 11);
+  std::ofstream(d / "bad.csv") << "time,panda_joint1\n0,1\n";
+  std::ofstream(d / "back.csv") << csv(1.0, 3) << "0.5,1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27\n";
+  const std::string out = " --out " + (d / "out").string();
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"--trajectory " + (d / "none.csv").string(), "none.csv"},
+      {"--trajectory " + (d / "bad.csv").string(), "bad.csv: line 1: joint 'panda_joint2' is missing"},
+      {"--trajectory " + (d / "back.csv").string(), "times must increase strictly; sample 4"},
+      {"--trajectory " + (d / "ok.csv").string() + " --region knee", "--region: unknown body region 'knee'"},
+      {"--trajectory " + (d / "ok.csv").string() + " --q 0,0,0,0,0,0,0", "--trajectory takes its postures"},
+      {"--trajectory " + (d / "ok.csv").string() + " --point elbow", "unknown point 'elbow'"},
+      {"--trajectory " + d.string(), "directory"},
+  };
+  for (const auto& c : cases) {
+    const ToolRun r = run(c.args + out);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(d / "out")) << c.args;
+  }
+  EXPECT_EQ(run("--q 1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27" + out).status, 2);  // --out without --trajectory
+  ASSERT_EQ(run("--trajectory " + (d / "ok.csv").string() + " --no-plots --quiet" + out).status, 0);
+  const ToolRun again = run("--trajectory " + (d / "ok.csv").string() + " --no-plots" + out);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("exists; use --force"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The shipped Panda exported with --save-mjcf and read back with --robot: the MJCF route
+// gives the URDF route's metrics (the 17-digit JSON numbers agree to 1e-12).
+TEST(MrmTrajectoryCli, SavedMjcfGivesTheUrdfRoutesMetrics) {
+  const fs::path d = mrms::testing::fresh_temp_dir("mrm_save_mjcf");
+  fs::create_directories(d);
+  ASSERT_EQ(run("--save-mjcf " + (d / "panda.xml").string()).status, 0);
+  const std::string q = " --posture q_max --point tcp --direction 1,0,0 --json";
+  const ToolRun u = run(q), m = run("--robot " + (d / "panda.xml").string() + q);
+  ASSERT_EQ(u.status, 0) << u.err;
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto ju = nlohmann::json::parse(u.out), jm = nlohmann::json::parse(m.out);
+  for (const char* k : {"mrm_kg", "gim", "reflected_mass_kg", "manipulability"})
+    EXPECT_NEAR(jm[k].get<double>(), ju[k].get<double>(), 1e-12 * std::abs(ju[k].get<double>())) << k;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(jm["principal_masses_kg"][i].get<double>(), ju["principal_masses_kg"][i].get<double>(),
+                1e-12 * ju["principal_masses_kg"][i].get<double>());
+  // refuses to overwrite without --force
+  EXPECT_EQ(run("--save-mjcf " + (d / "panda.xml").string()).status, 2);
+}
+
+}  // namespace
