@@ -89,3 +89,26 @@ TEST(collide_SafetyCommands, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
 }
 
 }  // namespace
+
+namespace {
+
+// collide takes an MJCF arm: the shipped Panda exported by mrm --save-mjcf strikes the
+// hand (no torque clamping there: MJCF joints carry no effort limits) with the URDF
+// route's peak, to the rounding of the two routes' dynamics (1e-13 relative seen; 1e-9).
+TEST(collide_SafetyCommands, MjcfRobotStrikesLikeItsUrdf) {
+  const fs::path d = fresh_dir("mjcf");
+  fs::create_directories(d);
+  ASSERT_EQ(mrms::testing::run_tool("mrm", "--save-mjcf " + (d / "panda.xml").string()).status, 0);
+  const ToolRun u = run("check --region hand --posture q_min --out " + (d / "u").string());
+  const ToolRun m = run("check --region hand --posture q_min --robot " + (d / "panda.xml").string() + " --out " + (d / "m").string());
+  ASSERT_EQ(u.status, 0) << u.err;
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double fu = nlohmann::json::parse(mrms::testing::read_file(d / "u/check.json"))["regions"][0]["peak_force_N"].get<double>();
+  const double fm = nlohmann::json::parse(mrms::testing::read_file(d / "m/check.json"))["regions"][0]["peak_force_N"].get<double>();
+  EXPECT_NEAR(fm, fu, 1e-9 * fu);
+  const ToolRun bad = run("check --region hand --robot " + (d / "u/check.json").string() + " --out " + (d / "b").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_FALSE(fs::exists(d / "b"));
+}
+
+}  // namespace
