@@ -21,6 +21,7 @@
 #include "src/common/utf8.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/iso15066.h"
+#include "src/robot/mjcf_robot.h"
 #include "src/robot/posture_metrics.h"
 
 namespace {
@@ -92,7 +93,7 @@ int run(const Args& a, int argc, char** argv) {
   if (!a.save_mjcf.empty()) {
     const std::filesystem::path p(a.save_mjcf);
     mrms::tools::write_output_files(p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path(),
-                                    {{p.filename().string(), mrms::standalone_mjcf(robot.mjcf())}}, a.trajectory.force);
+                                    {{p.filename().string(), mrms::export_robot_mjcf(robot.mjcf())}}, a.trajectory.force);
     return 0;
   }
   if (!a.trajectory.trajectory.empty()) {
@@ -243,7 +244,7 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-outside-limits", a.allow_outside_limits, "evaluate postures outside the joint limits");
   mrms::tools::add_robot_options(app, &a.robot);
   app.add_option("--trajectory", a.trajectory.trajectory, "check a joint trajectory (CSV: time,JOINT,...; or YAML) against the ISO/TS 15066 speed limits of --region (default all)");
-  app.add_option("--save-mjcf", a.save_mjcf, "write the robot as a standalone MJCF file (every link a body, with its geoms) and exit");
+  app.add_option("--save-mjcf", a.save_mjcf, "write the robot as a standalone MJCF file (every link a body, with its geoms; effort limits as force-limited motors) and exit");
   app.add_option("--out", a.trajectory.out, "output folder of --trajectory (default results/trajectory)");
   app.add_flag("--force", a.trajectory.force, "overwrite existing output files (--trajectory, --save-mjcf)");
   app.add_flag("--no-plots", a.trajectory.no_plots, "do not draw the speed plot (--trajectory)");

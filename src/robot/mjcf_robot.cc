@@ -2,7 +2,10 @@
 
 #include <tinyxml2.h>
 
+#include <charconv>
 #include <cmath>
+#include <locale>
+#include <map>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -19,6 +22,9 @@ namespace {
 // Bodies an MJCF robot may have: serial arms have ~10, a two-arm scene a few dozen; the
 // bound keeps a hostile file from compiling a huge model (MuJoCo's compile is ~linear).
 constexpr int kMaxMjcfBodies = 1000;
+// Largest effort limit read from an actuator [Nm] or [N]: above the largest industrial
+// drives' ~1e5 Nm; beyond it a value is a unit error.
+constexpr double kMaxEffortLimit = 1e7;
 
 std::string num(double x) {
   char b[40];
@@ -127,9 +133,46 @@ void check_model(const mjModel* m) {
   }
 }
 
+// Effort limits by joint name from the actuators of the original text: force-limited motor
+// and general actuators acting on a joint (others transmit through tendons or sites)
+std::map<std::string, double> actuator_effort_limits(const tinyxml2::XMLElement* root) {
+  std::map<std::string, double> out;
+  auto numbers = [](const char* text, const std::string& what) {
+    std::vector<double> v;
+    std::istringstream in(text ? text : "");
+    in.imbue(std::locale::classic());
+    for (std::string t; in >> t;) {
+      double x = 0.0;
+      const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(x))
+        throw InputError("MJCF " + what + ": expected numbers, got '" + t + "'");
+      v.push_back(x);
+    }
+    return v;
+  };
+  for (const tinyxml2::XMLElement* a = root->FirstChildElement("actuator"); a; a = a->NextSiblingElement("actuator")) {
+    for (const tinyxml2::XMLElement* e = a->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string kind = e->Name();
+      const char* joint = e->Attribute("joint");
+      const char* limited = e->Attribute("forcelimited");
+      if ((kind != "motor" && kind != "general") || !joint || !limited || std::string(limited) != "true") continue;
+      const std::string what = "actuator on joint '" + std::string(joint) + "' (line " + std::to_string(e->GetLineNum()) + ")";
+      const auto range = numbers(e->Attribute("forcerange"), what + " forcerange");
+      const auto gear = numbers(e->Attribute("gear"), what + " gear");
+      if (range.size() != 2) throw InputError("MJCF " + what + ": forcerange expects 2 numbers");
+      const double g = gear.empty() ? 1.0 : std::abs(gear[0]);
+      const double limit = g * std::max(std::abs(range[0]), std::abs(range[1]));
+      if (!(limit <= kMaxEffortLimit)) throw InputError("MJCF " + what + ": effort limit above " + msg_num(kMaxEffortLimit));
+      out[joint] = std::max(out[joint], limit);
+    }
+  }
+  return out;
+}
+
 class Writer {
  public:
-  Writer(const mjModel* m, const std::vector<bool>& dropped, const MjcfOptions& o) : m_(m), dropped_(dropped), o_(o) {}
+  Writer(const mjModel* m, const std::vector<bool>& dropped, const MjcfOptions& o, const std::map<std::string, double>& effort)
+      : m_(m), dropped_(dropped), o_(o), effort_(effort) {}
 
   void body(int b, int indent, RobotMjcf* out) {
     const mjModel* m = m_;
@@ -148,6 +191,7 @@ class Writer {
       info.limited = m->jnt_limited[j] != 0;
       info.lower = m->jnt_range[2 * j];
       info.upper = m->jnt_range[2 * j + 1];
+      if (const auto it = effort_.find(info.name); it != effort_.end()) info.effort_limit = it->second;
       out->joints.push_back(info);
       s_ << ind << "  <joint name=\"" << xml_escape(info.name) << "\" type=\"" << (info.prismatic ? "slide" : "hinge")
          << "\" pos=\"" << nums(m->jnt_pos + 3 * j, 3) << "\" axis=\"" << nums(m->jnt_axis + 3 * j, 3) << "\" limited=\""
@@ -181,6 +225,7 @@ class Writer {
   const mjModel* m_;
   const std::vector<bool>& dropped_;
   const MjcfOptions& o_;
+  const std::map<std::string, double>& effort_;
   std::ostringstream s_;
 };
 
@@ -220,6 +265,7 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   if (!root || std::string(root->Name()) != "mujoco") throw InputError("MJCF: expected the root element <mujoco>");
   RobotMjcf out;
   out.form = options.form;
+  const std::map<std::string, double> effort = actuator_effort_limits(root);
   out.robot_name = root->Attribute("model") ? root->Attribute("model") : "mjcf_robot";
   check_utf8(out.robot_name, "MJCF model name");
   for (tinyxml2::XMLElement* c = root->FirstChildElement(); c;) {
@@ -268,11 +314,24 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   }
   for (int b = 1; b < m->nbody; ++b)
     if (dropped[m->body_parentid[b]]) dropped[b] = true;  // parents come first in MuJoCo's order
-  Writer w(m, dropped, options);
+  Writer w(m, dropped, options, effort);
   for (int b = 1; b < m->nbody; ++b)
     if (m->body_parentid[b] == 0 && !dropped[b]) w.body(b, 2, &out);
   out.worldbody_xml = w.text();
   return out;
+}
+
+std::string export_robot_mjcf(const RobotMjcf& robot) {
+  std::string doc = standalone_mjcf(robot);
+  std::string motors;
+  for (const JointInfo& j : robot.joints)
+    if (j.effort_limit > 0.0)
+      motors += "    <motor joint=\"" + xml_escape(j.name) + "\" forcelimited=\"true\" forcerange=\"" + num(-j.effort_limit) + " " +
+                num(j.effort_limit) + "\"/>\n";
+  if (motors.empty()) return doc;
+  const auto end = doc.rfind("</mujoco>");
+  MRMS_CHECK(end != std::string::npos, "standalone_mjcf ends with </mujoco>");
+  return doc.substr(0, end) + "  <actuator>\n" + motors + "  </actuator>\n</mujoco>\n";
 }
 
 }  // namespace mrms

@@ -22,7 +22,9 @@
 //     carry mass (MuJoCo's own check, reported with its message);
 //   - joint ranges lower < upper where limited; the joint's own armature is kept and the
 //     armature option added to it.
-// Joint effort and velocity limits are not part of MJCF 2.2.2 joints: they are 0 (unknown).
+// Joint effort limits are not part of MJCF 2.2.2 joints: a joint's effort limit is read from
+// the <actuator> section instead, |gear| max(|forcerange|) of a force-limited <motor> or
+// <general> actuator on the joint (0, unknown, without one). Velocity limits are 0 (unknown).
 
 #include <string>
 
@@ -38,5 +40,9 @@ bool looks_like_mjcf(const std::string& text);
 // primitive geoms, or dynamics form without geoms). drop_links names bodies whose subtrees
 // are removed; name_prefix is not supported (InputError if set).
 RobotMjcf mjcf_to_robot_mjcf(const std::string& mjcf_text, const MjcfOptions& options);
+
+// A standalone MJCF document of the robot (standalone_mjcf) with one force-limited motor per
+// joint that has an effort limit, so that the MJCF route reads the limits back.
+std::string export_robot_mjcf(const RobotMjcf& robot);
 
 }  // namespace mrms

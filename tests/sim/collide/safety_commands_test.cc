@@ -92,21 +92,27 @@ TEST(collide_SafetyCommands, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
 
 namespace {
 
-// collide takes an MJCF arm: the shipped Panda exported by mrm --save-mjcf strikes the
-// hand (no torque clamping there: MJCF joints carry no effort limits) with the URDF
-// route's peak, to the rounding of the two routes' dynamics (1e-13 relative seen; 1e-9).
+// collide takes an MJCF arm: the shipped Panda exported by mrm --save-mjcf (effort limits
+// as force-limited motors) strikes the hand and the thighs (where the torques clamp at the
+// limits) with the URDF route's peaks, to the rounding of the two routes' dynamics
+// (1e-13 relative seen; 1e-9).
 TEST(collide_SafetyCommands, MjcfRobotStrikesLikeItsUrdf) {
   const fs::path d = fresh_dir("mjcf");
   fs::create_directories(d);
   ASSERT_EQ(mrms::testing::run_tool("mrm", "--save-mjcf " + (d / "panda.xml").string()).status, 0);
-  const ToolRun u = run("check --region hand --posture q_min --out " + (d / "u").string());
-  const ToolRun m = run("check --region hand --posture q_min --robot " + (d / "panda.xml").string() + " --out " + (d / "m").string());
-  ASSERT_EQ(u.status, 0) << u.err;
-  ASSERT_EQ(m.status, 0) << m.err;
-  const double fu = nlohmann::json::parse(mrms::testing::read_file(d / "u/check.json"))["regions"][0]["peak_force_N"].get<double>();
-  const double fm = nlohmann::json::parse(mrms::testing::read_file(d / "m/check.json"))["regions"][0]["peak_force_N"].get<double>();
-  EXPECT_NEAR(fm, fu, 1e-9 * fu);
-  const ToolRun bad = run("check --region hand --robot " + (d / "u/check.json").string() + " --out " + (d / "b").string());
+  for (const char* region : {"hand", "thigh"}) {
+    const std::string o = std::string(" --out ") + (d / region).string();
+    const ToolRun u = run(std::string("check --region ") + region + " --posture q_min" + o + "_u");
+    const ToolRun m = run(std::string("check --region ") + region + " --posture q_min --robot " + (d / "panda.xml").string() + o + "_m");
+    ASSERT_EQ(u.status, 0) << u.err;
+    ASSERT_EQ(m.status, 0) << m.err;
+    const auto peak = [&](const std::string& suffix) {
+      return nlohmann::json::parse(mrms::testing::read_file(d / (region + suffix) / "check.json"))["regions"][0]["peak_force_N"]
+          .get<double>();
+    };
+    EXPECT_NEAR(peak("_m"), peak("_u"), 1e-9 * peak("_u")) << region;
+  }
+  const ToolRun bad = run("check --region hand --robot " + (d / "hand_u/check.json").string() + " --out " + (d / "b").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_FALSE(fs::exists(d / "b"));
 }

@@ -69,7 +69,7 @@ const char* kPlanarArm = R"(<?xml version="1.0"?>
       </body>
     </body>
   </worldbody>
-  <actuator><motor joint="j1"/></actuator>
+  <actuator><motor joint="j1"/><motor joint="j2" gear="2" forcelimited="true" forcerange="-5 4"/></actuator>
 </mujoco>
 )";
 
@@ -81,6 +81,9 @@ TEST(MjcfRobot, SmallArmMatchesItsHandComputedDynamics) {
   EXPECT_TRUE(r.joints()[1].limited);
   EXPECT_NEAR(r.joints()[1].upper, 170.0 * M_PI / 180.0, 1e-12);  // degrees compiled to radians
   EXPECT_NEAR(r.total_mass_kg(), 3.0, 1e-12);
+  // effort limits from force-limited motors: |gear| max |forcerange|; none without a limit
+  EXPECT_EQ(r.joints()[0].effort_limit, 0.0);
+  EXPECT_EQ(r.joints()[1].effort_limit, 10.0);
   EXPECT_FALSE(r.mjcf().warnings.empty());  // the mesh geom, the asset and the actuator
   RobotKinematics kin(r);
   const PointOfInterest p = r.point("tip");
@@ -119,7 +122,7 @@ TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
     // the Panda's scene form (every link a body, with its geoms) as a standalone MJCF file
     const Robot full{RobotOptions{}};
     RobotOptions mo;
-    mo.urdf_path = write_temp("panda.xml", standalone_mjcf(full.mjcf())).string();
+    mo.urdf_path = write_temp("panda.xml", export_robot_mjcf(full.mjcf())).string();
     mo.hand = hand;
     const Robot mjcf(mo);
     ASSERT_EQ(mjcf.dof(), 7);
@@ -128,6 +131,7 @@ TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
       EXPECT_EQ(mjcf.joints()[j].name, urdf.joints()[j].name);
       EXPECT_EQ(mjcf.joints()[j].lower, urdf.joints()[j].lower);
       EXPECT_EQ(mjcf.joints()[j].upper, urdf.joints()[j].upper);
+      EXPECT_EQ(mjcf.joints()[j].effort_limit, urdf.joints()[j].effort_limit);
     }
     RobotKinematics ku(urdf), km(mjcf);
     std::mt19937_64 rng(11);
@@ -171,6 +175,9 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
   EXPECT_NE(error_of("<worldbody><body name=\"a\"><joint/><inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/>"
                      "</body></worldbody>")
                 .find("has no name; expected every joint named"),
+            std::string::npos);
+  EXPECT_NE(error_of("<actuator><motor joint=\"j\" forcelimited=\"true\" forcerange=\"-1 x\"/></actuator>" + arm)
+                .find("MJCF actuator on joint 'j' (line 1) forcerange: expected numbers, got 'x'"),
             std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"></worldbody>").find("MJCF: not well-formed XML"), std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"/></worldbody>").find("no joint"), std::string::npos);
