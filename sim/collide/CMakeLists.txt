@@ -1,4 +1,4 @@
-# collide: the pendulum rig and the Table I replay (library mrms_collide + the tool).
+# collide: the pendulum rig and the Table I replay (library mrms_collide; the tool is in sim/tools).
 add_library(mrms_collide STATIC
   cover_law.cc
   experiment_config.cc
@@ -25,5 +25,4 @@ add_library(mrms_collide_map STATIC direction_map.cc)
 target_include_directories(mrms_collide_map PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide_map PUBLIC mrms_collide mrms_workspace Threads::Threads PRIVATE mrms_options)
 
-add_executable(collide collide_main.cc study_commands.cc)
-target_link_libraries(collide PRIVATE mrms_collide mrms_collide_map mrms_report mrms_tool_common)
+# the tool is sim/tools/collide_main.cc (study_commands.cc holds its study subcommands)

@@ -1,7 +1,17 @@
-# Thin command-line tools: parse, call the library, print or write results.
-add_library(mrms_tool_common STATIC tool_common.cc)
+# The command-line tools, one shape (tool_main.h): each main declares its options and calls
+# a command function (*_command(s).cc) that parses, calls the libraries of sim/ and src/,
+# and writes its results. Nothing below sim/tools includes from here.
+add_library(mrms_tool_common STATIC tool_main.cc tool_common.cc)
 target_include_directories(mrms_tool_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_tool_common PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json)
 
-add_executable(mrm mrm_main.cc)
+add_executable(mrm mrm_main.cc mrm_command.cc)
 target_link_libraries(mrm PRIVATE mrms_tool_common)
+
+# the libraries are defined in the folders after this one (sim/CMakeLists.txt); CMake
+# resolves the names when it generates
+add_executable(collide collide_main.cc collide_commands.cc ${PROJECT_SOURCE_DIR}/sim/collide/study_commands.cc)
+target_link_libraries(collide PRIVATE mrms_collide mrms_collide_map mrms_report mrms_tool_common)
+
+add_executable(cube cube_main.cc cube_commands.cc)
+target_link_libraries(cube PRIVATE mrms_workspace mrms_tool_common mrms_options)

@@ -91,44 +91,6 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
   return q;
 }
 
-// How a message names argv[i]: the option it is the value of ("--robot", also for
-// "--robot=FILE"), else its position.
-static std::string argument_name(int argc, char** argv, int i) {
-  const std::string a = argv[i];
-  if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) return a.substr(0, a.find('='));
-  if (i > 1 && i < argc) {
-    const std::string prev = argv[i - 1];
-    if (prev.size() > 1 && prev[0] == '-' && prev.find('=') == std::string::npos && is_valid_utf8(prev))
-      return "value of " + prev + " (argument " + std::to_string(i) + ")";
-  }
-  return "argument " + std::to_string(i);
-}
-
-int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
-  // the tool, not the library, decides what a MuJoCo error does to the process
-  install_mujoco_handlers();  // before anything can reach MuJoCo's stdin-waiting default
-  const std::string name = app.get_name().empty() ? std::filesystem::path(argv[0]).filename().string() : app.get_name();
-  try {
-    // every argument may end up in a result file (command lines, file names, posture
-    // names) and the JSON writer throws on invalid UTF-8: refuse such bytes up front
-    for (int i = 1; i < argc; ++i) check_utf8(argv[i], argument_name(argc, argv, i));
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-      std::fprintf(stderr, "%s: error: %s (see --help)\n", name.c_str(), e.what());
-      return kExitBadInput;
-    }
-    return body();
-  } catch (...) {
-    // one policy for every tool (errors.h): nothing escapes as an uncaught exception
-    return report_current_exception(name);
-  }
-}
-
 void write_output_files(const std::filesystem::path& dir,
                         const std::vector<std::pair<std::string, std::string>>& files, bool force) {
   for (const auto& [name, text] : files) {

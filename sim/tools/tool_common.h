@@ -1,11 +1,10 @@
 #pragma once
-// What the command-line tools share: robot options, named postures, and the error policy
-// (bad input: message on stderr, exit status 2, nothing written).
+// What the command-line tools share besides their shape (tool_main.h): robot options,
+// named postures, the all-or-nothing writing of result files and the run manifest.
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <filesystem>
-#include <functional>
 #include <utility>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -37,14 +36,6 @@ std::string default_experiment_path();
 // Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the
 // file, the key and the valid posture names.
 Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::string& name);
-
-// The one error policy of the tools (src/common/errors.h): installs the MuJoCo handlers
-// (a MuJoCo error prints "mujoco error: ..." and exits 3), rejects arguments that are not
-// UTF-8, parses the command line and runs body(), mapping every exception to an exit
-// status: command-line, input and output errors print "NAME: error: ..." and return 2, a
-// failing external program returns 4, anything else is an internal error (1); --help
-// returns 0.
-int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 // Writes all files or none into dir: refuses existing files unless force (InputError naming
 // the file), stages them into partial files renamed into place when all are complete

@@ -23,7 +23,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion& self_motion,
                                     const PointOfInterest& poi, const CubeConfig& config, int index) {
-  const Robot& robot = kin.robot();
   const StruckBody body = struck_body(config);
   CubePointResult r;
   r.index = index;

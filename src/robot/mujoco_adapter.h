@@ -14,7 +14,7 @@ namespace mrms {
 // on stdin, which would hang a batch run or CI. Errors print "mujoco error: ..." to stderr
 // and exit with status 3 (a MuJoCo error cannot be unwound through its C frames); warnings
 // print "mujoco warning: ..." to stderr. Idempotent and thread-safe. Process-wide, so only
-// programs call it (the tools through run_tool, render_bench), never library code; tests
+// programs call it (every tool through ToolMain::run, sim/tools/tool_main.h), never library code; tests
 // install their own (tests/support/mujoco_test_guard.h).
 void install_mujoco_handlers();
 

@@ -3,7 +3,7 @@
 // encodes them to H.264 MP4, then prints frames per second. Not a test: no assertions.
 //
 // usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]
-// Exit status as every tool (src/common/errors.h).
+// Exit status and --version as every tool (sim/tools/tool_main.h).
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -18,7 +18,7 @@
 #include "sim/render/frame_renderer.h"
 #include "sim/render/png_writer.h"
 #include "sim/render/video_encoder.h"
-#include "sim/tools/tool_common.h"
+#include "sim/tools/tool_main.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "tests/sim/render/test_support.h"
@@ -39,13 +39,13 @@ int run(const BenchOptions& options);
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"render_bench: render and encode a test scene, print frames per second"};
-  app.name("render_bench");
+  mrms::tools::ToolMain tool("render_bench", "render_bench: render and encode a test scene, print frames per second");
+  CLI::App& app = tool.app();
   std::string frames{"300"}, output, still;
   app.add_option("--frames", frames, "frames to render (default 300)");
   app.add_option("--output", output, "keep the clip at this path (default: a temporary file)");
   app.add_option("--still", still, "also write the first frame as PNG");
-  return mrms::tools::run_tool(app, argc, argv, [&] {
+  return tool.run(argc, argv, [&] {
     BenchOptions options;
     options.frames = static_cast<int>(mrms::parse_integer(frames, "--frames", 1, kMaxFrames));
     options.output = output;

@@ -1,6 +1,6 @@
 // The render_bench program as a user runs it: hostile options exit 2 naming the option,
 // print nothing on stdout and leave the output folder as it was (tests/benchmarks/
-// render_benchmark.cc runs through the tools' run_tool).
+// render_benchmark.cc runs through the tools' ToolMain).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -129,7 +129,6 @@ TEST(CubeCliTest, EnumerateListsConfigurations) {
 
 }  // namespace
 
-#ifdef MRMS_HAVE_COLLIDE
 namespace {
 
 TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
@@ -152,7 +151,7 @@ TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
 }
 
 }  // namespace
-#endif
+
 
 // ---- hostile input: exit 2 naming the culprit, nothing on stdout, output untouched ----
 
