@@ -52,7 +52,6 @@ target_compile_features(mrms_options INTERFACE cxx_std_20)
 target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic)
 
 # where the shipped model and experiment files live (tools also accept other paths)
-set(MRMS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(mrms_options INTERFACE
   MRMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MRMS_VERSION="${PROJECT_VERSION}")

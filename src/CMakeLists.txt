@@ -8,6 +8,7 @@ add_library(mrms_metrics STATIC
   common/text_file.cc
   common/staged_output.cc
   common/xml_escape.cc
+  common/number_format.cc
   metrics/carlson.cc
   metrics/quadrature.cc
   metrics/reflected_mass.cc
@@ -31,3 +32,5 @@ add_library(mrms_robot STATIC
 )
 target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2)
+
+add_subdirectory(io)

@@ -17,7 +17,7 @@ add_library(mrms_collide STATIC
   identification.cc
 )
 target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_collide PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads)
+target_link_libraries(mrms_collide PUBLIC mrms_robot mrms_io yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads)
 
 # the direction and point map (collide map): replays over many directions, sharded like the
 # cube sweep, whose shard ranges it reuses (mrms_workspace is defined after this folder)

@@ -167,7 +167,7 @@ class ForceTable {
 ExperimentConfig with_strike(const ExperimentConfig& cfg, const std::string& point, const Eigen::Vector3d& u) {
   ExperimentConfig c = cfg;
   c.strike.point = point;
-  c.strike.direction_mode = "vector";
+  c.strike.direction_mode = DirectionMode::kVector;
   c.strike.direction_W = u.normalized();
   return c;
 }

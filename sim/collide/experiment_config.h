@@ -69,12 +69,15 @@ struct ImpactorPrimitive {
   double radius_m{0.01};
 };
 
+// Where the direction of motion comes from: kToolZ, the striking body's z axis at the
+// contact posture (the flange z axis, +x0 at q_min/q_max); kVector, an explicit unit vector
+// in the base frame (strike.direction: [x, y, z]).
+enum class DirectionMode { kToolZ, kVector };
+
 struct StrikeConfig {
   std::string point{"tcp"};   // Robot::point spec of the striking point
-  // "tool_z": the striking body's z axis at the contact posture (the flange z axis, +x0 at
-  // q_min/q_max), or an explicit unit vector in the base frame.
-  std::string direction_mode{"tool_z"};
-  Eigen::Vector3d direction_W{1.0, 0.0, 0.0};  // used when direction_mode == "vector"
+  DirectionMode direction_mode{DirectionMode::kToolZ};
+  Eigen::Vector3d direction_W{1.0, 0.0, 0.0};  // used when direction_mode == kVector
   double impactor_radius_m{0.0125};             // rigid sphere whose front touches at the point
   // Empty (default): the single impactor sphere above. Otherwise these spheres strike
   // instead, the rig placed so that the front-most one touches the cover at contact.
@@ -216,5 +219,6 @@ CoverLawParams cover_law_params(const ExperimentConfig& cfg);
 
 const char* to_string(CoverLawKind k);
 const char* to_string(HardnessRelation r);
+const char* to_string(DirectionMode m);  // "tool_z", "vector"
 
 }  // namespace mrms::collide

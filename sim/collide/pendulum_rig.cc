@@ -5,16 +5,13 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/metrics/reflected_mass.h"
 
 namespace mrms::collide {
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << std::setprecision(17) << x;
-  return s.str();
-}
+std::string num(double x) { return exact_number(x); }
 std::string vec(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
 // xyaxes attribute of a rotation (columns: the body axes in the parent frame)
 std::string xyaxes(const Eigen::Matrix3d& R) { return vec(R.col(0)) + " " + vec(R.col(1)); }
@@ -87,7 +84,7 @@ StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const 
   kin.set_posture(q_contact);
   f.p_W = kin.point_position_W(f.poi);
   f.R_WL = kin.link_pose_W(f.poi).linear();
-  f.u_W = cfg.strike.direction_mode == "tool_z" ? Eigen::Vector3d(f.R_WL.col(2)) : cfg.strike.direction_W;
+  f.u_W = cfg.strike.direction_mode == DirectionMode::kToolZ ? Eigen::Vector3d(f.R_WL.col(2)) : cfg.strike.direction_W;
   f.u_W.normalize();
   return f;
 }

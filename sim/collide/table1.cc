@@ -34,7 +34,7 @@ void mean_sd(const std::vector<double>& x, double* mean, double* sd) {
   double s = 0;
   for (double v : x) s += (v - m) * (v - m);
   *mean = m;
-  *sd = x.size() > 1 ? std::sqrt(s / (x.size() - 1)) : 0.0;  // sample sd, as for the paper's 3 repetitions
+  if (sd) *sd = x.size() > 1 ? std::sqrt(s / (x.size() - 1)) : 0.0;  // sample sd, as for the paper's 3 repetitions
 }
 
 }  // namespace
@@ -121,11 +121,10 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
         row.paper_sd_N = pr.sd_N;
         row.paper_mrm_kg = pr.mrm_kg;
         // predictions are made with the nominal (unperturbed) parameters
-        const ReplayResult* nominal = &r;
-        row.predicted_force_mrm_N = nominal->predicted_mrm.force_N;
-        row.predicted_force_mu_N = nominal->predicted_mu.force_N;
-        row.stiffness_mrm_N_per_m = nominal->predicted_mrm.stiffness_N_per_m;
-        row.stiffness_mu_N_per_m = nominal->predicted_mu.stiffness_N_per_m;
+        row.predicted_force_mrm_N = r.predicted_mrm.force_N;
+        row.predicted_force_mu_N = r.predicted_mu.force_N;
+        row.stiffness_mrm_N_per_m = r.predicted_mrm.stiffness_N_per_m;
+        row.stiffness_mu_N_per_m = r.predicted_mu.stiffness_N_per_m;
         row.impact_duration_s = r.impact_duration_s;
         row.max_penetration_m = r.max_penetration_m;
         row.v_contact_mps = r.v_contact_mps;
@@ -142,10 +141,9 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
       row.predicted_force_mrm_N = predict_eq16(law, row.mrm_kg, row.pendulum_effective_mass_kg, v).force_N;
       row.predicted_force_mu_N = predict_eq16(law, row.reflected_mass_normal_kg, row.pendulum_effective_mass_kg, v).force_N;
     }
-    double dummy;
     mean_sd(full, &row.sim_peak_force_N, &row.sim_peak_force_sd_N);
     mean_sd(s300, &row.sim_peak_force_300hz_N, &row.sim_peak_force_300hz_sd_N);
-    mean_sd(sensor_full, &row.sim_peak_sensor_full_N, &dummy);
+    mean_sd(sensor_full, &row.sim_peak_sensor_full_N, nullptr);
     row.repeats = o.repeat;
     t.rows.push_back(row);
   }

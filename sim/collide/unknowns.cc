@@ -16,7 +16,7 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 // Direction of motion as azimuth (about z0, from +x0) and elevation (from the x0-y0 plane)
 // in degrees. tool_z counts as +x0 (the flange z axis at q_min and q_max, panda-facts.md e).
 void direction_angles(const ExperimentConfig& c, double* az_deg, double* el_deg) {
-  if (c.strike.direction_mode != "vector") {
+  if (c.strike.direction_mode != DirectionMode::kVector) {
     *az_deg = *el_deg = 0.0;
     return;
   }
@@ -26,7 +26,7 @@ void direction_angles(const ExperimentConfig& c, double* az_deg, double* el_deg)
 }
 void set_direction(ExperimentConfig& c, double az_deg, double el_deg) {
   const double az = az_deg / kDegPerRad, el = el_deg / kDegPerRad;
-  c.strike.direction_mode = "vector";
+  c.strike.direction_mode = DirectionMode::kVector;
   c.strike.direction_W = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
 }
 

@@ -12,7 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/render/staged_file.h"
+#include "src/common/number_format.h"
+#include "src/common/staged_output.h"
 #include "src/common/errors.h"
 
 namespace mrms::render {
@@ -62,9 +63,7 @@ std::string number(double value) {
   if (std::isnan(value)) {
     return "NaN";
   }
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
+  return exact_number(value);
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {

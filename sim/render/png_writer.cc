@@ -1,6 +1,6 @@
 #include "sim/render/png_writer.h"
 
-#include "sim/render/staged_file.h"
+#include "src/common/staged_output.h"
 #include "src/common/errors.h"
 
 #include <png.h>

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "sim/render/image.h"
-#include "sim/render/staged_file.h"
+#include "src/common/staged_output.h"
 #include "sim/render/subprocess.h"
 
 namespace mrms::render {

@@ -6,7 +6,6 @@
 
 #include "sim/collide/pendulum_rig.h"
 #include "sim/render/plot.h"
-#include "sim/render/staged_file.h"
 #include "src/common/staged_output.h"
 #include "sim/render/video_encoder.h"
 #include "sim/report/replay_plots.h"
@@ -53,7 +52,7 @@ std::vector<std::pair<std::string, std::string>> parameters(const collide::Exper
   }
   for (const auto& [sc, v] : cfg.scenario_velocity_mps) p.push_back({"v_r scenario " + sc, g(1e3 * v, "%.0f") + " mm/s"});
   p.push_back({"robot", d.robot_json});
-  p.push_back({"striking point", cfg.strike.point + ", direction " + cfg.strike.direction_mode + ", impactor R = " +
+  p.push_back({"striking point", cfg.strike.point + ", direction " + to_string(cfg.strike.direction_mode) + ", impactor R = " +
                                      g(1e3 * cfg.strike.impactor_radius_m) + " mm"});
   const auto& pc = cfg.pendulum;
   p.push_back({"pendulum", "L = " + g(pc.length_m) + " m; arm " + g(pc.arm_mass_kg) + " kg, load " +

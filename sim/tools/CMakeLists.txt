@@ -3,7 +3,7 @@
 # and writes its results. Nothing below sim/tools includes from here.
 add_library(mrms_tool_common STATIC tool_main.cc tool_common.cc)
 target_include_directories(mrms_tool_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_tool_common PUBLIC mrms_robot yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(mrms_tool_common PUBLIC mrms_robot mrms_io yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(mrm mrm_main.cc mrm_command.cc)
 target_link_libraries(mrm PRIVATE mrms_tool_common)

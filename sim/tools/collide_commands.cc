@@ -114,6 +114,7 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   const auto seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
   const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
   const Robot robot(cfg.robot);
+  print_robot_warnings("collide", robot);
   if (a.print_mjcf || !a.save_mjcf.empty()) return export_rig_mjcf(a, cfg, robot);
   const std::vector<RowSpec> rows = scenario_rows(cfg, a.scenario);
   const fs::path out = a.output.out.empty() ? fs::path("results") / a.scenario : fs::path(a.output.out);
@@ -178,6 +179,7 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
 int run_calibrate_command(const CalibrateArgs& a) {
   const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
   const Robot robot(cfg.robot);
+  print_robot_warnings("collide", robot);
   std::vector<RowSpec> fit;
   for (const auto& f : a.fit) fit.push_back(parse_row(cfg, f));
   if (fit.empty()) fit.push_back(parse_row(cfg, "I:q_min"));

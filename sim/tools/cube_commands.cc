@@ -259,6 +259,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   const bool plots = !a.no_plots && o.shard_count == 1;
   if (plots) require_gnuplot("install it or pass --no-plots");
   const Robot robot(robot_options(robot_args));
+  print_robot_warnings("cube", robot);
   robot.point(config.point);  // validate before the long run
   const fs::path part =
       fs::path(a.output.out) / ("shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shard_count) + ".csv");
@@ -314,6 +315,7 @@ int run_enumerate_command(const EnumerateArgs& a, const RobotArgs& robot_args) {
   SelfMotionOptions smo;
   if (!a.q7_samples.empty()) smo.q7_samples = static_cast<int>(parse_integer(a.q7_samples, "--q7-samples", 2, 100000));
   const Robot robot(robot_options(robot_args));
+  print_robot_warnings("cube", robot);
   const PandaSelfMotion sm(robot, smo);
   const PointOfInterest poi = robot.point(a.point);
   RobotKinematics kin(robot);
@@ -358,6 +360,7 @@ int run_enumerate_command(const EnumerateArgs& a, const RobotArgs& robot_args) {
 int run_optimise_command(const OptimiseArgs& a, const RobotArgs& robot_args) {
   check_range(a.manipulability_weight, "--manipulability-weight", 0.0, 1e3, "");
   const Robot robot(robot_options(robot_args));
+  print_robot_warnings("cube", robot);
   const PointOfInterest poi = robot.point(a.point);
   PostureOptimiserOptions oo;
   oo.manipulability_weight = a.manipulability_weight;

@@ -145,6 +145,7 @@ MrmResult compute_mrm(const MrmArgs& a) {
   check_utf8(a.postures_file, "--postures");
   check_utf8(a.point, "--point");
   const Robot robot(robot_options(a.robot));
+  print_robot_warnings("mrm", robot);
   MrmResult r;
   const Eigen::VectorXd q = posture_of(a, &r.q_source);
   robot.check_posture(q, a.allow_outside_limits);

@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/staged_output.h"
 #include "src/common/utf8.h"
+#include "src/io/yaml_file.h"
 
 namespace mrms::tools {
 
@@ -58,6 +58,10 @@ RobotOptions robot_options(const RobotArgs& a) {
   return o;
 }
 
+void print_robot_warnings(const std::string& tool, const Robot& robot) {
+  for (const auto& w : robot.mjcf().warnings) std::fprintf(stderr, "%s: warning: %s\n", tool.c_str(), w.c_str());
+}
+
 nlohmann::json robot_json(const Robot& robot) {
   const RobotOptions& o = robot.options();
   return {{"urdf", std::filesystem::path(o.urdf_path).filename().string()},
@@ -74,7 +78,7 @@ std::string default_experiment_path() {
 }
 
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
-  const YAML::Node root = load_yaml_file(path, "postures file");
+  const YAML::Node root = io::load_yaml_file(path, "postures file");
   const YAML::Node postures = root["postures"];
   if (!postures || !postures.IsMap()) throw InputError("postures file '" + path + "': expected a mapping 'postures'");
   std::string names;

@@ -27,6 +27,11 @@ void add_robot_options(CLI::App& app, RobotArgs* args);
 // Validated RobotOptions from the parsed arguments (throws InputError).
 RobotOptions robot_options(const RobotArgs& args);
 
+// Prints the URDF converter's warnings (urdf_to_mjcf.h: geoms it skipped, urdfdom's
+// warnings) to stderr as "TOOL: warning: ...": the robot is used as converted, but the
+// user learns what was left out.
+void print_robot_warnings(const std::string& tool, const Robot& robot);
+
 // Description of the robot model options, for result files.
 nlohmann::json robot_json(const Robot& robot);
 

@@ -16,5 +16,5 @@ add_library(mrms_workspace STATIC
   correlation_study.cc)
 target_include_directories(mrms_workspace PUBLIC ${PROJECT_SOURCE_DIR})
 # the correlation study replays postures with the collide rig
-target_link_libraries(mrms_workspace PUBLIC mrms_robot mrms_render mrms_collide yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(mrms_workspace PUBLIC mrms_robot mrms_render mrms_collide mrms_io yaml-cpp nlohmann_json::nlohmann_json
   Threads::Threads PRIVATE mrms_options)

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "sim/tools/yaml_file.h"
+#include "src/io/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/utf8.h"
@@ -47,7 +47,7 @@ void validate(const CubeConfig& c) {
 }
 
 CubeConfig load_cube_config(const std::string& path) {
-  const YAML::Node root = tools::load_yaml_file(path, "config file");
+  const YAML::Node root = io::load_yaml_file(path, "config file");
   CubeConfig c;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");

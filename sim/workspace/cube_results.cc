@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/parse.h"
 #include "src/common/text_file.h"
 
@@ -18,11 +19,7 @@ namespace {
 
 constexpr const char* kFormat = "mrms-cube-sweep-1";
 
-std::string g17(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string g17(double x) { return exact_number(x); }
 
 // the row as numbers, in column order (one definition for writer and reader)
 std::vector<std::string> column_names() {

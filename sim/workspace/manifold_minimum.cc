@@ -1,5 +1,6 @@
 #include "sim/workspace/manifold_minimum.h"
 
+#include <numbers>
 #include <cmath>
 #include <limits>
 
@@ -12,7 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 // Brent's tolerance in q7 [rad]: the error of a smooth minimum's value is quadratic in
 // it, f'' tol^2 / 2 < 1e-11 relative for the metrics' curvatures (below 1e3 per rad^2
 // relative to the value, also near singularities of the sweep's cube)
@@ -177,9 +177,9 @@ ManifoldMinima manifold_minima_tool_axis(RobotKinematics& kin, const PandaSelfMo
     return manifold_minima(kin, sm, pose, poi, o);
   };
   const int n = kTaskYawSamples;
-  const double step = 2.0 * kPi / n;
+  const double step = 2.0 * std::numbers::pi / n;
   std::vector<ManifoldMinima> grid;
-  for (int k = 0; k < n; ++k) grid.push_back(at_yaw(-kPi + step * k));
+  for (int k = 0; k < n; ++k) grid.push_back(at_yaw(-std::numbers::pi + step * k));
   ManifoldMinima r;
   r.mrm_max_kg = r.force_max_N = -kInf;
   for (const ManifoldMinima& g : grid) {
@@ -215,7 +215,7 @@ ManifoldMinima manifold_minima_tool_axis(RobotKinematics& kin, const PandaSelfMo
       const double vl = value(grid[static_cast<size_t>((k + n - 1) % n)]);
       const double vr = value(grid[static_cast<size_t>((k + 1) % n)]);
       if (vl < v || vr < v) continue;
-      const double yaw_k = -kPi + step * k;
+      const double yaw_k = -std::numbers::pi + step * k;
       Bracket br;
       br.a = yaw_k - step;
       br.c = yaw_k + step;

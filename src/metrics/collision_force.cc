@@ -1,5 +1,6 @@
 #include "src/metrics/collision_force.h"
 
+#include <numbers>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,7 +9,6 @@
 
 namespace mrms {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 double reduced_mass_kg(double m_robot_kg, double m_struck_kg) {
@@ -47,10 +47,10 @@ double mean_collision_force_N(const Eigen::Vector3d& m, double m_struck_kg, doub
   };
   auto inner = [&](double gamma) {
     return std::cos(gamma) *
-           integrate_gk15([&](double lambda) { return force_at(lambda, gamma); }, 0.0, 0.5 * kPi, 0.1 * rel_tol)
+           integrate_gk15([&](double lambda) { return force_at(lambda, gamma); }, 0.0, 0.5 * std::numbers::pi, 0.1 * rel_tol)
                .value;
   };
-  return (2.0 / kPi) * integrate_gk15(inner, 0.0, 0.5 * kPi, rel_tol).value;
+  return (2.0 / std::numbers::pi) * integrate_gk15(inner, 0.0, 0.5 * std::numbers::pi, rel_tol).value;
 }
 
 }  // namespace mrms

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <numbers>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,7 +18,6 @@ namespace mrms {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 void check_masses(double m1, double m2, double m3, const char* who) {
   for (double m : {m1, m2, m3}) {
@@ -127,10 +127,10 @@ double mrm_quadrature(double m1, double m2, double m3, double rel_tol) {
   const double inner_tol = 0.1 * rel_tol;
   auto inner = [&](double gamma) {
     const double cg = std::cos(gamma);
-    return cg * integrate_gk15([&](double lambda) { return r2(lambda, gamma); }, 0.0, 0.5 * kPi, inner_tol)
+    return cg * integrate_gk15([&](double lambda) { return r2(lambda, gamma); }, 0.0, 0.5 * std::numbers::pi, inner_tol)
                     .value;
   };
-  return (2.0 / kPi) * integrate_gk15(inner, 0.0, 0.5 * kPi, rel_tol).value;
+  return (2.0 / std::numbers::pi) * integrate_gk15(inner, 0.0, 0.5 * std::numbers::pi, rel_tol).value;
 }
 
 double gim(const Eigen::Matrix3d& Lambda_v_inv) {

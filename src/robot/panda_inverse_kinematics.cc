@@ -1,12 +1,12 @@
 #include "src/robot/panda_inverse_kinematics.h"
 
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 
 namespace mrms {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // residual above which a root is not a solution: the closed form is exact up to a few
 // hundred ulps of the 1 m link lengths (~1e-13 m), so 1e-9 only rejects degenerate cases
 constexpr double kResidualTol = 1e-9;
@@ -21,8 +21,8 @@ Eigen::Vector3d link_origin(const PandaDh& dh, int i) {
 }
 
 double wrap(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
+  a = std::remainder(a, 2.0 * std::numbers::pi);
+  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
 // roots of A cos x + B sin x = C; 0 or 2 (possibly equal) values

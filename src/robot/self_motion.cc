@@ -1,5 +1,6 @@
 #include "src/robot/self_motion.h"
 
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +11,6 @@
 
 namespace mrms {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // DH vs. URDF agreement required to trust the closed form on this robot. The shipped URDF
 // writes pi/2 to 17 digits, so the two agree to round-off (~1e-12); 1e-7 leaves room for
 // URDFs printed with fewer digits (1.570796327 is 2e-10 rad off) and still rejects any
@@ -26,14 +26,14 @@ constexpr double kExtremumTol = 1e-9;
 // signed angular distance of angle theta to the nearest limit of [lo, hi] on the circle:
 // >= 0 inside (distance to the nearer limit), < 0 outside; continuous in theta
 double joint_margin(double theta, double lo, double hi, double* fitted) {
-  if (hi - lo >= 2.0 * kPi) {
-    if (fitted) *fitted = theta >= lo && theta <= hi ? theta : theta + 2.0 * kPi * std::round((0.5 * (lo + hi) - theta) / (2.0 * kPi));
-    return kPi;
+  if (hi - lo >= 2.0 * std::numbers::pi) {
+    if (fitted) *fitted = theta >= lo && theta <= hi ? theta : theta + 2.0 * std::numbers::pi * std::round((0.5 * (lo + hi) - theta) / (2.0 * std::numbers::pi));
+    return std::numbers::pi;
   }
-  const double v = lo + std::fmod(std::fmod(theta - lo, 2.0 * kPi) + 2.0 * kPi, 2.0 * kPi);  // in [lo, lo + 2 pi)
+  const double v = lo + std::fmod(std::fmod(theta - lo, 2.0 * std::numbers::pi) + 2.0 * std::numbers::pi, 2.0 * std::numbers::pi);  // in [lo, lo + 2 pi)
   if (fitted) *fitted = v;
   if (v <= hi) return std::min(v - lo, hi - v);
-  return -std::min(v - hi, lo + 2.0 * kPi - v);
+  return -std::min(v - hi, lo + 2.0 * std::numbers::pi - v);
 }
 
 }  // namespace
@@ -62,8 +62,8 @@ PandaSelfMotion::PandaSelfMotion(const Robot& robot, const SelfMotionOptions& op
   for (int i = 0; i < 7; ++i) {
     const JointInfo& j = robot.joints()[static_cast<size_t>(i)];
     if (j.prismatic) throw InputError("self-motion enumeration: joint '" + j.name + "' is prismatic, expected a hinge");
-    lower_[i] = j.limited ? j.lower : -kPi;
-    upper_[i] = j.limited ? j.upper : kPi;
+    lower_[i] = j.limited ? j.lower : -std::numbers::pi;
+    upper_[i] = j.limited ? j.upper : std::numbers::pi;
   }
   tcp_offset_F_ = robot.options().tcp_offset_F;
   // the closed form is the Panda's: check the robot against it at a few postures
@@ -99,7 +99,7 @@ Eigen::Isometry3d PandaSelfMotion::flange_pose_W(const EndEffectorPose& pose) co
 bool PandaSelfMotion::fit_to_limits(Vector7d* q) const {
   for (int i = 0; i < 7; ++i) {
     bool found = false;
-    for (const double shift : {0.0, 2.0 * kPi, -2.0 * kPi}) {
+    for (const double shift : {0.0, 2.0 * std::numbers::pi, -2.0 * std::numbers::pi}) {
       const double v = (*q)[i] + shift;
       if (v >= lower_[i] && v <= upper_[i]) {
         (*q)[i] = v;

@@ -14,6 +14,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/utf8.h"
 #include "src/common/xml_escape.h"
 #include "src/metrics/symmetric_eigen3.h"
@@ -21,11 +22,7 @@
 namespace mrms {
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string num(double x) { return exact_number(x); }
 
 std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
 

@@ -1,4 +1,5 @@
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
+mrms_add_test(yaml_file_test io/yaml_file_test.cc LIBS mrms_io)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
 mrms_add_test(brent_test metrics/brent_test.cc LIBS mrms_metrics)
 mrms_add_test(reflected_mass_test metrics/reflected_mass_test.cc LIBS mrms_metrics)

@@ -74,7 +74,7 @@ double analytic_pendulum_mass(const Rig& rig, const Eigen::VectorXd& q) {
 
 ExperimentConfig struck_along(const Eigen::Vector3d& u) {
   ExperimentConfig c = shipped();
-  c.strike.direction_mode = "vector";
+  c.strike.direction_mode = DirectionMode::kVector;
   c.strike.direction_W = u.normalized();
   return c;
 }

@@ -94,11 +94,11 @@ TEST(collide_Unknowns, ApplySetsExactlyTheNamedFields) {
   EXPECT_DOUBLE_EQ(c.pendulum.arm_mass_kg, base.pendulum.arm_mass_kg);
   // direction: azimuth 90 deg, elevation 0 is +y0; nominal values leave tool_z untouched
   const ExperimentConfig d = apply_unknowns(base, {"strike.azimuth_deg"}, {90.0});
-  EXPECT_EQ(d.strike.direction_mode, "vector");
+  EXPECT_EQ(d.strike.direction_mode, DirectionMode::kVector);
   EXPECT_NEAR(d.strike.direction_W.y(), 1.0, 1e-15);
   EXPECT_NEAR(d.strike.direction_W.x(), 0.0, 1e-15);
   const ExperimentConfig e = apply_unknowns(base, {"strike.azimuth_deg", "strike.elevation_deg"}, {0.0, 0.0});
-  EXPECT_EQ(e.strike.direction_mode, "tool_z");
+  EXPECT_EQ(e.strike.direction_mode, DirectionMode::kToolZ);
   const ExperimentConfig f = apply_unknowns(base, {"strike.elevation_deg", "strike.azimuth_deg"}, {30.0, 45.0});
   EXPECT_NEAR(unknown_nominal(f, "strike.azimuth_deg"), 45.0, 1e-12);
   EXPECT_NEAR(unknown_nominal(f, "strike.elevation_deg"), 30.0, 1e-12);

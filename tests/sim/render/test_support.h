@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sim/render/image.h"
+#include "src/robot/mujoco_adapter.h"
 
 namespace mrms::render::testing {
 
@@ -55,38 +56,11 @@ inline constexpr const char* kTestSceneXml = R"(
 </mujoco>
 )";
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// Compiles an MJCF string through MuJoCo's virtual file system. Throws std::runtime_error
-// with MuJoCo's message.
-inline ModelPtr load_model_from_string(const std::string& xml) {
-  // mjVFS is several MB in MuJoCo 2.2: keep it off the stack
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "scene.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("could not create a VFS file for the test scene");
-  }
-  const int index = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) {
-    throw std::runtime_error(std::string("test scene does not compile: ") + error);
-  }
-  return ModelPtr(m);
-}
+using ModelPtr = MjModelPtr;
+using DataPtr = MjDataPtr;
 
 inline ModelPtr load_test_scene() {
-  return load_model_from_string(kTestSceneXml);
+  return load_model_from_xml(kTestSceneXml);
 }
 
 // Scratch directory removed at the end, unless MRMS_KEEP_TEST_OUTPUT is set (then its

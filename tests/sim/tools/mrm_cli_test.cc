@@ -126,6 +126,20 @@ std::string panda_edit(const std::string& from, const std::string& to) {
   return at == std::string::npos ? urdf : urdf.replace(at, from.size(), to);
 }
 
+// A mesh geometry is skipped (geoms carry no mass in the metrics model): the tool says so on
+// stderr, and the metrics are those of the robot without that geom.
+TEST(MrmCliTest, SkippedMeshGeometryIsReportedOnStderr) {
+  const std::string mesh = write_temp("panda_mesh.urdf", panda_edit("<geometry><cylinder radius=\"0.075\" length=\"0.14\"/></geometry>",
+                                                                    "<geometry><mesh filename=\"link0.stl\"/></geometry>"));
+  const ToolRun with_mesh = run("--posture q_min --json --robot " + mesh);
+  ASSERT_EQ(with_mesh.status, 0) << with_mesh.err;
+  EXPECT_NE(with_mesh.err.find("mrm: warning: link 'panda_link0': mesh geometry skipped"), std::string::npos) << with_mesh.err;
+  const ToolRun shipped = run("--posture q_min --json");
+  ASSERT_EQ(shipped.status, 0) << shipped.err;
+  EXPECT_EQ(shipped.err, "");
+  EXPECT_EQ(nlohmann::json::parse(with_mesh.out)["mrm_kg"], nlohmann::json::parse(shipped.out)["mrm_kg"]);
+}
+
 // Hostile robot inputs: exit 2, a message naming the input, nothing on stdout (--json).
 TEST(MrmCliTest, HostileRobotInputExitsWith2NamingTheInput) {
   struct Case {

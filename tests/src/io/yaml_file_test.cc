@@ -1,7 +1,7 @@
-// Tests sim/tools/yaml_file.h: every reader of user YAML refuses duplicate and complex
+// Tests src/io/yaml_file.h: every reader of user YAML refuses duplicate and complex
 // keys, invalid UTF-8, directories and alias bombs with a message naming the file and the
 // key path, never a crash or a silent first-or-last-wins.
-#include "sim/tools/yaml_file.h"
+#include "src/io/yaml_file.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "src/common/errors.h"
 #include "tests/support/tool_run.h"
 
-namespace mrms::tools {
+namespace mrms::io {
 namespace {
 
 std::string error_of_text(const std::string& text) {
@@ -81,4 +81,4 @@ TEST(YamlFileTest, FilesAreRefusedByName) {
 }
 
 }  // namespace
-}  // namespace mrms::tools
+}  // namespace mrms::io

@@ -1,9 +1,8 @@
 #pragma once
 // Reading a YAML file a user named, with the suite's error policy: a missing file, a
 // directory, bad YAML, a duplicate or complex key or non-UTF-8 text is an InputError
-// naming the file (and the key path) and what it was meant to be. Header-only, so that
-// libraries reading user YAML (tools, the cube config, the experiment file) share it
-// without a link dependency.
+// naming the file (and the key path) and what it was meant to be. Every reader of user
+// YAML (the tools, the cube config, the experiment file) goes through it.
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,7 +13,7 @@
 #include "src/common/text_file.h"
 #include "src/common/utf8.h"
 
-namespace mrms::tools {
+namespace mrms::io {
 
 namespace detail {
 
@@ -88,4 +87,4 @@ inline YAML::Node load_yaml_file(const std::string& path, const std::string& wha
   return root;
 }
 
-}  // namespace mrms::tools
+}  // namespace mrms::io
