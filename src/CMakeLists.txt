@@ -17,12 +17,14 @@ add_library(mrms_metrics STATIC
   metrics/chain_dynamics.cc
   metrics/symmetric_eigen3.cc
   metrics/brent.cc
+  metrics/mass_properties.cc
 )
 target_include_directories(mrms_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen mrms_options)
 
 add_library(mrms_robot STATIC
   robot/mujoco_adapter.cc
+  robot/mjcf_element.cc
   robot/urdf_to_mjcf.cc
   robot/robot.cc
   robot/posture_metrics.cc

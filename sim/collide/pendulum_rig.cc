@@ -6,6 +6,7 @@
 
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
+#include "src/metrics/mass_properties.h"
 #include "src/metrics/reflected_mass.h"
 
 namespace mrms::collide {
@@ -16,34 +17,17 @@ std::string vec(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) +
 // xyaxes attribute of a rotation (columns: the body axes in the parent frame)
 std::string xyaxes(const Eigen::Matrix3d& R) { return vec(R.col(0)) + " " + vec(R.col(1)); }
 
-struct Mass {
-  double m{0.0};
-  Eigen::Vector3d c{Eigen::Vector3d::Zero()};
-  Eigen::Matrix3d I{Eigen::Matrix3d::Zero()};  // about c, in the body frame
-};
-// combined mass of parts given in one frame (parallel-axis theorem)
-Mass combine(const std::vector<Mass>& parts) {
-  Mass t;
-  for (const auto& p : parts) {
-    t.m += p.m;
-    t.c += p.m * p.c;
-  }
-  t.c /= t.m;
-  for (const auto& p : parts) {
-    const Eigen::Vector3d r = p.c - t.c;
-    t.I += p.I + p.m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-  }
-  return t;
-}
+// the rig's parts: mass properties in the frame of the body they belong to
+using Mass = MassPart;
 std::string inertial(const Mass& a) {
-  return "<inertial pos=\"" + vec(a.c) + "\" mass=\"" + num(a.m) + "\" fullinertia=\"" + num(a.I(0, 0)) + " " +
-         num(a.I(1, 1)) + " " + num(a.I(2, 2)) + " " + num(a.I(0, 1)) + " " + num(a.I(0, 2)) + " " +
-         num(a.I(1, 2)) + "\"/>";
+  const Eigen::Matrix3d& I = a.inertia_B;
+  return "<inertial pos=\"" + vec(a.com_B) + "\" mass=\"" + num(a.mass_kg) + "\" fullinertia=\"" + num(I(0, 0)) + " " +
+         num(I(1, 1)) + " " + num(I(2, 2)) + " " + num(I(0, 1)) + " " + num(I(0, 2)) + " " + num(I(1, 2)) + "\"/>";
 }
 Mass box(double m, const Eigen::Vector3d& half, const Eigen::Vector3d& c) {
   Mass b{m, c, Eigen::Matrix3d::Zero()};
   const Eigen::Vector3d s = 2.0 * half;
-  b.I.diagonal() << m / 12 * (s.y() * s.y() + s.z() * s.z()), m / 12 * (s.x() * s.x() + s.z() * s.z()),
+  b.inertia_B.diagonal() << m / 12 * (s.y() * s.y() + s.z() * s.z()), m / 12 * (s.x() * s.x() + s.z() * s.z()),
       m / 12 * (s.x() * s.x() + s.y() * s.y());
   return b;
 }
@@ -67,6 +51,15 @@ constexpr const char* kPendulumColour = "0.85 0.45 0.10 1";  // orange: clearly 
 constexpr const char* kCoverColour = "0.10 0.35 0.80 1";     // blue rubber cover
 constexpr const char* kSensorColour = "0.25 0.25 0.25 1";
 constexpr const char* kImpactorColour = "0.85 0.10 0.10 1";
+
+// a striking sphere: drawn, but without MuJoCo contact (the cover law acts instead)
+MjcfElement impactor_geom(const std::string& name, double radius_m, const Eigen::Vector3d& centre_B) {
+  return MjcfElement{"geom", {{"name", name}, {"type", "sphere"}, {"size", num(radius_m)}, {"pos", vec(centre_B)}}, {}}
+      .set("contype", "0")
+      .set("conaffinity", "0")
+      .set("group", "0")
+      .set("rgba", kImpactorColour);
+}
 
 }  // namespace
 
@@ -113,7 +106,7 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   const double tc = cfg.cover.thickness_m, tp = pc.plate_thickness_m, half = 0.5 * pc.plate_side_m;
   const double m_cover = pc.plate_side_m * pc.plate_side_m * tc * pc.cover_density_kg_m3;
   // plate body (frame L): cover then plate behind it; the F/T site on the plate's back face
-  const Mass plate_L = combine({box(m_cover, {half, half, 0.5 * tc}, {0, 0, -0.5 * tc}),
+  const Mass plate_L = combine_mass_parts({box(m_cover, {half, half, 0.5 * tc}, {0, 0, -0.5 * tc}),
                                 box(pc.plate_mass_kg, {half, half, 0.5 * tp}, {0, 0, -tc - 0.5 * tp})});
   const Eigen::Vector3d back_L(0, 0, -tc - tp);
 
@@ -122,7 +115,7 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   const Eigen::Vector3d x_P = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d sensor_c = back_c + 0.5 * pc.sensor_thickness_m * x_P;
   const Eigen::Vector3d load_c = back_c + (pc.sensor_thickness_m + pc.load_radius_m) * x_P;
-  const Eigen::Vector3d plate_com_c = R_PL * plate_L.c;
+  const Eigen::Vector3d plate_com_c = R_PL * plate_L.com_B;
   // balance: the pivot sits straight above the centre of mass of everything below the rod,
   // so the pendulum hangs at rest at exactly this placement (the rod itself hangs below the pivot)
   const double m_below = m_cover + pc.plate_mass_kg + pc.sensor_mass_kg + pc.load_mass_kg;
@@ -147,30 +140,24 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
   rig.u_W = u;
   rig.pivot_W = rig.p_contact_W + R_WP * pivot_c;
   rig.poi = sf.poi;
-  rig.pendulum_total_mass_kg = m_below + pc.arm_mass_kg;
 
   // impactor: a massless sphere in the striking link (a body of the scene form) whose
   // front point is the striking point
   const Eigen::Vector3d u_L = sf.R_WL.transpose() * u;
   const Eigen::Vector3d centre_B = sf.poi.p_L - cfg.strike.impactor_radius_m * u_L;
   const std::string body_name = sf.poi.link;
-  std::string robot_xml = robot.mjcf().worldbody_xml;
-  const std::string tag = "<body name=\"" + body_name + "\"";
-  const auto at = robot_xml.find(tag);
-  MRMS_CHECK(at != std::string::npos, "striking body not found in the robot MJCF");
-  const auto close = robot_xml.find('>', at);
+  std::vector<MjcfElement> robot_bodies = robot.mjcf().bodies;
+  MjcfElement* strike = find_body(&robot_bodies, body_name);
+  MRMS_CHECK(strike != nullptr, "striking body not found in the robot MJCF");
+  // the spheres come first among the body's children, so that they are its first geoms
+  std::vector<MjcfElement> spheres;
   if (cfg.strike.primitives.empty()) {
-    robot_xml.insert(close + 1, "\n<geom name=\"impactor\" type=\"sphere\" size=\"" + num(cfg.strike.impactor_radius_m) +
-                                    "\" pos=\"" + vec(centre_B) + "\" contype=\"0\" conaffinity=\"0\" group=\"0\" rgba=\"" +
-                                    kImpactorColour + "\"/>");
+    spheres.push_back(impactor_geom("impactor", cfg.strike.impactor_radius_m, centre_B));
   } else {
-    std::string geoms;
-    for (const auto& p : cfg.strike.primitives) {
-      geoms += "\n<geom name=\"impactor_" + p.name + "\" type=\"sphere\" size=\"" + num(p.radius_m) + "\" pos=\"" +
-               vec(p.centre_L) + "\" contype=\"0\" conaffinity=\"0\" group=\"0\" rgba=\"" + kImpactorColour + "\"/>";
-    }
-    robot_xml.insert(close + 1, geoms);
+    for (const auto& p : cfg.strike.primitives) spheres.push_back(impactor_geom("impactor_" + p.name, p.radius_m, p.centre_L));
   }
+  strike->children.insert(strike->children.begin(), spheres.begin(), spheres.end());
+  const std::string robot_xml = write_mjcf(robot_bodies, 2);
 
   const double L = pc.length_m;
   const Mass rod = box(pc.arm_mass_kg, {0.006, 0.006, 0.5 * L}, {0, 0, -0.5 * L});
@@ -180,7 +167,7 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
                   Eigen::Matrix3d::Identity() * (0.4 * pc.load_mass_kg * rl * rl)};
   // sensor: cylinder along x_P
   Mass sensor{pc.sensor_mass_kg, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero()};
-  sensor.I.diagonal() << 0.5 * pc.sensor_mass_kg * rs * rs, pc.sensor_mass_kg * (3 * rs * rs + ts * ts) / 12,
+  sensor.inertia_B.diagonal() << 0.5 * pc.sensor_mass_kg * rs * rs, pc.sensor_mass_kg * (3 * rs * rs + ts * ts) / 12,
       pc.sensor_mass_kg * (3 * rs * rs + ts * ts) / 12;
   const Eigen::Matrix3d R_x_to_z = (Eigen::Matrix3d() << 0, 0, 1, 0, 1, 0, -1, 0, 0).finished();  // cylinder axis
 
@@ -240,10 +227,7 @@ Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::Vect
     rig.rotor_dof.push_back(m->jnt_dofadr[j]);
     rig.rotor_qpos.push_back(m->jnt_qposadr[j]);
   }
-  rig.pendulum_dof = m->jnt_dofadr[hinge];
-  rig.pendulum_qpos = m->jnt_qposadr[hinge];
   rig.ft_force_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
-  rig.ft_torque_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "ft_torque")];
   rig.strike_body = mj_name2id(m, mjOBJ_BODY, body_name.c_str());
   MRMS_CHECK(rig.strike_body > 0, "the striking link must be a body of the scene");
   rig.strike_point_B = sf.poi.p_L;

@@ -28,9 +28,7 @@ struct Rig {
   std::string mjcf;              // the complete scene document
   MjModelPtr model;
   int robot_dof{0};              // robot joints are dofs 0..robot_dof-1 (qpos = qvel layout)
-  int pendulum_dof{-1};          // the hinge's dof (qvel) index
-  int pendulum_qpos{-1};
-  int ft_force_adr{-1}, ft_torque_adr{-1};  // sensordata addresses (site frame = plate frame)
+  int ft_force_adr{-1};          // sensordata address of the F/T force (site frame = plate frame)
   CoverContactGeometry contact;  // impactor sphere and cover plane (the first of contacts)
   // every striking sphere (one: the impactor; or strike.primitives) with its radius
   std::vector<CoverContactGeometry> contacts;
@@ -45,7 +43,6 @@ struct Rig {
   Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};         // direction of motion (unit)
   Eigen::Vector3d pivot_W{Eigen::Vector3d::Zero()};
   double pendulum_effective_mass_kg{0.0};  // 1 / (u^T J M^-1 J^T u) at the contact point
-  double pendulum_total_mass_kg{0.0};
 };
 
 // Builds and compiles the rig for the robot at q_contact (validated by the caller). Throws

@@ -15,6 +15,7 @@
 
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
+#include "src/metrics/mass_properties.h"
 #include "src/common/utf8.h"
 #include "src/common/xml_escape.h"
 #include "src/metrics/symmetric_eigen3.h"
@@ -29,8 +30,8 @@ std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + 
 // MJCF quat is (w x y z); urdfdom stores (x y z w)
 std::string quat(const urdf::Rotation& r) { return num(r.w) + " " + num(r.x) + " " + num(r.y) + " " + num(r.z); }
 
-std::string pose_attrs(const urdf::Pose& p) {
-  return "pos=\"" + vec3(p.position.x, p.position.y, p.position.z) + "\" quat=\"" + quat(p.rotation) + "\"";
+void set_pose(MjcfElement* e, const urdf::Pose& p) {
+  e->set("pos", vec3(p.position.x, p.position.y, p.position.z)).set("quat", quat(p.rotation));
 }
 
 // ---- reading: well-formed XML, urdfdom's log captured ----
@@ -326,12 +327,6 @@ Eigen::Vector3d unit_axis(const urdf::Joint& j) {
 }
 
 
-// Mass properties of one link, in the frame H of the body that carries it.
-struct MassPart {
-  double mass{0.0};
-  Eigen::Vector3d com_H{Eigen::Vector3d::Zero()};
-  Eigen::Matrix3d inertia_H{Eigen::Matrix3d::Zero()};  // about the link's own com, axes of H
-};
 
 // One MJCF body: a link (scene form) or a moving link with the links welded to it
 // (dynamics form).
@@ -340,7 +335,7 @@ struct BodyNode {
   const urdf::Joint* joint{nullptr};  // the joint that moves it; null for the root (scene form)
   Eigen::Vector3d pos{Eigen::Vector3d::Zero()};                  // pose in the parent body
   Eigen::Quaterniond quat{Eigen::Quaterniond::Identity()};
-  std::vector<MassPart> parts;
+  std::vector<MassPart> parts;  // its links' mass properties, in the body frame
   const urdf::Link* geom_link{nullptr};  // scene form: the link whose geoms it carries
   std::vector<int> children;
 };
@@ -396,25 +391,22 @@ class Writer {
     }
   }
 
-  void write(int node, int depth) {
+  MjcfElement body(int node) {
     const BodyNode& n = nodes_[static_cast<size_t>(node)];
-    const std::string ind(2 * depth, ' ');
-    s_ << ind << "<body name=\"" << xml_escape(n.name) << "\"";
+    MjcfElement b{"body", {{"name", n.name}}, {}};
     if (n.joint) {
-      s_ << " pos=\"" << vec3(n.pos.x(), n.pos.y(), n.pos.z()) << "\" quat=\"" << num(n.quat.w()) << " "
-         << num(n.quat.x()) << " " << num(n.quat.y()) << " " << num(n.quat.z()) << "\"";
+      b.set("pos", vec3(n.pos.x(), n.pos.y(), n.pos.z()))
+          .set("quat", num(n.quat.w()) + " " + num(n.quat.x()) + " " + num(n.quat.y()) + " " + num(n.quat.z()));
     }
-    s_ << ">\n";
-    if (n.joint) joint(*n.joint, ind + "  ");
-    if (!n.parts.empty()) inertial(n.parts, ind + "  ");
-    if (n.geom_link) geoms(*n.geom_link, ind + "  ");
-    for (int c : n.children) write(c, depth + 1);
-    s_ << ind << "</body>\n";
+    if (n.joint) joint(*n.joint, &b);
+    if (!n.parts.empty()) inertial(n.parts, &b);
+    if (n.geom_link) geoms(*n.geom_link, &b);
+    for (int c : n.children) b.children.push_back(body(c));
+    return b;
   }
 
   std::set<std::string> dropped_;
   std::vector<int> roots_;
-  std::ostringstream s_;
 
  private:
   // `own_frame`: the link is the body itself; its inertial is taken as written (the general
@@ -429,19 +421,19 @@ class Writer {
     // URDF gives the tensor in the inertial frame (origin rpy); rotate it into H
     const Eigen::Matrix3d R_LI = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
     MassPart part;
-    part.mass = in.mass;
+    part.mass_kg = in.mass;
     if (own_frame) {
-      part.com_H = Eigen::Vector3d(c.x, c.y, c.z);
-      part.inertia_H = R_LI * I * R_LI.transpose();
+      part.com_B = Eigen::Vector3d(c.x, c.y, c.z);
+      part.inertia_B = R_LI * I * R_LI.transpose();
     } else {
       const Eigen::Matrix3d R_HI = q_HL.toRotationMatrix() * R_LI;
-      part.com_H = p_HL + q_HL * Eigen::Vector3d(c.x, c.y, c.z);
-      part.inertia_H = R_HI * I * R_HI.transpose();
+      part.com_B = p_HL + q_HL * Eigen::Vector3d(c.x, c.y, c.z);
+      part.inertia_B = R_HI * I * R_HI.transpose();
     }
     return part;
   }
 
-  void joint(const urdf::Joint& j, const std::string& ind) {
+  void joint(const urdf::Joint& j, MjcfElement* b) {
     if (j.type == urdf::Joint::FIXED) return;  // check_joint: otherwise revolute, continuous or prismatic
     JointInfo info;
     info.name = opt_.name_prefix + j.name;
@@ -454,35 +446,24 @@ class Writer {
       info.effort_limit = j.limits->effort;
     }
     const Eigen::Vector3d axis = unit_axis(j);  // checked finite and non-zero by check_joint
-    s_ << ind << "<joint name=\"" << xml_escape(info.name) << "\" type=\"" << (info.prismatic ? "slide" : "hinge")
-       << "\" axis=\"" << vec3(axis.x(), axis.y(), axis.z()) << "\"";
+    MjcfElement e{"joint", {{"name", info.name}, {"type", info.prismatic ? "slide" : "hinge"}}, {}};
+    e.set("axis", vec3(axis.x(), axis.y(), axis.z()));
     if (info.limited) {
-      s_ << " limited=\"true\" range=\"" << num(info.lower) << " " << num(info.upper) << "\"";
+      e.set("limited", "true").set("range", num(info.lower) + " " + num(info.upper));
     } else {
-      s_ << " limited=\"false\"";
+      e.set("limited", "false");
     }
-    s_ << " armature=\"" << num(opt_.armature) << "\" damping=\"0\" frictionloss=\"0\"/>\n";
+    e.set("armature", num(opt_.armature)).set("damping", "0").set("frictionloss", "0");
+    b->children.push_back(e);
     out_->joints.push_back(info);
   }
 
-  void inertial(const std::vector<MassPart>& parts, const std::string& ind) {
-    // combined mass, centre of mass and inertia about it (parallel-axis theorem); one part
-    // is taken as it is
-    double mass = 0.0;
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();
-    for (const MassPart& p : parts) {
-      mass += p.mass;
-      com += p.mass * p.com_H;
-    }
-    com = parts.size() == 1 ? parts[0].com_H : Eigen::Vector3d(com / mass);
-    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (const MassPart& p : parts) {
-      I += p.inertia_H;
-      if (parts.size() > 1) {
-        const Eigen::Vector3d d = p.com_H - com;
-        I += p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-      }
-    }
+  void inertial(const std::vector<MassPart>& parts, MjcfElement* b) {
+    // combined mass, centre of mass and inertia about it; one part is taken as it is
+    const MassPart total = combine_mass_parts(parts);
+    const double mass = total.mass_kg;
+    const Eigen::Vector3d& com = total.com_B;
+    const Eigen::Matrix3d& I = total.inertia_B;
     // Principal moments and axes are computed here (symmetric_eigen3.h) and handed to
     // MuJoCo as diaginertia + quat: MuJoCo's own decomposition of fullinertia stops at
     // 1e-12 and leaves the axes of nearly equal moments (Panda link 1: 0.7034 vs 0.7071
@@ -492,12 +473,15 @@ class Writer {
     symmetric_eigen_3x3(0.5 * (I + I.transpose()), &moments, &V);
     if (V.determinant() < 0.0) V.col(2) = -V.col(2);  // a rotation, not a reflection
     const Eigen::Quaterniond q_axes(V);
-    s_ << ind << "<inertial pos=\"" << vec3(com.x(), com.y(), com.z()) << "\" quat=\"" << num(q_axes.w()) << " "
-       << num(q_axes.x()) << " " << num(q_axes.y()) << " " << num(q_axes.z()) << "\" mass=\"" << num(mass)
-       << "\" diaginertia=\"" << vec3(moments[0], moments[1], moments[2]) << "\"/>\n";
+    b->children.push_back(MjcfElement{"inertial", {}, {}}
+                              .set("pos", vec3(com.x(), com.y(), com.z()))
+                              .set("quat", num(q_axes.w()) + " " + num(q_axes.x()) + " " + num(q_axes.y()) + " " +
+                                               num(q_axes.z()))
+                              .set("mass", num(mass))
+                              .set("diaginertia", vec3(moments[0], moments[1], moments[2])));
   }
 
-  void geoms(const urdf::Link& link, const std::string& ind) {
+  void geoms(const urdf::Link& link, MjcfElement* b) {
     int k = 0;
     auto emit = [&](const urdf::GeometrySharedPtr& g, const urdf::Pose& origin) {
       if (!g) return;
@@ -524,10 +508,14 @@ class Writer {
           out_->warnings.push_back("link '" + link.name + "': mesh geometry skipped (primitives only)");
           return;
       }
-      s_ << ind << "<geom name=\"" << xml_escape(opt_.name_prefix + link.name + "_geom" + std::to_string(k++))
-         << "\" type=\"" << type << "\" size=\"" << size << "\" " << pose_attrs(origin) << " contype=\""
-         << opt_.contype << "\" conaffinity=\"" << opt_.conaffinity << "\" group=\"1\" rgba=\"" << colour(link)
-         << "\"/>\n";
+      MjcfElement geom{"geom", {{"name", opt_.name_prefix + link.name + "_geom" + std::to_string(k++)}}, {}};
+      geom.set("type", type).set("size", size);
+      set_pose(&geom, origin);
+      geom.set("contype", std::to_string(opt_.contype))
+          .set("conaffinity", std::to_string(opt_.conaffinity))
+          .set("group", "1")
+          .set("rgba", colour(link));
+      b->children.push_back(geom);
     };
     if (!link.collision_array.empty()) {
       for (const auto& c : link.collision_array) emit(c->geometry, c->origin);
@@ -607,8 +595,8 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   out.form = options.form;
   // recursive walks: check_tree bounds their depth by kMaxChainDepth
   w.walk(*model->getRoot(), -1, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
-  for (int r : w.roots_) w.write(r, 2);
-  out.worldbody_xml = w.s_.str();
+  for (int r : w.roots_) out.bodies.push_back(w.body(r));
+  out.worldbody_xml = write_mjcf(out.bodies, 2);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// URDF -> MJCF text. The URDF is the single source of truth of a robot; MuJoCo 2.2.2 has
-// no model-editing API, so scenes are composed as MJCF text from the body tree made here.
+// URDF -> MJCF. The URDF is the single source of truth of a robot; MuJoCo 2.2.2 has no
+// model-editing API, so scenes are composed from the body tree made here as elements
+// (mjcf_element.h) and written out as text once.
 //
 // Mapping: the URDF root link becomes a static body at the world origin; each child joint
 // becomes a nested <body> at the joint origin with a hinge (revolute, continuous) or slide
@@ -22,6 +23,8 @@
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
+
+#include "src/robot/mjcf_element.h"
 
 namespace mrms {
 
@@ -62,7 +65,8 @@ struct LinkFrame {
 struct RobotMjcf {
   MjcfForm form{MjcfForm::kScene};
   std::string robot_name;
-  std::string worldbody_xml;        // the <body> tree, for embedding in a scene's <worldbody>
+  std::vector<MjcfElement> bodies;  // the <body> tree (its roots), for a scene's <worldbody>
+  std::string worldbody_xml;        // the same bodies as text (write_mjcf at depth 2)
   std::vector<std::string> body_names;  // MJCF bodies in tree order (prefixed)
   std::vector<LinkFrame> links;         // every kept URDF link, in tree order
   double total_mass_kg{0.0};            // all kept links, those welded to the base included

@@ -1,0 +1,22 @@
+#pragma once
+// Mass properties of rigid parts fixed in one body, and their combination: the one place
+// where welded URDF links (urdf_to_mjcf.h) and a scene's composite bodies (the pendulum
+// rig's plate and cover) get their mass, centre of mass and inertia.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace mrms {
+
+struct MassPart {
+  double mass_kg{0.0};
+  Eigen::Vector3d com_B{Eigen::Vector3d::Zero()};              // centre of mass in the body frame B [m]
+  Eigen::Matrix3d inertia_B{Eigen::Matrix3d::Zero()};          // about com_B, axes of B [kg m^2]
+};
+
+// The parts as one: total mass, common centre of mass, inertia about it by the
+// parallel-axis theorem (Featherstone 2008, sec. 2.13). One part is returned as it is (no
+// round trip through the sums). Expects at least one part of positive total mass.
+MassPart combine_mass_parts(const std::vector<MassPart>& parts);
+
+}  // namespace mrms
