@@ -44,8 +44,8 @@ struct Rig {
   Eigen::Vector3d p_contact_W{Eigen::Vector3d::Zero()};  // striking point at the contact posture
   Eigen::Vector3d u_W{Eigen::Vector3d::UnitX()};         // direction of motion (unit)
   Eigen::Vector3d pivot_W{Eigen::Vector3d::Zero()};
+  double pendulum_total_mass_kg{0.0};     // every body below the hinge and the arm
   double pendulum_effective_mass_kg{0.0};  // 1 / (u^T J M^-1 J^T u) at the contact point
-  double pendulum_total_mass_kg{0.0};
 };
 
 // Builds and compiles the rig for the robot at q_contact (validated by the caller). Throws

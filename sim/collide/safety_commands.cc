@@ -66,7 +66,7 @@ Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_spee
     const Eigen::Vector3d u(v[0], v[1], v[2]);
     if (!(u.norm() > 1e-6) || !u.allFinite() || u.cwiseAbs().maxCoeff() > 1e6)
       throw InputError("--direction: expected a finite non-zero vector, got " + a.direction);
-    p.cfg.strike.direction_mode = "vector";
+    p.cfg.strike.direction_mode = DirectionMode::kVector;
     p.cfg.strike.direction_W = u.normalized();
   }
   if (!a.point.empty()) p.cfg.strike.point = a.point;

@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sim/tools/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/staged_output.h"
 #include "src/common/utf8.h"
+#include "src/io/yaml_file.h"
 
 namespace mrms::tools {
 
@@ -58,6 +58,10 @@ RobotOptions robot_options(const RobotArgs& a) {
   return o;
 }
 
+void print_robot_warnings(const std::string& tool, const Robot& robot) {
+  for (const auto& w : robot.mjcf().warnings) std::fprintf(stderr, "%s: warning: %s\n", tool.c_str(), w.c_str());
+}
+
 nlohmann::json robot_json(const Robot& robot) {
   const RobotOptions& o = robot.options();
   return {{"urdf", std::filesystem::path(o.urdf_path).filename().string()},
@@ -74,7 +78,7 @@ std::string default_experiment_path() {
 }
 
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
-  const YAML::Node root = load_yaml_file(path, "postures file");
+  const YAML::Node root = io::load_yaml_file(path, "postures file");
   const YAML::Node postures = root["postures"];
   if (!postures || !postures.IsMap()) throw InputError("postures file '" + path + "': expected a mapping 'postures'");
   std::string names;
@@ -89,44 +93,6 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
     q[static_cast<Eigen::Index>(i)] = parse_number(p[i].Scalar(), what);
   }
   return q;
-}
-
-// How a message names argv[i]: the option it is the value of ("--robot", also for
-// "--robot=FILE"), else its position.
-static std::string argument_name(int argc, char** argv, int i) {
-  const std::string a = argv[i];
-  if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) return a.substr(0, a.find('='));
-  if (i > 1 && i < argc) {
-    const std::string prev = argv[i - 1];
-    if (prev.size() > 1 && prev[0] == '-' && prev.find('=') == std::string::npos && is_valid_utf8(prev))
-      return "value of " + prev + " (argument " + std::to_string(i) + ")";
-  }
-  return "argument " + std::to_string(i);
-}
-
-int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
-  // the tool, not the library, decides what a MuJoCo error does to the process
-  install_mujoco_handlers();  // before anything can reach MuJoCo's stdin-waiting default
-  const std::string name = app.get_name().empty() ? std::filesystem::path(argv[0]).filename().string() : app.get_name();
-  try {
-    // every argument may end up in a result file (command lines, file names, posture
-    // names) and the JSON writer throws on invalid UTF-8: refuse such bytes up front
-    for (int i = 1; i < argc; ++i) check_utf8(argv[i], argument_name(argc, argv, i));
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-      std::fprintf(stderr, "%s: error: %s (see --help)\n", name.c_str(), e.what());
-      return kExitBadInput;
-    }
-    return body();
-  } catch (...) {
-    // one policy for every tool (errors.h): nothing escapes as an uncaught exception
-    return report_current_exception(name);
-  }
 }
 
 void write_output_files(const std::filesystem::path& dir,

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "sim/tools/yaml_file.h"
+#include "src/io/yaml_file.h"
 #include "src/common/errors.h"
 #include "src/common/text_file.h"
 #include "src/common/utf8.h"
@@ -114,7 +114,7 @@ JointTrajectory parse_trajectory_csv(const std::string& text, const std::string&
 }
 
 JointTrajectory parse_trajectory_yaml(const std::string& text, const std::string& source, const Robot& robot) {
-  const YAML::Node root = parse_yaml_text(text, source);
+  const YAML::Node root = io::parse_yaml_text(text, source);
   if (!root.IsMap()) throw InputError(source + ": expected a mapping with joints and samples");
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
