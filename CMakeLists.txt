@@ -11,6 +11,9 @@ set(MRMS_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targ
 # libFuzzer targets of tests/fuzz/ (clang only): every library is compiled with the fuzzer's
 # coverage instrumentation and ASan + UBSan.
 option(MRMS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+# Off-screen rendering (OSMesa): collide --render's clips and stills, render_bench. OFF
+# builds everything else without OSMesa; collide --render then fails with a message.
+option(MRMS_WITH_RENDERING "Build the OSMesa off-screen renderer" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -19,7 +22,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # every tool lands in build/bin
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-find_package(mujoco 2.2 REQUIRED)
+# MuJoCo's C API and data layout drift between versions (mj_fullM's arguments, the sparse
+# factor qLD that src/robot/mujoco_adapter.cc reads): the suite is tested with 2.2.2.
+find_package(mujoco 2.2.2...<2.3 QUIET)
+if(NOT mujoco_FOUND)
+  message(FATAL_ERROR "mrm_suite needs MuJoCo 2.2.x (tested with 2.2.2, Debian 12's libmujoco-dev); "
+    "found: ${mujoco_CONSIDERED_VERSIONS} ${mujoco_CONSIDERED_CONFIGS}. "
+    "src/robot/mujoco_adapter.cc reads MuJoCo's sparse factor layout, which later versions change.")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -51,14 +61,29 @@ add_library(mrms_options INTERFACE)
 target_compile_features(mrms_options INTERFACE cxx_std_20)
 target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic)
 
-# where the shipped model and experiment files live (tools also accept other paths)
-set(MRMS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# MRMS_SOURCE_DIR is for the tests' inputs and report.md's git version, never for the
+# shipped data: the tools find models/ and experiments/ at run time (src/common/data_path.h)
+# in share/mrm_suite next to their bin/ folder. The build tree gets that folder as links to
+# the sources, the installed tree a copy.
+# The two folder names are fixed (data_path.cc looks for ../share/mrm_suite from bin/).
+include(GNUInstallDirs)
+set(MRMS_BIN_INSTALL_DIR bin)
+set(MRMS_DATA_INSTALL_DIR share/mrm_suite)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${MRMS_DATA_INSTALL_DIR})
+foreach(d models experiments)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${d} ${PROJECT_BINARY_DIR}/${MRMS_DATA_INSTALL_DIR}/${d} SYMBOLIC)
+endforeach()
 target_compile_definitions(mrms_options INTERFACE
   MRMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MRMS_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(src)
 add_subdirectory(sim)
+
+# install: the tools, the shipped data, and the metrics core as a CMake package
+# (src/CMakeLists.txt: find_package(mrm_suite) gives mrms::metrics and mrms::robot)
+install(TARGETS mrm collide cube RUNTIME DESTINATION ${MRMS_BIN_INSTALL_DIR})
+install(DIRECTORY models experiments DESTINATION ${MRMS_DATA_INSTALL_DIR})
 
 if(MRMS_BUILD_TESTS)
   enable_testing()

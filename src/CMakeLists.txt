@@ -1,8 +1,10 @@
 # Metrics core: reflected mass, MRM, GIM, forces (metrics/, Eigen only) and the robot
 # model behind a thin MuJoCo adapter (robot/). No simulation loop, rig or output format.
+# Installed and exported as mrms::metrics, mrms::robot (and mrms::mujoco, which robot uses).
 
 add_library(mrms_metrics STATIC
   common/errors.cc
+  common/data_path.cc
   common/parse.cc
   common/utf8.cc
   common/text_file.cc
@@ -17,11 +19,25 @@ add_library(mrms_metrics STATIC
   metrics/symmetric_eigen3.cc
   metrics/brent.cc
 )
-target_include_directories(mrms_metrics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen mrms_options)
+# Headers are included as "src/metrics/reflected_mass.h": the source root in the build
+# tree, include/mrm_suite in the installed one.
+target_include_directories(mrms_metrics PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mrm_suite>)
+target_compile_features(mrms_metrics PUBLIC cxx_std_20)
+# The project's warnings and definitions (mrms_options) reach the project's own targets
+# only: an installed consumer gets the include path, C++20 and the dependencies.
+target_link_libraries(mrms_metrics PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:mrms_options>)
+
+# MuJoCo behind one adapter: the only target of src/ that calls mj_* or reads MuJoCo's
+# data layout (robot/mujoco_adapter.h)
+add_library(mrms_mujoco STATIC robot/mujoco_adapter.cc)
+target_include_directories(mrms_mujoco PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mrm_suite>)
+target_link_libraries(mrms_mujoco PUBLIC mrms_metrics mujoco::mujoco)
 
 add_library(mrms_robot STATIC
-  robot/mujoco_adapter.cc
   robot/urdf_to_mjcf.cc
   robot/robot.cc
   robot/posture_metrics.cc
@@ -29,5 +45,35 @@ add_library(mrms_robot STATIC
   robot/panda_inverse_kinematics.cc
   robot/self_motion.cc
 )
-target_include_directories(mrms_robot PUBLIC ${PROJECT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(mrms_robot PUBLIC mrms_metrics mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2)
+target_include_directories(mrms_robot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mrm_suite>)
+target_link_libraries(mrms_robot
+  PUBLIC mrms_metrics mrms_mujoco
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+
+set_target_properties(mrms_metrics PROPERTIES EXPORT_NAME metrics)
+set_target_properties(mrms_robot PROPERTIES EXPORT_NAME robot)
+set_target_properties(mrms_mujoco PROPERTIES EXPORT_NAME mujoco)
+# the same names in the build tree (sim/examples use them as a consumer would)
+add_library(mrms::metrics ALIAS mrms_metrics)
+add_library(mrms::robot ALIAS mrms_robot)
+add_library(mrms::mujoco ALIAS mrms_mujoco)
+
+# ---- install: libraries, headers, CMake package ----------------------------------------
+include(CMakePackageConfigHelpers)
+set(MRMS_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrm_suite)
+install(TARGETS mrms_metrics mrms_mujoco mrms_robot EXPORT mrm_suite_targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY common metrics robot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm_suite/src
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT mrm_suite_targets NAMESPACE mrms:: FILE mrm_suite-targets.cmake
+  DESTINATION ${MRMS_CMAKE_INSTALL_DIR})
+configure_package_config_file(mrm_suite-config.cmake.in
+  ${PROJECT_BINARY_DIR}/mrm_suite-config.cmake
+  INSTALL_DESTINATION ${MRMS_CMAKE_INSTALL_DIR}
+  PATH_VARS MRMS_DATA_INSTALL_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mrm_suite-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mrm_suite-config.cmake ${PROJECT_BINARY_DIR}/mrm_suite-config-version.cmake
+  DESTINATION ${MRMS_CMAKE_INSTALL_DIR})

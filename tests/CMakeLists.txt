@@ -3,6 +3,9 @@
 include(GoogleTest)
 
 # mrms_add_test(NAME SOURCES... LIBS lib...): one GoogleTest executable, registered with ctest.
+# Test suites are named after the header they test, in CamelCase with the suffix Test
+# (reflected_mass.h -> ReflectedMassTest); ctest labels each with the folder of its module
+# (`ctest -L collide`, `ctest -L metrics`).
 function(mrms_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   # every test runs under the MuJoCo guard: a MuJoCo warning or error fails it
@@ -10,7 +13,13 @@ function(mrms_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest_main mrms_options mujoco::mujoco ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  # the folder of its first source file: tests/src/metrics/x_test.cc -> metrics
+  list(GET ARG_UNPARSED_ARGUMENTS 0 first_source)
+  get_filename_component(first_source ${first_source} ABSOLUTE)
+  get_filename_component(label ${first_source} DIRECTORY)
+  get_filename_component(label ${label} NAME)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin" LABELS ${label})
 endfunction()
 
 foreach(dir src sim/tools sim/render sim/collide sim/report sim/workspace)

@@ -18,6 +18,7 @@
 #include "sim/collide/pendulum_rig.h"
 #include "sim/collide/replay.h"
 #include "sim/workspace/cube_sweep.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/metrics/collision_force.h"
@@ -247,8 +248,7 @@ DirectionMapConfig load_direction_map_config(const std::string& path) {
 }
 
 std::string default_direction_map_path() {
-  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/direction_map.yaml";
-  return std::string(MRMS_SOURCE_DIR) + "/experiments/direction_map.yaml";
+  return data_file("experiments/direction_map.yaml").string();
 }
 
 std::string to_json_line(const DirectionMapConfig& c) {

@@ -65,7 +65,7 @@ struct DirectionMapConfig {
 // InputError naming the key).
 DirectionMapConfig load_direction_map_config(const std::string& path);
 DirectionMapConfig parse_direction_map_config(const std::string& yaml_text, const std::string& source);
-// The shipped experiments/direction_map.yaml (MRMS_EXPERIMENTS_DIR-independent: source tree).
+// The shipped experiments/direction_map.yaml of the data folder (src/common/data_path.h).
 std::string default_direction_map_path();
 // One-line JSON of all fields (recorded in the map files; shards must agree on it).
 std::string to_json_line(const DirectionMapConfig& c);

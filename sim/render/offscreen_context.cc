@@ -7,6 +7,8 @@
 
 namespace mrms::render {
 
+bool offscreen_rendering_built() { return true; }
+
 namespace {
 
 // depth and stencil bits of OSMesa's own framebuffer; MuJoCo renders into its FBO, which

@@ -14,6 +14,10 @@ struct osmesa_context;  // from GL/osmesa.h, kept out of this header
 
 namespace mrms::render {
 
+// Whether this build has the off-screen renderer (CMake option MRMS_WITH_RENDERING). Without
+// it the OffscreenContext constructor throws ExternalToolError.
+bool offscreen_rendering_built();
+
 // RAII owner of an OSMesa context and an mjrContext made for model m.
 //
 // Threading: an OpenGL context is current on one thread at a time. Create, use and

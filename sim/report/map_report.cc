@@ -1,5 +1,6 @@
 #include "sim/report/map_report.h"
 
+#include <mujoco/mujoco.h>
 #include <unistd.h>
 
 #include <chrono>

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/collide/pendulum_rig.h"
+#include "sim/render/offscreen_context.h"
 #include "sim/render/plot.h"
 #include "sim/render/staged_file.h"
 #include "src/common/staged_output.h"
@@ -118,6 +119,8 @@ std::vector<std::string> paper_text_paragraphs(const collide::Table1& t) {
 std::vector<std::string> check_report_tools(ReportOptions* o) {
   std::vector<std::string> notes;
   std::vector<std::string> missing;
+  if (o->clips && !render::offscreen_rendering_built())
+    throw InputError("--render: this build has no off-screen renderer (configured with -DMRMS_WITH_RENDERING=OFF)");
   if (o->clips) {
     const render::ToolStatus enc = render::VideoEncoder::check_encoder_available();
     if (!enc.available) missing.push_back(enc.message);

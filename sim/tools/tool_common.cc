@@ -11,10 +11,12 @@
 #include <sstream>
 
 #include "sim/tools/yaml_file.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/staged_output.h"
 #include "src/common/utf8.h"
+#include "src/robot/mujoco_adapter.h"
 
 namespace mrms::tools {
 
@@ -69,8 +71,7 @@ nlohmann::json robot_json(const Robot& robot) {
 }
 
 std::string default_experiment_path() {
-  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/table1.yaml";
-  return std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml";
+  return data_file("experiments/table1.yaml").string();
 }
 
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {

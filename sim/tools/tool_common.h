@@ -31,7 +31,7 @@ RobotOptions robot_options(const RobotArgs& args);
 // Description of the robot model options, for result files.
 nlohmann::json robot_json(const Robot& robot);
 
-// experiments/table1.yaml of the source tree (MRMS_EXPERIMENTS_DIR overrides the folder).
+// experiments/table1.yaml of the data folder (src/common/data_path.h).
 std::string default_experiment_path();
 
 // Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the

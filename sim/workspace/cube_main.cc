@@ -33,6 +33,7 @@
 #endif
 #include "sim/workspace/output_dir.h"
 #include "sim/workspace/posture_optimiser.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/metrics/collision_force.h"
@@ -46,8 +47,7 @@ using mrms::InputError;
 using namespace mrms::workspace;
 
 std::string default_cube_config() {
-  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/cube.yaml";
-  return std::string(MRMS_SOURCE_DIR) + "/experiments/cube.yaml";
+  return mrms::data_file("experiments/cube.yaml").string();
 }
 
 // ---- sweep and merge ------------------------------------------------------------------

@@ -4,6 +4,10 @@
 //
 // Frames: W is the robot base frame (URDF root link at the MuJoCo world origin); B a body
 // (link) frame; F the flange frame.
+//
+// MuJoCo stays behind src/robot/mujoco_adapter.h: this header holds its model and data
+// as opaque owners; a scene or a test that needs a MuJoCo model compiles mjcf_text() (the
+// same bodies and ids) or mjcf() (the scene form) itself.
 
 #include <cstddef>
 #include <Eigen/Core>
@@ -14,7 +18,7 @@
 
 #include "src/metrics/chain_dynamics.h"
 #include "src/metrics/reflected_mass.h"
-#include "src/robot/mujoco_adapter.h"
+#include "src/robot/mujoco_handles.h"
 #include "src/robot/urdf_to_mjcf.h"
 
 namespace mrms {
@@ -45,7 +49,8 @@ struct RobotOptions {
 // separate files); the bound keeps a device or a wrong file from being read without end.
 inline constexpr std::size_t kMaxUrdfBytes = std::size_t{64} << 20;
 
-// Path of the shipped Panda URDF (MRMS_MODELS_DIR overrides the source-tree default).
+// Path of the shipped Panda URDF: models/panda/panda.urdf of the data folder
+// (src/common/data_path.h: MRMS_DATA_DIR, else the installed or build tree's share folder).
 std::string default_panda_urdf_path();
 
 // A point of interest: a point fixed in a link, given in that link's frame L. The metrics
@@ -68,15 +73,15 @@ class Robot {
   // or a model MuJoCo rejects.
   explicit Robot(const RobotOptions& options);
 
-  // The metrics model: the dynamics form (welded links merged, no geoms; its body ids are
-  // NOT those of a scene built from mjcf()).
-  const mjModel* model() const { return model_.get(); }
   const RobotOptions& options() const { return options_; }
   const RobotMjcf& mjcf() const { return mjcf_; }       // scene form: body tree for scenes
-  const std::string& mjcf_text() const { return mjcf_text_; }  // standalone document of model()
+  // Standalone document of the metrics model: the dynamics form (welded links merged, no
+  // geoms; its body ids, those of PointOfInterest::body_id, are NOT those of a scene built
+  // from mjcf()).
+  const std::string& mjcf_text() const { return mjcf_text_; }
   // Mass of every kept link, links welded to the base included [kg].
   double total_mass_kg() const { return mjcf_.total_mass_kg; }
-  int dof() const { return model_->nv; }
+  int dof() const { return dof_; }
   const std::vector<JointInfo>& joints() const { return mjcf_.joints; }
 
   // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link; offset in the link frame,
@@ -97,8 +102,11 @@ class Robot {
   RobotOptions options_;
   RobotMjcf mjcf_, dynamics_;
   std::string mjcf_text_;
-  MjModelPtr model_;
+  MjModelPtr model_;  // compiled from mjcf_text_
+  int dof_{0};
   bool has_flange_{false};
+
+  friend class RobotKinematics;  // evaluates model_
 
   const LinkFrame* link_frame(const std::string& link) const;
 };
@@ -109,7 +117,6 @@ class RobotKinematics {
   explicit RobotKinematics(const Robot& robot);
 
   const Robot& robot() const { return *robot_; }
-  const mjData* data() const { return data_.get(); }
 
   // Position kinematics and the factorised inertia at q (mj_kinematics, mj_comPos, mj_crb,
   // mj_factorM). q must have dof() entries (checked: MRMS_CHECK).
@@ -126,7 +133,7 @@ class RobotKinematics {
 
   // Allocation-free route for the hot path: the point Jacobian into internal buffers,
   // then products with it.
-  using RowMajor3X = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  using RowMajor3X = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
   Eigen::Vector3d compute_point_jacobian(const PointOfInterest& poi);  // fills jacobian_v/w; returns p_W
   Eigen::Map<const RowMajor3X> jacobian_v() const { return {jacp_.data(), 3, robot_->dof()}; }
   Eigen::Map<const RowMajor3X> jacobian_w() const { return {jacr_.data(), 3, robot_->dof()}; }
@@ -148,7 +155,7 @@ class RobotKinematics {
  private:
   const Robot* robot_;
   MjDataPtr data_;
-  std::vector<mjtNum> jacp_, jacr_, solved_;  // 3 x nv row-major buffers, allocated once
+  std::vector<double> jacp_, jacr_, solved_;  // 3 x nv row-major buffers, allocated once
 };
 
 }  // namespace mrms

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "src/metrics/reflected_mass.h"
+#include "src/robot/mujoco_adapter.h"
 #include "src/robot/posture_metrics.h"
 
 #ifdef MRMS_HAVE_KDL
@@ -119,9 +120,10 @@ BENCHMARK(BM_PosturePipeline);
 // body, with geoms), i.e. a model compiled straight from the URDF as in the first version.
 void BM_MujocoFloor(benchmark::State& state) {
   const mrms::Robot& robot = panda();
-  mrms::MjModelPtr scene;
-  if (state.range(0) == 1) scene = mrms::load_model_from_xml(mrms::standalone_mjcf(robot.mjcf()));
-  const mjModel* m = state.range(0) == 1 ? scene.get() : robot.model();
+  // the metrics model is compiled from the robot's own document (same bodies and ids)
+  const mrms::MjModelPtr model = mrms::load_model_from_xml(
+      state.range(0) == 1 ? mrms::standalone_mjcf(robot.mjcf()) : robot.mjcf_text());
+  const mjModel* m = model.get();
   const mrms::MjDataPtr d = mrms::make_data(m);
   const mrms::PointOfInterest tcp = robot.point("tcp");
   // the TCP in the model's own body (the flange link itself in the scene form)

@@ -6,6 +6,7 @@
 // Exit status as every tool (src/common/errors.h).
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -89,7 +90,9 @@ int run(const BenchOptions& options) {
 
   const bool temporary = options.output.empty();
   const std::filesystem::path output =
-      temporary ? std::filesystem::temp_directory_path() / "mrms-render-bench.mp4" : options.output;
+      // per process: two runs at once (parallel ctest of two build trees) must not share it
+      temporary ? std::filesystem::temp_directory_path() / ("mrms-render-bench-" + std::to_string(::getpid()) + ".mp4")
+                : options.output;
   mrms::render::VideoOptions video;
   video.width_px = kWidth;
   video.height_px = kHeight;

@@ -8,7 +8,9 @@ mrms_add_test(iso15066_test metrics/iso15066_test.cc LIBS mrms_metrics)
 mrms_add_test(chain_dynamics_test metrics/chain_dynamics_test.cc LIBS mrms_robot)
 mrms_add_test(urdf_to_mjcf_test robot/urdf_to_mjcf_test.cc LIBS mrms_robot)
 mrms_add_test(robot_test robot/robot_test.cc LIBS mrms_robot)
+mrms_add_test(mujoco_adapter_test robot/mujoco_adapter_test.cc LIBS mrms_mujoco)
 mrms_add_test(mrm_gradient_test robot/mrm_gradient_test.cc LIBS mrms_robot)
+mrms_add_test(self_motion_test robot/self_motion_test.cc LIBS mrms_robot)
 
 # Independent dynamics route: orocos-KDL fed from the same URDF by kdl_parser.
 # Debian's KDL is built without -march=native; this target must not use it either
@@ -26,5 +28,8 @@ mrms_add_test(parse_test common/parse_test.cc LIBS mrms_metrics)
 mrms_add_test(utf8_test common/utf8_test.cc LIBS mrms_metrics nlohmann_json::nlohmann_json)
 mrms_add_test(staged_output_test common/staged_output_test.cc LIBS mrms_metrics)
 mrms_add_test(errors_test common/errors_test.cc LIBS mrms_metrics)
+# the run-time data folder; one case runs a copy of the mrm tool away from the build tree
+mrms_add_test(data_path_test common/data_path_test.cc LIBS mrms_metrics)
+add_dependencies(data_path_test mrm)
 # the MuJoCo guard every test runs under (tests/support/)
 mrms_add_test(mujoco_test_guard_test ${PROJECT_SOURCE_DIR}/tests/support/mujoco_test_guard_test.cc)

@@ -38,7 +38,7 @@ inline void expect_hostile_cases(const std::string& tool, const std::vector<Host
     EXPECT_NE(r.err.find(expand(c.message, out)), std::string::npos)
         << tool << " " << args << "\nexpected: " << expand(c.message, out) << "\ngot: " << r.err;
     EXPECT_EQ(r.out, "") << tool << " " << args;
-    EXPECT_TRUE(snapshot(out) == before) << tool << " " << args << ": the output folder changed";
+    EXPECT_EQ(snapshot(out), before) << tool << " " << args << ": the output folder changed";
   }
 }
 

@@ -59,11 +59,11 @@ inline std::filesystem::path test_data(const std::string& rel) {
   return std::filesystem::path(MRMS_SOURCE_DIR) / "tests" / "data" / rel;
 }
 
-// Runs "<bin_dir>/<tool> <args>" through the shell with stdin from /dev/null.
-inline ToolRun run_tool(const std::string& tool, const std::string& args) {
+// Runs a shell command line with stdin from /dev/null, capturing stdout and stderr.
+inline ToolRun run_command(const std::string& command_line) {
   const std::filesystem::path err_file =
-      std::filesystem::temp_directory_path() / ("mrms_tool_run_" + tool + "_" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = bin_dir() + "/" + tool + " " + args + " 2>" + err_file.string() + " </dev/null";
+      std::filesystem::temp_directory_path() / ("mrms_tool_run_" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = command_line + " 2>" + err_file.string() + " </dev/null";
   ToolRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -75,6 +75,11 @@ inline ToolRun run_tool(const std::string& tool, const std::string& args) {
   r.err = read_file(err_file);
   std::filesystem::remove(err_file);
   return r;
+}
+
+// Runs "<bin_dir>/<tool> <args>" through the shell with stdin from /dev/null.
+inline ToolRun run_tool(const std::string& tool, const std::string& args) {
+  return run_command(bin_dir() + "/" + tool + " " + args);
 }
 
 }  // namespace mrms::testing

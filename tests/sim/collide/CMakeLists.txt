@@ -1,4 +1,4 @@
-# gtest suites are prefixed collide_ so that `ctest -R collide` selects exactly these
+# one test file per header of sim/collide; `ctest -L collide` selects these (label: the folder)
 mrms_add_test(cover_law_test cover_law_test.cc LIBS mrms_collide)
 mrms_add_test(cover_contact_test cover_contact_test.cc LIBS mrms_collide)
 mrms_add_test(experiment_config_test experiment_config_test.cc LIBS mrms_collide)
@@ -10,3 +10,7 @@ mrms_add_test(table1_test table1_test.cc LIBS mrms_collide)
 mrms_add_test(unknowns_test unknowns_test.cc LIBS mrms_collide)
 mrms_add_test(sensitivity_test sensitivity_test.cc LIBS mrms_collide)
 mrms_add_test(identification_test identification_test.cc LIBS mrms_collide)
+mrms_add_test(force_sensor_test force_sensor_test.cc LIBS mrms_collide)
+mrms_add_test(joint_impedance_test joint_impedance_test.cc LIBS mrms_collide)
+mrms_add_test(approach_trajectory_test approach_trajectory_test.cc LIBS mrms_collide)
+mrms_add_test(pendulum_rig_test pendulum_rig_test.cc LIBS mrms_collide)

@@ -22,7 +22,7 @@ ToolRun run(const std::string& args) { return mrms::testing::run_tool("collide",
 std::string read(const fs::path& p) { return mrms::testing::read_file(p); }
 fs::path fresh_dir(const std::string& name) { return mrms::testing::fresh_temp_dir("collide_cli_test_" + name); }
 
-TEST(collide_Cli, UnknownScenarioListsTheValidOnes) {
+TEST(CollideCliTest, UnknownScenarioListsTheValidOnes) {
   const fs::path d = fresh_dir("badscenario");
   const ToolRun r = run("--scenario III --out " + d.string());
   EXPECT_EQ(r.status, 2);
@@ -30,7 +30,7 @@ TEST(collide_Cli, UnknownScenarioListsTheValidOnes) {
   EXPECT_FALSE(fs::exists(d));
 }
 
-TEST(collide_Cli, BadCommandLinesExit2) {
+TEST(CollideCliTest, BadCommandLinesExit2) {
   EXPECT_EQ(run("--no-such-option").status, 2);
   EXPECT_EQ(run("--repeat zero").status, 2);
   const ToolRun r = run("--repeat 0 --out " + fresh_dir("r0").string());
@@ -41,7 +41,7 @@ TEST(collide_Cli, BadCommandLinesExit2) {
   EXPECT_NE(f.err.find("unknown Table I row 'I:q_mid'"), std::string::npos) << f.err;
 }
 
-TEST(collide_Cli, BadExperimentFileExits2NamingTheKey) {
+TEST(CollideCliTest, BadExperimentFileExits2NamingTheKey) {
   const fs::path d = fresh_dir("badfile");
   fs::create_directories(d);
   std::string text = read(fs::path(MRMS_SOURCE_DIR) / "experiments/table1.yaml");
@@ -54,7 +54,7 @@ TEST(collide_Cli, BadExperimentFileExits2NamingTheKey) {
   EXPECT_EQ(run("--experiment " + (d / "missing.yaml").string()).status, 2);
 }
 
-TEST(collide_Cli, ResultsAreByteIdenticalAndNotOverwritten) {
+TEST(CollideCliTest, ResultsAreByteIdenticalAndNotOverwritten) {
   const fs::path a = fresh_dir("a"), b = fresh_dir("b");
   ASSERT_EQ(run("--scenario I --out " + a.string()).status, 0);
   ASSERT_EQ(run("--scenario I --out " + b.string()).status, 0);
@@ -90,7 +90,7 @@ fs::path watched_folder(const std::string& name) {
   return out;
 }
 
-TEST(collide_Cli, HostileCommandLinesExit2NamingTheOption) {
+TEST(CollideCliTest, HostileCommandLinesExit2NamingTheOption) {
   const fs::path out = watched_folder("hostile_cli");
   const fs::path in = fresh_dir("hostile_cli_inputs");
   fs::create_directories(in);
@@ -115,7 +115,7 @@ TEST(collide_Cli, HostileCommandLinesExit2NamingTheOption) {
   fs::remove_all(in);
 }
 
-TEST(collide_Cli, ExperimentValuesOutOfRangeExit2NamingTheKey) {
+TEST(CollideCliTest, ExperimentValuesOutOfRangeExit2NamingTheKey) {
   const fs::path out = watched_folder("hostile_values");
   const fs::path in = fresh_dir("hostile_values_inputs");
   fs::create_directories(in);

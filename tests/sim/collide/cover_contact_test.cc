@@ -82,7 +82,7 @@ double peak(const std::vector<double>& x) {
   return p;
 }
 
-TEST(collide_CoverContact, TwoFreeMassesThroughLinearCoverMatchEq16) {
+TEST(CoverContactTest, TwoFreeMassesThroughLinearCoverMatchEq16) {
   CoverLawParams p;
   p.kind = CoverLawKind::kLinear;
   p.k_power = 1.0e5;  // N/m; contact half-period pi sqrt(mu/k) = 8.9 ms, shorter than the rig's
@@ -96,7 +96,7 @@ TEST(collide_CoverContact, TwoFreeMassesThroughLinearCoverMatchEq16) {
   EXPECT_NEAR(peak(i.force_law), analytic, 0.01 * analytic);
 }
 
-TEST(collide_CoverContact, MomentumIsConservedThroughDampedNonlinearCover) {
+TEST(CoverContactTest, MomentumIsConservedThroughDampedNonlinearCover) {
   CoverLawParams p;  // the shipped hertz_layer cover with damping
   p.damping_s_per_m = 0.5;
   const CoverLaw law(p);
@@ -140,19 +140,19 @@ void expect_same_curve(const CoverLaw& law, bool normalise_damping, const std::v
   EXPECT_GT(compared, 10);
 }
 
-TEST(collide_CoverContact, ForcePenetrationCurveIndependentOfStrikingMassElastic) {
+TEST(CoverContactTest, ForcePenetrationCurveIndependentOfStrikingMassElastic) {
   CoverLawParams p;
   p.damping_s_per_m = 0.0;
   expect_same_curve(CoverLaw(p), false);
 }
 
-TEST(collide_CoverContact, ForcePenetrationCurveIndependentOfStrikingMassDamped) {
+TEST(CoverContactTest, ForcePenetrationCurveIndependentOfStrikingMassDamped) {
   CoverLawParams p;
   p.damping_s_per_m = 0.5;
   expect_same_curve(CoverLaw(p), true);
 }
 
-TEST(collide_CoverContact, OneSphereSetIsTheSingleContact) {
+TEST(CoverContactTest, OneSphereSetIsTheSingleContact) {
   CoverLawParams p;
   p.damping_s_per_m = 0.5;
   const CoverLaw law(p);
@@ -163,7 +163,7 @@ TEST(collide_CoverContact, OneSphereSetIsTheSingleContact) {
   EXPECT_EQ(a.delta, b.delta);
 }
 
-TEST(collide_CoverContact, ForcePenetrationCurveOfTwoSpheresIndependentOfStrikingMass) {
+TEST(CoverContactTest, ForcePenetrationCurveOfTwoSpheresIndependentOfStrikingMass) {
   // two fingertip-like spheres 40 mm apart strike together: light and heavy strikers feel
   // the same force at equal penetration (the cover law, not the striking mass, sets it)
   CoverLawParams p;
@@ -174,7 +174,7 @@ TEST(collide_CoverContact, ForcePenetrationCurveOfTwoSpheresIndependentOfStrikin
   expect_same_curve(law, false, {-0.02, 0.02}, {}, 2.0);
 }
 
-TEST(collide_CoverContact, ForcePenetrationCurveOfTwoDampedSpheresIndependentOfStrikingMass) {
+TEST(CoverContactTest, ForcePenetrationCurveOfTwoDampedSpheresIndependentOfStrikingMass) {
   CoverLawParams p;
   p.damping_s_per_m = 0.5;
   expect_same_curve(CoverLaw(p), true, {-0.02, 0.02}, {-0.02, 0.02});

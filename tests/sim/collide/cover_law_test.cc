@@ -10,7 +10,7 @@
 namespace mrms::collide {
 namespace {
 
-TEST(collide_ShoreToModulus, PublishedRelationsAt75ShoreA) {
+TEST(ShoreToModulusTest, PublishedRelationsAt75ShoreA) {
   // contact-notes.md table (arithmetic of the published formulas), quoted to 2-3 digits:
   // tolerance = half a unit of the last quoted digit
   EXPECT_NEAR(shore_a_to_modulus_Pa(75, HardnessRelation::kGent) / 1e6, 7.05, 0.005);
@@ -20,7 +20,7 @@ TEST(collide_ShoreToModulus, PublishedRelationsAt75ShoreA) {
   EXPECT_THROW(shore_a_to_modulus_Pa(100, HardnessRelation::kGent), InputError);
 }
 
-TEST(collide_CoverLaw, HertzLimitWithoutLayerCorrection) {
+TEST(CoverLawTest, HertzLimitWithoutLayerCorrection) {
   // rigid sphere on an incompressible half-space: F = (4/3) E/(1 - nu^2) sqrt(R) delta^1.5, nu = 0.5
   CoverLawParams p;
   p.layer_correction = false;
@@ -31,7 +31,7 @@ TEST(collide_CoverLaw, HertzLimitWithoutLayerCorrection) {
   EXPECT_EQ(law.force_N(-1e-4, 1.0), 0.0);
 }
 
-TEST(collide_CoverLaw, LayerStiffensWithCompression) {
+TEST(CoverLawTest, LayerStiffensWithCompression) {
   CoverLawParams p;
   const CoverLaw layer(p);
   p.layer_correction = false;
@@ -43,7 +43,7 @@ TEST(collide_CoverLaw, LayerStiffensWithCompression) {
   EXPECT_GT(r2, r1);
 }
 
-TEST(collide_CoverLaw, EnergyIntegralMatchesClosedFormOfPowerLaw) {
+TEST(CoverLawTest, EnergyIntegralMatchesClosedFormOfPowerLaw) {
   CoverLawParams p;
   p.kind = CoverLawKind::kPower;
   p.k_power = 2.0e6;
@@ -55,7 +55,7 @@ TEST(collide_CoverLaw, EnergyIntegralMatchesClosedFormOfPowerLaw) {
   EXPECT_NEAR(law.elastic_energy_J(d), exact, 1e-8 * exact);
 }
 
-TEST(collide_CoverLaw, LinearisationOfLinearSpringIsItsStiffness) {
+TEST(CoverLawTest, LinearisationOfLinearSpringIsItsStiffness) {
   CoverLawParams p;
   p.kind = CoverLawKind::kLinear;
   p.k_power = 1.5e5;
@@ -66,7 +66,7 @@ TEST(collide_CoverLaw, LinearisationOfLinearSpringIsItsStiffness) {
   EXPECT_NEAR(l.peak_force_N, 0.3 * std::sqrt(1.2 * p.k_power), 1e-6 * l.peak_force_N);
 }
 
-TEST(collide_CoverLaw, DampingAddsOnLoadingAndNeverPulls) {
+TEST(CoverLawTest, DampingAddsOnLoadingAndNeverPulls) {
   CoverLawParams p;
   p.damping_s_per_m = 0.5;
   const CoverLaw law(p);

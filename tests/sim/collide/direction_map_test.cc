@@ -79,7 +79,7 @@ ExperimentConfig struck_along(const Eigen::Vector3d& u) {
   return c;
 }
 
-TEST(collide_DirectionMap, GridsCoverTheSphereAndContainTheDefaultDirection) {
+TEST(DirectionMapTest, GridsCoverTheSphereAndContainTheDefaultDirection) {
   const auto s = sphere_grid(91, 180);
   ASSERT_EQ(s.size(), 16380u);
   bool has_x0 = false;
@@ -99,7 +99,7 @@ TEST(collide_DirectionMap, GridsCoverTheSphereAndContainTheDefaultDirection) {
   EXPECT_NEAR(direction_from_lat_lon_deg(0, 90).y(), 1.0, 1e-15);
 }
 
-TEST(collide_DirectionMap, ReflectedMassesMatchADenseSolve) {
+TEST(DirectionMapTest, ReflectedMassesMatchADenseSolve) {
   const auto dirs = sphere_grid(7, 8);
   const MapPoint tcp{"tcp", "tcp", ""};
   const Eq16Map map = compute_eq16_map(shipped(), robot(), tcp, dirs, 60.0, 0.002);
@@ -113,7 +113,7 @@ TEST(collide_DirectionMap, ReflectedMassesMatchADenseSolve) {
   }
 }
 
-TEST(collide_DirectionMap, PendulumMassMatchesRigidBodyMechanics) {
+TEST(DirectionMapTest, PendulumMassMatchesRigidBodyMechanics) {
   const Eigen::VectorXd& q = shipped().postures.at("q_min");
   for (const double lat : {0.0, 30.0, -50.0}) {
     const Eigen::Vector3d u = direction_from_lat_lon_deg(lat, 35.0);
@@ -128,7 +128,7 @@ TEST(collide_DirectionMap, PendulumMassMatchesRigidBodyMechanics) {
   EXPECT_GT(m40, m0);
 }
 
-TEST(collide_DirectionMap, Eq16RatiosMatchTheExactLinearisation) {
+TEST(DirectionMapTest, Eq16RatiosMatchTheExactLinearisation) {
   const std::vector<MapDirection> dirs = {{0, 0.0, 0.0, Eigen::Vector3d::UnitX()},
                                           {1, 20.0, 30.0, direction_from_lat_lon_deg(20, 30)},
                                           {2, -45.0, -120.0, direction_from_lat_lon_deg(-45, -120)},
@@ -151,7 +151,7 @@ TEST(collide_DirectionMap, Eq16RatiosMatchTheExactLinearisation) {
   EXPECT_TRUE(std::isnan(map.cells[3].ratio[0]));
 }
 
-TEST(collide_DirectionMap, DefaultDirectionReproducesTheIssuesMasses) {
+TEST(DirectionMapTest, DefaultDirectionReproducesTheIssuesMasses) {
   // an independent model quoted 4.43 / 5.38 kg along +x0 and a maximum m_u ratio of ~2.3
   // near the axis [0.91, 0.40, -0.10]; the map's grid is 2 deg, so the maximum is found
   // within 2 deg (cos 2 deg = 0.9994) of that axis and within 1 % of 2.3
@@ -174,7 +174,7 @@ TEST(collide_DirectionMap, DefaultDirectionReproducesTheIssuesMasses) {
   EXPECT_TRUE(x0->lead_min.ok && x0->lead_max.ok) << "along the tool axis the fingertips are flush with the TCP";
 }
 
-TEST(collide_DirectionMap, ReplayedDirectionAgreesWithEq16) {
+TEST(DirectionMapTest, ReplayedDirectionAgreesWithEq16) {
   // a direction other than the default, inside the TCP's leading cone
   const Eigen::Vector3d u = direction_from_lat_lon_deg(-4.0, 4.0);
   const ExperimentConfig c = struck_along(u);
@@ -193,7 +193,7 @@ TEST(collide_DirectionMap, ReplayedDirectionAgreesWithEq16) {
   EXPECT_NEAR(map.cells[0].m_pendulum_kg / r.pendulum_effective_mass_kg, 1.0, 1e-12);
 }
 
-TEST(collide_DirectionMap, ShippedFileLoadsAndTheLoaderIsStrict) {
+TEST(DirectionMapTest, ShippedFileLoadsAndTheLoaderIsStrict) {
   const DirectionMapConfig& m = shipped_map();
   EXPECT_EQ(m.eq16_latitudes * m.eq16_longitudes, 16380);
   EXPECT_GE(m.sim_latitudes * m.sim_longitudes, 200);
@@ -225,7 +225,7 @@ TEST(collide_DirectionMap, ShippedFileLoadsAndTheLoaderIsStrict) {
   EXPECT_NE(error_of(bad).find("points[0].name"), std::string::npos) << error_of(bad);
 }
 
-TEST(collide_DirectionMap, SplitSimulatedMapMergesToTheSingleRun) {
+TEST(DirectionMapTest, SplitSimulatedMapMergesToTheSingleRun) {
   DirectionMapConfig mc = shipped_map();
   const std::vector<MapDirection> dirs = band_grid(1, 3, 60.0);  // lat 0: lon -180, -60, 60
   const RatioRows rr = ratio_rows(shipped());

@@ -42,7 +42,7 @@ OneJoint one_joint(double J_l, double J_m, double K, double D, double dt, double
   return j;
 }
 
-TEST(collide_ElasticJoints, NaturalFrequencyIsSqrtKTimesSumOfInverseInertias) {
+TEST(ElasticJointsTest, NaturalFrequencyIsSqrtKTimesSumOfInverseInertias) {
   const double J_l = 0.8, J_m = 0.2, K = 1.0e4;
   const double omega = std::sqrt(K * (1.0 / J_m + 1.0 / J_l));  // 250 rad/s
   const double dt = 1e-5;                                        // omega dt = 2.5e-3
@@ -73,7 +73,7 @@ TEST(collide_ElasticJoints, NaturalFrequencyIsSqrtKTimesSumOfInverseInertias) {
   EXPECT_NEAR(J_l * j.d->qvel[0] + (J_m + 1e-9) * j.d->qvel[1], 0.0, 1e-12);
 }
 
-TEST(collide_ElasticJoints, StaticDeflectionIsTorqueOverStiffness) {
+TEST(ElasticJointsTest, StaticDeflectionIsTorqueOverStiffness) {
   // a constant motor torque against a link held by its own spring K_l: at rest the joint
   // spring carries tau (deflection tau / K) and the link turns by tau / K_l
   const double J_l = 0.5, J_m = 0.1, K = 5.0e3, K_l = 2.0e3, tau = 3.0;

@@ -21,7 +21,7 @@ std::string shipped_text() { return mrms::testing::shipped_experiment_text(); }
 
 std::string error_of(const std::string& text) { return mrms::testing::experiment_error(text); }
 
-TEST(collide_ExperimentConfig, ShippedFileLoadsWithThePapersNumbers) {
+TEST(ExperimentConfigTest, ShippedFileLoadsWithThePapersNumbers) {
   const ExperimentConfig c = load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
   ASSERT_EQ(c.paper.size(), 4u);
   EXPECT_DOUBLE_EQ(c.scenario_velocity_mps.at("I"), 0.3);
@@ -32,7 +32,7 @@ TEST(collide_ExperimentConfig, ShippedFileLoadsWithThePapersNumbers) {
   EXPECT_DOUBLE_EQ(c.cover.shore_a, 75.0);
 }
 
-TEST(collide_ExperimentConfig, UnknownKeyIsNamed) {
+TEST(ExperimentConfigTest, UnknownKeyIsNamed) {
   const std::string t = std::regex_replace(shipped_text(), std::regex("    thickness_m: 0.010  "), "    thicknes_m: 0.010  ");
   // the typo is reported with the key it should have been
   EXPECT_NE(error_of(t).find("rig.cover.thickness_m: missing"), std::string::npos) << error_of(t);
@@ -42,19 +42,19 @@ TEST(collide_ExperimentConfig, UnknownKeyIsNamed) {
   EXPECT_NE(error_of(x).find("controller.gain_boost: unknown key"), std::string::npos) << error_of(x);
 }
 
-TEST(collide_ExperimentConfig, MissingKeyIsNamed) {
+TEST(ExperimentConfigTest, MissingKeyIsNamed) {
   const std::string t = std::regex_replace(shipped_text(), std::regex("  damping_ratio: 1.0 "), "  # removed ");
   EXPECT_NE(error_of(t).find("controller.damping_ratio: missing"), std::string::npos) << error_of(t);
 }
 
-TEST(collide_ExperimentConfig, WrongTypeIsNamed) {
+TEST(ExperimentConfigTest, WrongTypeIsNamed) {
   const std::string t = std::regex_replace(shipped_text(), std::regex("length_m: 0.5 "), "length_m: long ");
   EXPECT_NE(error_of(t).find("rig.pendulum.length_m: expected a number, got 'long'"), std::string::npos) << error_of(t);
   const std::string b = std::regex_replace(shipped_text(), std::regex("feedforward: true"), "feedforward: 3");
   EXPECT_NE(error_of(b).find("controller.feedforward: expected true or false"), std::string::npos) << error_of(b);
 }
 
-TEST(collide_ExperimentConfig, BadValuesAreNamed) {
+TEST(ExperimentConfigTest, BadValuesAreNamed) {
   const std::string t = std::regex_replace(shipped_text(), std::regex("law: hertz_layer"), "law: rubbery");
   EXPECT_NE(error_of(t).find("rig.cover.law: expected one of hertz_layer, power, linear"), std::string::npos);
   const std::string f = std::regex_replace(shipped_text(), std::regex("free: \\[modulus_scale\\]"), "free: [colour]");
@@ -65,7 +65,7 @@ TEST(collide_ExperimentConfig, BadValuesAreNamed) {
   EXPECT_NE(error_of("postures: [1, 2").find("not valid YAML"), std::string::npos);
 }
 
-TEST(collide_ExperimentConfig, RobotPhysicsShipsOffAndIsOptional) {
+TEST(ExperimentConfigTest, RobotPhysicsShipsOffAndIsOptional) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "test.yaml");
   // the shipped defaults keep the rigid, per-step-controlled replay
   EXPECT_FALSE(c.physics.elasticity.enabled);
@@ -84,7 +84,7 @@ TEST(collide_ExperimentConfig, RobotPhysicsShipsOffAndIsOptional) {
   EXPECT_FALSE(d.physics.elasticity.enabled || d.physics.reflex.enabled);
 }
 
-TEST(collide_ExperimentConfig, RobotPhysicsValuesAreCheckedAndNamed) {
+TEST(ExperimentConfigTest, RobotPhysicsValuesAreCheckedAndNamed) {
   const std::string k = std::regex_replace(shipped_text(), std::regex("stiffness_Nm_per_rad: \\[1.0e4, 1.0e4, 1.0e4"),
                                            "stiffness_Nm_per_rad: [1.0e4, 1.0e4, -5");
   EXPECT_NE(error_of(k).find("robot_physics.joint_elasticity.stiffness_Nm_per_rad[2]: expected a value in"), std::string::npos)
@@ -106,7 +106,7 @@ TEST(collide_ExperimentConfig, RobotPhysicsValuesAreCheckedAndNamed) {
       << error_of(l);
 }
 
-TEST(collide_ExperimentConfig, StrikingSpheresAreReadAndChecked) {
+TEST(ExperimentConfigTest, StrikingSpheresAreReadAndChecked) {
   const std::string two = "primitives:\n    - {name: a, centre_m: [0, 0.01, 0.095], radius_m: 0.008}\n"
                           "    - {name: b, centre_m: [0, -0.01, 0.095], radius_m: 0.008}\n";
   const ExperimentConfig c =
@@ -130,7 +130,7 @@ namespace mrms::collide {
 namespace {
 
 // The paper's stated MRMs (its Sec. V) come from the file, per configuration, and are optional.
-TEST(collide_ExperimentConfig, PapersStatedMrmIsReadPerConfiguration) {
+TEST(ExperimentConfigTest, PapersStatedMrmIsReadPerConfiguration) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "test.yaml");
   for (const auto& p : c.paper) EXPECT_DOUBLE_EQ(p.mrm_kg, p.configuration == "q_min" ? 1.38 : 2.75) << p.scenario;
   // rows of one posture must agree: one posture has one MRM
@@ -166,7 +166,7 @@ std::string variant_error(const std::string& path, const std::string& value) {
   return error_of(mrms::testing::with_yaml_value(without_unknowns(shipped_text()), path, value));
 }
 
-TEST(collide_ExperimentConfig, RangesAreClosedAtTheirDocumentedBounds) {
+TEST(ExperimentConfigTest, RangesAreClosedAtTheirDocumentedBounds) {
   // each bound of experiment_config.h is accepted, the next value beyond it refused naming
   // the key (the sensor rate is 300 Hz in the shipped file)
   const struct {
@@ -194,7 +194,7 @@ TEST(collide_ExperimentConfig, RangesAreClosedAtTheirDocumentedBounds) {
   }
 }
 
-TEST(collide_ExperimentConfig, DuplicateKeysAreRefusedWhereverTheyAre) {
+TEST(ExperimentConfigTest, DuplicateKeysAreRefusedWhereverTheyAre) {
   EXPECT_NE(error_of(shipped_text() + "\nperturb: {velocity_rel: 0.5}\n").find("test.yaml: perturb: duplicate key"),
             std::string::npos);
   const std::string nested = mrms::testing::with_yaml_value(shipped_text(), "rig.sensor", "{rate_hz: 300, rate_hz: 100, filter_cutoff_hz: 50, phase_s: 0}");

@@ -39,7 +39,7 @@ ExperimentConfig with_rows_from(const ExperimentConfig& truth, const ExperimentC
   return c;
 }
 
-TEST(collide_Identification, RecoversKnownParametersFromSyntheticRows) {
+TEST(IdentificationTest, RecoversKnownParametersFromSyntheticRows) {
   const std::vector<std::string> free = {"cover.modulus_scale", "plate.mass_kg"};
   const ExperimentConfig truth = apply_unknowns(shipped(), free, {1.4, 0.55});
   const ExperimentConfig cfg = with_rows_from(truth, shipped());
@@ -59,7 +59,7 @@ TEST(collide_Identification, RecoversKnownParametersFromSyntheticRows) {
   EXPECT_TRUE(f.reproduces());
 }
 
-TEST(collide_Identification, HeldOutRowsNeverEnterTheFit) {
+TEST(IdentificationTest, HeldOutRowsNeverEnterTheFit) {
   const std::vector<std::string> free = {"cover.modulus_scale", "plate.mass_kg"};
   const ExperimentConfig truth = apply_unknowns(shipped(), free, {1.2, 0.3});
   ExperimentConfig cfg = with_rows_from(truth, shipped());
@@ -95,7 +95,7 @@ TEST(collide_Identification, HeldOutRowsNeverEnterTheFit) {
   EXPECT_FALSE(f2.reproduces());
 }
 
-TEST(collide_Identification, PriorFitsNothingAndHoldsOutEveryRow) {
+TEST(IdentificationTest, PriorFitsNothingAndHoldsOutEveryRow) {
   const FitResult f = fit_unknowns(shipped(), "prior", {}, {}, analytic_model(), FitOptions{});
   EXPECT_TRUE(f.free.empty());
   EXPECT_EQ(f.held_out_rows.size(), 4u);
@@ -103,7 +103,7 @@ TEST(collide_Identification, PriorFitsNothingAndHoldsOutEveryRow) {
   EXPECT_EQ(f.ratio.size(), 2u);
 }
 
-TEST(collide_Identification, AtBoundIsFlaggedAndNotPlausible) {
+TEST(IdentificationTest, AtBoundIsFlaggedAndNotPlausible) {
   // the truth lies beyond the documented range: the fit ends at the bound
   ExperimentConfig cfg = with_rows_from(apply_unknowns(shipped(), {"cover.modulus_scale"}, {3.0}), shipped());
   FitOptions o;
@@ -117,7 +117,7 @@ TEST(collide_Identification, AtBoundIsFlaggedAndNotPlausible) {
   EXPECT_NE(candidates_verdict({f}).find("no plausible set fits"), std::string::npos);
 }
 
-TEST(collide_Identification, BadRequestsAreInputErrors) {
+TEST(IdentificationTest, BadRequestsAreInputErrors) {
   const auto rows = all_paper_rows(shipped());
   EXPECT_THROW(fit_unknowns(shipped(), "x", {"controller.feedforward"}, {rows[0]}, analytic_model(), {}), InputError);
   EXPECT_THROW(fit_unknowns(shipped(), "x", {"cover.modulus_scale"}, {rows[0], rows[0]}, analytic_model(), {}), InputError);

@@ -27,7 +27,7 @@ ReplayOptions quiet() {
   return o;
 }
 
-TEST(collide_Replay, ContactSpeedAndPostureMeetTheirBands) {
+TEST(ReplayTest, ContactSpeedAndPostureMeetTheirBands) {
   for (const char* name : {"q_min", "q_max"}) {
     for (double v : {0.3, 0.15}) {
       const ReplayResult r = run_replay(config(), robot(), config().postures.at(name), v, quiet());
@@ -42,7 +42,7 @@ TEST(collide_Replay, ContactSpeedAndPostureMeetTheirBands) {
   }
 }
 
-TEST(collide_Replay, ChecksFireForASoftControllerWithoutFeedForward) {
+TEST(ReplayTest, ChecksFireForASoftControllerWithoutFeedForward) {
   ExperimentConfig c = config();
   c.controller.stiffness_Nm_per_rad.assign(7, 50.0);
   c.controller.feedforward = false;  // no gravity compensation: the arm sags off the path
@@ -51,7 +51,7 @@ TEST(collide_Replay, ChecksFireForASoftControllerWithoutFeedForward) {
   EXPECT_FALSE(r.warnings.empty());
 }
 
-TEST(collide_Replay, HalvingTheTimestepChangesThePeakByLessThanOnePercent) {
+TEST(ReplayTest, HalvingTheTimestepChangesThePeakByLessThanOnePercent) {
   ExperimentConfig fine = config();
   fine.sim.timestep_s = 0.5 * config().sim.timestep_s;
   const ReplayResult a = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
@@ -62,7 +62,7 @@ TEST(collide_Replay, HalvingTheTimestepChangesThePeakByLessThanOnePercent) {
   EXPECT_NEAR(a.peak_sensor_300hz_N, b.peak_sensor_300hz_N, 0.01 * b.peak_sensor_300hz_N);
 }
 
-TEST(collide_Replay, PendulumEffectiveMassLiesBetweenItsPartsAndItsTotal) {
+TEST(ReplayTest, PendulumEffectiveMassLiesBetweenItsPartsAndItsTotal) {
   const ReplayResult r = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
   const PendulumConfig& p = config().pendulum;
   // a rod of mass m about its end reflects m/3 at its tip; the parts at the plate reflect
@@ -86,7 +86,7 @@ ExperimentConfig elastic(double K, double J_m, double dt) {
 }
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-TEST(collide_Replay, StiffElasticJointsAreTheRigidRobotWithArmature) {
+TEST(ReplayTest, StiffElasticJointsAreTheRigidRobotWithArmature) {
   // reference: rigid joints with armature J_m on every joint, the same timestep
   const double J_m = 0.1, dt = 2.5e-5;
   ExperimentConfig rigid_cfg = config();
@@ -119,7 +119,7 @@ TEST(collide_Replay, StiffElasticJointsAreTheRigidRobotWithArmature) {
   }
 }
 
-TEST(collide_Replay, ElasticJointsWithoutRotorInertiaAndStiffAreTodaysModel) {
+TEST(ReplayTest, ElasticJointsWithoutRotorInertiaAndStiffAreTodaysModel) {
   // J_m -> 0 and K -> inf together (J_m -> 0 alone leaves the joint spring in series with
   // the motor-side controller)
   const double K = 1.0e6, J_m = 1.0e-3, dt = 1.25e-5;  // omega_j dt <= 0.5 needs dt <= 1.6e-5
@@ -145,7 +145,7 @@ TEST(collide_Replay, ElasticJointsWithoutRotorInertiaAndStiffAreTodaysModel) {
   EXPECT_LE(std::abs(e.v_contact_mps - today.v_contact_mps), 1e-3 * 0.3);
 }
 
-TEST(collide_Replay, ElasticJointsNeedATimestepThatResolvesTheirMode) {
+TEST(ReplayTest, ElasticJointsNeedATimestepThatResolvesTheirMode) {
   // K = 1e6 on J_m = 1e-3: omega_j >= 3.2e4 rad/s, far beyond the default 1e-4 s step
   try {
     run_replay(elastic(1.0e6, 1.0e-3, 1.0e-4), robot(), config().postures.at("q_min"), 0.3, quiet());
@@ -156,7 +156,7 @@ TEST(collide_Replay, ElasticJointsNeedATimestepThatResolvesTheirMode) {
   EXPECT_THROW(run_replay(elastic(1.0e4, 0.0, 1.0e-4), robot(), config().postures.at("q_min"), 0.3, quiet()), InputError);
 }
 
-TEST(collide_Replay, ControlAtTheTimestepRateIsPerStepControl) {
+TEST(ReplayTest, ControlAtTheTimestepRateIsPerStepControl) {
   ExperimentConfig c = config();
   c.physics.control_loop.rate_hz = 1.0 / c.sim.timestep_s;
   const ReplayResult a = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
@@ -166,7 +166,7 @@ TEST(collide_Replay, ControlAtTheTimestepRateIsPerStepControl) {
   EXPECT_EQ(a.control_updates, b.control_updates);
 }
 
-TEST(collide_Replay, ZeroOrderHoldConvergesAsThePeriodShrinksToTheTimestep) {
+TEST(ReplayTest, ZeroOrderHoldConvergesAsThePeriodShrinksToTheTimestep) {
   const ReplayResult per_step = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, quiet());
   double err_prev = 1e9;
   for (double rate : {1000.0, 2000.0, 5000.0}) {
@@ -184,7 +184,7 @@ TEST(collide_Replay, ZeroOrderHoldConvergesAsThePeriodShrinksToTheTimestep) {
   }
 }
 
-TEST(collide_Replay, TorqueRateLimitIsNeverExceededInTheLoggedTorques) {
+TEST(ReplayTest, TorqueRateLimitIsNeverExceededInTheLoggedTorques) {
   ExperimentConfig c = config();
   c.physics.control_loop.rate_hz = 1000.0;
   const ReplayResult free_rate = run_replay(c, robot(), c.postures.at("q_min"), 0.3, quiet());
@@ -211,7 +211,7 @@ TEST(collide_Replay, TorqueRateLimitIsNeverExceededInTheLoggedTorques) {
   EXPECT_TRUE(r.contact && r.separated);
 }
 
-TEST(collide_Replay, ReflexFiresAtTheForceThresholdAndLowersThePeak) {
+TEST(ReplayTest, ReflexFiresAtTheForceThresholdAndLowersThePeak) {
   ReplayOptions o = quiet();
   o.log_series = true;
   const ReplayResult without = run_replay(config(), robot(), config().postures.at("q_min"), 0.3, o);
@@ -236,7 +236,7 @@ TEST(collide_Replay, ReflexFiresAtTheForceThresholdAndLowersThePeak) {
   EXPECT_LE(with.peak_sensor_300hz_N, without.peak_sensor_300hz_N);
 }
 
-TEST(collide_Replay, ReflexOnExternalJointTorqueFiresAndLowersThePeak) {
+TEST(ReplayTest, ReflexOnExternalJointTorqueFiresAndLowersThePeak) {
   ExperimentConfig c = config();
   c.physics.reflex.enabled = true;
   c.physics.reflex.force_threshold_N = 1e4;  // only a joint torque can fire it
@@ -249,7 +249,7 @@ TEST(collide_Replay, ReflexOnExternalJointTorqueFiresAndLowersThePeak) {
   EXPECT_LE(with.peak_force_N, without.peak_force_N);
 }
 
-TEST(collide_Replay, OneStrikingSphereEqualToTheImpactorIsTodaysCase) {
+TEST(ReplayTest, OneStrikingSphereEqualToTheImpactorIsTodaysCase) {
   ExperimentConfig c = config();
   const double r = c.strike.impactor_radius_m;
   // the impactor: front point at the TCP (flange + 0.1034 along z), moving along flange z
@@ -267,7 +267,7 @@ TEST(collide_Replay, OneStrikingSphereEqualToTheImpactorIsTodaysCase) {
   EXPECT_NEAR(b.pendulum_effective_mass_kg, a.pendulum_effective_mass_kg, 1e-9);
 }
 
-TEST(collide_Replay, FrontMostStrikingSphereTouchesAtTheContactPosture) {
+TEST(ReplayTest, FrontMostStrikingSphereTouchesAtTheContactPosture) {
   // two finger pads beside the TCP, one 2 mm further forward: the rig is placed for that one
   ExperimentConfig c = config();
   ImpactorPrimitive a, b;

@@ -40,7 +40,7 @@ PeakModel linear_model() {
   };
 }
 
-TEST(collide_Sensitivity, LinearModelGivesItsCoefficientsInBothMethods) {
+TEST(SensitivityTest, LinearModelGivesItsCoefficientsInBothMethods) {
   SensitivityOptions o;
   o.params = kLinearParams;
   o.morris_trajectories = 7;
@@ -67,7 +67,7 @@ TEST(collide_Sensitivity, LinearModelGivesItsCoefficientsInBothMethods) {
   EXPECT_NEAR(s.y_nominal[4], s.y_nominal[1] / s.y_nominal[0], 1e-15);
 }
 
-TEST(collide_Sensitivity, MorrisDesignChangesEachCoordinateOnceByDelta) {
+TEST(SensitivityTest, MorrisDesignChangesEachCoordinateOnceByDelta) {
   const int k = 5, r = 4, p = 4;
   const double delta = p / (2.0 * (p - 1));
   const auto pts = morris_design(k, r, p, 3);
@@ -98,7 +98,7 @@ TEST(collide_Sensitivity, MorrisDesignChangesEachCoordinateOnceByDelta) {
   EXPECT_NE(morris_design(k, r, p, 4), pts);
 }
 
-TEST(collide_Sensitivity, BadOptionsAreInputErrors) {
+TEST(SensitivityTest, BadOptionsAreInputErrors) {
   SensitivityOptions o;
   o.morris_levels = 3;
   EXPECT_THROW(run_sensitivity(shipped(), linear_model(), o), InputError);
@@ -113,7 +113,7 @@ TEST(collide_Sensitivity, BadOptionsAreInputErrors) {
   EXPECT_THROW(run_sensitivity(bare, linear_model(), SensitivityOptions{}), InputError);
 }
 
-TEST(collide_Sensitivity, ThreadedReplayEqualsSerialReplay) {
+TEST(SensitivityTest, ThreadedReplayEqualsSerialReplay) {
   // the replay compiles a MuJoCo model per run: two at once must not interfere
   SensitivityOptions o;
   o.params = {"cover.modulus_scale"};

@@ -31,7 +31,7 @@ Table1 two_rows(double paper_mrm_min, double paper_mrm_max) {
   return t;
 }
 
-TEST(collide_Table1, PapersMrmInJsonCsvAndMarkdown) {
+TEST(Table1Test, PapersMrmInJsonCsvAndMarkdown) {
   const Table1 t = two_rows(1.38, 2.75);
   ExperimentConfig cfg;
   cfg.source = "experiments/table1.yaml";
@@ -49,7 +49,7 @@ TEST(collide_Table1, PapersMrmInJsonCsvAndMarkdown) {
   EXPECT_NE(md.find("| 1.993 |"), std::string::npos) << md;              // the paper's MRM ratio
 }
 
-TEST(collide_Table1, MissingPapersMrmIsShownAsMissing) {
+TEST(Table1Test, MissingPapersMrmIsShownAsMissing) {
   const Table1 t = two_rows(NAN, NAN);
   ExperimentConfig cfg;
   cfg.source = "x.yaml";

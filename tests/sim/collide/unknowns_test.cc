@@ -28,7 +28,7 @@ std::string edited(const std::string& from, const std::string& to) {
 
 std::string error_of(const std::string& text) { return mrms::testing::experiment_error(text); }
 
-TEST(collide_Unknowns, ShippedFileDocumentsEveryRegistryEntryWithSourceAndNominalInside) {
+TEST(UnknownsTest, ShippedFileDocumentsEveryRegistryEntryWithSourceAndNominalInside) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "table1.yaml");
   ASSERT_EQ(c.unknowns.ranges.size(), unknown_registry().size());
   for (const auto& p : unknown_registry()) {
@@ -42,7 +42,7 @@ TEST(collide_Unknowns, ShippedFileDocumentsEveryRegistryEntryWithSourceAndNomina
   EXPECT_TRUE(c.unknowns.free.empty()) << "the shipped prior is fitted on nothing";
 }
 
-TEST(collide_Unknowns, FileWithoutSectionStillLoads) {
+TEST(UnknownsTest, FileWithoutSectionStillLoads) {
   std::string t = shipped_text();
   t = t.substr(0, t.find("\nunknowns:"));
   const ExperimentConfig c = parse_experiment(t, "old.yaml");
@@ -50,7 +50,7 @@ TEST(collide_Unknowns, FileWithoutSectionStillLoads) {
   EXPECT_THROW(unknown_range(c, "pendulum.length_m"), InputError);
 }
 
-TEST(collide_Unknowns, StrictSectionNamesTheKey) {
+TEST(UnknownsTest, StrictSectionNamesTheKey) {
   EXPECT_NE(error_of(edited("    pendulum.length_m: {low: 0.3,", "    pendulum.lenght_m: {low: 0.3,")).find("unknowns.ranges.pendulum.lenght_m: unknown parameter"),
             std::string::npos);
   // dropping an entry: every registry entry must be documented
@@ -83,7 +83,7 @@ TEST(collide_Unknowns, StrictSectionNamesTheKey) {
             std::string::npos);
 }
 
-TEST(collide_Unknowns, ApplySetsExactlyTheNamedFields) {
+TEST(UnknownsTest, ApplySetsExactlyTheNamedFields) {
   const ExperimentConfig base = parse_experiment(shipped_text(), "table1.yaml");
   const ExperimentConfig c = apply_unknowns(base, {"pendulum.length_m", "controller.stiffness_scale", "sensor.phase_fraction"},
                                             {0.8, 0.5, 0.25});
@@ -107,7 +107,7 @@ TEST(collide_Unknowns, ApplySetsExactlyTheNamedFields) {
   EXPECT_THROW(apply_unknowns(base, {"pendulum.length_m"}, {}), InputError);
 }
 
-TEST(collide_Unknowns, UnitMappingRoundTripsLinearAndLog) {
+TEST(UnknownsTest, UnitMappingRoundTripsLinearAndLog) {
   const UnknownRange lin{"x", 2.0, 6.0, "linear", "s"}, lg{"y", 0.01, 1.0, "log", "s"};
   EXPECT_DOUBLE_EQ(from_unit(lin, 0.25), 3.0);
   EXPECT_NEAR(from_unit(lg, 0.5), 0.1, 1e-15);  // the geometric mean

@@ -3,10 +3,12 @@
 
 mrms_add_test(clip_timeline_test clip_timeline_test.cc LIBS mrms_render)
 mrms_add_test(free_camera_test free_camera_test.cc LIBS mrms_render)
-mrms_add_test(frame_renderer_test frame_renderer_test.cc LIBS mrms_render)
 mrms_add_test(png_writer_test png_writer_test.cc LIBS mrms_render)
 mrms_add_test(plot_test plot_test.cc LIBS mrms_render)
 mrms_add_test(video_encoder_test video_encoder_test.cc LIBS mrms_render nlohmann_json::nlohmann_json)
+
+if(MRMS_WITH_RENDERING)
+mrms_add_test(frame_renderer_test frame_renderer_test.cc LIBS mrms_render)
 
 # the rendering tests again in a binary that also links libGL ahead of OSMesa, so that
 # libGL's gl* symbols win: the render layer must still reach OSMesa (offscreen_context.h)
@@ -24,3 +26,4 @@ target_link_libraries(render_bench PRIVATE mrms_render mrms_tool_common mrms_opt
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 mrms_add_test(render_bench_cli_test render_bench_cli_test.cc)
 add_dependencies(render_bench_cli_test render_bench)
+endif()

@@ -4,7 +4,7 @@
 // report resolves; it all works without DISPLAY; missing programs and existing outputs are
 // refused before any simulation, writing nothing.
 //
-// Suites are prefixed report_ so that `ctest -R report` selects them.
+// `ctest -L report` selects these tests (tests/CMakeLists.txt labels them by folder).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -243,7 +243,7 @@ void ExistingOutputRefusedBeforeSimulating(const RenderRun& R) {
   fs::remove_all(d);
 }
 
-TEST(report_CollideRender, ClipsStillsPlotsAndReportOfScenarioI) {
+TEST(CollideRenderTest, ClipsStillsPlotsAndReportOfScenarioI) {
   const fs::path out = fresh_dir("I");
   const ProcessExit run = collide({}, {"--scenario", "I", "--render", "--quiet", "--out", out.string()});
   ASSERT_TRUE(run.succeeded()) << run.describe() << ": " << run.stderr_text;
@@ -280,7 +280,7 @@ TEST(report_CollideRender, ClipsStillsPlotsAndReportOfScenarioI) {
   if (!std::getenv("MRMS_KEEP_TEST_OUTPUT")) fs::remove_all(out);
 }
 
-TEST(report_CollideRenderTools, MissingEncoderFailsBeforeSimulationWritingNothing) {
+TEST(CollideRenderToolsTest, MissingEncoderFailsBeforeSimulationWritingNothing) {
   const fs::path empty = fresh_dir("empty_path");
   fs::create_directories(empty);
   const fs::path d = fresh_dir("no_tools");
@@ -301,7 +301,7 @@ TEST(report_CollideRenderTools, MissingEncoderFailsBeforeSimulationWritingNothin
   fs::remove_all(empty);
 }
 
-TEST(report_CollideRenderTools, BadClipOptionsExit2) {
+TEST(CollideRenderToolsTest, BadClipOptionsExit2) {
   const fs::path d = fresh_dir("bad_opts");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--clip-size", "641x480"}, {"--clip-size", "big"}, {"--fps", "0"},

@@ -31,7 +31,7 @@ ReportInputs sample() {
   return in;
 }
 
-TEST(report_ReportWriter, MarkdownCarriesTheTableAndTheLinks) {
+TEST(ReportWriterTest, MarkdownCarriesTheTableAndTheLinks) {
   const std::string md = mrms::report::report_markdown(sample());
   EXPECT_EQ(md.rfind("# Table I replay: scenario I\n", 0), 0u);
   EXPECT_EQ(md.find("# Table I replay\n"), std::string::npos);  // table1_md's own title dropped
@@ -46,7 +46,7 @@ TEST(report_ReportWriter, MarkdownCarriesTheTableAndTheLinks) {
   EXPECT_EQ(md, mrms::report::report_markdown(sample()));
 }
 
-TEST(report_ReportWriter, HtmlEscapesTextAndEmbedsImagesByRelativePath) {
+TEST(ReportWriterTest, HtmlEscapesTextAndEmbedsImagesByRelativePath) {
   const std::string html = mrms::report::report_html(sample());
   EXPECT_NE(html.find("<td>121.84 +- 1.72</td>"), std::string::npos) << html;
   EXPECT_NE(html.find("Cover: hertz_layer &lt;E&gt;"), std::string::npos);
@@ -56,14 +56,14 @@ TEST(report_ReportWriter, HtmlEscapesTextAndEmbedsImagesByRelativePath) {
   EXPECT_EQ(html.find("<E>"), std::string::npos);
 }
 
-TEST(report_ReportWriter, LinksListEveryReferencedFile) {
+TEST(ReportWriterTest, LinksListEveryReferencedFile) {
   const auto links = mrms::report::report_links(sample());
   const std::vector<std::string> expected = {"plots/bars.png", "plots/bars.svg", "stills/I_q_min_peak.png",
                                              "plots/force_I_q_min.png", "clips/I_q_min.mp4", "table1.json"};
   EXPECT_EQ(links, expected);
 }
 
-TEST(report_ReportWriter, SuiteVersionStartsWithTheProjectVersion) {
+TEST(ReportWriterTest, SuiteVersionStartsWithTheProjectVersion) {
   const std::string v = mrms::report::suite_version();
   EXPECT_EQ(v.rfind(std::string(MRMS_VERSION) + " (git", 0), 0u) << v;
 }

@@ -9,11 +9,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "sim/workspace/cube_plots.h"
+#include "sim/workspace/spearman.h"
 #include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 
@@ -42,7 +44,7 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
                        (parts / "shard-1-of-3.csv").string() + " " + (parts / "shard-2-of-3.csv").string());
   ASSERT_EQ(m.status, 0) << m.err;
   for (const char* f : {"cube.csv", "minima.csv", "radial.csv", "summary.json"}) {
-    EXPECT_TRUE(slurp(single / f) == slurp(merged / f)) << f;
+    EXPECT_EQ(slurp(single / f), slurp(merged / f)) << f;
     EXPECT_FALSE(slurp(single / f).empty()) << f;
   }
   // a missing part is refused and writes nothing
@@ -92,10 +94,10 @@ TEST(CubeCliTest, ExistingOutputNeedsForce) {
   ToolRun r = run("sweep" + kSmall20 + "--out " + out.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
-  EXPECT_TRUE(slurp(out / "cube.csv") == before);
+  EXPECT_EQ(slurp(out / "cube.csv"), before);
   r = run("sweep" + kSmall20 + "--force --out " + out.string());
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(slurp(out / "cube.csv") != before);
+  EXPECT_NE(slurp(out / "cube.csv"), before);
   // --force never replaces a folder that is not a cube result
   const fs::path other = fresh_dir("cube_cli_other");
   fs::create_directories(other);
@@ -138,14 +140,30 @@ TEST(CubeCliTest, CorrelateReplaysPosturesAlongTheManifold) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["postures"].get<int>(), 5);
-  for (const char* k : {"mrm", "reflected_mass_normal", "gim"}) {
-    const double rho = j["spearman_peak_300hz"][k].get<double>();
-    EXPECT_GE(rho, -1.0);
-    EXPECT_LE(rho, 1.0);
-  }
   // 5 data rows + header
   const std::string csv = slurp(out / "correlate.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
+  // the summary's rank correlations are those of the written rows: recomputed from the
+  // CSV's columns (10 significant digits keep the ranks of 5 distinct values)
+  std::map<std::string, std::vector<double>> col;
+  std::istringstream lines(csv);
+  std::string line, header;
+  std::getline(lines, header);
+  std::vector<std::string> names;
+  for (std::istringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  while (std::getline(lines, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; std::getline(cells, cell, ','); ++c) col[names.at(c)].push_back(std::stod(cell));
+  }
+  const std::vector<double>& peak = col.at("peak_force_300hz_N");
+  ASSERT_EQ(peak.size(), 5u);
+  const std::pair<const char*, const char*> metrics[] = {
+      {"mrm", "mrm_kg"}, {"reflected_mass_normal", "reflected_mass_normal_kg"}, {"gim", "gim_kg1.5"}};
+  for (const auto& [key, column] : metrics) {
+    const double rho = j["spearman_peak_300hz"][key].get<double>();
+    EXPECT_NEAR(rho, mrms::workspace::spearman_rho(peak, col.at(column)), 1e-12) << key;
+  }
   const ToolRun bad = run("correlate --task q_mid --no-plots --out " + fresh_dir("cube_cli_correlate_bad").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("q_mid"), std::string::npos) << bad.err;

@@ -85,8 +85,25 @@ TEST_F(PostureOptimiserTest, ManipulabilityTermChangesTheObjective) {
   const OptimiserResult r = with_term.from_posture(kin, qmax());
   const PostureMetrics start = posture_metrics(kin, qmax(), tcp), end = posture_metrics(kin, r.q, tcp);
   EXPECT_DOUBLE_EQ(r.objective_start, start.mrm_kg - start.coupled_manipulability);
-  EXPECT_LE(r.objective, r.objective_start);
+  EXPECT_LT(r.objective, r.objective_start);
   EXPECT_DOUBLE_EQ(r.objective, end.mrm_kg - end.coupled_manipulability);
+}
+
+TEST_F(PostureOptimiserTest, StrongManipulabilityTermMovesTheOptimum) {
+  // against the MRM-only descent from the same start, a weight that makes the term
+  // dominate (coupled manipulability ~0.4 here, x 100 against an MRM of ~2.5 kg) ends
+  // elsewhere on the self-motion, trading MRM for manipulability. (At weight 1 the descent
+  // from q_max ends where the MRM-only one does.)
+  PostureOptimiserOptions o;
+  o.manipulability_weight = 100.0;
+  const OptimiserResult r = PostureOptimiser(robot, tcp, o).from_posture(kin, qmax());
+  const OptimiserResult mrm_only = opt.from_posture(kin, qmax());
+  const PostureMetrics end = posture_metrics(kin, r.q, tcp), at_mrm_only = posture_metrics(kin, mrm_only.q, tcp);
+  EXPECT_GT((r.q - mrm_only.q).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_GT(end.mrm_kg, at_mrm_only.mrm_kg);
+  EXPECT_GT(end.coupled_manipulability, at_mrm_only.coupled_manipulability);
+  EXPECT_LT(r.objective, at_mrm_only.mrm_kg - o.manipulability_weight * at_mrm_only.coupled_manipulability);
+  EXPECT_LT(r.pose_error.position_m, 1e-8);  // still the same task pose
 }
 
 }  // namespace

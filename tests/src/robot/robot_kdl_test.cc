@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "src/robot/mujoco_adapter.h"
 #include "src/robot/robot.h"
 
 namespace mrms {

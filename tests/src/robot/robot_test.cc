@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/robot/mujoco_adapter.h"
 #include "src/robot/posture_metrics.h"
 
 namespace mrms {
@@ -71,12 +72,12 @@ TEST(RobotTest, MassMatchesTheFacts) {
   // (link 0, 0.629769 kg, is welded to the base: the metrics model leaves it out)
   const Robot with_hand(RobotOptions{});
   EXPECT_NEAR(with_hand.total_mass_kg(), 17.4519, 1e-4);
-  EXPECT_NEAR(mj_getTotalmass(with_hand.model()), 17.4519 - 0.629769, 1e-4);
+  EXPECT_NEAR(mj_getTotalmass(load_model_from_xml(with_hand.mjcf_text()).get()), 17.4519 - 0.629769, 1e-4);
   RobotOptions o;
   o.hand = false;
   const Robot no_hand(o);
   EXPECT_NEAR(no_hand.total_mass_kg(), 16.6919, 1e-4);
-  EXPECT_NEAR(mj_getTotalmass(no_hand.model()), 16.6919 - 0.629769, 1e-4);
+  EXPECT_NEAR(mj_getTotalmass(load_model_from_xml(no_hand.mjcf_text()).get()), 16.6919 - 0.629769, 1e-4);
 }
 
 TEST(RobotTest, JacobianMatchesFiniteDifferencesOfPosition) {
@@ -137,6 +138,9 @@ TEST(RobotTest, HalfSolveEqualsMujocosAndGivesLambda) {
     RobotKinematics kin(robot);
     const PointOfInterest poi = robot.point(c.point);
     const int n = robot.dof();
+    // the reference: MuJoCo's own calls on the same document, compiled and factorised here
+    const MjModelPtr m = load_model_from_xml(robot.mjcf_text());
+    const MjDataPtr d = make_data(m.get());
     std::mt19937_64 rng(21);
     for (int trial = 0; trial < 10; ++trial) {
       Eigen::VectorXd q(n);
@@ -147,8 +151,13 @@ TEST(RobotTest, HalfSolveEqualsMujocosAndGivesLambda) {
       kin.set_posture(q);
       kin.compute_point_jacobian(poi);
       kin.half_solve_point_jacobian();
+      for (int i = 0; i < n; ++i) d->qpos[i] = q[i];
+      mj_kinematics(m.get(), d.get());
+      mj_comPos(m.get(), d.get());
+      mj_crb(m.get(), d.get());
+      mj_factorM(m.get(), d.get());
       std::vector<mjtNum> jac(kin.jacobian_v().data(), kin.jacobian_v().data() + 3 * n), ref(3 * n);
-      mj_solveM2(robot.model(), const_cast<mjData*>(kin.data()), ref.data(), jac.data(), 3);
+      mj_solveM2(m.get(), d.get(), ref.data(), jac.data(), 3);
       const auto H = kin.half_solved_jacobian_v();
       for (int k = 0; k < 3 * n; ++k) EXPECT_EQ(H.data()[k], ref[k]) << c.point << " entry " << k;
       const Matrix3Xd J_v = kin.jacobian_v();

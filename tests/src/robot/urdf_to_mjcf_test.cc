@@ -158,8 +158,10 @@ TEST(UrdfToMjcfTest, DynamicsFormMatchesSceneFormOnWeldedChains) {
   ro.urdf_path = test_data("welded_arm.urdf");
   ro.flange_link = "tip";
   const Robot robot(ro);
-  EXPECT_EQ(robot.point("tip:0,0,0.01").body_id, mj_name2id(robot.model(), mjOBJ_BODY, "forearm"));
-  EXPECT_EQ(robot.point("bracket").body_id, mj_name2id(robot.model(), mjOBJ_BODY, "upper"));
+  // body ids are those of the metrics model, compiled here from the same document
+  const MjModelPtr m = load_model_from_xml(robot.mjcf_text());
+  EXPECT_EQ(robot.point("tip:0,0,0.01").body_id, mj_name2id(m.get(), mjOBJ_BODY, "forearm"));
+  EXPECT_EQ(robot.point("bracket").body_id, mj_name2id(m.get(), mjOBJ_BODY, "upper"));
   EXPECT_EQ(robot.point("mount").body_id, 0);  // welded to the base: does not move
   EXPECT_NEAR(robot.total_mass_kg(), 3 + 0.5 + 2 + 0.8 + 1.2 + 1 + 0.4, 1e-12);
 }

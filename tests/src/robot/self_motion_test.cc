@@ -1,5 +1,5 @@
-// Tests src/robot/panda_inverse_kinematics.h and src/robot/self_motion.h (kept here, not in
-// tests/src/robot/, because tests/src/CMakeLists.txt belongs to the core).
+// Tests src/robot/self_motion.h and the closed-form IK it is built on
+// (src/robot/panda_inverse_kinematics.h).
 //
 // Independent routes: the closed form is checked against MuJoCo's forward kinematics of
 // the URDF (not the DH table it is derived from), and its completeness against a dense
