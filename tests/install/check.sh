@@ -2,8 +2,8 @@
 # The installed suite without its sources: builds a copy of the source tree (no tests, no
 # renderer), installs it into a prefix, deletes the copy and its build folder, then
 #   1. runs the installed collide --scenario I and compares its result files with those of
-#      the reference build's collide (same bytes except manifest.json's time/host and
-#      report.md/html's version line, which names the git commit of the source tree),
+#      the reference build's collide (same bytes except manifest.json's time/host and the
+#      lines of report.md/html that name the run: git commit, experiment path, command),
 #   2. checks that collide --render of this build says the renderer is not built (exit 2),
 #   3. builds tests/install/consumer against the installed CMake package
 #      (find_package(mrm_suite), mrms::metrics, mrms::robot) and compares its numbers with
@@ -49,9 +49,11 @@ done < <(cd "$work/ref" && find . -type f | sed 's|^\./||' | sort)
 [ "$(cd "$work/ref" && find . -type f | sort)" = "$(cd "$work/r" && find . -type f | sort)" ] \
   || fail "the installed collide wrote other files than the reference"
 [ "$compared" -ge 3 ] || fail "only $compared result files compared"
-# report.md differs only in its version line
-diff <(grep -v '^Suite ' "$work/ref/report.md") <(grep -v '^Suite ' "$work/r/report.md") >/dev/null \
-  || fail "report.md differs beyond the version line"
+# report.md differs only where it names the run: the version line (git commit), the
+# experiment file's path and the command line
+strip() { grep -v -e '^Suite ' -e '^| experiment file |' -e '/bin/collide ' "$1"; }
+diff <(strip "$work/ref/report.md") <(strip "$work/r/report.md") >&2 \
+  || fail "report.md differs beyond the lines that name the run"
 
 # 2. no renderer in this build: --render is refused before any work
 set +e
