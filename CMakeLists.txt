@@ -77,6 +77,10 @@ target_compile_definitions(mrms_options INTERFACE
   MRMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MRMS_VERSION="${PROJECT_VERSION}")
 
+# before the subdirectories: sim/examples registers its programs as tests
+if(MRMS_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(src)
 add_subdirectory(sim)
 
