@@ -30,7 +30,7 @@ if(MRMS_SANITIZE OR MRMS_BUILD_FUZZERS)
 endif()
 
 # the static libraries linked into a shared module must be position-independent
-set_property(TARGET mrms_metrics mrms_robot mrms_collide mrms_tool_common PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET mrms_metrics mrms_mujoco mrms_robot mrms_collide mrms_tool_common PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 set(MRMS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mrms)
 # NO_EXTRAS: no LTO or stripping (the libraries are not LTO objects; symbols help debugging)

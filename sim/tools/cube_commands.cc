@@ -19,6 +19,7 @@
 #include "sim/workspace/cube_sweep.h"
 #include "sim/workspace/output_dir.h"
 #include "sim/workspace/posture_optimiser.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/metrics/collision_force.h"
@@ -32,8 +33,7 @@ namespace fs = std::filesystem;
 using namespace mrms::workspace;
 
 std::string default_cube_config() {
-  if (const char* dir = std::getenv("MRMS_EXPERIMENTS_DIR"); dir && *dir) return std::string(dir) + "/cube.yaml";
-  return std::string(MRMS_SOURCE_DIR) + "/experiments/cube.yaml";
+  return mrms::data_file("experiments/cube.yaml").string();
 }
 
 void require_gnuplot(const char* hint) {

@@ -28,11 +28,17 @@ class NoLeaks(unittest.TestCase):
         args_refs = [sys.getrefcount(self.q), sys.getrefcount(self.robot)]
         for _ in range(1000):  # warm-up: caches, interned strings, allocator pools
             call()
-        tracemalloc.start()
-        traced0, rss0 = tracemalloc.get_traced_memory()[0], rss_bytes()
+        # the resident set without tracemalloc running: its own trace tables grow the
+        # process's memory by tens of MB at times, which is not the module's
+        rss0 = rss_bytes()
         for _ in range(calls):
             call()
-        traced1, rss1 = tracemalloc.get_traced_memory()[0], rss_bytes()
+        rss1 = rss_bytes()
+        tracemalloc.start()
+        traced0 = tracemalloc.get_traced_memory()[0]
+        for _ in range(calls):
+            call()
+        traced1 = tracemalloc.get_traced_memory()[0]
         tracemalloc.stop()
         self.assertEqual([sys.getrefcount(self.q), sys.getrefcount(self.robot)], args_refs)
         # one object (>= 16 bytes) kept per call would be >= 1.6 MB
