@@ -330,8 +330,8 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
       // pendulum, an unstable run) has no meaningful ratio: blank, and out of the colour range
       std::vector<double> v;
       for (size_t i = 0; i < values.size(); ++i) v.push_back(sim_ok(*sim_csv, i, rr, false) ? values[i][s] : NAN);
-      render::HeatMap h = heat_map("Simulated force ratio q_max/q_min (300 Hz sensor), scenario " + rr.scenarios[s] +
-                                       ", point " + mc.sim_point + " (blank: a replay check failed; faded: the point does not lead)",
+      render::HeatMap h = heat_map("Simulated ratio q_max/q_min (300 Hz), scenario " + rr.scenarios[s] + ", point " +
+                                       mc.sim_point + " (blank: no valid replay; faded: point not leading)",
                                    "q_max / q_min peak force", sim_dirs, v, dim);
       h.contour_levels = {rr.paper_ratio[s]};
       h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};

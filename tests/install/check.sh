@@ -50,8 +50,8 @@ done < <(cd "$work/ref" && find . -type f | sed 's|^\./||' | sort)
   || fail "the installed collide wrote other files than the reference"
 [ "$compared" -ge 3 ] || fail "only $compared result files compared"
 # report.md differs only where it names the run: the version line (git commit), the
-# experiment file's path and the command line
-strip() { grep -v -e '^Suite ' -e '^| experiment file |' -e '/bin/collide ' "$1"; }
+# experiment and map files' paths and the command line
+strip() { grep -v -e '^Suite ' -e '^| experiment file |' -e '^| map file |' -e '/bin/collide ' "$1"; }
 diff <(strip "$work/ref/report.md") <(strip "$work/r/report.md") >&2 \
   || fail "report.md differs beyond the lines that name the run"
 
