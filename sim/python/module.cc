@@ -32,8 +32,10 @@
 #include "sim/python/mujoco_errors.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
+#include "src/common/text_file.h"
 #include "src/metrics/iso15066.h"
 #include "src/metrics/reflected_mass.h"
+#include "src/robot/mjcf_robot.h"
 #include "src/robot/mrm_gradient.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/self_motion.h"
@@ -439,32 +441,74 @@ constexpr const char* kPointDoc =
     "    (offset in the link frame [m], each within +-10 m).\n";
 constexpr const char* kAllowDoc = "allow_outside_limits: evaluate postures outside the joint limits (not beyond +-100).\n";
 
+enum class RobotFormat { kUrdf, kMjcf };
+
+// A robot from a file that must be of the given format: the C++ tools pick the route by the
+// root element, Python names it, so a file of the other kind is refused with a pointer.
+std::unique_ptr<PyRobot> make_robot(const std::string& path, RobotFormat format, bool hand, double armature,
+                                    const std::optional<std::string>& flange,
+                                    const std::optional<Eigen::Vector3d>& tcp_offset) {
+  const bool want_mjcf = format == RobotFormat::kMjcf;
+  check_readable_file(path, want_mjcf ? "MJCF file" : "URDF file");
+  // (InputError, ValueError in Python, for a file larger than kMaxUrdfBytes)
+  const std::string text = read_text_file(path, want_mjcf ? "robot MJCF" : "robot URDF", kMaxUrdfBytes);
+  if (looks_like_mjcf(text) != want_mjcf) {
+    throw InputError(want_mjcf ? "'" + path + "' is not an MJCF file (its root element is not <mujoco>); "
+                                 "load a URDF with Robot.from_urdf"
+                               : "'" + path + "' is an MJCF file (root element <mujoco>), expected a URDF; "
+                                 "load it with Robot.from_mjcf");
+  }
+  RobotOptions o;
+  o.urdf_path = path;
+  o.hand = hand;
+  o.armature_kgm2 = armature;
+  if (flange) o.flange_link = *flange;
+  if (tcp_offset) o.tcp_offset_F = *tcp_offset;
+  return std::make_unique<PyRobot>(o);
+}
+
 void bind_robot(py::module_& m) {
   py::class_<PyRobot>(m, "Robot",
-                      "A serial-arm robot (URDF) in MuJoCo: the model the metrics are computed on.\n"
-                      "Create it with Robot.from_urdf. Single calls hold the GIL; metrics_batch releases it.")
+                      "A serial-arm robot (URDF or MJCF) in MuJoCo: the model the metrics are computed on.\n"
+                      "Create it with Robot.from_urdf or Robot.from_mjcf. Single calls hold the GIL; metrics_batch releases it.")
       .def_static(
           "from_urdf",
           [](const py::object& path, bool hand, double armature, const std::optional<std::string>& flange,
              const std::optional<Eigen::Vector3d>& tcp_offset) {
-            RobotOptions o;
-            o.urdf_path = path.is_none() ? default_panda_urdf_path() : fspath(path);
-            check_readable_file(o.urdf_path, "URDF file");
-            o.hand = hand;
-            o.armature_kgm2 = armature;
-            if (flange) o.flange_link = *flange;
-            if (tcp_offset) o.tcp_offset_F = *tcp_offset;
-            return std::make_unique<PyRobot>(o);
+            const std::string p = path.is_none() ? default_panda_urdf_path() : fspath(path);
+            return make_robot(p, RobotFormat::kUrdf, hand, armature, flange, tcp_offset);
           },
           py::arg("path") = py::none(), py::arg("hand") = true, py::arg("armature") = 0.0,
           py::arg("flange") = py::none(), py::arg("tcp_offset") = py::none(),
-          "Loads a robot from a URDF file (what `mrm --robot` reads).\n\n"
+          "Loads a robot from a URDF file (what `mrm --robot FILE.urdf` reads).\n\n"
           "path: URDF file (str or path-like); None: the shipped Panda (models/panda/panda.urdf).\n"
           "hand: keep the Franka Hand (the subtree of link panda_hand); False drops it.\n"
           "armature: rotor inertia added to every joint [kg m^2], 0..1000 (default 0).\n"
           "flange: flange link (frame F of the points 'flange' and 'tcp'); None: panda_link8.\n"
           "tcp_offset: TCP in the flange frame (x, y, z) [m]; None: (0, 0, 0.1034).\n\n"
-          "Raises OSError if the file cannot be read, ValueError for a bad model or option.")
+          "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
+          "(an MJCF file, root <mujoco>, is refused: use Robot.from_mjcf).")
+      .def_static(
+          "from_mjcf",
+          [](const py::object& path, bool hand, double armature, const std::optional<std::string>& flange,
+             const std::optional<Eigen::Vector3d>& tcp_offset) {
+            return make_robot(fspath(path), RobotFormat::kMjcf, hand, armature, flange, tcp_offset);
+          },
+          py::arg("path"), py::arg("hand") = true, py::arg("armature") = 0.0, py::arg("flange") = py::none(),
+          py::arg("tcp_offset") = py::none(),
+          "Loads a robot from an MJCF file (what `mrm --robot FILE.xml` reads; `mrm --save-mjcf`\n"
+          "writes the shipped Panda in this form). The file is compiled by MuJoCo; bodies are the\n"
+          "links, its hinge and slide joints the joints; <include> is refused, assets, meshes,\n"
+          "actuators other than the joints' motors, sensors and contacts are dropped with a warning.\n"
+          "Effort limits are read from force-limited motors on the joints.\n\n"
+          "path: MJCF file (str or path-like), root element <mujoco>.\n"
+          "hand: keep the body panda_hand and its subtree; False drops it (a file without that\n"
+          "    body is unaffected).\n"
+          "armature: rotor inertia added to every joint's own armature [kg m^2], 0..1000.\n"
+          "flange: flange body (frame F of 'flange' and 'tcp'); None: panda_link8.\n"
+          "tcp_offset: TCP in the flange frame (x, y, z) [m]; None: (0, 0, 0.1034).\n\n"
+          "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
+          "(a file whose root is not <mujoco> is refused: use Robot.from_urdf).")
       .def_property_readonly(
           "dof", [](const PyRobot& r) { return r.robot().dof(); }, "Number of joints (degrees of freedom).")
       .def_property_readonly(

@@ -69,6 +69,14 @@ class Robot:
         flange: Optional[str] = None,
         tcp_offset: Optional[_Vector] = None,
     ) -> Robot: ...
+    @staticmethod
+    def from_mjcf(
+        path: _Path,
+        hand: bool = True,
+        armature: float = 0.0,
+        flange: Optional[str] = None,
+        tcp_offset: Optional[_Vector] = None,
+    ) -> Robot: ...
     @property
     def dof(self) -> int: ...
     @property

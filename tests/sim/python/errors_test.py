@@ -33,6 +33,25 @@ class BadInput(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, os.path.basename(f.name)):
                 mrms.Robot.from_urdf(f.name)
 
+    def test_each_loader_refuses_the_other_format(self):
+        urdf = os.path.join(os.path.dirname(__file__), "../../../models/panda/panda.urdf")
+        with self.assertRaisesRegex(ValueError, "not an MJCF file.*Robot.from_urdf"):
+            mrms.Robot.from_mjcf(urdf)
+        with tempfile.NamedTemporaryFile("w", suffix=".xml") as f:
+            f.write("<?xml version='1.0'?>\n<!-- a comment -->\n<mujoco><worldbody/></mujoco>")
+            f.flush()
+            with self.assertRaisesRegex(ValueError, "is an MJCF file.*Robot.from_mjcf"):
+                mrms.Robot.from_urdf(f.name)
+            # an MJCF file without joints: the MJCF route's own message, naming the file
+            with self.assertRaisesRegex(ValueError, os.path.basename(f.name)):
+                mrms.Robot.from_mjcf(f.name)
+        with self.assertRaises(FileNotFoundError):
+            mrms.Robot.from_mjcf("/nonexistent/arm.xml")
+        with self.assertRaises(IsADirectoryError):
+            mrms.Robot.from_mjcf(tempfile.gettempdir())
+        with self.assertRaises(TypeError):
+            mrms.Robot.from_mjcf()  # no default MJCF: the path is required
+
     def test_robot_options(self):
         with self.assertRaisesRegex(ValueError, "armature"):
             mrms.Robot.from_urdf(armature=-1.0)

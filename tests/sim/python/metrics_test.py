@@ -8,13 +8,15 @@ code path."""
 
 import math
 import os
+import subprocess
+import tempfile
 import unittest
 import xml.etree.ElementTree as ET
 
 import numpy as np
 
 import mrms
-from tool_output import mrm_json, q_arg, random_postures
+from tool_output import mrm_json, q_arg, random_postures, tool
 
 SOURCE_DIR = os.path.join(os.path.dirname(__file__), "../../..")
 
@@ -99,6 +101,51 @@ class MetricsAgainstMrmTool(unittest.TestCase):
             e[k] = h
             fd[k] = (self.robot.metrics(q + e).mrm_kg - self.robot.metrics(q - e).mrm_kg) / (2 * h)
         np.testing.assert_allclose(g, fd, atol=1e-7 * np.abs(g).max())
+
+
+class MjcfRobot(unittest.TestCase):
+    """Robot.from_mjcf on the Panda as `mrm --save-mjcf` writes it: the same numbers as
+    `mrm --robot FILE.xml` (same compiled route, exactly) and, by the independent URDF route,
+    the same physics to round-off."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.xml = os.path.join(cls.tmp.name, "panda.xml")
+        subprocess.run([tool("mrm"), "--save-mjcf", cls.xml], check=True, capture_output=True)
+        cls.robot = mrms.Robot.from_mjcf(cls.xml)
+        cls.urdf_robot = mrms.Robot.from_urdf()
+        cls.postures = mrms.postures()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_same_as_the_tool_reading_the_same_file(self):
+        for name in ("q_min", "q_max"):
+            for point in ("tcp", "panda_link5:0.01,-0.02,0.03"):
+                with self.subTest(posture=name, point=point):
+                    m = self.robot.metrics(self.postures[name], point=point)
+                    MetricsAgainstMrmTool.assert_same_as_tool(
+                        self, m, mrm_json("--robot", self.xml, "--posture", name, "--point", point))
+
+    def test_same_physics_as_the_urdf_route(self):
+        self.assertEqual(self.robot.dof, 7)
+        self.assertEqual(self.robot.joint_names, self.urdf_robot.joint_names)
+        np.testing.assert_array_equal(self.robot.joint_limits, self.urdf_robot.joint_limits)
+        self.assertAlmostEqual(self.robot.total_mass_kg, self.urdf_robot.total_mass_kg, delta=1e-12)
+        Q = random_postures(self.robot, 50, seed=5)
+        a, b = self.robot.metrics_batch(Q), self.urdf_robot.metrics_batch(Q)
+        np.testing.assert_allclose(a.mrm_kg, b.mrm_kg, rtol=1e-10)
+        np.testing.assert_allclose(a.principal_masses_kg, b.principal_masses_kg, rtol=1e-10)
+        np.testing.assert_allclose(a.position_m, b.position_m, atol=1e-12)
+
+    def test_robot_options_apply(self):
+        q = self.postures["q_max"]
+        a = mrms.Robot.from_mjcf(self.xml, hand=False, armature=0.1).metrics(q)
+        b = mrms.Robot.from_urdf(hand=False, armature=0.1).metrics(q)
+        self.assertAlmostEqual(a.mrm_kg, b.mrm_kg, delta=1e-10 * b.mrm_kg)
+        self.assertNotAlmostEqual(a.mrm_kg, self.robot.metrics(q).mrm_kg, delta=1e-3)
 
 
 class MrmFromMasses(unittest.TestCase):
