@@ -6,12 +6,12 @@
 #include <cmath>
 #include <locale>
 #include <map>
-#include <cstdio>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/utf8.h"
 #include "src/common/xml_escape.h"
 #include "src/robot/mujoco_adapter.h"
@@ -26,17 +26,13 @@ constexpr int kMaxMjcfBodies = 1000;
 // drives' ~1e5 Nm; beyond it a value is a unit error.
 constexpr double kMaxEffortLimit = 1e7;
 
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
-template <class T>
-std::string nums(const T* x, int n) {
+// Compiled values, space-separated, each exactly (number_format.h)
+template <class T, std::size_t N>
+std::string nums(const std::array<T, N>& x) {
   std::string s;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < N; ++i) {
     if (i) s += ' ';
-    s += num(static_cast<double>(x[i]));
+    s += exact_number(static_cast<double>(x[i]));
   }
   return s;
 }
@@ -77,58 +73,47 @@ void strip_assets(tinyxml2::XMLElement* e, bool in_default, std::vector<std::str
   }
 }
 
-// The compiled model reduced to the arm: checks and names
-struct Compiled {
-  MjModelPtr m;
-  std::vector<bool> dropped;  // per body
-  std::vector<int> depth;
-};
-
-std::string body_name(const mjModel* m, int b) {
-  const char* n = mj_id2name(m, mjOBJ_BODY, b);
-  return n ? n : "";
-}
-std::string joint_name(const mjModel* m, int j) {
-  const char* n = mj_id2name(m, mjOBJ_JOINT, j);
-  return n ? n : "";
+// The compiled tree (mujoco_adapter.h: MuJoCo's values as plain data) checked as an arm
+std::string body_label(const CompiledBody& body, int b) {
+  return "MJCF body " + (body.name.empty() ? "#" + std::to_string(b) : "'" + body.name + "'");
 }
 
-void check_model(const mjModel* m) {
-  if (m->nbody - 1 > kMaxMjcfBodies)
-    throw InputError("MJCF: " + std::to_string(m->nbody - 1) + " bodies; expected at most " + std::to_string(kMaxMjcfBodies));
-  if (m->njnt == 0) throw InputError("MJCF: no joint; expected an arm with hinge or slide joints");
-  for (int b = 1; b < m->nbody; ++b) {
-    const std::string n = body_name(m, b);
-    const std::string what = "MJCF body " + (n.empty() ? "#" + std::to_string(b) : "'" + n + "'");
-    if (n.empty()) throw InputError(what + " has no name; expected every body named (points and flanges name bodies)");
-    check_utf8(n, what + " name");
-    const Eigen::Map<const Eigen::Vector3d> p(m->body_pos + 3 * b);
+void check_model(const CompiledTree& t) {
+  const int nbody = static_cast<int>(t.bodies.size());
+  if (nbody - 1 > kMaxMjcfBodies)
+    throw InputError("MJCF: " + std::to_string(nbody - 1) + " bodies; expected at most " + std::to_string(kMaxMjcfBodies));
+  if (t.joints.empty()) throw InputError("MJCF: no joint; expected an arm with hinge or slide joints");
+  for (int b = 1; b < nbody; ++b) {
+    const CompiledBody& body = t.bodies[b];
+    const std::string what = body_label(body, b);
+    if (body.name.empty()) throw InputError(what + " has no name; expected every body named (points and flanges name bodies)");
+    check_utf8(body.name, what + " name");
+    const Eigen::Map<const Eigen::Vector3d> p(body.pos.data());
     if (!p.allFinite() || p.norm() > kMaxLength_m)
       throw InputError(what + ": pos is not within " + msg_num(kMaxLength_m) + " m of its parent");
-    const double mass = m->body_mass[b];
+    const double mass = body.mass;
     if (!std::isfinite(mass) || mass < 0.0 || mass > kMaxLinkMass_kg)
       throw InputError(what + ": mass " + msg_num(mass) + " kg; expected a finite value in [0, " + msg_num(kMaxLinkMass_kg) + "]");
     for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(m->body_inertia[3 * b + k]) || m->body_inertia[3 * b + k] < 0.0)
+      if (!std::isfinite(body.inertia[k]) || body.inertia[k] < 0.0)
         throw InputError(what + ": inertia is not finite and non-negative");
-    if (!Eigen::Map<const Eigen::Vector3d>(m->body_ipos + 3 * b).allFinite() ||
-        Eigen::Map<const Eigen::Vector3d>(m->body_ipos + 3 * b).norm() > kMaxLength_m)
+    const Eigen::Map<const Eigen::Vector3d> ipos(body.ipos.data());
+    if (!ipos.allFinite() || ipos.norm() > kMaxLength_m)
       throw InputError(what + ": centre of mass is not within " + msg_num(kMaxLength_m) + " m of the body");
   }
-  for (int j = 0; j < m->njnt; ++j) {
-    const std::string n = joint_name(m, j);
-    const std::string what = "MJCF joint " + (n.empty() ? "#" + std::to_string(j) : "'" + n + "'") + " (body '" +
-                             body_name(m, m->jnt_bodyid[j]) + "')";
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+  for (std::size_t j = 0; j < t.joints.size(); ++j) {
+    const CompiledJoint& joint = t.joints[j];
+    const std::string what = "MJCF joint " + (joint.name.empty() ? "#" + std::to_string(j) : "'" + joint.name + "'") +
+                             " (body '" + t.bodies[joint.body].name + "')";
+    if (joint.type == CompiledJoint::Type::kOther)
       throw InputError(what + ": a free or ball joint; expected hinge or slide joints only (a fixed-base arm)");
-    if (n.empty()) throw InputError(what + " has no name; expected every joint named (trajectories name joints)");
-    check_utf8(n, what + " name");
-    if (m->jnt_limited[j] && !(m->jnt_range[2 * j] < m->jnt_range[2 * j + 1]))
-      throw InputError(what + ": range " + msg_num(m->jnt_range[2 * j]) + " " + msg_num(m->jnt_range[2 * j + 1]) +
-                       "; expected lower < upper");
+    if (joint.name.empty()) throw InputError(what + " has no name; expected every joint named (trajectories name joints)");
+    check_utf8(joint.name, what + " name");
+    if (joint.limited && !(joint.range[0] < joint.range[1]))
+      throw InputError(what + ": range " + msg_num(joint.range[0]) + " " + msg_num(joint.range[1]) + "; expected lower < upper");
     for (int k = 0; k < 2; ++k)
-      if (!std::isfinite(m->jnt_range[2 * j + k])) throw InputError(what + ": range is not finite");
-    if (!std::isfinite(m->dof_armature[m->jnt_dofadr[j]]) || m->dof_armature[m->jnt_dofadr[j]] > kMaxArmature)
+      if (!std::isfinite(joint.range[k])) throw InputError(what + ": range is not finite");
+    if (!std::isfinite(joint.armature) || joint.armature > kMaxArmature)
       throw InputError(what + ": armature is not finite in [0, " + msg_num(kMaxArmature) + "]");
   }
 }
@@ -169,60 +154,71 @@ std::map<std::string, double> actuator_effort_limits(const tinyxml2::XMLElement*
   return out;
 }
 
+const char* geom_type_name(CompiledGeom::Type t) {
+  switch (t) {
+    case CompiledGeom::Type::kSphere: return "sphere";
+    case CompiledGeom::Type::kCapsule: return "capsule";
+    case CompiledGeom::Type::kEllipsoid: return "ellipsoid";
+    case CompiledGeom::Type::kCylinder: return "cylinder";
+    case CompiledGeom::Type::kBox: return "box";
+    case CompiledGeom::Type::kOther: break;
+  }
+  return nullptr;  // planes belong to the world, meshes were dropped
+}
+
 class Writer {
  public:
-  Writer(const mjModel* m, const std::vector<bool>& dropped, const MjcfOptions& o, const std::map<std::string, double>& effort)
-      : m_(m), dropped_(dropped), o_(o), effort_(effort) {}
+  Writer(const CompiledTree& t, const std::vector<bool>& dropped, const MjcfOptions& o,
+         const std::map<std::string, double>& effort)
+      : t_(t), dropped_(dropped), o_(o), effort_(effort) {}
 
   void body(int b, int indent, RobotMjcf* out) {
-    const mjModel* m = m_;
+    const CompiledBody& body = t_.bodies[b];
     const std::string ind(2 * indent, ' ');
-    const std::string name = body_name(m, b);
-    s_ << ind << "<body name=\"" << xml_escape(name) << "\" pos=\"" << nums(m->body_pos + 3 * b, 3) << "\" quat=\""
-       << nums(m->body_quat + 4 * b, 4) << "\">\n";
-    if (m->body_mass[b] > 0.0) {
-      s_ << ind << "  <inertial pos=\"" << nums(m->body_ipos + 3 * b, 3) << "\" quat=\"" << nums(m->body_iquat + 4 * b, 4)
-         << "\" mass=\"" << num(m->body_mass[b]) << "\" diaginertia=\"" << nums(m->body_inertia + 3 * b, 3) << "\"/>\n";
+    s_ << ind << "<body name=\"" << xml_escape(body.name) << "\" pos=\"" << nums(body.pos) << "\" quat=\""
+       << nums(body.quat) << "\">\n";
+    if (body.mass > 0.0) {
+      s_ << ind << "  <inertial pos=\"" << nums(body.ipos) << "\" quat=\"" << nums(body.iquat) << "\" mass=\""
+         << exact_number(body.mass) << "\" diaginertia=\"" << nums(body.inertia) << "\"/>\n";
     }
-    for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+    for (const int j : body.joints) {
+      const CompiledJoint& joint = t_.joints[j];
       JointInfo info;
-      info.name = joint_name(m, j);
-      info.prismatic = m->jnt_type[j] == mjJNT_SLIDE;
-      info.limited = m->jnt_limited[j] != 0;
-      info.lower = m->jnt_range[2 * j];
-      info.upper = m->jnt_range[2 * j + 1];
+      info.name = joint.name;
+      info.prismatic = joint.type == CompiledJoint::Type::kSlide;
+      info.limited = joint.limited;
+      info.lower = joint.range[0];
+      info.upper = joint.range[1];
       if (const auto it = effort_.find(info.name); it != effort_.end()) info.effort_limit = it->second;
       out->joints.push_back(info);
       s_ << ind << "  <joint name=\"" << xml_escape(info.name) << "\" type=\"" << (info.prismatic ? "slide" : "hinge")
-         << "\" pos=\"" << nums(m->jnt_pos + 3 * j, 3) << "\" axis=\"" << nums(m->jnt_axis + 3 * j, 3) << "\" limited=\""
+         << "\" pos=\"" << nums(joint.pos) << "\" axis=\"" << nums(joint.axis) << "\" limited=\""
          << (info.limited ? "true" : "false") << "\"";
-      if (info.limited) s_ << " range=\"" << num(info.lower) << " " << num(info.upper) << "\"";
-      s_ << " armature=\"" << num(m->dof_armature[m->jnt_dofadr[j]] + o_.armature) << "\" damping=\"0\"/>\n";
+      if (info.limited) s_ << " range=\"" << exact_number(info.lower) << " " << exact_number(info.upper) << "\"";
+      s_ << " armature=\"" << exact_number(joint.armature + o_.armature) << "\" damping=\"0\"/>\n";
     }
     if (o_.form == MjcfForm::kScene) {
-      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
-        const int t = m->geom_type[g];
-        const char* type = t == mjGEOM_SPHERE ? "sphere" : t == mjGEOM_CAPSULE ? "capsule" : t == mjGEOM_ELLIPSOID ? "ellipsoid"
-                           : t == mjGEOM_CYLINDER ? "cylinder" : t == mjGEOM_BOX ? "box" : nullptr;
-        if (!type) continue;  // planes belong to the world, meshes were dropped
-        s_ << ind << "  <geom type=\"" << type << "\" size=\"" << nums(m->geom_size + 3 * g, 3) << "\" pos=\""
-           << nums(m->geom_pos + 3 * g, 3) << "\" quat=\"" << nums(m->geom_quat + 4 * g, 4) << "\" contype=\"" << o_.contype
-           << "\" conaffinity=\"" << o_.conaffinity << "\" rgba=\"" << nums(m->geom_rgba + 4 * g, 4) << "\"/>\n";
+      for (const CompiledGeom& g : body.geoms) {
+        const char* type = geom_type_name(g.type);
+        if (!type) continue;
+        s_ << ind << "  <geom type=\"" << type << "\" size=\"" << nums(g.size) << "\" pos=\"" << nums(g.pos)
+           << "\" quat=\"" << nums(g.quat) << "\" contype=\"" << o_.contype << "\" conaffinity=\"" << o_.conaffinity
+           << "\" rgba=\"" << nums(g.rgba) << "\"/>\n";
       }
     }
-    out->body_names.push_back(name);
+    out->body_names.push_back(body.name);
     LinkFrame f;
-    f.link = f.body = name;
+    f.link = f.body = body.name;
     out->links.push_back(f);
-    out->total_mass_kg += m->body_mass[b];
-    for (int c = b + 1; c < m->nbody; ++c)
-      if (m->body_parentid[c] == b && !dropped_[c]) body(c, indent + 1, out);
+    out->total_mass_kg += body.mass;
+    for (std::size_t c = b + 1; c < t_.bodies.size(); ++c)
+      if (t_.bodies[c].parent == b && !dropped_[c]) this->body(static_cast<int>(c), indent + 1, out);
     s_ << ind << "</body>\n";
   }
   std::string text() const { return s_.str(); }
 
  private:
-  const mjModel* m_;
+  const CompiledTree& t_;
   const std::vector<bool>& dropped_;
   const MjcfOptions& o_;
   const std::map<std::string, double>& effort_;
@@ -290,33 +286,34 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   for (const char* attr : {"meshdir", "texturedir", "assetdir"}) compiler->DeleteAttribute(attr);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  MjModelPtr model;
+  CompiledTree t;
   try {
-    model = load_model_from_xml(printer.CStr());
+    t = compile_tree(printer.CStr());
   } catch (const InputError& err) {
     throw InputError(std::string("MJCF (assets, meshes and actuators removed): ") + err.what());
   }
-  const mjModel* m = model.get();
-  check_model(m);
+  check_model(t);
+  const int nbody = static_cast<int>(t.bodies.size());
   // depth and dropped subtrees
-  std::vector<bool> dropped(m->nbody, false);
-  std::vector<int> depth(m->nbody, 0);
-  for (int b = 1; b < m->nbody; ++b) {
-    depth[b] = depth[m->body_parentid[b]] + 1;
+  std::vector<bool> dropped(nbody, false);
+  std::vector<int> depth(nbody, 0);
+  for (int b = 1; b < nbody; ++b) {
+    depth[b] = depth[t.bodies[b].parent] + 1;
     if (depth[b] > kMaxChainDepth)
-      throw InputError("MJCF body '" + body_name(m, b) + "' is " + std::to_string(depth[b]) + " bodies deep; expected at most " +
-                       std::to_string(kMaxChainDepth));
+      throw InputError("MJCF body '" + t.bodies[b].name + "' is " + std::to_string(depth[b]) +
+                       " bodies deep; expected at most " + std::to_string(kMaxChainDepth));
   }
   for (const std::string& d : options.drop_links) {
-    const int b = mj_name2id(m, mjOBJ_BODY, d.c_str());
-    if (b <= 0) throw InputError("MJCF: no body named '" + d + "' to drop");
+    int b = 1;
+    while (b < nbody && t.bodies[b].name != d) ++b;
+    if (b == nbody) throw InputError("MJCF: no body named '" + d + "' to drop");
     dropped[b] = true;
   }
-  for (int b = 1; b < m->nbody; ++b)
-    if (dropped[m->body_parentid[b]]) dropped[b] = true;  // parents come first in MuJoCo's order
-  Writer w(m, dropped, options, effort);
-  for (int b = 1; b < m->nbody; ++b)
-    if (m->body_parentid[b] == 0 && !dropped[b]) w.body(b, 2, &out);
+  for (int b = 1; b < nbody; ++b)
+    if (dropped[t.bodies[b].parent]) dropped[b] = true;  // parents come first in MuJoCo's order
+  Writer w(t, dropped, options, effort);
+  for (int b = 1; b < nbody; ++b)
+    if (t.bodies[b].parent == 0 && !dropped[b]) w.body(b, 2, &out);
   out.worldbody_xml = w.text();
   return out;
 }
@@ -326,8 +323,8 @@ std::string export_robot_mjcf(const RobotMjcf& robot) {
   std::string motors;
   for (const JointInfo& j : robot.joints)
     if (j.effort_limit > 0.0)
-      motors += "    <motor joint=\"" + xml_escape(j.name) + "\" forcelimited=\"true\" forcerange=\"" + num(-j.effort_limit) + " " +
-                num(j.effort_limit) + "\"/>\n";
+      motors += "    <motor joint=\"" + xml_escape(j.name) + "\" forcelimited=\"true\" forcerange=\"" + exact_number(-j.effort_limit) + " " +
+                exact_number(j.effort_limit) + "\"/>\n";
   if (motors.empty()) return doc;
   const auto end = doc.rfind("</mujoco>");
   MRMS_CHECK(end != std::string::npos, "standalone_mjcf ends with </mujoco>");

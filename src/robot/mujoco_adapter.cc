@@ -1,5 +1,6 @@
 #include "src/robot/mujoco_adapter.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -50,6 +51,69 @@ MjModelPtr load_model_from_xml(const std::string& mjcf_text) {
   mj_deleteVFS(vfs.get());
   if (!m) throw InputError(std::string("MuJoCo rejected the model: ") + error);
   return MjModelPtr(m);
+}
+
+namespace {
+std::string name_of(const mjModel* m, mjtObj type, int id) {
+  const char* n = mj_id2name(m, type, id);
+  return n ? n : "";
+}
+template <std::size_t N, class T>
+std::array<T, N> copy_of(const T* x) {
+  std::array<T, N> a;
+  std::copy(x, x + N, a.begin());
+  return a;
+}
+}  // namespace
+
+CompiledTree compile_tree(const std::string& mjcf_text) {
+  const MjModelPtr model = load_model_from_xml(mjcf_text);
+  const mjModel* m = model.get();
+  CompiledTree t;
+  t.joints.resize(m->njnt);
+  for (int j = 0; j < m->njnt; ++j) {
+    CompiledJoint& c = t.joints[j];
+    c.type = m->jnt_type[j] == mjJNT_HINGE   ? CompiledJoint::Type::kHinge
+             : m->jnt_type[j] == mjJNT_SLIDE ? CompiledJoint::Type::kSlide
+                                             : CompiledJoint::Type::kOther;
+    c.name = name_of(m, mjOBJ_JOINT, j);
+    c.body = m->jnt_bodyid[j];
+    c.limited = m->jnt_limited[j] != 0;
+    c.range = copy_of<2>(m->jnt_range + 2 * j);
+    c.pos = copy_of<3>(m->jnt_pos + 3 * j);
+    c.axis = copy_of<3>(m->jnt_axis + 3 * j);
+    c.armature = m->dof_armature[m->jnt_dofadr[j]];
+  }
+  t.bodies.resize(m->nbody);
+  for (int b = 0; b < m->nbody; ++b) {
+    CompiledBody& c = t.bodies[b];
+    c.name = name_of(m, mjOBJ_BODY, b);
+    c.parent = m->body_parentid[b];
+    c.pos = copy_of<3>(m->body_pos + 3 * b);
+    c.quat = copy_of<4>(m->body_quat + 4 * b);
+    c.mass = m->body_mass[b];
+    c.ipos = copy_of<3>(m->body_ipos + 3 * b);
+    c.iquat = copy_of<4>(m->body_iquat + 4 * b);
+    c.inertia = copy_of<3>(m->body_inertia + 3 * b);
+    for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) c.joints.push_back(j);
+    for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+      CompiledGeom geom;
+      switch (m->geom_type[g]) {
+        case mjGEOM_SPHERE: geom.type = CompiledGeom::Type::kSphere; break;
+        case mjGEOM_CAPSULE: geom.type = CompiledGeom::Type::kCapsule; break;
+        case mjGEOM_ELLIPSOID: geom.type = CompiledGeom::Type::kEllipsoid; break;
+        case mjGEOM_CYLINDER: geom.type = CompiledGeom::Type::kCylinder; break;
+        case mjGEOM_BOX: geom.type = CompiledGeom::Type::kBox; break;
+        default: geom.type = CompiledGeom::Type::kOther;
+      }
+      geom.size = copy_of<3>(m->geom_size + 3 * g);
+      geom.pos = copy_of<3>(m->geom_pos + 3 * g);
+      geom.quat = copy_of<4>(m->geom_quat + 4 * g);
+      geom.rgba = copy_of<4>(m->geom_rgba + 4 * g);
+      c.geoms.push_back(geom);
+    }
+  }
+  return t;
 }
 
 MjDataPtr make_data(const mjModel* m) {

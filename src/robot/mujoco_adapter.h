@@ -10,7 +10,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "src/metrics/chain_dynamics.h"
 #include "src/robot/mujoco_handles.h"
@@ -73,5 +75,42 @@ Eigen::Vector3d point_W(const mjData* d, int b, const Eigen::Vector3d& p_B);
 // The tree at the current posture (axes, anchors, bodies' mass, com and inertia in W), for
 // chain_dynamics.h: hinge and slide joints only (checked: MRMS_CHECK).
 ChainSnapshot chain_snapshot(const mjModel* m, const mjData* d);
+
+// ---- a compiled model's body tree as plain data (what src/robot/mjcf_robot.cc reads) ----
+
+// Values are MuJoCo's compiled ones, bit for bit (positions and quaternions relative to the
+// parent body, principal inertias in the inertial frame, ranges in radians or metres).
+struct CompiledGeom {
+  enum class Type { kSphere, kCapsule, kEllipsoid, kCylinder, kBox, kOther } type{Type::kOther};
+  std::array<double, 3> size{}, pos{};
+  std::array<double, 4> quat{};
+  std::array<float, 4> rgba{};  // MuJoCo stores colours as float
+};
+struct CompiledJoint {
+  enum class Type { kHinge, kSlide, kOther } type{Type::kOther};  // kOther: free or ball
+  std::string name;  // empty when unnamed
+  int body{0};
+  bool limited{false};
+  std::array<double, 2> range{};
+  std::array<double, 3> pos{}, axis{};
+  double armature{0.0};  // of the joint's (first) dof
+};
+struct CompiledBody {
+  std::string name;  // empty when unnamed
+  int parent{0};     // parents come before children; body 0 is the world
+  std::array<double, 3> pos{}, ipos{}, inertia{};
+  std::array<double, 4> quat{}, iquat{};
+  double mass{0.0};
+  std::vector<int> joints;  // ids into CompiledTree::joints, in the model's order
+  std::vector<CompiledGeom> geoms;
+};
+struct CompiledTree {
+  std::vector<CompiledBody> bodies;  // [0] is the world body
+  std::vector<CompiledJoint> joints;
+};
+
+// Compiles MJCF text (as load_model_from_xml: InputError with MuJoCo's message when it is
+// rejected) and returns its body tree.
+CompiledTree compile_tree(const std::string& mjcf_text);
 
 }  // namespace mrms

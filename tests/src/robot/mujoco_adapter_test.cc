@@ -112,5 +112,59 @@ TEST(MujocoAdapterTest, ChainSnapshotHoldsAxesAnchorsAndInertias) {
   EXPECT_NEAR(c.bodies[1].inertia_W(1, 1), I2, 1e-15);  // about the hinge direction: unchanged by the rotation
 }
 
+TEST(MujocoAdapterTest, CompiledTreeHoldsTheModelAsWritten) {
+  // degrees in the file, radians in the tree; a slide joint, an unnamed body, two geoms
+  const std::string text =
+      "<mujoco><compiler angle=\"degree\" inertiafromgeom=\"false\"/><worldbody>"
+      "<geom type=\"plane\" size=\"1 1 1\"/>"
+      "<body name=\"a\" pos=\"0 0 0.5\"><joint name=\"ja\" type=\"hinge\" axis=\"0 0 1\" range=\"-90 45\" "
+      "limited=\"true\" armature=\"0.25\"/>"
+      "<inertial pos=\"0.1 0 0\" mass=\"2\" diaginertia=\"0.01 0.02 0.03\"/>"
+      "<geom type=\"box\" size=\"0.1 0.2 0.3\" rgba=\"1 0 0 0.5\"/><geom type=\"cylinder\" size=\"0.05 0.1\"/>"
+      "<body pos=\"0.4 0 0\"><joint name=\"js\" type=\"slide\" axis=\"1 0 0\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"0.5\" diaginertia=\"0.001 0.001 0.001\"/></body></body>"
+      "</worldbody></mujoco>";
+  const CompiledTree t = compile_tree(text);
+  ASSERT_EQ(t.bodies.size(), 3u);  // world, a, the unnamed child
+  ASSERT_EQ(t.joints.size(), 2u);
+  const CompiledBody& a = t.bodies[1];
+  EXPECT_EQ(a.name, "a");
+  EXPECT_EQ(a.parent, 0);
+  EXPECT_EQ(a.pos[2], 0.5);
+  EXPECT_EQ(a.mass, 2.0);
+  EXPECT_EQ(a.ipos[0], 0.1);
+  EXPECT_EQ(a.inertia[2], 0.03);
+  ASSERT_EQ(a.joints, std::vector<int>{0});
+  ASSERT_EQ(a.geoms.size(), 2u);
+  EXPECT_EQ(a.geoms[0].type, CompiledGeom::Type::kBox);
+  EXPECT_EQ(a.geoms[0].size[1], 0.2);
+  EXPECT_EQ(a.geoms[0].rgba[3], 0.5f);
+  EXPECT_EQ(a.geoms[1].type, CompiledGeom::Type::kCylinder);
+  EXPECT_EQ(a.geoms[1].size[1], 0.1);
+  ASSERT_EQ(t.bodies[0].geoms.size(), 1u);
+  EXPECT_EQ(t.bodies[0].geoms[0].type, CompiledGeom::Type::kOther);  // a plane is not an arm's geom
+  EXPECT_EQ(t.bodies[2].name, "");
+  EXPECT_EQ(t.bodies[2].parent, 1);
+  const CompiledJoint& ja = t.joints[0];
+  EXPECT_EQ(ja.name, "ja");
+  EXPECT_EQ(ja.type, CompiledJoint::Type::kHinge);
+  EXPECT_EQ(ja.body, 1);
+  EXPECT_TRUE(ja.limited);
+  EXPECT_NEAR(ja.range[0], -M_PI / 2, 1e-15);
+  EXPECT_NEAR(ja.range[1], M_PI / 4, 1e-15);
+  EXPECT_EQ(ja.axis[2], 1.0);
+  EXPECT_EQ(ja.armature, 0.25);
+  EXPECT_EQ(t.joints[1].type, CompiledJoint::Type::kSlide);
+  EXPECT_EQ(t.joints[1].body, 2);
+  EXPECT_FALSE(t.joints[1].limited);
+  // a free joint is reported as such (the MJCF route refuses it), a bad file as InputError
+  const CompiledTree f = compile_tree(
+      "<mujoco><worldbody><body name=\"b\"><freejoint name=\"f\"/><geom size=\"0.1\"/></body></worldbody></mujoco>");
+  ASSERT_EQ(f.joints.size(), 1u);
+  EXPECT_EQ(f.joints[0].type, CompiledJoint::Type::kOther);
+  EXPECT_EQ(f.bodies[1].geoms[0].type, CompiledGeom::Type::kSphere);
+  EXPECT_THROW(compile_tree("<mujoco><worldbody><body>"), InputError);
+}
+
 }  // namespace
 }  // namespace mrms
