@@ -51,7 +51,9 @@ std::vector<std::vector<double>> morris_design(int k, int r, int levels, std::ui
   return pts;
 }
 
-SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& model, const SensitivityOptions& o) {
+namespace {
+
+void check_options(const ExperimentConfig& cfg, const SensitivityOptions& o) {
   if (cfg.unknowns.ranges.empty())
     throw InputError(cfg.source + ": no `unknowns` section: the sensitivity study needs documented ranges");
   if (o.morris_trajectories < 1)
@@ -59,121 +61,163 @@ SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& 
   if (o.morris_levels < 2 || o.morris_levels % 2)
     throw InputError("--levels: expected an even count >= 2, got " + std::to_string(o.morris_levels));
   if (o.threads < 1) throw InputError("--threads: expected >= 1, got " + std::to_string(o.threads));
-  SensitivityResult res;
-  res.seed = o.seed;
+}
+
+// The unknowns studied: all of the registry, or those named (each documented, once)
+std::vector<std::string> studied_params(const ExperimentConfig& cfg, const SensitivityOptions& o) {
+  std::vector<std::string> params;
   if (o.params.empty()) {
-    for (const auto& p : unknown_registry()) res.params.push_back(p.name);
+    for (const auto& p : unknown_registry()) params.push_back(p.name);
   } else {
     for (const auto& p : o.params) {
       unknown_range(cfg, p);
-      if (std::count(res.params.begin(), res.params.end(), p)) throw InputError("--params: '" + p + "' named twice");
-      res.params.push_back(p);
+      if (std::count(params.begin(), params.end(), p)) throw InputError("--params: '" + p + "' named twice");
+      params.push_back(p);
     }
   }
-  const std::vector<RowSpec> rows = all_paper_rows(cfg);
-  for (const auto& r : rows) res.outputs.push_back(r.name());
-  for (const auto& sc : ratio_scenarios(cfg)) res.outputs.push_back("ratio " + sc);
-  for (const auto& p : cfg.paper) res.y_paper.push_back(p.force_N);
-  for (double r : paper_ratios(cfg)) res.y_paper.push_back(r);
-  const size_t n_out = res.outputs.size(), k = res.params.size();
-  std::vector<UnknownRange> ranges;
-  for (const auto& p : res.params) ranges.push_back(unknown_range(cfg, p));
+  return params;
+}
 
-  auto outputs = [&](const ExperimentConfig& c) {
+// The study's outputs (every paper row's peak, then the ratios) and what tracks their span
+struct Study {
+  const ExperimentConfig& cfg;
+  const PeakModel& model;
+  std::vector<RowSpec> rows;
+  std::vector<UnknownRange> ranges;  // of res.params, in order
+  SensitivityResult& res;
+
+  std::vector<double> outputs(const ExperimentConfig& c) const {
     std::vector<double> y = model(c, rows);
     MRMS_CHECK(y.size() == rows.size(), "the model returns one peak per row");
     for (double r : qmax_qmin_ratios(cfg, y)) y.push_back(r);
     return y;
-  };
-  res.y_min.assign(n_out, INFINITY);
-  res.y_max.assign(n_out, -INFINITY);
-  auto track = [&](const std::vector<double>& y) {
-    for (size_t j = 0; j < n_out; ++j)
+  }
+  void track(const std::vector<double>& y) {
+    for (size_t j = 0; j < res.outputs.size(); ++j)
       if (std::isfinite(y[j]) && y[j] > 0) res.y_min[j] = std::min(res.y_min[j], y[j]), res.y_max[j] = std::max(res.y_max[j], y[j]);
     ++res.runs;
     if (std::count_if(y.begin(), y.end(), [](double v) { return !std::isfinite(v); })) ++res.runs_without_contact;
-  };
-  res.y_nominal = outputs(cfg);
-  track(res.y_nominal);
+  }
+};
 
-  if (o.oat) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto ys = parallel_map(static_cast<int>(2 * k), o.threads, [&](int i) {
-      const size_t p = static_cast<size_t>(i / 2);
-      return outputs(apply_unknowns(cfg, {res.params[p]}, {i % 2 ? ranges[p].high : ranges[p].low}));
-    });
-    for (size_t p = 0; p < k; ++p) {
-      OatEntry e;
-      e.param = res.params[p];
-      e.nominal = unknown_nominal(cfg, e.param);
-      e.low = ranges[p].low;
-      e.high = ranges[p].high;
-      e.y_low = ys[2 * p];
-      e.y_high = ys[2 * p + 1];
-      track(e.y_low);
-      track(e.y_high);
-      res.oat.push_back(e);
-    }
-    res.oat_wall_s = seconds_since(t0);
+// One at a time: every unknown at the low and the high end of its range
+void run_oat(Study& st, int threads) {
+  SensitivityResult& res = st.res;
+  const size_t k = res.params.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ys = parallel_map(static_cast<int>(2 * k), threads, [&](int i) {
+    const size_t p = static_cast<size_t>(i / 2);
+    return st.outputs(apply_unknowns(st.cfg, {res.params[p]}, {i % 2 ? st.ranges[p].high : st.ranges[p].low}));
+  });
+  for (size_t p = 0; p < k; ++p) {
+    OatEntry e;
+    e.param = res.params[p];
+    e.nominal = unknown_nominal(st.cfg, e.param);
+    e.low = st.ranges[p].low;
+    e.high = st.ranges[p].high;
+    e.y_low = ys[2 * p];
+    e.y_high = ys[2 * p + 1];
+    st.track(e.y_low);
+    st.track(e.y_high);
+    res.oat.push_back(e);
   }
-  if (o.morris) {
-    const auto t0 = std::chrono::steady_clock::now();
-    res.morris_trajectories = o.morris_trajectories;
-    res.morris_levels = o.morris_levels;
-    const auto pts = morris_design(static_cast<int>(k), o.morris_trajectories, o.morris_levels, o.seed);
-    auto values_at = [&](size_t i) {
-      std::vector<double> v;
-      for (size_t p = 0; p < k; ++p) v.push_back(from_unit(ranges[p], pts[i][p]));
-      return v;
-    };
-    const auto ys = parallel_map(static_cast<int>(pts.size()), o.threads, [&](int i) {
-      return outputs(apply_unknowns(cfg, res.params, values_at(static_cast<size_t>(i))));
-    });
-    for (size_t i = 0; i < ys.size(); ++i) {
-      track(ys[i]);
-      res.morris_runs.push_back({values_at(i), ys[i]});
-    }
-    // elementary effects: consecutive points of a trajectory differ in one coordinate
-    std::vector<std::vector<std::vector<double>>> ee(k, std::vector<std::vector<double>>(n_out));
-    for (int t = 0; t < o.morris_trajectories; ++t) {
-      for (size_t s = 0; s < k; ++s) {
-        const size_t a = static_cast<size_t>(t) * (k + 1) + s, b = a + 1;
-        size_t p = k;
-        for (size_t q = 0; q < k; ++q)
-          if (pts[a][q] != pts[b][q]) p = q;
-        MRMS_CHECK(p < k, "a Morris step changes one coordinate");
-        const double du = pts[b][p] - pts[a][p];
-        const bool sw = ranges[p].scale == "boolean";
-        for (size_t j = 0; j < n_out; ++j) {
-          const double dy = ys[b][j] - ys[a][j];
-          // per full range; a switch's effect is the switch itself (false -> true)
-          ee[p][j].push_back(sw ? (du > 0 ? dy : -dy) : dy / du);
-        }
-      }
-    }
-    for (size_t p = 0; p < k; ++p) {
-      MorrisEntry m;
-      m.param = res.params[p];
+  res.oat_wall_s = seconds_since(t0);
+}
+
+// Elementary effects ee[p][j] of unknown p on output j: consecutive points of a trajectory
+// differ in one coordinate
+std::vector<std::vector<std::vector<double>>> elementary_effects(const std::vector<std::vector<double>>& pts,
+                                                                 const std::vector<std::vector<double>>& ys,
+                                                                 const std::vector<UnknownRange>& ranges, int trajectories,
+                                                                 size_t n_out) {
+  const size_t k = ranges.size();
+  std::vector<std::vector<std::vector<double>>> ee(k, std::vector<std::vector<double>>(n_out));
+  for (int t = 0; t < trajectories; ++t) {
+    for (size_t s = 0; s < k; ++s) {
+      const size_t a = static_cast<size_t>(t) * (k + 1) + s, b = a + 1;
+      size_t p = k;
+      for (size_t q = 0; q < k; ++q)
+        if (pts[a][q] != pts[b][q]) p = q;
+      MRMS_CHECK(p < k, "a Morris step changes one coordinate");
+      const double du = pts[b][p] - pts[a][p];
+      const bool sw = ranges[p].scale == "boolean";
       for (size_t j = 0; j < n_out; ++j) {
-        // effects across a run without contact (no peak) are left out
-        std::vector<double> e;
-        for (double v : ee[p][j])
-          if (std::isfinite(v)) e.push_back(v);
-        if (e.empty()) e.push_back(NAN);
-        double mu = 0, mu_star = 0;
-        for (double v : e) mu += v, mu_star += std::fabs(v);
-        mu /= e.size();
-        mu_star /= e.size();
-        double var = 0;
-        for (double v : e) var += (v - mu) * (v - mu);
-        m.mu.push_back(mu);
-        m.mu_star.push_back(mu_star);
-        m.sigma.push_back(e.size() > 1 ? std::sqrt(var / (e.size() - 1)) : 0.0);
+        const double dy = ys[b][j] - ys[a][j];
+        // per full range; a switch's effect is the switch itself (false -> true)
+        ee[p][j].push_back(sw ? (du > 0 ? dy : -dy) : dy / du);
       }
-      res.morris.push_back(m);
     }
-    res.morris_wall_s = seconds_since(t0);
   }
+  return ee;
+}
+
+// mu, mu* and sigma of one unknown's effects on every output; effects across a run without
+// contact (no peak) are left out
+MorrisEntry morris_statistics(const std::string& param, const std::vector<std::vector<double>>& effects) {
+  MorrisEntry m;
+  m.param = param;
+  for (const auto& all : effects) {
+    std::vector<double> e;
+    for (double v : all)
+      if (std::isfinite(v)) e.push_back(v);
+    if (e.empty()) e.push_back(NAN);
+    double mu = 0, mu_star = 0;
+    for (double v : e) mu += v, mu_star += std::fabs(v);
+    mu /= e.size();
+    mu_star /= e.size();
+    double var = 0;
+    for (double v : e) var += (v - mu) * (v - mu);
+    m.mu.push_back(mu);
+    m.mu_star.push_back(mu_star);
+    m.sigma.push_back(e.size() > 1 ? std::sqrt(var / (e.size() - 1)) : 0.0);
+  }
+  return m;
+}
+
+// Morris screening: the design's runs, then the statistics of their elementary effects
+void run_morris(Study& st, const SensitivityOptions& o) {
+  SensitivityResult& res = st.res;
+  const size_t k = res.params.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  res.morris_trajectories = o.morris_trajectories;
+  res.morris_levels = o.morris_levels;
+  const auto pts = morris_design(static_cast<int>(k), o.morris_trajectories, o.morris_levels, o.seed);
+  auto values_at = [&](size_t i) {
+    std::vector<double> v;
+    for (size_t p = 0; p < k; ++p) v.push_back(from_unit(st.ranges[p], pts[i][p]));
+    return v;
+  };
+  const auto ys = parallel_map(static_cast<int>(pts.size()), o.threads, [&](int i) {
+    return st.outputs(apply_unknowns(st.cfg, res.params, values_at(static_cast<size_t>(i))));
+  });
+  for (size_t i = 0; i < ys.size(); ++i) {
+    st.track(ys[i]);
+    res.morris_runs.push_back({values_at(i), ys[i]});
+  }
+  const auto ee = elementary_effects(pts, ys, st.ranges, o.morris_trajectories, res.outputs.size());
+  for (size_t p = 0; p < k; ++p) res.morris.push_back(morris_statistics(res.params[p], ee[p]));
+  res.morris_wall_s = seconds_since(t0);
+}
+
+}  // namespace
+
+SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& model, const SensitivityOptions& o) {
+  check_options(cfg, o);
+  SensitivityResult res;
+  res.seed = o.seed;
+  res.params = studied_params(cfg, o);
+  Study st{cfg, model, all_paper_rows(cfg), {}, res};
+  for (const auto& r : st.rows) res.outputs.push_back(r.name());
+  for (const auto& sc : ratio_scenarios(cfg)) res.outputs.push_back("ratio " + sc);
+  for (const auto& p : cfg.paper) res.y_paper.push_back(p.force_N);
+  for (double r : paper_ratios(cfg)) res.y_paper.push_back(r);
+  for (const auto& p : res.params) st.ranges.push_back(unknown_range(cfg, p));
+  res.y_min.assign(res.outputs.size(), INFINITY);
+  res.y_max.assign(res.outputs.size(), -INFINITY);
+  res.y_nominal = st.outputs(cfg);
+  st.track(res.y_nominal);
+  if (o.oat) run_oat(st, o.threads);
+  if (o.morris) run_morris(st, o);
   return res;
 }
 
