@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "src/io/yaml_file.h"
+#include "src/io/yaml_section.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/utf8.h"
@@ -14,20 +14,6 @@
 #include "src/metrics/iso15066.h"
 
 namespace mrms::workspace {
-namespace {
-
-double number(const YAML::Node& n, const std::string& what) {
-  if (!n.IsScalar()) throw InputError(what + ": expected a number");
-  return parse_number(n.Scalar(), what);
-}
-
-int integer(const YAML::Node& n, const std::string& what) {
-  const double v = number(n, what);
-  if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError(what + ": expected an integer, got " + n.Scalar());
-  return static_cast<int>(v);
-}
-
-}  // namespace
 
 void validate(const CubeConfig& c) {
   // ranges and their reasons: cube_config.h
@@ -51,39 +37,24 @@ CubeConfig load_cube_config(const std::string& path) {
   CubeConfig c;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError("config file '" + path + "': expected a mapping of settings");
-  const std::set<std::string> known{"centre_m", "side_m", "grid_points", "tool_yaw_rad", "task", "q7_samples", "point",
-                                    "region", "velocity_mps", "force_rel_tol", "radial_bin_m"};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string what = path + ": " + key;
-    const YAML::Node& v = kv.second;
-    if (!known.count(key)) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(path + ": unknown key '" + key + "'; expected one of: " + list);
-    }
-    if (key == "centre_m") {
-      if (!v.IsSequence() || v.size() != 3) throw InputError(what + ": expected a list of 3 numbers [m]");
-      for (int i = 0; i < 3; ++i) c.centre_m[i] = number(v[i], what);
-    } else if (key == "side_m") {
-      c.side_m = number(v, what);
-    } else if (key == "grid_points") {
-      c.grid_points = integer(v, what);
-    } else if (key == "tool_yaw_rad") {
-      c.tool_yaw_rad = number(v, what);
-    } else if (key == "q7_samples") {
-      c.q7_samples = integer(v, what);
-    } else if (key == "point" || key == "region" || key == "task") {
-      if (!v.IsScalar()) throw InputError(what + ": expected a string");
-      (key == "point" ? c.point : key == "region" ? c.region : c.task) = v.Scalar();
-    } else if (key == "velocity_mps") {
-      c.velocity_mps = number(v, what);
-    } else if (key == "force_rel_tol") {
-      c.force_rel_tol = number(v, what);
-    } else if (key == "radial_bin_m") {
-      c.radial_bin_m = number(v, what);
-    }
+  // every key optional: what the file leaves out keeps its default (cube_config.h)
+  io::Section s(root, "", path);
+  if (s.has("centre_m")) {
+    const auto v = s.numbers("centre_m", 3);
+    c.centre_m = Eigen::Vector3d(v[0], v[1], v[2]);
   }
+  if (s.has("side_m")) c.side_m = s.number("side_m");
+  if (s.has("grid_points")) c.grid_points = s.integer("grid_points");
+  if (s.has("tool_yaw_rad")) c.tool_yaw_rad = s.number("tool_yaw_rad");
+  if (s.has("task")) c.task = s.text("task");
+  if (s.has("q7_samples")) c.q7_samples = s.integer("q7_samples");
+  if (s.has("point")) c.point = s.text("point");
+  if (s.has("region")) c.region = s.text("region");
+  if (s.has("velocity_mps")) c.velocity_mps = s.number("velocity_mps");
+  if (s.has("force_rel_tol")) c.force_rel_tol = s.number("force_rel_tol");
+  if (s.has("radial_bin_m")) c.radial_bin_m = s.number("radial_bin_m");
+  s.finish();
+  // the ranges (shared with the sweep file's config line) after the types
   try {
     validate(c);
   } catch (const InputError& e) {

@@ -3,10 +3,12 @@
 // key's path in messages ("FILE: rig.cover.k: expected a value > 0, got -1"), a missing
 // required key lists the keys of the mapping not read yet (a typo shows up as a missing
 // key), and finish() rejects every key nobody read (a typo must not fall back silently to
-// a default). The document is checked first by yaml_file.h (duplicate keys, UTF-8).
+// a default), listing the keys this mapping knows: those read and those asked about with
+// has() (the optional ones). The document is checked first by yaml_file.h (duplicate keys, UTF-8).
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
@@ -29,7 +31,11 @@ class Section {
     throw InputError(source_ + ": " + key + ": " + what);
   }
   std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-  bool has(const std::string& k) const { return static_cast<bool>(node_[k]); }
+  // Whether the optional key k is present; k counts as a valid key of this mapping.
+  bool has(const std::string& k) const {
+    known_.insert(k);
+    return static_cast<bool>(node_[k]);
+  }
 
   YAML::Node take(const std::string& k) {
     const YAML::Node n = node_[k];
@@ -67,6 +73,13 @@ class Section {
     if (!(x >= lo && x <= hi))
       fail(key(k), "expected a value in [" + fmt(lo) + ", " + fmt(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", got " +
                        fmt(x));
+  }
+  // An integer within +-1e9 written as a number ("3", "3.0", "1e3").
+  int integer(const std::string& k) {
+    const YAML::Node n = take(k);
+    const double x = to_number(n, key(k));
+    if (x != std::floor(x) || std::abs(x) > 1e9) fail(key(k), "expected an integer, got " + n.Scalar());
+    return static_cast<int>(x);
   }
   bool boolean(const std::string& k) {
     const YAML::Node n = take(k);
@@ -108,8 +121,10 @@ class Section {
 
   // Rejects keys nobody read (a typo must not fall back to a default).
   void finish() const {
+    std::set<std::string> known = known_;
+    known.insert(used_.begin(), used_.end());
     std::string valid;
-    for (const auto& u : used_) valid += (valid.empty() ? "" : ", ") + u;
+    for (const auto& u : known) valid += (valid.empty() ? "" : ", ") + u;
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (!used_.count(k)) fail(key(k), "unknown key (valid here: " + valid + ")");
@@ -142,6 +157,7 @@ class Section {
   std::string path_;
   const std::string& source_;
   std::set<std::string> used_;
+  mutable std::set<std::string> known_;  // keys asked about with has()
 };
 
 }  // namespace mrms::io

@@ -1,5 +1,6 @@
 mrms_add_test(carlson_test metrics/carlson_test.cc LIBS mrms_metrics)
 mrms_add_test(yaml_file_test io/yaml_file_test.cc LIBS mrms_io)
+mrms_add_test(yaml_section_test io/yaml_section_test.cc LIBS mrms_io)
 mrms_add_test(quadrature_test metrics/quadrature_test.cc LIBS mrms_metrics)
 mrms_add_test(brent_test metrics/brent_test.cc LIBS mrms_metrics)
 mrms_add_test(mass_properties_test metrics/mass_properties_test.cc LIBS mrms_metrics)

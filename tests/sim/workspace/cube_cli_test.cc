@@ -73,7 +73,7 @@ TEST(CubeCliTest, BadInputExitsTwoAndWritesNothing) {
   std::ofstream(cfg) << "grid_points: 3\nq7_sample: 10\n";
   ToolRun r = run("sweep --no-plots --config " + cfg.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown key 'q7_sample'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("q7_sample: unknown key"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   r = run("sweep" + kSmall + "--shard 4/3 --out " + out.string());
   EXPECT_EQ(r.status, 2);
@@ -198,6 +198,10 @@ TEST(CubeCliTest, HostileConfigFilesExit2NamingTheFileAndKey) {
           {sweep + "{data}/cube/velocity_out_of_range.yaml", 2,
            "velocity_out_of_range.yaml: velocity_mps: expected a value in [0, 5] m/s, got 1e+09"},
           {sweep + "{data}/cube/non_utf8_value.yaml", 2, "non_utf8_value.yaml: point: expected UTF-8 text, got 'tcp\\xFF'"},
+          {sweep + "{data}/cube/unknown_key.yaml", 2,
+           "unknown_key.yaml: q7_sample: unknown key (valid here: centre_m, force_rel_tol, grid_points, point, q7_samples, "
+           "radial_bin_m, region, side_m, task, tool_yaw_rad, velocity_mps)"},
+          {sweep + "{data}/cube/grid_points_not_integer.yaml", 2, "grid_points_not_integer.yaml: grid_points: expected an integer, got 2.5"},
       },
       out);
   fs::remove_all(out);

@@ -152,7 +152,7 @@ TEST(CubeConfigTest, UnknownKeyAndBadValuesAreRejectedByName) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("grid_point: 9\n").find("unknown key 'grid_point'"), std::string::npos);
+  EXPECT_NE(message("grid_point: 9\n").find("grid_point: unknown key"), std::string::npos);
   EXPECT_NE(message("grid_points: 0\n").find("grid_points"), std::string::npos);
   EXPECT_NE(message("centre_m: [1, 2]\n").find("centre_m"), std::string::npos);
   EXPECT_NE(message("region: elbow\n").find("region"), std::string::npos);

@@ -1,0 +1,1 @@
+grid_points: 2.5
