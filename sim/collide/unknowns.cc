@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
-#include "src/common/parse.h"
+#include "src/io/yaml_section.h"
 
 namespace mrms::collide {
 namespace {
@@ -14,7 +14,7 @@ namespace {
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // Direction of motion as azimuth (about z0, from +x0) and elevation (from the x0-y0 plane)
-// in degrees. tool_z counts as +x0 (the flange z axis at q_min and q_max, panda-facts.md e).
+// in degrees. tool_z counts as +x0 (the flange z axis at q_min and q_max to 1e-2: robot_test).
 void direction_angles(const ExperimentConfig& c, double* az_deg, double* el_deg) {
   if (c.strike.direction_mode != DirectionMode::kVector) {
     *az_deg = *el_deg = 0.0;
@@ -47,6 +47,17 @@ UnknownParam flag(std::string name, std::string path, bool& (*ref)(ExperimentCon
   p.boolean = true;
   p.get = [ref](const ExperimentConfig& c) { return ref(const_cast<ExperimentConfig&>(c)) ? 1.0 : 0.0; };
   p.set = [ref](ExperimentConfig& c, double x) { ref(c) = x >= 0.5; };
+  return p;
+}
+
+// A number of the config switched between 0 (off) and on_value: 0 = off, 1 = on.
+UnknownParam switched_value(std::string name, std::string path, double on_value, double& (*ref)(ExperimentConfig&)) {
+  UnknownParam p;
+  p.name = std::move(name);
+  p.config_path = std::move(path);
+  p.boolean = true;
+  p.get = [ref](const ExperimentConfig& c) { return ref(const_cast<ExperimentConfig&>(c)) > 0.0 ? 1.0 : 0.0; };
+  p.set = [ref, on_value](ExperimentConfig& c, double x) { ref(c) = x >= 0.5 ? on_value : 0.0; };
   return p;
 }
 
@@ -99,44 +110,14 @@ std::vector<UnknownParam> make_registry() {
   r.push_back(MRMS_UNKNOWN_FIELD("cover.modulus_scale", cover.modulus_scale));
   r.push_back(MRMS_UNKNOWN_FIELD("cover.thickness_m", cover.thickness_m));
   r.push_back(MRMS_UNKNOWN_FIELD("cover.damping_s_per_m", cover.damping_s_per_m));
-  {
-    UnknownParam p;
-    p.name = "cover.layer_correction";
-    p.config_path = "rig.cover.layer_correction";
-    p.boolean = true;
-    p.get = [](const ExperimentConfig& c) { return c.cover.layer_correction ? 1.0 : 0.0; };
-    p.set = [](ExperimentConfig& c, double x) { c.cover.layer_correction = x >= 0.5; };
-    r.push_back(p);
-  }
-  {
-    UnknownParam p;
-    p.name = "controller.stiffness_scale";
-    p.config_path = "controller.stiffness_Nm_per_rad[*] x";
-    p.relative = true;
-    p.get = [](const ExperimentConfig&) { return 1.0; };
-    p.set = [](ExperimentConfig& c, double x) {
-      for (double& k : c.controller.stiffness_Nm_per_rad) k *= x;
-    };
-    r.push_back(p);
-  }
+  r.push_back(flag("cover.layer_correction", "rig.cover.layer_correction",
+                   [](ExperimentConfig& c) -> bool& { return c.cover.layer_correction; }));
+  r.push_back(scale("controller.stiffness_scale", "controller.stiffness_Nm_per_rad[*] x",
+                    [](ExperimentConfig& c) -> std::vector<double>& { return c.controller.stiffness_Nm_per_rad; }));
   r.push_back(MRMS_UNKNOWN_FIELD("controller.damping_ratio", controller.damping_ratio));
-  {
-    UnknownParam p;
-    p.name = "controller.feedforward";
-    p.config_path = "controller.feedforward";
-    p.boolean = true;
-    p.get = [](const ExperimentConfig& c) { return c.controller.feedforward ? 1.0 : 0.0; };
-    p.set = [](ExperimentConfig& c, double x) { c.controller.feedforward = x >= 0.5; };
-    r.push_back(p);
-  }
-  {
-    UnknownParam p;
-    p.name = "robot.armature_kgm2";
-    p.config_path = "robot.armature_kgm2";
-    p.get = [](const ExperimentConfig& c) { return c.robot.armature_kgm2; };
-    p.set = [](ExperimentConfig& c, double x) { c.robot.armature_kgm2 = x; };
-    r.push_back(p);
-  }
+  r.push_back(flag("controller.feedforward", "controller.feedforward",
+                   [](ExperimentConfig& c) -> bool& { return c.controller.feedforward; }));
+  r.push_back(MRMS_UNKNOWN_FIELD("robot.armature_kgm2", robot.armature_kgm2));
   r.push_back(MRMS_UNKNOWN_FIELD("sensor.filter_cutoff_hz", sensor.filter_cutoff_hz));
   {
     UnknownParam p;
@@ -164,26 +145,13 @@ std::vector<UnknownParam> make_registry() {
                     [](ExperimentConfig& c) -> std::vector<double>& { return c.physics.elasticity.stiffness_Nm_per_rad; }));
   r.push_back(scale("robot_physics.rotor_inertia_scale", "robot_physics.joint_elasticity.rotor_inertia_kgm2[*] x",
                     [](ExperimentConfig& c) -> std::vector<double>& { return c.physics.elasticity.rotor_inertia_kgm2; }));
-  {
-    // off: the controller runs every physics step; on: the FCI's 1 kHz with the torque held
-    UnknownParam p;
-    p.name = "robot_physics.control_loop_1khz";
-    p.config_path = "robot_physics.control_loop.rate_hz (0 or 1000)";
-    p.boolean = true;
-    p.get = [](const ExperimentConfig& c) { return c.physics.control_loop.rate_hz > 0.0 ? 1.0 : 0.0; };
-    p.set = [](ExperimentConfig& c, double x) { c.physics.control_loop.rate_hz = x >= 0.5 ? 1000.0 : 0.0; };
-    r.push_back(p);
-  }
-  {
-    // libfranka's limitRate bound on commanded torques (rate_limiting.h kMaxTorqueRate)
-    UnknownParam p;
-    p.name = "robot_physics.torque_rate_limit";
-    p.config_path = "robot_physics.control_loop.torque_rate_limit_Nm_per_s (0 or 1000)";
-    p.boolean = true;
-    p.get = [](const ExperimentConfig& c) { return c.physics.control_loop.torque_rate_limit_Nm_per_s > 0.0 ? 1.0 : 0.0; };
-    p.set = [](ExperimentConfig& c, double x) { c.physics.control_loop.torque_rate_limit_Nm_per_s = x >= 0.5 ? 1000.0 : 0.0; };
-    r.push_back(p);
-  }
+  // off: the controller runs every physics step; on: the FCI's 1 kHz with the torque held
+  r.push_back(switched_value("robot_physics.control_loop_1khz", "robot_physics.control_loop.rate_hz (0 or 1000)", 1000.0,
+                             [](ExperimentConfig& c) -> double& { return c.physics.control_loop.rate_hz; }));
+  // libfranka's limitRate bound on commanded torques (rate_limiting.h kMaxTorqueRate)
+  r.push_back(switched_value("robot_physics.torque_rate_limit",
+                             "robot_physics.control_loop.torque_rate_limit_Nm_per_s (0 or 1000)", 1000.0,
+                             [](ExperimentConfig& c) -> double& { return c.physics.control_loop.torque_rate_limit_Nm_per_s; }));
   r.push_back(flag("robot_physics.reflex", "robot_physics.reflex.enabled",
                    [](ExperimentConfig& c) -> bool& { return c.physics.reflex.enabled; }));
   {
@@ -260,116 +228,96 @@ ExperimentConfig apply_unknowns(const ExperimentConfig& base, const std::vector<
   return c;
 }
 
-UnknownsConfig parse_unknowns(const YAML::Node& node, const ExperimentConfig& cfg, const std::string& path) {
-  const std::string& src = cfg.source;
-  auto fail = [&](const std::string& key, const std::string& what) -> void {
-    throw InputError(src + ": " + key + ": " + what);
-  };
-  if (!node.IsMap()) fail(path, "expected a mapping with keys ranges, free and (optional) candidates");
-  for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "ranges" && k != "free" && k != "candidates")
-      fail(path + "." + k, "unknown key (valid here: candidates, free, ranges)");
-  }
-  UnknownsConfig out;
-  const YAML::Node ranges = node["ranges"];
-  if (!ranges) fail(path + ".ranges", "missing (required)");
-  if (!ranges.IsMap()) fail(path + ".ranges", "expected a mapping of parameter name -> {low, high, scale, source}");
-  std::set<std::string> seen;
-  for (const auto& kv : ranges) {
-    const std::string name = kv.first.as<std::string>();
-    const std::string key = path + ".ranges." + name;
-    const UnknownParam* param = nullptr;
-    for (const auto& p : unknown_registry())
-      if (p.name == name) param = &p;
-    if (!param) fail(key, "unknown parameter (valid: " + registry_names() + ")");
-    const YAML::Node e = kv.second;
-    if (!e.IsMap()) fail(key, "expected a mapping with keys low, high, scale, source");
-    for (const auto& f : e) {
-      const std::string k = f.first.as<std::string>();
-      if (k != "low" && k != "high" && k != "scale" && k != "source")
-        fail(key + "." + k, "unknown key (valid here: high, low, scale, source)");
-    }
-    auto num = [&](const char* k) {
-      const YAML::Node n = e[k];
-      if (!n) fail(key + "." + k, "missing (required)");
-      if (!n.IsScalar()) fail(key + "." + k, "expected a number");
-      try {
-        return parse_number(n.Scalar(), key + "." + k);
-      } catch (const InputError&) {
-        fail(key + "." + k, "expected a number, got '" + n.Scalar() + "'");
-      }
-      return 0.0;
-    };
-    auto str = [&](const char* k) {
-      const YAML::Node n = e[k];
-      if (!n) fail(key + "." + k, "missing (required)");
-      if (!n.IsScalar()) fail(key + "." + k, "expected a string");
-      return n.Scalar();
-    };
-    UnknownRange r;
-    r.name = name;
-    r.low = num("low");
-    r.high = num("high");
-    r.scale = str("scale");
-    r.source = str("source");
-    if (r.scale != "linear" && r.scale != "log" && r.scale != "boolean")
-      fail(key + ".scale", "expected one of linear, log, boolean, got '" + r.scale + "'");
-    if (param->boolean != (r.scale == "boolean"))
-      fail(key + ".scale", param->boolean ? "expected boolean (the parameter is a switch)"
-                                          : "expected linear or log (the parameter is continuous)");
-    if (r.scale == "boolean" && !(r.low == 0.0 && r.high == 1.0)) fail(key, "expected low 0 and high 1 for a boolean");
-    if (!(r.low < r.high)) fail(key, "expected low < high, got " + fmt(r.low) + " and " + fmt(r.high));
-    if (r.scale == "log" && !(r.low > 0.0)) fail(key + ".low", "expected a value > 0 for scale log");
-    if (r.source.find_first_not_of(" \t") == std::string::npos) fail(key + ".source", "expected a non-empty source");
-    const double nominal = param->get(cfg);
-    if (!(nominal >= r.low && nominal <= r.high))
-      fail(key, "the file's value " + fmt(nominal) + " (" + param->config_path + ") lies outside [" + fmt(r.low) + ", " +
-                    fmt(r.high) + "]");
-    seen.insert(name);
-    out.ranges.push_back(r);
-  }
+namespace {
+
+// One entry of unknowns.ranges: {low, high, scale, source}, checked against the parameter
+// it documents and the file's nominal value of it.
+UnknownRange parse_range(io::Section& ranges, const std::string& name, const ExperimentConfig& cfg) {
+  const std::string key = ranges.key(name);
+  const UnknownParam* param = nullptr;
   for (const auto& p : unknown_registry())
-    if (!seen.count(p.name)) fail(path + ".ranges." + p.name, "missing: every unknown of the registry needs a range and a source");
-  const YAML::Node free = node["free"];
-  if (!free) fail(path + ".free", "missing (required; [] for none)");
-  if (!free.IsSequence()) fail(path + ".free", "expected a list of parameter names");
-  for (size_t i = 0; i < free.size(); ++i) {
-    const std::string key = path + ".free[" + std::to_string(i) + "]";
-    if (!free[i].IsScalar()) fail(key, "expected a parameter name");
-    const std::string name = free[i].Scalar();
-    if (!seen.count(name)) fail(key, "'" + name + "' is not a documented unknown (valid: " + registry_names() + ")");
-    if (find_unknown(name).boolean) fail(key, "'" + name + "' is a switch; only continuous parameters can be fitted");
-    for (const auto& f : out.free)
-      if (f == name) fail(key, "'" + name + "' named twice");
-    out.free.push_back(name);
+    if (p.name == name) param = &p;
+  if (!param) ranges.fail(key, "unknown parameter (valid: " + registry_names() + ")");
+  const YAML::Node node = ranges.take(name);
+  if (!node.IsMap()) ranges.fail(key, "expected a mapping with keys low, high, scale, source");
+  io::Section e(node, key, cfg.source);
+  UnknownRange r;
+  r.name = name;
+  r.low = e.number("low");
+  r.high = e.number("high");
+  r.scale = e.text("scale");
+  r.source = e.text("source");
+  e.finish();
+  if (r.scale != "linear" && r.scale != "log" && r.scale != "boolean")
+    e.fail(e.key("scale"), "expected one of linear, log, boolean, got '" + r.scale + "'");
+  if (param->boolean != (r.scale == "boolean"))
+    e.fail(e.key("scale"), param->boolean ? "expected boolean (the parameter is a switch)"
+                                          : "expected linear or log (the parameter is continuous)");
+  if (r.scale == "boolean" && !(r.low == 0.0 && r.high == 1.0)) e.fail(key, "expected low 0 and high 1 for a boolean");
+  if (!(r.low < r.high)) e.fail(key, "expected low < high, got " + fmt(r.low) + " and " + fmt(r.high));
+  if (r.scale == "log" && !(r.low > 0.0)) e.fail(e.key("low"), "expected a value > 0 for scale log");
+  if (r.source.find_first_not_of(" \t") == std::string::npos) e.fail(e.key("source"), "expected a non-empty source");
+  const double nominal = param->get(cfg);
+  if (!(nominal >= r.low && nominal <= r.high))
+    e.fail(key, "the file's value " + fmt(nominal) + " (" + param->config_path + ") lies outside [" + fmt(r.low) + ", " +
+                    fmt(r.high) + "]");
+  return r;
+}
+
+// A list of continuous parameters documented in unknowns.ranges (`ranged`), each named
+// once; at least one unless allow_empty.
+std::vector<std::string> parameter_list(const io::Section& s, const YAML::Node& list, const std::string& key,
+                                        const std::set<std::string>& ranged, bool allow_empty) {
+  if (!list.IsSequence() || (!allow_empty && list.size() == 0))
+    s.fail(key, allow_empty ? "expected a list of parameter names" : "expected a non-empty list of parameter names");
+  std::vector<std::string> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!list[i].IsScalar()) s.fail(k, "expected a parameter name");
+    const std::string name = list[i].Scalar();
+    if (!ranged.count(name)) s.fail(k, "'" + name + "' is not a documented unknown (valid: " + registry_names() + ")");
+    if (find_unknown(name).boolean) s.fail(k, "'" + name + "' is a switch; only continuous parameters can be fitted");
+    if (std::find(names.begin(), names.end(), name) != names.end()) s.fail(k, "'" + name + "' named twice");
+    names.push_back(name);
   }
-  // a list of continuous, documented parameters, each named once
-  auto parameter_list = [&](const YAML::Node& list, const std::string& key) {
-    if (!list.IsSequence() || list.size() == 0) fail(key, "expected a non-empty list of parameter names");
-    std::vector<std::string> names;
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string k = key + "[" + std::to_string(i) + "]";
-      if (!list[i].IsScalar()) fail(k, "expected a parameter name");
-      const std::string name = list[i].Scalar();
-      if (!seen.count(name)) fail(k, "'" + name + "' is not a documented unknown (valid: " + registry_names() + ")");
-      if (find_unknown(name).boolean) fail(k, "'" + name + "' is a switch; only continuous parameters can be fitted");
-      if (std::find(names.begin(), names.end(), name) != names.end()) fail(k, "'" + name + "' named twice");
-      names.push_back(name);
+  return names;
+}
+
+}  // namespace
+
+UnknownsConfig parse_unknowns(const YAML::Node& node, const ExperimentConfig& cfg, const std::string& path) {
+  if (!node.IsMap())
+    throw InputError(cfg.source + ": " + path + ": expected a mapping with keys ranges, free and (optional) candidates");
+  io::Section s(node, path, cfg.source);
+  UnknownsConfig out;
+  std::set<std::string> ranged;
+  {
+    const YAML::Node ranges = s.take("ranges");
+    if (!ranges.IsMap()) s.fail(s.key("ranges"), "expected a mapping of parameter name -> {low, high, scale, source}");
+    io::Section rs(ranges, s.key("ranges"), cfg.source);
+    for (const auto& kv : ranges) {
+      const std::string name = kv.first.as<std::string>();
+      out.ranges.push_back(parse_range(rs, name, cfg));
+      ranged.insert(name);
     }
-    return names;
-  };
-  if (const YAML::Node cands = node["candidates"]) {
+    for (const auto& p : unknown_registry())
+      if (!ranged.count(p.name)) rs.fail(rs.key(p.name), "missing: every unknown of the registry needs a range and a source");
+  }
+  if (!s.has("free")) s.fail(s.key("free"), "missing (required; [] for none)");
+  out.free = parameter_list(s, s.take("free"), s.key("free"), ranged, true);
+  if (s.has("candidates")) {
+    const YAML::Node cands = s.take("candidates");
     if (!cands.IsMap() || cands.size() == 0)
-      fail(path + ".candidates", "expected a mapping of candidate name -> list of parameter names");
+      s.fail(s.key("candidates"), "expected a mapping of candidate name -> list of parameter names");
     for (const auto& kv : cands) {
       const std::string name = kv.first.as<std::string>();
-      const std::string key = path + ".candidates." + name;
+      const std::string key = s.key("candidates") + "." + name;
       if (name.empty() || name.find_first_of(" ,=") != std::string::npos)
-        fail(key, "expected a name without spaces, commas or '='");
-      out.candidates.push_back({name, parameter_list(kv.second, key)});
+        s.fail(key, "expected a name without spaces, commas or '='");
+      out.candidates.push_back({name, parameter_list(s, kv.second, key, ranged, false)});
     }
   }
+  s.finish();
   return out;
 }
 
