@@ -18,6 +18,7 @@
 #include "sim/report/identification_report.h"
 #include "sim/render/plot.h"
 #include "sim/tools/tool_common.h"
+#include "sim/tools/tool_main.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 
@@ -61,10 +62,10 @@ CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
   s->add_option("--out", a->out, "output directory (default results/sensitivity)");
   s->add_flag("--force", a->force, "overwrite existing output files");
   s->add_option("--params", a->params, "parameters to vary (default: every documented unknown)")->delimiter(',');
-  s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs")->check(CLI::Range(1, 1000));
-  s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)")->check(CLI::Range(2, 100));
+  s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs")->check(tools::integer_in(1, 1000));
+  s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)")->check(tools::integer_in(2, 100));
   s->add_option("--seed", a->seed, "seed of the Morris design (default 1)");
-  s->add_option("--threads", a->threads, "worker threads (default 2)")->check(CLI::Range(1, 256));
+  s->add_option("--threads", a->threads, "worker threads (default 2)")->check(tools::integer_in(1, 256));
   s->add_flag("--no-oat", a->no_oat, "skip the one-at-a-time study (and the tornado charts)");
   s->add_flag("--no-morris", a->no_morris, "skip the Morris study");
   s->add_flag("--no-plots", a->no_plots, "do not draw the tornado charts");
@@ -131,10 +132,10 @@ void add_identify_options(CLI::App* cal, IdentifyArgs* a) {
   cal->add_option("--free-set", a->free_sets, "a named parameter set NAME=a,b,... (repeatable): one candidate each");
   cal->add_flag("--global", a->global, "registry route with the experiment's unknowns.free");
   cal->add_flag("--loo", a->loo, "also leave-one-row-out: one fit per row on all the others");
-  cal->add_option("--starts", a->starts, "multi-start count (default 6)")->check(CLI::Range(1, 1000));
-  cal->add_option("--max-evals", a->max_evals, "objective evaluations per start (default 60)")->check(CLI::Range(1, 100000));
+  cal->add_option("--starts", a->starts, "multi-start count (default 6)")->check(tools::integer_in(1, 1000));
+  cal->add_option("--max-evals", a->max_evals, "objective evaluations per start (default 60)")->check(tools::integer_in(1, 100000));
   cal->add_option("--seed", a->seed, "seed of the starts (default 1)");
-  cal->add_option("--threads", a->threads, "worker threads (default 2)")->check(CLI::Range(1, 256));
+  cal->add_option("--threads", a->threads, "worker threads (default 2)")->check(tools::integer_in(1, 256));
   cal->add_option("--synthetic", a->synthetic,
                   "name=value,...: replace the paper's forces by the model's at these values (a recovery test)")
       ->delimiter(',');

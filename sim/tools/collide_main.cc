@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--explain", cmp.explain,
                  "report section on why the replay differs from Table I: none, fast (default: eq. (16) map at the TCP, "
                  "~1 s) or full (every map, sensitivity and candidate fits: minutes)");
-  app.add_option("--threads", cmp.threads, "threads of --explain full (default 2)")->check(CLI::Range(1, 256));
+  app.add_option("--threads", cmp.threads, "threads of --explain full (default 2)")->check(integer_in(1, 256));
   add_robot_options(app, &cmp.robot);
 
   CalibrateArgs cal;

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "src/common/errors.h"
+#include "src/common/parse.h"
 #include "src/common/utf8.h"
 #include "src/robot/mujoco_adapter.h"
 
@@ -18,6 +19,20 @@ void add_output_options(CLI::App* cmd, OutputArgs* a, const std::string& what) {
 
 void add_experiment_option(CLI::App* cmd, std::string* path) {
   cmd->add_option("--experiment", *path, "experiment file (default: experiments/table1.yaml)");
+}
+
+CLI::Validator integer_in(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        try {
+          parse_integer(text, "", lo, hi);
+        } catch (const InputError& e) {
+          // parse_integer's message after its empty name and ": " (CLI11 names the option)
+          return std::string(e.what() + 2);
+        }
+        return std::string();
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
 }
 
 namespace {

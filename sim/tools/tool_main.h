@@ -29,6 +29,11 @@ void add_output_options(CLI::App* cmd, OutputArgs* args, const std::string& what
 // Declares --experiment FILE (default experiments/table1.yaml) on cmd.
 void add_experiment_option(CLI::App* cmd, std::string* path);
 
+// A CLI11 check of an integer option: a decimal integer in [lo, hi], else the message of
+// parse_integer, which CLI11 prefixes with the option ("--threads: expected an integer in
+// [1, 256], got '0'"); help shows "INT in [lo - hi]".
+CLI::Validator integer_in(long long lo, long long hi);
+
 class ToolMain {
  public:
   // name is what messages start with ("collide: error: ..."); --version prints

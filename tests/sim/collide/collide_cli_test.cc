@@ -165,7 +165,12 @@ TEST(collide_Cli, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
       "collide",
       {
           {"--scenario I --explain bogus --out {out}/r", 2, "--explain: expected none, fast or full, got 'bogus'"},
-          {"--scenario I --explain full --threads 0 --out {out}/r", 2, "--threads"},
+          {"--scenario I --explain full --threads 0 --out {out}/r", 2, "--threads: expected an integer in [1, 256], got '0'"},
+          {"--scenario I --explain full --threads 2.5 --out {out}/r", 2, "--threads: expected an integer in [1, 256], got '2.5'"},
+          {"sensitivity --levels 1 --out {out}/s", 2, "--levels: expected an integer in [2, 100], got '1'"},
+          {"sensitivity --threads 300 --out {out}/s", 2, "--threads: expected an integer in [1, 256], got '300'"},
+          {"calibrate --starts 0 --out {out}/c", 2, "--starts: expected an integer in [1, 1000], got '0'"},
+          {"calibrate --max-evals x --out {out}/c", 2, "--max-evals: expected an integer in [1, 100000], got 'x'"},
           {"--scenario I --explain fast --out {out}/r --experiment {out}/previous", 2, "is a directory"},
           {"map --threads -1 --no-sim --out {out}/m", 2, "--threads: expected a count >= 1, got -1"},
           {"map --shard 3/2 --out {out}/m", 2, "--shard: expected integers 1 <= K <= N, got '3/2'"},
