@@ -51,7 +51,7 @@ struct ReplayResult {
   double pendulum_effective_mass_kg{0.0};
   Eigen::Vector3d p_contact_W{Eigen::Vector3d::Zero()}, u_W{Eigen::Vector3d::Zero()};
   Eq16Prediction predicted_mrm, predicted_mu;
-  // checks at first contact (point 4 of the issue)
+  // checks at first contact (bands in replay.cc)
   bool contact{false};
   double t_contact_s{0.0}, t_contact_planned_s{0.0};
   double v_contact_mps{0.0};          // striking point along u at the first contact step
