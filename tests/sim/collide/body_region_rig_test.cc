@@ -11,40 +11,35 @@
 #include <string>
 
 #include "src/metrics/iso15066.h"
+#include "tests/support/shipped_experiment.h"
 
 namespace mrms::collide {
 namespace {
 
-const ExperimentConfig& config() {
-  static const ExperimentConfig c = load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
-  return c;
-}
-const Robot& robot() {
-  static const Robot r(config().robot);
-  return r;
-}
+using mrms::testing::shipped_config;
+using mrms::testing::shipped_robot;
 
 TEST(collide_BodyRegionRig, RegionSitsAtTheStrikingPointWithItsSlideAlongTheStrike) {
-  ExperimentConfig c = config();
+  ExperimentConfig c = shipped_config();
   c.target.kind = TargetKind::kBodyRegion;
   c.target.region = "upper_arm";
   const Eigen::VectorXd q = c.postures.at("q_max");
-  const Rig rig = build_body_region_rig(c, robot(), q);
+  const Rig rig = build_body_region_rig(c, shipped_robot(), q);
   const mjModel* m = rig.model.get();
-  ASSERT_EQ(m->nv, robot().dof() + 1);
+  ASSERT_EQ(m->nv, shipped_robot().dof() + 1);
   const int body = rig.contact.plate_body;
   EXPECT_EQ(std::string(mj_id2name(m, mjOBJ_BODY, body)), "body_region");
   EXPECT_NEAR(m->body_mass[body], 3.0, 1e-12);
   EXPECT_EQ(rig.pendulum_effective_mass_kg, 3.0);
   MjDataPtr d = make_data(m);
-  for (int i = 0; i < robot().dof(); ++i) d->qpos[i] = q[i];
+  for (int i = 0; i < shipped_robot().dof(); ++i) d->qpos[i] = q[i];
   mj_forward(m, d.get());
   // surface centre = the striking point (TCP) at the contact posture, normal -u
   const Eigen::Map<const Eigen::Vector3d> p(d->xpos + 3 * body);
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * body);
-  RobotKinematics kin(robot());
+  RobotKinematics kin(shipped_robot());
   kin.set_posture(q);
-  EXPECT_LE((p - kin.point_position_W(robot().point("tcp"))).norm(), 1e-12);
+  EXPECT_LE((p - kin.point_position_W(shipped_robot().point("tcp"))).norm(), 1e-12);
   EXPECT_LE((Eigen::Vector3d(R.col(2)) + rig.u_W).norm(), 1e-12);
   // the slide moves the body along u: its joint axis in the world is u
   const int slide = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "body_region_slide")];
@@ -55,11 +50,11 @@ TEST(collide_BodyRegionRig, RegionSitsAtTheStrikingPointWithItsSlideAlongTheStri
 }
 
 TEST(collide_BodyRegionRig, ClampedRegionHasNoSlideAndAnInfiniteMass) {
-  ExperimentConfig c = config();
+  ExperimentConfig c = shipped_config();
   c.target.kind = TargetKind::kBodyRegionClamped;
   c.target.region = "chest";
-  const Rig rig = build_rig(c, robot(), c.postures.at("q_min"));  // dispatched by the target
-  EXPECT_EQ(rig.model->nv, robot().dof());
+  const Rig rig = build_rig(c, shipped_robot(), c.postures.at("q_min"));  // dispatched by the target
+  EXPECT_EQ(rig.model->nv, shipped_robot().dof());
   EXPECT_EQ(rig.pendulum_dof, -1);
   EXPECT_EQ(rig.pendulum_effective_mass_kg, std::numeric_limits<double>::infinity());
   EXPECT_NE(rig.mjcf.find("collide_body_region_rig"), std::string::npos);

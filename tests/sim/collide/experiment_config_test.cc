@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +20,10 @@ std::string shipped_text() { return mrms::testing::shipped_experiment_text(); }
 
 std::string error_of(const std::string& text) { return mrms::testing::experiment_error(text); }
 
+using mrms::testing::with_yaml_key;
+using mrms::testing::with_yaml_value;
+using mrms::testing::without_yaml_key;
+
 TEST(ExperimentConfigTest, ShippedFileLoadsWithThePapersNumbers) {
   const ExperimentConfig c = load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
   ASSERT_EQ(c.paper.size(), 4u);
@@ -33,34 +36,33 @@ TEST(ExperimentConfigTest, ShippedFileLoadsWithThePapersNumbers) {
 }
 
 TEST(ExperimentConfigTest, UnknownKeyIsNamed) {
-  const std::string t = std::regex_replace(shipped_text(), std::regex("    thickness_m: 0.010  "), "    thicknes_m: 0.010  ");
+  const std::string t = with_yaml_key(without_yaml_key(shipped_text(), "rig.cover.thickness_m"), "rig.cover", "thicknes_m", "0.010");
   // the typo is reported with the key it should have been
   EXPECT_NE(error_of(t).find("rig.cover.thickness_m: missing"), std::string::npos) << error_of(t);
   EXPECT_NE(error_of(t).find("rig.cover.thicknes_m"), std::string::npos) << error_of(t);
   // an extra key next to a complete section is rejected as unknown
-  const std::string x = std::regex_replace(shipped_text(), std::regex("  clamp_torque: true"), "  clamp_torque: true\n  gain_boost: 2");
+  const std::string x = with_yaml_key(shipped_text(), "controller", "gain_boost", "2");
   EXPECT_NE(error_of(x).find("controller.gain_boost: unknown key"), std::string::npos) << error_of(x);
 }
 
 TEST(ExperimentConfigTest, MissingKeyIsNamed) {
-  const std::string t = std::regex_replace(shipped_text(), std::regex("  damping_ratio: 1.0 "), "  # removed ");
+  const std::string t = without_yaml_key(shipped_text(), "controller.damping_ratio");
   EXPECT_NE(error_of(t).find("controller.damping_ratio: missing"), std::string::npos) << error_of(t);
 }
 
 TEST(ExperimentConfigTest, WrongTypeIsNamed) {
-  const std::string t = std::regex_replace(shipped_text(), std::regex("length_m: 0.5 "), "length_m: long ");
+  const std::string t = with_yaml_value(shipped_text(), "rig.pendulum.length_m", "long");
   EXPECT_NE(error_of(t).find("rig.pendulum.length_m: expected a number, got 'long'"), std::string::npos) << error_of(t);
-  const std::string b = std::regex_replace(shipped_text(), std::regex("feedforward: true"), "feedforward: 3");
+  const std::string b = with_yaml_value(shipped_text(), "controller.feedforward", "3");
   EXPECT_NE(error_of(b).find("controller.feedforward: expected true or false"), std::string::npos) << error_of(b);
 }
 
 TEST(ExperimentConfigTest, BadValuesAreNamed) {
-  const std::string t = std::regex_replace(shipped_text(), std::regex("law: hertz_layer"), "law: rubbery");
+  const std::string t = with_yaml_value(shipped_text(), "rig.cover.law", "rubbery");
   EXPECT_NE(error_of(t).find("rig.cover.law: expected one of hertz_layer, power, linear"), std::string::npos);
-  const std::string f = std::regex_replace(shipped_text(), std::regex("free: \\[modulus_scale\\]"), "free: [colour]");
+  const std::string f = with_yaml_value(shipped_text(), "rig.cover.free", "[colour]");
   EXPECT_NE(error_of(f).find("rig.cover.free"), std::string::npos);
-  const std::string p = std::regex_replace(shipped_text(), std::regex("configuration: q_max, force_N: 149.05"),
-                                           "configuration: q_mid, force_N: 149.05");
+  const std::string p = with_yaml_value(shipped_text(), "paper[1].configuration", "q_mid");
   EXPECT_NE(error_of(p).find("paper[1].configuration: no posture named 'q_mid'"), std::string::npos) << error_of(p);
   EXPECT_NE(error_of("postures: [1, 2").find("not valid YAML"), std::string::npos);
 }
@@ -85,41 +87,39 @@ TEST(ExperimentConfigTest, RobotPhysicsShipsOffAndIsOptional) {
 }
 
 TEST(ExperimentConfigTest, RobotPhysicsValuesAreCheckedAndNamed) {
-  const std::string k = std::regex_replace(shipped_text(), std::regex("stiffness_Nm_per_rad: \\[1.0e4, 1.0e4, 1.0e4"),
-                                           "stiffness_Nm_per_rad: [1.0e4, 1.0e4, -5");
+  const std::string k = with_yaml_value(shipped_text(), "robot_physics.joint_elasticity.stiffness_Nm_per_rad[2]", "-5");
   EXPECT_NE(error_of(k).find("robot_physics.joint_elasticity.stiffness_Nm_per_rad[2]: expected a value in"), std::string::npos)
       << error_of(k);
   // a rate above the documented range, and one inside it that the timestep cannot resolve
-  const std::string r = std::regex_replace(shipped_text(), std::regex("rate_hz: 0\n"), "rate_hz: 20000\n");
+  const std::string r = with_yaml_value(shipped_text(), "robot_physics.control_loop.rate_hz", "20000");
   EXPECT_NE(error_of(r).find("robot_physics.control_loop.rate_hz: expected a value in [500, 10000]"), std::string::npos)
       << error_of(r);
-  const std::string r2 = std::regex_replace(std::regex_replace(shipped_text(), std::regex("rate_hz: 0\n"), "rate_hz: 5000\n"),
-                                            std::regex("timestep_s: 1.0e-4"), "timestep_s: 3.0e-4");
+  const std::string r2 = with_yaml_value(with_yaml_value(shipped_text(), "robot_physics.control_loop.rate_hz", "5000"),
+                                         "simulation.timestep_s", "3.0e-4");
   EXPECT_NE(error_of(r2).find("robot_physics.control_loop.rate_hz: expected a control period no shorter"), std::string::npos)
       << error_of(r2);
-  const std::string u = std::regex_replace(shipped_text(), std::regex("    force_threshold_N: 20"),
-                                           "    force_threshold_N: 20\n    retract: true");
+  const std::string u = with_yaml_key(shipped_text(), "robot_physics.reflex", "retract", "true");
   EXPECT_NE(error_of(u).find("robot_physics.reflex.retract: unknown key"), std::string::npos) << error_of(u);
-  const std::string l = std::regex_replace(shipped_text(), std::regex("rotor_inertia_kgm2: \\[0.606, 0.606,"),
-                                           "rotor_inertia_kgm2: [0.606,");
+  const std::string l =
+      with_yaml_value(shipped_text(), "robot_physics.joint_elasticity.rotor_inertia_kgm2", "[0.606, 0.462, 0.462, 0.206, 0.206, 0.206]");
   EXPECT_NE(error_of(l).find("robot_physics.joint_elasticity.rotor_inertia_kgm2: expected 7 numbers"), std::string::npos)
       << error_of(l);
 }
 
 TEST(ExperimentConfigTest, StrikingSpheresAreReadAndChecked) {
-  const std::string two = "primitives:\n    - {name: a, centre_m: [0, 0.01, 0.095], radius_m: 0.008}\n"
-                          "    - {name: b, centre_m: [0, -0.01, 0.095], radius_m: 0.008}\n";
-  const ExperimentConfig c =
-      parse_experiment(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), two), "test.yaml");
+  // two spheres, a flow list: [{name, centre_m, radius_m}, ...]
+  const auto spheres = [](const std::string& name_b, const std::string& radius_a) {
+    return "[{name: a, centre_m: [0, 0.01, 0.095], radius_m: " + radius_a + "}, {name: " + name_b +
+           ", centre_m: [0, -0.01, 0.095], radius_m: 0.008}]";
+  };
+  const ExperimentConfig c = parse_experiment(with_yaml_value(shipped_text(), "strike.primitives", spheres("b", "0.008")), "test.yaml");
   ASSERT_EQ(c.strike.primitives.size(), 2u);
   EXPECT_EQ(c.strike.primitives[1].name, "b");
   EXPECT_DOUBLE_EQ(c.strike.primitives[1].centre_L.y(), -0.01);
   EXPECT_DOUBLE_EQ(c.strike.primitives[0].radius_m, 0.008);
-  const std::string dup = std::regex_replace(two, std::regex("name: b"), "name: a");
-  const std::string e = error_of(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), dup));
+  const std::string e = error_of(with_yaml_value(shipped_text(), "strike.primitives", spheres("a", "0.008")));
   EXPECT_NE(e.find("strike.primitives[1].name: duplicate"), std::string::npos) << e;
-  const std::string big = std::regex_replace(two, std::regex("radius_m: 0.008\\}\n    - \\{name: b"), "radius_m: 0.5}\n    - {name: b");
-  const std::string e2 = error_of(std::regex_replace(shipped_text(), std::regex("primitives: \\[\\]\n"), big));
+  const std::string e2 = error_of(with_yaml_value(shipped_text(), "strike.primitives", spheres("b", "0.5")));
   EXPECT_NE(e2.find("strike.primitives[0].radius_m: expected a value in [0.001, 0.1] m"), std::string::npos) << e2;
 }
 
@@ -134,12 +134,13 @@ TEST(ExperimentConfigTest, PapersStatedMrmIsReadPerConfiguration) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "test.yaml");
   for (const auto& p : c.paper) EXPECT_DOUBLE_EQ(p.mrm_kg, p.configuration == "q_min" ? 1.38 : 2.75) << p.scenario;
   // rows of one posture must agree: one posture has one MRM
-  const std::string clash = std::regex_replace(shipped_text(), std::regex("sd_N: 1.28, mrm_kg: 2.75"), "sd_N: 1.28, mrm_kg: 2.5");
+  const std::string clash = with_yaml_value(shipped_text(), "paper[3].mrm_kg", "2.5");
   EXPECT_NE(error_of(clash).find("paper[3].mrm_kg: expected the same value"), std::string::npos) << error_of(clash);
-  const std::string negative = std::regex_replace(shipped_text(), std::regex("sd_N: 1.72, mrm_kg: 1.38"), "sd_N: 1.72, mrm_kg: -1");
+  const std::string negative = with_yaml_value(shipped_text(), "paper[0].mrm_kg", "-1");
   EXPECT_NE(error_of(negative).find("paper[0].mrm_kg: expected a value in [0.001, 1000] kg"), std::string::npos) << error_of(negative);
   // without the key (every row): not given, NaN
-  const std::string absent = std::regex_replace(shipped_text(), std::regex(", mrm_kg: [0-9.]+"), "");
+  std::string absent = shipped_text();
+  for (int i = 0; i < 4; ++i) absent = without_yaml_key(absent, "paper[" + std::to_string(i) + "].mrm_kg");
   const ExperimentConfig a = parse_experiment(absent, "test.yaml");
   for (const auto& p : a.paper) EXPECT_TRUE(std::isnan(p.mrm_kg));
 }
@@ -152,15 +153,7 @@ namespace {
 
 // the shipped file without its optional unknowns section, whose study ranges (narrower
 // than the parser's) would otherwise refuse the parser's own bounds
-std::string without_unknowns(const std::string& text) {
-  const auto a = text.find("\nunknowns:\n");
-  if (a == std::string::npos) throw std::logic_error("the shipped experiment has no unknowns section");
-  // the section ends where the next top-level key starts (or at the end of the file)
-  std::smatch next;
-  const std::string rest = text.substr(a + 1 + std::string("unknowns:\n").size());
-  const bool more = std::regex_search(rest, next, std::regex("(^|\n)[A-Za-z_]"));
-  return text.substr(0, a + 1) + (more ? rest.substr(static_cast<std::size_t>(next.position(0)) + (next[1].length() ? 1 : 0)) : "");
-}
+std::string without_unknowns(const std::string& text) { return mrms::testing::without_yaml_key(text, "unknowns"); }
 
 std::string variant_error(const std::string& path, const std::string& value) {
   return error_of(mrms::testing::with_yaml_value(without_unknowns(shipped_text()), path, value));
