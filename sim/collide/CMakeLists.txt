@@ -17,6 +17,7 @@ add_library(mrms_collide STATIC
   identification.cc
   body_region.cc
   body_region_rig.cc
+  rig_scene.cc
   safety_check.cc
 )
 target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})

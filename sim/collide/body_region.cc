@@ -58,33 +58,56 @@ CoverLawParams body_region_law(const BodyRegion& region) {
   return p;
 }
 
-std::string body_region_body_xml(const BodyRegion& region, bool clamped, const Eigen::Vector3d& surface_W,
-                                 const Eigen::Vector3d& u_W) {
+MjcfElement body_region_body(const BodyRegion& region, bool clamped, const Eigen::Vector3d& surface_W,
+                             const Eigen::Vector3d& u_W) {
   const Eigen::Matrix3d R = surface_frame(u_W);
   const double m = region.m_kg, h = kRegionHalfWidth_m, d = 0.5 * kSlabDepth_m;
   // box inertia of the slab (it only needs to be a valid body: the slide does not rotate)
   const double ixx = m / 3.0 * (h * h + d * d), izz = m / 3.0 * (2.0 * h * h);
-  std::ostringstream s;
-  s << "    <body name=\"body_region\" pos=\"" << vec(surface_W) << "\" xyaxes=\"" << vec(R.col(0)) << " "
-    << vec(R.col(1)) << "\">\n";
+  MjcfElement body{"body", {{"name", "body_region"}, {"pos", vec(surface_W)}, {"xyaxes", vec(R.col(0)) + " " + vec(R.col(1))}}, {}};
   // the slide axis is -z_L = u: the region is pushed along the strike
-  if (!clamped) s << "      <joint name=\"body_region_slide\" type=\"slide\" axis=\"0 0 -1\" limited=\"false\" damping=\"0\"/>\n";
-  s << "      <inertial pos=\"0 0 " << num(-d) << "\" mass=\"" << num(m) << "\" diaginertia=\"" << num(ixx) << " "
-    << num(ixx) << " " << num(izz) << "\"/>\n"
-    << "      <geom name=\"body_region\" type=\"box\" size=\"" << num(0.4 * h) << " " << num(0.4 * h) << " " << num(d)
-    << "\" pos=\"0 0 " << num(-d) << "\" contype=\"0\" conaffinity=\"0\" rgba=\"" << kSkinColour << "\"/>\n"
-    << "      <site name=\"ft_site\" pos=\"0 0 0\" size=\"0.005\"/>\n"
-    << "    </body>\n";
-  return s.str();
+  if (!clamped)
+    body.children.push_back(MjcfElement{
+        "joint", {{"name", "body_region_slide"}, {"type", "slide"}, {"axis", "0 0 -1"}, {"limited", "false"}, {"damping", "0"}}, {}});
+  body.children.push_back(MjcfElement{
+      "inertial", {{"pos", "0 0 " + num(-d)}, {"mass", num(m)}, {"diaginertia", num(ixx) + " " + num(ixx) + " " + num(izz)}}, {}});
+  body.children.push_back(MjcfElement{"geom",
+                                      {{"name", "body_region"},
+                                       {"type", "box"},
+                                       {"size", num(0.4 * h) + " " + num(0.4 * h) + " " + num(d)},
+                                       {"pos", "0 0 " + num(-d)},
+                                       {"contype", "0"},
+                                       {"conaffinity", "0"},
+                                       {"rgba", kSkinColour}},
+                                      {}});
+  body.children.push_back(MjcfElement{"site", {{"name", "ft_site"}, {"pos", "0 0 0"}, {"size", "0.005"}}, {}});
+  return body;
+}
+
+std::string body_region_body_xml(const BodyRegion& region, bool clamped, const Eigen::Vector3d& surface_W,
+                                 const Eigen::Vector3d& u_W) {
+  return write_mjcf(body_region_body(region, clamped, surface_W, u_W), 2);
+}
+
+std::vector<MjcfElement> body_region_weight(const BodyRegion& region, bool clamped, const Eigen::Vector3d& u_W,
+                                            double gravity_mps2) {
+  const double f = region.m_kg * gravity_mps2 * u_W.normalized().z();  // weight along -u is m g u_z
+  if (clamped || f == 0.0) return {};
+  // gain 0, affine bias (f, 0, 0): a constant joint force whatever ctrl holds
+  return {MjcfElement{"actuator",
+                      {},
+                      {MjcfElement{"general",
+                                   {{"name", "body_region_weight"},
+                                    {"joint", "body_region_slide"},
+                                    {"gainprm", "0"},
+                                    {"biastype", "affine"},
+                                    {"biasprm", num(f) + " 0 0"}},
+                                   {}}}}};
 }
 
 std::string body_region_weight_xml(const BodyRegion& region, bool clamped, const Eigen::Vector3d& u_W,
                                    double gravity_mps2) {
-  const double f = region.m_kg * gravity_mps2 * u_W.normalized().z();  // weight along -u is m g u_z
-  if (clamped || f == 0.0) return "";
-  // gain 0, affine bias (f, 0, 0): a constant joint force whatever ctrl holds
-  return "  <actuator>\n    <general name=\"body_region_weight\" joint=\"body_region_slide\" gainprm=\"0\" "
-         "biastype=\"affine\" biasprm=\"" + num(f) + " 0 0\"/>\n  </actuator>\n";
+  return write_mjcf(body_region_weight(region, clamped, u_W, gravity_mps2), 1);
 }
 
 CoverContactGeometry body_region_contact(int impactor_body, const Eigen::Vector3d& sphere_centre_B,

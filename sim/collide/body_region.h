@@ -10,10 +10,12 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "sim/collide/cover_contact.h"
 #include "sim/collide/cover_law.h"
 #include "src/metrics/iso15066.h"
+#include "src/robot/mjcf_element.h"
 
 namespace mrms::collide {
 
@@ -41,16 +43,22 @@ CoverLawParams body_region_law(const BodyRegion& region);
 // wider than any striking sphere's lateral drift during a contact.
 inline constexpr double kRegionHalfWidth_m = 0.25;
 
-// MJCF of the region body placed with its surface point at surface_W and its normal along
-// -u_W (z_L = -u_W): body "body_region" (a slide joint "body_region_slide" along u_W when
-// free, none when clamped), mass m_H, a site "ft_site" at the surface, one visual geom that
-// takes no MuJoCo contact. Indented for a <worldbody>.
+// The region body placed with its surface point at surface_W and its normal along -u_W
+// (z_L = -u_W): body "body_region" (a slide joint "body_region_slide" along u_W when free,
+// none when clamped), mass m_H, a site "ft_site" at the surface, one visual geom that takes
+// no MuJoCo contact.
+MjcfElement body_region_body(const BodyRegion& region, bool clamped, const Eigen::Vector3d& surface_W,
+                             const Eigen::Vector3d& u_W);
+// body_region_body as MJCF text, indented for a <worldbody>.
 std::string body_region_body_xml(const BodyRegion& region, bool clamped, const Eigen::Vector3d& surface_W,
                                  const Eigen::Vector3d& u_W);
 
 // The <actuator> element that holds a free region's weight along its slide (a constant
 // force m_H g u_z: the standard's region moves only through the contact, and a slide with
 // a vertical component would otherwise fall). Empty for a clamped region or a horizontal u.
+std::vector<MjcfElement> body_region_weight(const BodyRegion& region, bool clamped, const Eigen::Vector3d& u_W,
+                                            double gravity_mps2);
+// body_region_weight as MJCF text ("" when there is none).
 std::string body_region_weight_xml(const BodyRegion& region, bool clamped, const Eigen::Vector3d& u_W,
                                    double gravity_mps2);
 

@@ -61,8 +61,4 @@ struct StrikeFrame {
 };
 StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact);
 
-// The rotor bodies of elastic joints (robot_physics.joint_elasticity) for a scene's
-// <worldbody>, hinges rotor_1..rotor_n; empty for rigid joints.
-std::string elastic_rotor_xml(const ExperimentConfig& cfg, int n);
-
 }  // namespace mrms::collide

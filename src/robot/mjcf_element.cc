@@ -1,5 +1,8 @@
 #include "src/robot/mjcf_element.h"
 
+#include <tinyxml2.h>
+
+#include "src/common/errors.h"
 #include "src/common/xml_escape.h"
 
 namespace mrms {
@@ -23,6 +26,13 @@ MjcfElement* find_body(std::vector<MjcfElement>* elements, const std::string& na
 
 namespace {
 
+MjcfElement from_xml(const tinyxml2::XMLElement& x) {
+  MjcfElement e{x.Name(), {}, {}};
+  for (const tinyxml2::XMLAttribute* a = x.FirstAttribute(); a; a = a->Next()) e.set(a->Name(), a->Value());
+  for (const tinyxml2::XMLElement* c = x.FirstChildElement(); c; c = c->NextSiblingElement()) e.children.push_back(from_xml(*c));
+  return e;
+}
+
 void write(const MjcfElement& e, int depth, std::string* out) {
   const std::string ind(2 * static_cast<size_t>(depth), ' ');
   *out += ind + "<" + e.tag;
@@ -38,6 +48,18 @@ void write(const MjcfElement& e, int depth, std::string* out) {
 }
 
 }  // namespace
+
+std::vector<MjcfElement> parse_mjcf_elements(const std::string& text, const std::string& what) {
+  tinyxml2::XMLDocument doc;
+  // one root around the siblings: the fragment need not have a single element
+  const std::string wrapped = "<fragment>" + text + "</fragment>";
+  if (doc.Parse(wrapped.c_str(), wrapped.size()) != tinyxml2::XML_SUCCESS)
+    throw InputError(what + ": not well-formed XML (" + std::string(doc.ErrorStr()) + ")");
+  std::vector<MjcfElement> out;
+  for (const tinyxml2::XMLElement* c = doc.RootElement()->FirstChildElement(); c; c = c->NextSiblingElement())
+    out.push_back(from_xml(*c));
+  return out;
+}
 
 std::string write_mjcf(const MjcfElement& element, int depth) {
   std::string out;

@@ -27,6 +27,11 @@ struct MjcfElement {
 // nullptr if there is none.
 MjcfElement* find_body(std::vector<MjcfElement>* elements, const std::string& name);
 
+// The elements of an MJCF fragment (sibling elements, e.g. a worldbody's bodies as text),
+// attributes in document order and unescaped; comments and text dropped. Throws
+// InputError naming `what` for text that is not well-formed XML.
+std::vector<MjcfElement> parse_mjcf_elements(const std::string& text, const std::string& what);
+
 // The elements as MJCF text: one element per line, indented by two spaces per level
 // starting at `depth`, attribute values escaped (xml_escape.h), elements without children
 // self-closed (bodies always get an end tag).

@@ -600,12 +600,15 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   return out;
 }
 
-std::string robot_compiler_xml() {
+MjcfElement robot_compiler_element() {
   // inertiafromgeom false: geoms are envelopes for contact and rendering, inertia comes from
   // the URDF alone; fusestatic false keeps every link a body (POIs may name any link)
-  return "  <compiler angle=\"radian\" inertiafromgeom=\"false\" fusestatic=\"false\" boundmass=\"0\" "
-         "boundinertia=\"0\"/>\n";
+  return MjcfElement{"compiler",
+                     {{"angle", "radian"}, {"inertiafromgeom", "false"}, {"fusestatic", "false"}, {"boundmass", "0"}, {"boundinertia", "0"}},
+                     {}};
 }
+
+std::string robot_compiler_xml() { return write_mjcf(robot_compiler_element(), 1); }
 
 std::string standalone_mjcf(const RobotMjcf& robot, double timestep_s) {
   std::ostringstream s;

@@ -128,6 +128,8 @@ inline constexpr double kMaxArmature = 1e3;
 std::string standalone_mjcf(const RobotMjcf& robot, double timestep_s = 0.001);
 
 // The <compiler> element every scene containing a robot body tree must use.
+MjcfElement robot_compiler_element();
+// robot_compiler_element() as MJCF text at depth 1.
 std::string robot_compiler_xml();
 
 }  // namespace mrms
