@@ -33,7 +33,7 @@ struct FitOptions {
 // A value within this distance of a range end (in the unit cube) is flagged "at bound":
 // the search wanted to leave the documented range.
 constexpr double kAtBoundUnit = 0.01;
-// What "reproduces Table I" means here (the target): every held-out row within
+// What "reproduces Table I" means here: every held-out row within
 // 10 % and both ratios within 0.05 of the paper.
 constexpr double kHeldOutTolerance = 0.10;
 constexpr double kRatioTolerance = 0.05;

@@ -4,7 +4,7 @@
 //
 //   tau = K (q_d - q) + D (qd_d - qd) + [M(q) qdd_d + c(q, qd) + g(q)]
 //
-// K from libfranka's examples_common.cpp setDefaultBehavior (panda-facts.md d); D_i =
+// K from libfranka's examples_common.cpp setDefaultBehavior; D_i =
 // 2 zeta sqrt(K_i M_ii(q_contact)) (per-joint critical damping at zeta = 1 on the diagonal
 // inertia at the contact posture: the libfranka default damping is not published). The
 // feed-forward uses the simulated robot's own dynamics (a perfect model).

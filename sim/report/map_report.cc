@@ -181,7 +181,7 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
       "footprint lies more than " + f(1e3 * mc.leading_tolerance_m, "%.0f") +
       " mm further along u - and, for the simulated map, (approach) the straight approach is reachable within the "
       "joint limits and the replay's contact checks pass. Faded cells fail a check.");
-  // the observations, at the TCP-like sim point
+  // what the maps show about Table I's ratio, at the TCP-like sim point
   const Eq16Map* tcp = &eq16.front();
   for (const auto& m : eq16)
     if (m.point.name == mc.sim_point) tcp = &m;

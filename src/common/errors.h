@@ -1,7 +1,7 @@
 #pragma once
 // Error kinds shared by the whole suite, and the one exit-status policy of its tools.
 //
-// Three kinds of failure (see style.md): bad user input throws InputError (tools turn it
+// Three kinds of failure, each handled its own way: bad user input throws InputError (tools turn it
 // into a message and exit status 2); a violated internal invariant is an always-on check
 // (MRMS_CHECK, aborts with file:line); an expected outcome (singular posture, no contact)
 // is a status value returned to the caller. Two more exceptions carry failures outside the

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kNPerMm = 1e3;  // table stiffness is in N/mm
 
-// ISO/TS 15066:2016 Annex A (values: shared/contact-notes.md)
+// ISO/TS 15066:2016 Annex A, Tables A.2 and A.3
 constexpr std::array<BodyRegion, 12> kRegions = {{
     {"skull", "Skull/forehead", 150 * kNPerMm, 4.4, 130, false},
     {"face", "Face", 75 * kNPerMm, 4.4, 65, false},

@@ -1,6 +1,6 @@
 #pragma once
-// ISO/TS 15066:2016 Annex A body model (Table A.2 / A.3 values as listed in
-// shared/contact-notes.md): effective stiffness, effective mass and maximum permissible
+// ISO/TS 15066:2016 Annex A body model (the values of its Tables A.2 and A.3): effective
+// stiffness, effective mass and maximum permissible
 // quasi-static force per body region, and the transient speed limit derived from them.
 
 #include <optional>

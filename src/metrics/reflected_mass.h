@@ -1,7 +1,7 @@
 #pragma once
 // Reflected mass of a robot at a point and its mean over all directions (the MRM).
 //
-// Notation (paper-notes.md, eqs. 2-12): M (n x n) joint-space inertia, J_v (3 x n) the
+// Notation (the MRM paper's eqs. 2-12, Kirschner, Haddadin et al.): M (n x n) joint-space inertia, J_v (3 x n) the
 // translational Jacobian of the point of interest (POI), Lambda_v_inv = J_v M^-1 J_v^T
 // (3 x 3, [1/kg]), reflected mass along unit u: m_u = 1 / (u^T Lambda_v_inv u) [kg].
 // Principal masses m_1 <= m_2 <= m_3 are the eigenvalues of Lambda_v = Lambda_v_inv^-1.

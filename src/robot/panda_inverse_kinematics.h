@@ -2,7 +2,7 @@
 // Closed-form inverse kinematics of the Franka Emika Panda with q7 as the free (redundancy)
 // parameter: for a flange pose and a value of q7, all (up to 8) solutions q1..q6.
 //
-// Kinematics: modified (Craig) DH table of panda-facts.md (a): T_{i-1,i} = Rx(alpha_{i-1})
+// Kinematics: modified (Craig) DH table of Gaz et al. 2019: T_{i-1,i} = Rx(alpha_{i-1})
 // Tx(a_{i-1}) Rz(q_i) Tz(d_i), flange F = frame 7 + 0.107 m along z7. Geometry used (own
 // derivation, same idea as He & Liu 2021, "Analytical inverse kinematics for Franka Emika
 // Panda - a geometrical solver for 7-DOF manipulators with unconventional design"):
@@ -22,7 +22,7 @@
 
 namespace mrms {
 
-// Modified DH parameters of the Panda arm [m, rad] (panda-facts.md (a)).
+// Modified DH parameters of the Panda arm [m, rad] (Gaz et al. 2019; the URDF joint origins).
 struct PandaDh {
   std::array<double, 7> a_m{0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088};      // a_{i-1}
   std::array<double, 7> d_m{0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0};          // d_i

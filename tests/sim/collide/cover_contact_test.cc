@@ -90,7 +90,7 @@ TEST(CoverContactTest, TwoFreeMassesThroughLinearCoverMatchEq16) {
   const double m_a = 4.0, m_b = 1.0, v = 0.3;
   const Impact i = simulate(m_a, m_b, true, v, law, 1e-4);
   const double analytic = collision_force_N(m_a, m_b, p.k_power, v);  // v sqrt(mu k)
-  // 1 %: the tolerance; symplectic Euler at omega dt = 0.035 errs by ~omega dt / 2
+  // 1 %: the replay's tolerance; symplectic Euler at omega dt = 0.035 errs by ~omega dt / 2
   // in the amplitude envelope at worst, the sampling of the peak by < (omega dt)^2 / 8
   EXPECT_NEAR(peak(i.force_striker), analytic, 0.01 * analytic);
   EXPECT_NEAR(peak(i.force_law), analytic, 0.01 * analytic);
@@ -102,7 +102,7 @@ TEST(CoverContactTest, MomentumIsConservedThroughDampedNonlinearCover) {
   const CoverLaw law(p);
   const Impact i = simulate(2.0, 1.5, true, 0.3, law, 1e-4);
   ASSERT_FALSE(i.force_law.empty());
-  // equal and opposite wrenches: exact up to round-off; 1 % is the bound
+  // equal and opposite wrenches: exact up to round-off; 1 % is the replay's bound
   EXPECT_NEAR(i.p_after, i.p_before, 0.01 * std::abs(i.p_before));
 }
 

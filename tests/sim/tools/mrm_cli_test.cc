@@ -148,7 +148,7 @@ TEST(MrmCliTest, HostileRobotInputExitsWith2NamingTheInput) {
   };
   const std::string q = std::string("--q ") + kQmin + " --json";
   const std::string dir = ::testing::TempDir();
-  // the case: mass="nan" on a link used to give q_min an MRM of 1.19 kg, exit 0
+  // a regression: mass="nan" on a link used to give q_min an MRM of 1.19 kg, exit 0
   const std::string nan_mass = write_temp("panda_nan_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"nan\"/>"));
   const std::string neg_mass = write_temp("panda_neg_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"-0.6\"/>"));
   const std::string inverted = write_temp("panda_inverted.urdf", panda_edit("lower=\"-3.0718\" upper=\"-0.0698\"", "lower=\"-0.0698\" upper=\"-3.0718\""));

@@ -20,7 +20,7 @@ namespace {
 const Eigen::VectorXd kQmin = (Eigen::VectorXd(7) << 1.81, -1.76, -0.75, -2.43, -2.35, 1.86, -2.27).finished();
 const Eigen::VectorXd kQmax = (Eigen::VectorXd(7) << 1.06, -0.98, -0.78, -2.30, -2.08, 2.63, -1.70).finished();
 
-// Modified (Craig) DH forward kinematics written from the table in panda-facts.md (a):
+// Modified (Craig) DH forward kinematics written from the table of Gaz et al. 2019:
 // an independent route to the flange pose.
 Eigen::Isometry3d dh_flange(const Eigen::VectorXd& q) {
   const double a[7] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
@@ -39,7 +39,7 @@ TEST(RobotTest, FlangePoseMatchesPublishedCheckValues) {
   ASSERT_EQ(robot.dof(), 7);
   RobotKinematics kin(robot);
   const PointOfInterest flange = robot.point("flange");
-  // panda-facts.md (e): printed to 5 decimals, hence 1e-5 m and 1e-5 on the axis
+  // DH check values printed to 5 decimals, hence 1e-5 m and 1e-5 on the axis
   struct Case {
     Eigen::VectorXd q;
     Eigen::Vector3d p, z;
@@ -68,7 +68,7 @@ TEST(RobotTest, TcpIsOffsetAlongFlangeZ) {
 }
 
 TEST(RobotTest, MassMatchesTheFacts) {
-  // panda-facts.md: links 0-7 16.6919 kg, with hand and fingers 17.4519 kg
+  // franka_description inertials: links 0-7 16.6919 kg, with hand and fingers 17.4519 kg
   // (link 0, 0.629769 kg, is welded to the base: the metrics model leaves it out)
   const Robot with_hand(RobotOptions{});
   EXPECT_NEAR(with_hand.total_mass_kg(), 17.4519, 1e-4);
@@ -330,7 +330,7 @@ TEST(RobotTest, AMasslessLinkHasNoInertialAndMustNotMove) {
   const auto from = urdf.find("<inertial>", hand), to = urdf.find("</inertial>", hand) + std::string("</inertial>").size();
   RobotOptions o;
   o.urdf_path = write_file("massless_hand.urdf", std::string(urdf).erase(from, to - from));
-  EXPECT_NEAR(Robot(o).total_mass_kg(), 17.4519 - 0.73, 1e-4);  // panda-facts.md, the hand's 0.73 kg
+  EXPECT_NEAR(Robot(o).total_mass_kg(), 17.4519 - 0.73, 1e-4);  // franka_description: the hand's 0.73 kg
   // a moving link without mass of its own or welded to it
   const auto link2 = urdf.find("<link name=\"panda_link2\">");
   const auto f2 = urdf.find("<inertial>", link2), t2 = urdf.find("</inertial>", link2) + std::string("</inertial>").size();

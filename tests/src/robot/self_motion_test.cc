@@ -61,7 +61,7 @@ class SelfMotionTest : public ::testing::Test {
 };
 
 TEST_F(SelfMotionTest, DhModelMatchesMujocoForwardKinematics) {
-  // the published check values of panda-facts.md (e), rounded there to 1e-5 m
+  // check values of the DH table of Gaz et al. 2019 at q_min, printed to 1e-5 m
   const Eigen::Isometry3d T = panda_flange_pose_W(sm.dh(), qmin());
   EXPECT_NEAR(T.translation().x(), 0.39967, 1e-5);
   EXPECT_NEAR(T.translation().y(), 0.00430, 1e-5);

@@ -34,7 +34,7 @@ strike:
   # as "end effector", and the front-most point of the hand when moving along the tool axis
   point: tcp
   # tool_z: the flange z axis at the contact posture, which at q_min/q_max points along
-  # +x0 (panda-facts.md e): the robot moves "forward" along its tool, as in a push.
+  # +x0 (forward kinematics of the DH table): the robot moves "forward" along its tool, as in a push.
   direction: tool_z
   # a rigid sphere whose front point is the striking point; 12.5 mm is the spherical
   # impactor of the paper's safety-curve example (Haddadin et al. 2012)
@@ -77,7 +77,7 @@ rig:
     filter_cutoff_hz: 150    # 2nd-order Butterworth anti-alias at the output Nyquist frequency
     phase_s: 0.0             # first sample time modulo 1/300 s; --perturb draws it
 
-# Joint impedance with gravity compensation and feed-forward (panda-facts.md d).
+# Joint impedance with gravity compensation and feed-forward (gains: libfranka examples_common.cpp).
 controller:
   stiffness_Nm_per_rad: [3000, 3000, 3000, 2500, 2500, 2000, 2000]  # libfranka setDefaultBehavior
   damping_ratio: 1.0         # D_i = 2 zeta sqrt(K_i M_ii(q_contact)); libfranka's damping is not published

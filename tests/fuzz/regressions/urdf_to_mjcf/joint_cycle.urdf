@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
  pFranka Emika Panda arm with Franka Hand, written for this project from published
-  parameters (see ../../../shared/panda-facts.md and models/panda/README.md):
+  parameters (see models/panda/README.md):
   - kinematics: modified DH table of Gaz et al. 2019 (joint origins below are its
     RotX(alpha) TransX(a) RotZ(q) TransZ(d) steps);
   - link inertials: Gaz et al. 2019 supplement Tables VIII/IX (CoM in link frame,
