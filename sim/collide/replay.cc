@@ -213,6 +213,29 @@ struct ContactEpisodes {
   }
 };
 
+// The reflex's reference: stop and hold where the robot is (ref's other fields kept).
+JointReference held_where_it_is(const JointReference& ref, const mjData* d, int n) {
+  JointReference hold = ref;
+  for (int i = 0; i < n; ++i) hold.q[i] = d->qpos[i];
+  hold.qd.setZero();
+  hold.qdd.setZero();
+  hold.v_mps = hold.a_mps2 = 0.0;
+  return hold;
+}
+
+// The step's contributions to the peaks: the law's force (and when), the sensor's reading
+// once in contact, the deepest penetration and the layer correction's largest chi.
+void record_peaks(double t, const CoverContactState& cs, double f_sensor, const CoverLaw& law, ReplayResult* result) {
+  ReplayResult& r = *result;
+  if (cs.force_N > r.peak_force_N) {
+    r.peak_force_N = cs.force_N;
+    r.t_peak_s = t;
+  }
+  if (r.contact) r.peak_sensor_N = std::max(r.peak_sensor_N, f_sensor);
+  r.max_penetration_m = std::max(r.max_penetration_m, cs.delta_m);
+  r.max_layer_chi = std::max(r.max_layer_chi, law.layer_chi(cs.delta_m));
+}
+
 // The replay's checks at first contact, and a loud warning for each thing that went wrong.
 void add_checks_and_warnings(double v_r, ReplayResult* result) {
   ReplayResult& r = *result;
@@ -349,11 +372,7 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
         r.reflex_force_N = cs.force_N;
         r.reflex_joint = fired;
         holding = true;
-        hold = ref;
-        for (int i = 0; i < n; ++i) hold.q[i] = d->qpos[i];
-        hold.qd.setZero();
-        hold.qdd.setZero();
-        hold.v_mps = hold.a_mps2 = 0.0;
+        hold = held_where_it_is(ref, d, n);
       }
     }
     if (cs.outside_cover) r.left_cover = true;
@@ -369,13 +388,7 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     // so the compressive force appears as +z
     const double f_sensor = d->sensordata[rig.ft_force_adr + 2];
     sensor300.feed(t, f_sensor);
-    if (cs.force_N > r.peak_force_N) {
-      r.peak_force_N = cs.force_N;
-      r.t_peak_s = t;
-    }
-    if (r.contact) r.peak_sensor_N = std::max(r.peak_sensor_N, f_sensor);
-    r.max_penetration_m = std::max(r.max_penetration_m, cs.delta_m);
-    r.max_layer_chi = std::max(r.max_layer_chi, contact.parts().front().law().layer_chi(cs.delta_m));
+    record_peaks(t, cs, f_sensor, contact.parts().front().law(), &r);
     if (options.log_series) {
       r.series.push_back({t, cs.delta_m, cs.delta_dot_mps, cs.force_N, f_sensor, sensor300.filtered(), v_point, v_plate,
                           cmd_ref.v_mps});
