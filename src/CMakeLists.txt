@@ -9,6 +9,7 @@ add_library(mrms_metrics STATIC
   common/utf8.cc
   common/text_file.cc
   common/staged_output.cc
+  common/sharded_table.cc
   common/xml_escape.cc
   common/number_format.cc
   metrics/carlson.cc

@@ -23,9 +23,9 @@ target_include_directories(mrms_collide PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide PUBLIC mrms_robot mrms_io yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads)
 
 # the direction and point map (collide map): replays over many directions, sharded like the
-# cube sweep, whose shard ranges it reuses (mrms_workspace is defined after this folder)
+# cube sweep (src/common/sharded_table.h)
 add_library(mrms_collide_map STATIC direction_map.cc)
 target_include_directories(mrms_collide_map PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_collide_map PUBLIC mrms_collide mrms_workspace Threads::Threads PRIVATE mrms_options)
+target_link_libraries(mrms_collide_map PUBLIC mrms_collide Threads::Threads PRIVATE mrms_options)
 
 # the tool is sim/tools/collide_main.cc (study_commands.cc holds its study subcommands)

@@ -17,10 +17,10 @@
 
 #include "sim/collide/pendulum_rig.h"
 #include "sim/collide/replay.h"
-#include "sim/workspace/cube_sweep.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/sharded_table.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/posture_metrics.h"
@@ -451,7 +451,7 @@ std::string eq16_map_csv(const Eq16Map& map) {
 std::vector<SimMapRow> compute_sim_map(const ExperimentConfig& cfg, const Robot& robot, const DirectionMapConfig& mc,
                                        const std::vector<MapDirection>& dirs, const SimMapOptions& o) {
   if (o.threads < 1) throw InputError("--threads: expected a count >= 1, got " + std::to_string(o.threads));
-  const workspace::ShardRange range = workspace::shard_range(static_cast<int>(dirs.size()), o.shard, o.shard_count);
+  const ShardRange range = shard_range(static_cast<int>(dirs.size()), o.shard, o.shard_count);
   const RatioRows rr = ratio_rows(cfg);
   const auto pit = std::find_if(mc.points.begin(), mc.points.end(), [&](const MapPoint& p) { return p.name == mc.sim_point; });
   MRMS_CHECK(pit != mc.points.end(), "sim_point is validated by the config loader");
@@ -539,14 +539,6 @@ std::string csv_text_field(std::string s) {
     if (ch == ',' || ch == '\n' || ch == '\r') ch = ';';
   return s;
 }
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string f;
-  std::istringstream in(line);
-  while (std::getline(in, f, ',')) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 }  // namespace
 
 std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr, const std::string& header_json,
@@ -585,26 +577,45 @@ std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr,
   return sim_map_csv_text(csv);
 }
 
-std::string sim_map_csv_text(const SimMapCsv& csv) {
-  std::ostringstream out;
-  out << "# format: " << kSimFormat << "\n# directions: " << csv.total << "\n# config: " << csv.header_json << "\n";
-  if (csv.shard_count != 1) out << "# shard: " << csv.shard << "/" << csv.shard_count << "\n";
-  for (size_t i = 0; i < csv.columns.size(); ++i) out << (i ? "," : "") << csv.columns[i];
-  out << "\n";
-  for (const auto& r : csv.rows) {
-    for (size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << r[i];
-    out << "\n";
-  }
-  return out.str();
+namespace {
+// the simulated map as the shared table of sharded results (src/common/sharded_table.h)
+ShardedFormat sim_map_format() {
+  ShardedFormat f;
+  f.format = kSimFormat;
+  f.kind = "map part";
+  f.total_key = "directions";
+  f.required_columns = {"index", "lat_deg", "lon_deg", "rig_ok", "leading_ok_q_min", "leading_ok_q_max", "status"};
+  return f;
 }
 
-SimMapCsv read_sim_map_csv(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError("cannot read map part '" + path + "'");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_sim_map_csv(text.str(), path);
+ShardedTable sim_map_table(const SimMapCsv& csv) {
+  ShardedTable t;
+  t.source = csv.source;
+  t.meta = {{"format", kSimFormat}, {"directions", std::to_string(csv.total)}, {"config", csv.header_json}};
+  if (csv.shard_count != 1) t.meta.emplace_back("shard", std::to_string(csv.shard) + "/" + std::to_string(csv.shard_count));
+  t.columns = csv.columns;
+  t.rows = csv.rows;
+  t.total = csv.total;
+  t.shard = {csv.shard, csv.shard_count};
+  return t;
 }
+
+SimMapCsv sim_map_from_table(const ShardedTable& t) {
+  SimMapCsv csv;
+  csv.source = t.source;
+  csv.header_json = t.value("config");
+  csv.total = t.total;
+  csv.shard = t.shard.index;
+  csv.shard_count = t.shard.count;
+  csv.columns = t.columns;
+  csv.rows = t.rows;
+  return csv;
+}
+}  // namespace
+
+std::string sim_map_csv_text(const SimMapCsv& csv) { return sharded_table_text(sim_map_table(csv)); }
+
+SimMapCsv read_sim_map_csv(const std::string& path) { return sim_map_from_table(read_sharded_table(path, sim_map_format())); }
 
 int sim_column(const SimMapCsv& csv, const std::string& name) {
   const auto it = std::find(csv.columns.begin(), csv.columns.end(), name);
@@ -619,84 +630,13 @@ double sim_number(const SimMapCsv& csv, size_t row, const std::string& column) {
 }
 
 SimMapCsv parse_sim_map_csv(const std::string& text, const std::string& path) {
-  std::istringstream in(text);
-  SimMapCsv csv;
-  std::map<std::string, std::string> meta;
-  std::string line;
-  int no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    const std::string where = path + ":" + std::to_string(no);
-    if (line.rfind("# ", 0) == 0) {
-      const size_t colon = line.find(": ");
-      if (colon == std::string::npos) throw InputError(where + ": expected '# key: value'");
-      meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
-      continue;
-    }
-    const auto f = split_csv(line);
-    if (csv.columns.empty()) {
-      if (f.empty() || f[0] != "index") throw InputError(where + ": expected the column line");
-      csv.columns = f;
-      continue;
-    }
-    if (f.size() != csv.columns.size())
-      throw InputError(where + ": expected " + std::to_string(csv.columns.size()) + " fields, got " + std::to_string(f.size()));
-    csv.rows.push_back(f);
-  }
-  if (meta["format"] != kSimFormat) throw InputError(path + ": expected '# format: " + kSimFormat + "' (not a map part?)");
-  if (csv.columns.empty()) throw InputError(path + ": no column line");
-  for (const char* c : {"index", "lat_deg", "lon_deg", "rig_ok", "leading_ok_q_min", "leading_ok_q_max", "status"})
-    if (std::find(csv.columns.begin(), csv.columns.end(), c) == csv.columns.end())
-      throw InputError(path + ": expected a column '" + c + "' (not a map part of this version)");
-  csv.header_json = meta["config"];
-  try {
-    csv.total = static_cast<int>(parse_number(meta["directions"], path + ": directions"));
-    if (meta.count("shard")) {
-      const std::string& s = meta["shard"];
-      const size_t slash = s.find('/');
-      if (slash == std::string::npos) throw InputError(path + ": expected '# shard: K/N'");
-      csv.shard = static_cast<int>(parse_number(s.substr(0, slash), path + ": shard"));
-      csv.shard_count = static_cast<int>(parse_number(s.substr(slash + 1), path + ": shard"));
-    }
-  } catch (const InputError&) {
-    throw InputError(path + ": bad '# directions' or '# shard' header");
-  }
-  return csv;
+  return sim_map_from_table(parse_sharded_table(text, path, sim_map_format()));
 }
 
 SimMapCsv merge_sim_map_parts(const std::vector<SimMapCsv>& parts) {
-  if (parts.empty()) throw InputError("map merge: expected at least one part file");
-  SimMapCsv out = parts[0];
-  out.rows.clear();
-  out.shard = out.shard_count = 1;
-  const int count = parts[0].shard_count;
-  std::vector<int> seen(static_cast<size_t>(count) + 1, 0);
-  for (const SimMapCsv& p : parts) {
-    if (p.header_json != parts[0].header_json || p.total != parts[0].total || p.columns != parts[0].columns)
-      throw InputError("map merge: shard " + std::to_string(p.shard) + " comes from a different map (config differs)");
-    if (p.shard_count != count)
-      throw InputError("map merge: parts of different splits (" + std::to_string(count) + " and " +
-                       std::to_string(p.shard_count) + " shards)");
-    if (p.shard < 1 || p.shard > count || seen[static_cast<size_t>(p.shard)]++)
-      throw InputError("map merge: shard " + std::to_string(p.shard) + "/" + std::to_string(count) +
-                       " given twice or out of range");
-    const workspace::ShardRange range = workspace::shard_range(p.total, p.shard, count);
-    if (static_cast<int>(p.rows.size()) != range.end - range.begin)
-      throw InputError("map merge: shard " + std::to_string(p.shard) + " is incomplete (" + std::to_string(p.rows.size()) +
-                       " of " + std::to_string(range.end - range.begin) + " directions)");
-    for (size_t i = 0; i < p.rows.size(); ++i)
-      if (p.rows[i][0] != std::to_string(range.begin + static_cast<int>(i)))
-        throw InputError("map merge: shard " + std::to_string(p.shard) + " has direction " + p.rows[i][0] + " where " +
-                         std::to_string(range.begin + static_cast<int>(i)) + " belongs");
-  }
-  for (int k = 1; k <= count; ++k)
-    if (!seen[static_cast<size_t>(k)])
-      throw InputError("map merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
-  // shards in order: contiguous ranges concatenate to index order
-  for (int k = 1; k <= count; ++k)
-    for (const SimMapCsv& p : parts)
-      if (p.shard == k) out.rows.insert(out.rows.end(), p.rows.begin(), p.rows.end());
-  return out;
+  std::vector<ShardedTable> tables;
+  for (const SimMapCsv& p : parts) tables.push_back(sim_map_table(p));
+  return sim_map_from_table(merge_sharded_tables(tables, {"map merge", "map (config differs)", "direction"}));
 }
 
 // ---- verdict ------------------------------------------------------------------------------

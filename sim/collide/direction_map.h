@@ -178,6 +178,7 @@ std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr,
 
 // A parsed simulated-map CSV: enough to merge and to plot.
 struct SimMapCsv {
+  std::string source;  // the file read (messages of the merger)
   std::string header_json;
   int total{0}, shard{1}, shard_count{1};
   std::vector<std::string> columns;
@@ -188,8 +189,8 @@ SimMapCsv parse_sim_map_csv(const std::string& text, const std::string& source);
 // Column index by name (MRMS_CHECK: the writer's own columns) and a field as a number.
 int sim_column(const SimMapCsv& csv, const std::string& name);
 double sim_number(const SimMapCsv& csv, size_t row, const std::string& column);
-// Combines the parts of a split map (same header, every shard once; shard ranges from
-// sim/workspace's shard_range); throws InputError otherwise.
+// Combines the parts of a split map (src/common/sharded_table.h: same header, every shard
+// once, each its complete range); throws InputError naming the part's file otherwise.
 SimMapCsv merge_sim_map_parts(const std::vector<SimMapCsv>& parts);
 std::string sim_map_csv_text(const SimMapCsv& csv);
 

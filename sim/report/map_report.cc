@@ -15,6 +15,7 @@
 #include "sim/workspace/output_dir.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/sharded_table.h"
 
 namespace mrms::report {
 namespace {
@@ -38,16 +39,6 @@ std::string where(const MapDirection& d) {
          f(std::acos(std::clamp(d.u_W.x(), -1.0, 1.0)) * 180.0 / M_PI, "%.0f") + " deg from +x0)";
 }
 
-void parse_shard(const std::string& text, int* k, int* n) {
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) throw InputError("--shard: expected K/N (e.g. 3/8), got '" + text + "'");
-  const double kk = parse_number(text.substr(0, slash), "--shard K");
-  const double nn = parse_number(text.substr(slash + 1), "--shard N");
-  if (kk != std::floor(kk) || nn != std::floor(nn) || nn < 1 || kk < 1 || kk > nn || nn > 1e6)
-    throw InputError("--shard: expected integers 1 <= K <= N, got '" + text + "'");
-  *k = static_cast<int>(kk);
-  *n = static_cast<int>(nn);
-}
 
 // directions of the simulated map as recorded in its CSV (checked against the config's grid)
 std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector<MapDirection>& dirs) {
@@ -352,7 +343,11 @@ int run_map_command(const MapCommand& a) {
   collide::SimMapOptions so;
   so.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (a.threads < 0) throw InputError("--threads: expected a count >= 1, got " + std::to_string(a.threads));
-  if (!a.shard.empty()) parse_shard(a.shard, &so.shard, &so.shard_count);
+  if (!a.shard.empty()) {
+    const Shard sh = parse_shard_option(a.shard);
+    so.shard = sh.index;
+    so.shard_count = sh.count;
+  }
   if (!a.merge.empty() && (so.shard_count > 1 || a.no_sim))
     throw InputError("--merge combines parts into the full folder: drop --shard and --no-sim");
   if (so.shard_count > 1 && a.no_sim) throw InputError("--shard splits the simulated map: drop --no-sim");
@@ -366,7 +361,7 @@ int run_map_command(const MapCommand& a) {
 
   // a part of a split map: only its CSV
   if (so.shard_count > 1) {
-    const fs::path part = out / ("shard-" + std::to_string(so.shard) + "-of-" + std::to_string(so.shard_count) + ".csv");
+    const fs::path part = out / shard_file_name({so.shard, so.shard_count});
     if (fs::exists(part) && !a.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);

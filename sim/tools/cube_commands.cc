@@ -22,6 +22,7 @@
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/sharded_table.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/self_motion.h"
@@ -42,17 +43,6 @@ void require_gnuplot(const char* hint) {
 
 // ---- sweep and merge ------------------------------------------------------------------
 
-void parse_shard(const std::string& text, int* k, int* n) {
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) throw InputError("--shard: expected K/N (e.g. 3/8), got '" + text + "'");
-  const double kk = parse_number(text.substr(0, slash), "--shard K");
-  const double nn = parse_number(text.substr(slash + 1), "--shard N");
-  if (kk != std::floor(kk) || nn != std::floor(nn) || nn < 1 || kk < 1 || kk > nn || nn > 1e6) {
-    throw InputError("--shard: expected integers 1 <= K <= N, got '" + text + "'");
-  }
-  *k = static_cast<int>(kk);
-  *n = static_cast<int>(nn);
-}
 
 // Figs. 6 and 7 of the paper from the radial averages, into the staged folder.
 void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedDirectory& dir) {
@@ -253,7 +243,11 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   SweepOptions o;
   o.threads = !a.threads.empty() ? static_cast<int>(parse_integer(a.threads, "--threads", 1, 1024))
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!a.shard.empty()) parse_shard(a.shard, &o.shard, &o.shard_count);
+  if (!a.shard.empty()) {
+    const Shard sh = parse_shard_option(a.shard);
+    o.shard = sh.index;
+    o.shard_count = sh.count;
+  }
   o.progress = !a.no_progress && isatty(2);
   if (a.output.out.empty()) throw InputError("--out is required");
   const bool plots = !a.no_plots && o.shard_count == 1;
@@ -262,7 +256,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   print_robot_warnings("cube", robot);
   robot.point(config.point);  // validate before the long run
   const fs::path part =
-      fs::path(a.output.out) / ("shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shard_count) + ".csv");
+      fs::path(a.output.out) / shard_file_name({o.shard, o.shard_count});
   check_sweep_output(a, o, part);
 
   const auto t0 = std::chrono::steady_clock::now();

@@ -12,6 +12,7 @@
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
 #include "src/common/parse.h"
+#include "src/common/sharded_table.h"
 #include "src/common/text_file.h"
 
 namespace mrms::workspace {
@@ -86,144 +87,93 @@ constexpr long long kMaxPoints = 1000LL * 1000 * 1000;  // grid_points <= 1000 p
 
 bool reachable(const CubePointResult& r) { return r.configurations - r.singular > 0; }
 
-}  // namespace
-
-std::string cube_csv(const SweepHeader& h, const std::vector<CubePointResult>& rows, int shard, int shard_count) {
-  std::ostringstream out;
-  out << "# format: " << kFormat << "\n";
-  out << "# points: " << h.total_points << "\n";
-  out << "# config: " << h.config_json << "\n";
-  out << "# robot: " << h.robot_json << "\n";
-  if (shard_count != 1) out << "# shard: " << shard << "/" << shard_count << "\n";
-  const auto names = column_names();
-  for (size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
-  out << "\n";
-  for (const CubePointResult& r : rows) {
-    const auto v = row_values(r);
-    for (size_t i = 0; i < v.size(); ++i) {
-      // integral columns (index, counts) as integers
-      const bool integral = i == 0 || i == 5 || i == 6;
-      out << (i ? "," : "") << (integral ? std::to_string(static_cast<long long>(v[i])) : g17(v[i]));
-    }
-    out << "\n";
-  }
-  return out.str();
+ShardedFormat cube_format() {
+  ShardedFormat f;
+  f.format = kFormat;
+  f.kind = "cube sweep file";
+  f.total_key = "points";
+  f.max_total = kMaxPoints;
+  f.columns = column_names();
+  return f;
 }
 
-CubeCsv read_cube_csv(const std::filesystem::path& path) {
-  std::istringstream in(read_text_file(path, "sweep file"));
+// the sweep's rows as the shared table of sharded results (src/common/sharded_table.h)
+ShardedTable cube_table(const SweepHeader& h, const std::vector<CubePointResult>& rows, int shard, int shard_count) {
+  ShardedTable t;
+  t.meta = {{"format", kFormat}, {"points", std::to_string(h.total_points)}, {"config", h.config_json},
+            {"robot", h.robot_json}};
+  if (shard_count != 1) t.meta.emplace_back("shard", std::to_string(shard) + "/" + std::to_string(shard_count));
+  t.columns = column_names();
+  t.total = h.total_points;
+  t.shard = {shard, shard_count};
+  for (const CubePointResult& r : rows) {
+    const auto v = row_values(r);
+    std::vector<std::string> fields;
+    // integral columns (index, counts) as integers
+    for (size_t i = 0; i < v.size(); ++i)
+      fields.push_back(integral_column(i) ? std::to_string(static_cast<long long>(v[i])) : g17(v[i]));
+    t.rows.push_back(std::move(fields));
+  }
+  return t;
+}
+
+// the typed sweep of a parsed table, every field checked
+CubeCsv cube_from_table(const ShardedTable& t) {
   CubeCsv csv;
-  std::map<std::string, std::string> meta;
-  std::string line;
-  int line_no = 0;
-  bool have_columns = false;
+  csv.source = t.source;
+  csv.table = t;
+  csv.shard = t.shard.index;
+  csv.shard_count = t.shard.count;
   const auto names = column_names();
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::string where = path.string() + ":" + std::to_string(line_no);
-    if (line.rfind("# ", 0) == 0) {
-      const size_t colon = line.find(": ");
-      if (colon == std::string::npos) throw InputError(where + ": expected '# key: value'");
-      meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
-      continue;
-    }
-    const auto fields = split(line, ',');
-    if (!have_columns) {
-      if (fields != names) throw InputError(where + ": unexpected column names (not a cube sweep file of this version)");
-      have_columns = true;
-      continue;
-    }
-    if (fields.size() != names.size()) {
-      throw InputError(where + ": expected " + std::to_string(names.size()) + " fields, got " +
-                       std::to_string(fields.size()));
-    }
+  for (size_t row = 0; row < t.rows.size(); ++row) {
     std::vector<double> v;
-    for (size_t i = 0; i < fields.size(); ++i) {
-      const std::string what = where + " column " + names[i];
+    for (size_t i = 0; i < names.size(); ++i) {
+      const std::string what = t.where(row) + " column " + names[i];
+      const std::string& field = t.rows[row][i];
       // integral columns (index, counts) are read as integers: a corrupt value must not
       // reach a cast to int
-      v.push_back(integral_column(i) ? static_cast<double>(parse_integer(fields[i], what, 0, kMaxPoints))
-                                     : parse_field(fields[i], what));
+      v.push_back(integral_column(i) ? static_cast<double>(parse_integer(field, what, 0, kMaxPoints))
+                                     : parse_field(field, what));
       // the grid point and its radius are always finite (radial bins are made from them)
       if (i >= 1 && i <= 4 && !std::isfinite(v.back())) throw InputError(what + ": expected a finite number");
     }
     csv.rows.push_back(row_from_values(v));
   }
-  if (meta["format"] != kFormat) {
-    throw InputError(path.string() + ": expected '# format: " + kFormat + "' (not a cube sweep file?)");
-  }
-  if (!have_columns) throw InputError(path.string() + ": no column line");
-  csv.header.config_json = meta["config"];
-  csv.header.robot_json = meta["robot"];
-  csv.header.total_points = static_cast<int>(parse_integer(meta["points"], path.string() + ": points", 1, kMaxPoints));
+  csv.header.config_json = t.value("config");
+  csv.header.robot_json = t.value("robot");
+  csv.header.total_points = t.total;
   try {
     const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
     if (grid_size(config) != csv.header.total_points)
       throw InputError("points " + std::to_string(csv.header.total_points) + " do not match the config's grid of " +
                        std::to_string(grid_size(config)));
   } catch (const InputError& e) {
-    throw InputError(path.string() + ": header: " + e.what());
-  }
-  if (meta.count("shard")) {
-    const auto parts = split(meta["shard"], '/');
-    if (parts.size() != 2) throw InputError(path.string() + ": expected '# shard: K/N'");
-    csv.shard_count = static_cast<int>(parse_integer(parts[1], path.string() + ": shard N", 1, 1000000));
-    csv.shard = static_cast<int>(parse_integer(parts[0], path.string() + ": shard K", 1, csv.shard_count));
+    throw InputError(t.source + ": header: " + e.what());
   }
   // summary.json embeds the robot record: it must be JSON (the config line is read back
   // and checked by cube_config_from_json_line)
-  if (!nlohmann::json::accept(csv.header.robot_json)) {
-    throw InputError(path.string() + ": '# robot:' is not a JSON record");
-  }
+  if (!nlohmann::json::accept(csv.header.robot_json)) throw InputError(t.source + ": '# robot:' is not a JSON record");
   for (const CubePointResult& r : csv.rows)
     if (r.index >= csv.header.total_points)
-      throw InputError(path.string() + ": point index " + std::to_string(r.index) + " beyond the grid's " +
+      throw InputError(t.source + ": point index " + std::to_string(r.index) + " beyond the grid's " +
                        std::to_string(csv.header.total_points) + " points");
   return csv;
 }
 
+}  // namespace
+
+std::string cube_csv(const SweepHeader& h, const std::vector<CubePointResult>& rows, int shard, int shard_count) {
+  return sharded_table_text(cube_table(h, rows, shard, shard_count));
+}
+
+CubeCsv read_cube_csv(const std::filesystem::path& path) {
+  return cube_from_table(read_sharded_table(path, cube_format()));
+}
+
 CubeCsv merge_cube_parts(const std::vector<CubeCsv>& parts) {
-  if (parts.empty()) throw InputError("merge: expected at least one part file");
-  CubeCsv out;
-  out.header = parts[0].header;
-  const int count = parts[0].shard_count;
-  if (static_cast<size_t>(count) > parts.size()) {
-    throw InputError("merge: shard(s) missing: the parts are of a " + std::to_string(count) + "-way split, " +
-                     std::to_string(parts.size()) + " file(s) given");
-  }
-  std::vector<int> seen_shard(static_cast<size_t>(count) + 1, 0);
-  for (const CubeCsv& p : parts) {
-    if (p.header.config_json != out.header.config_json || p.header.robot_json != out.header.robot_json ||
-        p.header.total_points != out.header.total_points) {
-      throw InputError("merge: shard " + std::to_string(p.shard) + " comes from a different sweep (config or robot differ)");
-    }
-    if (p.shard_count != count) {
-      throw InputError("merge: parts of different splits (" + std::to_string(count) + " and " +
-                       std::to_string(p.shard_count) + " shards)");
-    }
-    if (p.shard < 1 || p.shard > count || seen_shard[static_cast<size_t>(p.shard)]++) {
-      throw InputError("merge: shard " + std::to_string(p.shard) + "/" + std::to_string(count) +
-                       " given twice or out of range");
-    }
-    const ShardRange range = shard_range(p.header.total_points, p.shard, count);
-    if (static_cast<int>(p.rows.size()) != range.end - range.begin) {
-      throw InputError("merge: shard " + std::to_string(p.shard) + " is incomplete (" + std::to_string(p.rows.size()) +
-                       " of " + std::to_string(range.end - range.begin) + " points)");
-    }
-    for (size_t i = 0; i < p.rows.size(); ++i) {
-      if (p.rows[i].index != range.begin + static_cast<int>(i)) {
-        throw InputError("merge: shard " + std::to_string(p.shard) + " has point " + std::to_string(p.rows[i].index) +
-                         " where " + std::to_string(range.begin + static_cast<int>(i)) + " belongs");
-      }
-    }
-    out.rows.insert(out.rows.end(), p.rows.begin(), p.rows.end());
-  }
-  for (int k = 1; k <= count; ++k) {
-    if (!seen_shard[static_cast<size_t>(k)]) throw InputError("merge: shard " + std::to_string(k) + "/" +
-                                                              std::to_string(count) + " is missing");
-  }
-  std::sort(out.rows.begin(), out.rows.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
-  return out;
+  std::vector<ShardedTable> tables;
+  for (const CubeCsv& p : parts) tables.push_back(p.table);
+  return cube_from_table(merge_sharded_tables(tables, {"merge", "sweep (config or robot differ)", "point"}));
 }
 
 std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows, double bin_m) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/workspace/cube_sweep.h"
+#include "src/common/sharded_table.h"
 
 namespace mrms::workspace {
 
@@ -29,15 +30,18 @@ std::string cube_csv(const SweepHeader& header, const std::vector<CubePointResul
 
 // A parsed CSV (a part or a complete file).
 struct CubeCsv {
+  std::string source;  // the file read
   SweepHeader header;
   int shard{1}, shard_count{1};
   std::vector<CubePointResult> rows;
+  ShardedTable table;  // the text as read, what the merger combines
 };
 // Throws InputError naming the file and line for anything malformed.
 CubeCsv read_cube_csv(const std::filesystem::path& path);
 
-// Combines the parts of one sweep: all must carry the same header and shard count, every
-// shard exactly once, and together every point exactly once. Throws InputError otherwise.
+// Combines the parts of one sweep (src/common/sharded_table.h): all must carry the same
+// header and shard count, every shard exactly once, and together every point exactly once.
+// Throws InputError naming the part's file otherwise.
 CubeCsv merge_cube_parts(const std::vector<CubeCsv>& parts);
 
 // Averages over the radial distance from the z axis (bins of config.radial_bin_m; only

@@ -62,16 +62,6 @@ CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion&
   return r;
 }
 
-ShardRange shard_range(int total, int shard, int count) {
-  if (count < 1 || shard < 1 || shard > count) {
-    throw InputError("--shard: expected K/N with 1 <= K <= N, got " + std::to_string(shard) + "/" +
-                     std::to_string(count));
-  }
-  // contiguous blocks whose sizes differ by at most one
-  const auto edge = [&](int k) { return static_cast<int>(static_cast<long long>(total) * k / count); };
-  return {edge(shard - 1), edge(shard)};
-}
-
 std::vector<CubePointResult> run_cube_sweep(const Robot& robot, const CubeConfig& config, const SweepOptions& o,
                                             SweepTiming* timing) {
   validate(config);

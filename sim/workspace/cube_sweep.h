@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "src/common/sharded_table.h"
+
 #include "sim/workspace/cube_config.h"
 #include "src/robot/robot.h"
 #include "src/robot/self_motion.h"
@@ -37,11 +39,10 @@ struct CubePointResult {
 CubePointResult evaluate_cube_point(RobotKinematics& kin, const PandaSelfMotion& self_motion,
                                     const PointOfInterest& poi, const CubeConfig& config, int index);
 
-// A contiguous part of the grid: points [begin, end) of shard k (1-based) of n.
-struct ShardRange {
-  int begin{0}, end{0};
-};
-ShardRange shard_range(int total_points, int shard, int shard_count);
+// A contiguous part of the grid: points [begin, end) of shard k (1-based) of n, as every
+// sharded result splits (src/common/sharded_table.h).
+using mrms::shard_range;
+using mrms::ShardRange;
 
 struct SweepOptions {
   int threads{1};
