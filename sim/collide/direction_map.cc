@@ -19,6 +19,7 @@
 #include "sim/collide/replay.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
 #include "src/metrics/collision_force.h"
@@ -31,12 +32,8 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr const char* kSimFormat = "mrms-collide-sim-map-1";
 
-std::string g17(double x) {
-  if (std::isnan(x)) return "nan";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+// "nan" without a sign: the reader takes it as "no value"
+std::string g17(double x) { return std::isnan(x) ? std::string("nan") : exact_number(x); }
 std::string g9(double x) {
   if (std::isnan(x)) return "nan";
   char b[40];

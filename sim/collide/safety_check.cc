@@ -14,6 +14,7 @@
 #include "sim/collide/pendulum_rig.h"
 #include "sim/collide/replay.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/posture_metrics.h"
@@ -23,11 +24,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string g17(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+std::string g17(double x) { return exact_number(x); }
 std::string fixed(double x, int digits) {
   if (std::isnan(x)) return "n/a";
   char b[40];

@@ -8,6 +8,7 @@
 #include "sim/collide/safety_check.h"
 #include "sim/render/plot.h"
 #include "src/common/errors.h"
+#include "src/common/staged_output.h"
 #include "src/common/parse.h"
 
 namespace mrms::collide {
@@ -74,11 +75,6 @@ Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_spee
   return p;
 }
 
-void refuse_existing(const fs::path& dir, const std::vector<std::string>& names, bool force) {
-  for (const auto& n : names)
-    if (!force && fs::exists(dir / n))
-      throw InputError("output file '" + (dir / n).string() + "' exists; use --force to overwrite or choose --out");
-}
 
 }  // namespace
 
@@ -112,11 +108,11 @@ int run_check_command(const SafetyArgs& a, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const Prepared p = prepare(a, "check", true);
   const std::vector<std::string> names = {"check.json", "check.csv", "check.md", "manifest.json"};
-  refuse_existing(p.out, names, a.force);
+  refuse_existing_outputs(p.out, names, a.force);
   const Robot robot(collide_robot_options(p.cfg, a.robot));
   const auto rows = check_regions(p.cfg, robot, p.strike, p.regions, a.threads);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  tools::write_output_files(p.out,
+  write_output_files(p.out,
                             {{"check.json", check_json(rows, p.strike)},
                              {"check.csv", check_csv(rows, p.strike)},
                              {"check.md", check_md(rows, p.strike)},
@@ -144,11 +140,11 @@ int run_vmax_command(const SafetyArgs& a, int argc, char** argv) {
     if (!st.available) plots = false, note = "bar chart not drawn: " + st.message;
   }
   if (plots) names.insert(names.end(), {"vmax_limits.png", "vmax_limits.svg"});
-  refuse_existing(p.out, names, a.force);
+  refuse_existing_outputs(p.out, names, a.force);
   const Robot robot(collide_robot_options(p.cfg, a.robot));
   const auto rows = find_vmax_regions(p.cfg, robot, p.strike, p.regions, vo, a.threads);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  tools::write_output_files(p.out,
+  write_output_files(p.out,
                             {{"vmax.json", vmax_json(rows, p.strike)},
                              {"vmax.csv", vmax_csv(rows, p.strike)},
                              {"vmax.md", vmax_md(rows, p.strike)},

@@ -19,6 +19,7 @@
 #include "sim/render/plot.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
+#include "src/common/staged_output.h"
 #include "src/common/parse.h"
 
 namespace mrms::collide {
@@ -26,16 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// checked before a long study starts, and again when its files are written
-void refuse_existing(const fs::path& dir, const std::vector<std::string>& names, bool force) {
-  for (const auto& n : names)
-    if (!force && fs::exists(dir / n))
-      throw InputError("output file '" + (dir / n).string() + "' exists; use --force to overwrite or choose --out");
-}
 
-void write_all(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
-  tools::write_output_files(dir, files, force);
-}
 
 std::string manifest(int argc, char** argv, double wall_s) { return tools::run_manifest_json("collide", argc, argv, wall_s); }
 
@@ -87,7 +79,7 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   const fs::path out = a.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.out);
   const std::vector<std::string> names = {"sensitivity.json", "sensitivity_oat.csv", "sensitivity_morris.csv",
                                           "sensitivity_runs.csv", "sensitivity.md", "report.md", "manifest.json"};
-  refuse_existing(out, names, a.force);
+  refuse_existing_outputs(out, names, a.force);
   bool plots = !a.no_plots && o.oat;
   std::string note;
   if (plots) {
@@ -108,7 +100,7 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   }
   std::string report = "# Sensitivity of the Table I replay to its unknowns\n\n" + report::sensitivity_report_part(s, pngs);
   if (!note.empty()) report += "Note: " + note + "\n";
-  write_all(out,
+  write_output_files(out,
             {{"sensitivity.json", sensitivity_json(s, cfg)},
              {"sensitivity_oat.csv", sensitivity_oat_csv(s)},
              {"sensitivity_morris.csv", sensitivity_morris_csv(s)},
@@ -180,7 +172,7 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
   const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "report.md",
                                           "manifest.json"};
-  refuse_existing(out, names, force);
+  refuse_existing_outputs(out, names, force);
   const PeakModel model = replay_peak_model();
   std::string synthetic_note;
   if (!a.synthetic.empty()) {
@@ -211,7 +203,7 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string md = candidates_md(fits, cfg);
   if (!synthetic_note.empty()) md = synthetic_note + "\n\n" + md;
-  write_all(out,
+  write_output_files(out,
             {{"candidates.csv", candidates_csv(fits)},
              {"candidates.json", candidates_json(fits, cfg, o)},
              {"candidates.md", md},

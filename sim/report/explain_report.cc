@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "sim/collide/direction_map.h"
 #include "sim/collide/peak_model.h"
@@ -13,6 +12,7 @@
 #include "sim/report/identification_report.h"
 #include "sim/report/map_report.h"
 #include "src/common/errors.h"
+#include "src/common/staged_output.h"
 
 namespace mrms::report {
 namespace {
@@ -34,13 +34,6 @@ std::string f(double x, const char* fmt = "%.3f") {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream o(p, std::ios::binary);
-  o << text;
-  if (!o) throw OutputError("cannot write '" + p.string() + "'");
 }
 
 DirectionMapConfig map_config(const ExplainOptions& o) {
@@ -376,7 +369,8 @@ std::vector<std::string> explanation_output_files(const ExperimentConfig& cfg, c
   return files;
 }
 
-Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, const Robot& robot, const ExplainOptions& o) {
+Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot, const ExplainOptions& o) {
+  const fs::path& out = staged->root();
   Explanation ex;
   if (o.level == ExplainLevel::kNone) return ex;
   check_explain_inputs(cfg, o);
@@ -394,7 +388,7 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
     eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
   for (const auto& m : eq16) {
     const std::string name = "why/map_eq16_" + m.point.name + ".csv";
-    write_text(out / name, collide::eq16_map_csv(m));
+    staged->write(name, collide::eq16_map_csv(m));
     ex.data_files.push_back(name);
   }
   ex.timings.push_back("eq. (16) map: " + std::to_string(points.size()) + " point(s) x " + std::to_string(fine.size()) +
@@ -411,7 +405,7 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
     const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
     const std::string text = collide::sim_map_csv(rows, rr, "{}", static_cast<int>(sim_dirs.size()));
     sim = collide::parse_sim_map_csv(text, "simulated map");
-    write_text(out / "why/map_sim.csv", text);
+    staged->write("why/map_sim.csv", text);
     ex.data_files.push_back("why/map_sim.csv");
     ex.timings.push_back("simulated map: " + std::to_string(sim_dirs.size()) + " directions x " +
                          std::to_string(2 * rr.scenarios.size()) + " rows in " + f(seconds_since(t0), "%.1f") + " s on " +
@@ -451,16 +445,16 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
     so.seed = o.seed;
     so.threads = o.threads;
     const SensitivityResult s = collide::run_sensitivity(cfg, collide::replay_peak_model(), so);
-    write_text(out / "why/sensitivity.json", collide::sensitivity_json(s, cfg));
-    write_text(out / "why/sensitivity_oat.csv", collide::sensitivity_oat_csv(s));
-    write_text(out / "why/sensitivity_morris.csv", collide::sensitivity_morris_csv(s));
+    staged->write("why/sensitivity.json", collide::sensitivity_json(s, cfg));
+    staged->write("why/sensitivity_oat.csv", collide::sensitivity_oat_csv(s));
+    staged->write("why/sensitivity_morris.csv", collide::sensitivity_morris_csv(s));
     for (const char* n : {"why/sensitivity.json", "why/sensitivity_oat.csv", "why/sensitivity_morris.csv"})
       ex.data_files.push_back(n);
     std::vector<std::string> pngs;
     if (o.plots) pngs = write_tornado_charts(out, s);
     for (const auto& png : pngs)
       if (png.find("tornado_ratio") == std::string::npos) ex.data_files.push_back(png);
-    write_text(out / "why/sensitivity_runs.csv", collide::sensitivity_runs_csv(s));
+    staged->write("why/sensitivity_runs.csv", collide::sensitivity_runs_csv(s));
     ex.data_files.push_back("why/sensitivity_runs.csv");
     ex.section.sensitivity = sensitivity_part(s, pngs);
     add_matching_runs(&ex.section.sensitivity, s, cfg, mc.match_tolerance);
@@ -492,8 +486,8 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
                          rows.size(), fits.back().evaluations, fits.back().wall_s);
         }
       const double wall = seconds_since(t0);
-      write_text(out / "why/candidates.csv", collide::candidates_csv(fits));
-      write_text(out / "why/candidates.json", collide::candidates_json(fits, cfg, fo));
+      staged->write("why/candidates.csv", collide::candidates_csv(fits));
+      staged->write("why/candidates.json", collide::candidates_json(fits, cfg, fo));
       ex.data_files.push_back("why/candidates.csv");
       ex.data_files.push_back("why/candidates.json");
       ex.section.candidates = candidates_part(fits, fo, wall);
@@ -531,6 +525,13 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
                                                    std::to_string(o.fit_evals_per_start) + " evaluations, seed " +
                                                    std::to_string(o.seed)});
   }
+  return ex;
+}
+
+Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, const Robot& robot, const ExplainOptions& o) {
+  StagedFiles staged(out);
+  Explanation ex = write_explanation(&staged, cfg, robot, o);
+  staged.commit();
   return ex;
 }
 

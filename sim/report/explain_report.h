@@ -24,6 +24,7 @@
 #include "sim/collide/experiment_config.h"
 #include "sim/collide/identification.h"
 #include "sim/report/report_writer.h"
+#include "src/common/staged_output.h"
 #include "src/robot/robot.h"
 
 namespace mrms::report {
@@ -63,8 +64,12 @@ struct Explanation {
   std::vector<std::string> timings;     // one line per study, for the tool's output
 };
 
-// Runs the studies of o.level for cfg and writes their files into out (plots/ and why/).
-// Throws ExternalToolError if gnuplot fails.
+// Runs the studies of o.level for cfg: the figures go into staged->root()/plots/ (each
+// staged on its own), the data files of why/ into staged, committed by the caller together
+// with the run's other files. Throws ExternalToolError if gnuplot fails.
+Explanation write_explanation(StagedFiles* staged, const collide::ExperimentConfig& cfg, const Robot& robot,
+                              const ExplainOptions& o);
+// As above, committing the data files itself (for a study written on its own).
 Explanation write_explanation(const std::filesystem::path& out, const collide::ExperimentConfig& cfg, const Robot& robot,
                               const ExplainOptions& o);
 

@@ -12,10 +12,10 @@
 
 #include "sim/render/plot.h"
 #include "sim/tools/tool_common.h"
-#include "sim/workspace/output_dir.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
+#include "src/common/staged_output.h"
 
 namespace mrms::report {
 namespace {
@@ -362,13 +362,15 @@ int run_map_command(const MapCommand& a) {
   // a part of a split map: only its CSV
   if (so.shard_count > 1) {
     const fs::path part = out / shard_file_name({so.shard, so.shard_count});
-    if (fs::exists(part) && !a.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
+    refuse_existing_outputs(out, {part.filename().string()}, a.force);
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fs::create_directories(out);
-    workspace::write_file_atomically(
-        part, collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count), a.force);
+    write_output_files(
+        out,
+        {{part.filename().string(),
+          collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count)}},
+        a.force);
     if (!a.quiet)
       std::printf("collide map: %zu directions x %zu rows simulated in %.1f s with %d threads -> %s\n", rows.size(),
                   2 * rr.scenarios.size(), s, so.threads, part.string().c_str());
@@ -379,7 +381,7 @@ int run_map_command(const MapCommand& a) {
     const render::ToolStatus st = render::check_plotter_available();
     if (!st.available) throw InputError("collide map draws its maps with gnuplot: " + st.message + " (or pass --no-plots)");
   }
-  if (fs::exists(out) && !a.force) throw InputError("output '" + out.string() + "' exists (pass --force to replace it)");
+  refuse_replacing_folder(out, a.force, "summary.json");
 
   // the simulated map: merged parts or a full run, both through the same CSV text
   SimMapCsv sim;
@@ -407,7 +409,8 @@ int run_map_command(const MapCommand& a) {
   for (const auto& p : mc.points)
     eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
 
-  workspace::StagedDirectory dir(out, a.force, "summary.json");
+  refuse_replacing_folder(out, a.force, "summary.json");
+  StagedFolder dir(out);
   std::vector<ReportFigure> figures;
   std::vector<std::string> files;
   for (const auto& m : eq16) {

@@ -32,10 +32,6 @@ std::string list(const std::vector<double>& v, const char* format = "%.4g") {
   return s;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  mrms::write_text_file_atomically(path, text);
-}
-
 std::vector<std::pair<std::string, std::string>> parameters(const collide::ExperimentConfig& cfg,
                                                             const std::vector<RowSpec>& rows,
                                                             const collide::Table1& t, const RunDescription& d,
@@ -217,17 +213,20 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
     in.bar_chart_png = bar_chart_stem() + ".png";
     in.bar_chart_svg = bar_chart_stem() + ".svg";
   }
+  // the explanation's data files and the report appear together, when both are complete
+  StagedFiles staged(out);
   {
     ExplainOptions eo = o.explain;
     eo.plots = eo.plots && o.plots;
-    const Explanation ex = write_explanation(out, cfg, robot, eo);
+    const Explanation ex = write_explanation(&staged, cfg, robot, eo);
     in.why = ex.section;
     for (const auto& f : ex.data_files) in.data_files.push_back(f);
     for (const auto& p : ex.parameters) in.parameters.push_back(p);
     if (explain_timings) *explain_timings = ex.timings;
   }
-  write_text(out / "report.md", report_markdown(in));
-  write_text(out / "report.html", report_html(in));
+  staged.write("report.md", report_markdown(in));
+  staged.write("report.html", report_html(in));
+  staged.commit();
   return timings;
 }
 

@@ -133,10 +133,7 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   ro.explain.progress = !a.quiet && isatty(2);
   report::check_explain_inputs(cfg, ro.explain);
   for (const auto& f : report::explanation_output_files(cfg, ro.explain)) planned.push_back(f);
-  for (const auto& f : planned) {
-    if (!a.output.force && fs::exists(out / f))
-      throw InputError("output file '" + (out / f).string() + "' exists; use --force to overwrite or choose --out");
-  }
+  refuse_existing_outputs(out, planned, a.output.force);
 
   RunOptions o;
   o.repeat = a.repeat;
@@ -198,8 +195,7 @@ int run_calibrate_command(const CalibrateArgs& a) {
     std::fprintf(stderr, "collide: WARNING: fitting on all %zu rows leaves nothing held out: this is not a validation\n",
                  fit.size());
   const fs::path out(a.output.out);
-  if (!a.output.out.empty() && !a.output.force && fs::exists(out / "calibration.json"))
-    throw InputError("output file '" + (out / "calibration.json").string() + "' exists; use --force to overwrite");
+  if (!a.output.out.empty()) refuse_existing_outputs(out, {"calibration.json", "fitted_cover.yaml"}, a.output.force);
   const CalibrationResult c = calibrate(cfg, robot, fit);
   std::printf("fitted (%d replays):", c.evaluations);
   for (size_t i = 0; i < c.free.size(); ++i) std::printf(" %s = %.6g", c.free[i].c_str(), c.values[i]);

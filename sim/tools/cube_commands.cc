@@ -17,12 +17,12 @@
 #include "sim/workspace/cube_plots.h"
 #include "sim/workspace/cube_results.h"
 #include "sim/workspace/cube_sweep.h"
-#include "sim/workspace/output_dir.h"
 #include "sim/workspace/posture_optimiser.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
+#include "src/common/staged_output.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/self_motion.h"
@@ -45,7 +45,7 @@ void require_gnuplot(const char* hint) {
 
 
 // Figs. 6 and 7 of the paper from the radial averages, into the staged folder.
-void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedDirectory& dir) {
+void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedFolder& dir) {
   PlotCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
       f_gim{"at the GIM minimiser", {}, {}}, f_max{"maximum over the null space", {}, {}}, m_max{"maximum MRM", {}, {}},
       m_min{"minimum MRM", {}, {}}, m_gim{"MRM at the GIM minimiser", {}, {}};
@@ -81,7 +81,8 @@ void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& 
 void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& csv) {
   const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
   const std::vector<RadialBin> bins = radial_averages(csv.rows, config.radial_bin_m);
-  StagedDirectory dir(out, force, "cube.csv");
+  refuse_replacing_folder(out, force, "cube.csv");
+  StagedFolder dir(out);
   dir.write("cube.csv", cube_csv(csv.header, csv.rows));
   dir.write("minima.csv", minima_csv(config, csv.rows));
   dir.write("radial.csv", radial_csv(bins));
@@ -93,9 +94,9 @@ void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& c
 // Refuses existing output (or a missing parent folder) before the long run.
 void check_sweep_output(const SweepArgs& a, const SweepOptions& o, const fs::path& part) {
   if (o.shard_count > 1) {
-    if (fs::exists(part) && !a.output.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
-  } else if (fs::exists(a.output.out) && !a.output.force) {
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+    refuse_existing_outputs(part.parent_path(), {part.filename().string()}, a.output.force);
+  } else {
+    refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
   }
   const fs::path out_dir = o.shard_count > 1 ? fs::path(a.output.out) : fs::path(a.output.out).parent_path();
   const fs::path must_exist = o.shard_count > 1 ? out_dir.parent_path() : out_dir;
@@ -177,8 +178,7 @@ void check_correlate_args(const CorrelateArgs& a, const RobotArgs& robot_args) {
   if (a.n < 3 || a.n > 1000) throw InputError("--n: expected a count in [3, 1000], got " + std::to_string(a.n));
   if (a.q7_samples < 2 || a.q7_samples > 100000)
     throw InputError("--q7-samples: expected a count in [2, 100000], got " + std::to_string(a.q7_samples));
-  if (fs::exists(a.output.out) && !a.output.force)
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
   if (!a.no_plots) require_gnuplot("pass --no-plots");
 }
 
@@ -216,7 +216,7 @@ std::string correlate_summary_json(const CorrelateArgs& a, const std::string& ex
   return j.dump(2) + "\n";
 }
 
-void write_correlate_figures(const CorrelationResult& r, const StagedDirectory& dir) {
+void write_correlate_figures(const CorrelationResult& r, const StagedFolder& dir) {
   PlotCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
   for (const auto& smp : r.samples) {
     c_mrm.x.push_back(smp.mrm_kg);
@@ -271,8 +271,8 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   std::fprintf(stderr, "cube: %zu points, %ld configurations, %.2f s with %d threads (thread CPU s: %s)\n", rows.size(),
                configurations, seconds, o.threads, cpu.c_str());
   if (o.shard_count > 1) {
-    fs::create_directories(a.output.out);
-    write_file_atomically(part, cube_csv(h, rows, o.shard, o.shard_count), a.output.force);
+    write_output_files(a.output.out, {{part.filename().string(), cube_csv(h, rows, o.shard, o.shard_count)}},
+                       a.output.force);
     std::printf("%s\n", part.string().c_str());
     return 0;
   }
@@ -288,8 +288,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
 int run_merge_command(const MergeArgs& a) {
   if (a.output.out.empty()) throw InputError("--out is required");
   if (!a.no_plots) require_gnuplot("pass --no-plots");
-  if (fs::exists(a.output.out) && !a.output.force)
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+  refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
   std::vector<CubeCsv> parts;
   for (const auto& f : a.parts) parts.push_back(read_cube_csv(f));
   write_results(a.output.out, a.output.force, !a.no_plots, merge_cube_parts(parts));
@@ -399,7 +398,8 @@ int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args) {
   o.velocity_mps = scen->second;
   const CorrelationResult r = run_correlation_study(cfg, robot, task->second, o);
 
-  StagedDirectory dir(a.output.out, a.output.force, "correlate.csv");
+  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
+  StagedFolder dir(a.output.out);
   dir.write("correlate.csv", correlate_csv(r));
   dir.write("summary.json", correlate_summary_json(a, path, o, r));
   if (!a.no_plots) write_correlate_figures(r, dir);

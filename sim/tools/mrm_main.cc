@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     if (!save_mjcf.empty()) {
       const mrms::Robot robot(robot_options(a.robot));
       const std::filesystem::path p(save_mjcf);
-      write_output_files(p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path(),
+      mrms::write_output_files(p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path(),
                          {{p.filename().string(), mrms::export_robot_mjcf(robot.mjcf())}}, trajectory.force);
       return 0;
     }

@@ -96,15 +96,6 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
   return q;
 }
 
-void write_output_files(const std::filesystem::path& dir,
-                        const std::vector<std::pair<std::string, std::string>>& files, bool force) {
-  for (const auto& [name, text] : files) {
-    if (!force && std::filesystem::exists(dir / name))
-      throw InputError("output file '" + (dir / name).string() + "' exists; use --force to overwrite or choose --out");
-  }
-  write_files_atomically(dir, files);
-}
-
 std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s) {
   char host[256] = "";
   gethostname(host, sizeof host - 1);

@@ -1,6 +1,7 @@
 #pragma once
 // What the command-line tools share besides their shape (tool_main.h): robot options,
-// named postures, the all-or-nothing writing of result files and the run manifest.
+// named postures and the run manifest (result files are written with
+// src/common/staged_output.h's write_output_files).
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/common/staged_output.h"
 #include "src/robot/robot.h"
 
 namespace mrms::tools {
@@ -41,12 +43,6 @@ std::string default_experiment_path();
 // Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the
 // file, the key and the valid posture names.
 Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::string& name);
-
-// Writes all files or none into dir: refuses existing files unless force (InputError naming
-// the file), stages them into partial files renamed into place when all are complete
-// (src/common/staged_output.h).
-void write_output_files(const std::filesystem::path& dir,
-                        const std::vector<std::pair<std::string, std::string>>& files, bool force);
 
 // manifest.json of a run: the only result file that holds time, host and command line.
 std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s);

@@ -12,7 +12,6 @@ add_library(mrms_workspace STATIC
   cube_plots.cc
   posture_optimiser.cc
   spearman.cc
-  output_dir.cc
   correlation_study.cc)
 target_include_directories(mrms_workspace PUBLIC ${PROJECT_SOURCE_DIR})
 # the correlation study replays postures with the collide rig

@@ -126,27 +126,70 @@ void write_text_file_atomically(const fs::path& path, const std::string& text) {
   f.commit();
 }
 
-void write_files_atomically(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-  // the outermost folder this call creates, removed again if anything fails
-  fs::path created;
+void refuse_existing_outputs(const fs::path& dir, const std::vector<std::string>& names, bool force) {
+  if (force) return;
+  for (const auto& n : names) {
+    std::error_code ec;
+    if (fs::exists(dir / n, ec))
+      throw InputError("output file '" + (dir / n).string() + "' exists; use --force to overwrite or choose --out");
+  }
+}
+
+void refuse_replacing_folder(const fs::path& target_in, bool force, const std::string& marker) {
+  const fs::path target = target_in.filename().empty() ? target_in.parent_path() : target_in;
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  if (!force) throw InputError("output '" + target.string() + "' exists; use --force to replace it or choose --out");
+  if (!fs::is_directory(target, ec) || (!fs::is_empty(target, ec) && !fs::exists(target / marker, ec))) {
+    throw InputError("output '" + target.string() + "' exists and is not a previous result (no " + marker +
+                     "); not replacing it");
+  }
+}
+
+StagedFiles::StagedFiles(fs::path root) : root_(std::move(root)) {}
+
+StagedFiles::~StagedFiles() {
+  if (committed_) return;
+  files_.clear();  // removes the partials
+  std::error_code ec;
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);  // only if empty
+}
+
+void StagedFiles::create_folders(const fs::path& dir) {
+  std::vector<fs::path> missing;
   std::error_code ec;
   for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-    created = p;
+    missing.push_back(p);
     if (!p.has_parent_path() || p.parent_path() == p) break;
   }
-  fs::create_directories(dir, ec);
-  if (ec) throw OutputError("cannot create output folder '" + dir.string() + "': " + ec.message());
-  try {
-    std::vector<std::unique_ptr<StagedFile>> staged;
-    for (const auto& [name, text] : files) {
-      staged.push_back(std::make_unique<StagedFile>(dir / name));
-      staged.back()->write(text);
-    }
-    for (auto& f : staged) f->commit();
-  } catch (...) {
-    if (!created.empty()) fs::remove_all(created, ec);
-    throw;
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!fs::create_directory(*it, ec) && ec)
+      throw OutputError("cannot create output folder '" + it->string() + "': " + ec.message());
+    created_.push_back(*it);
   }
+}
+
+void StagedFiles::write(const std::string& name, const std::string& text) {
+  if (committed_) throw OutputError("'" + (root_ / name).string() + "': the files were already committed");
+  const fs::path target = root_ / name;
+  create_folders(target.parent_path());
+  files_.push_back(std::make_unique<StagedFile>(target));
+  files_.back()->write(text);
+}
+
+void StagedFiles::commit() {
+  if (committed_) throw OutputError("'" + root_.string() + "': the files were already committed");
+  for (auto& f : files_) f->commit();
+  committed_ = true;
+}
+
+void write_output_files(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files, bool force) {
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.first);
+  refuse_existing_outputs(dir, names, force);
+  StagedFiles staged(dir);
+  for (const auto& [name, text] : files) staged.write(name, text);
+  staged.commit();
 }
 
 }  // namespace mrms

@@ -11,9 +11,11 @@
 // whether their writer is still alive. They are safe to delete by hand when no run is
 // writing, and shell globs such as shard-*-of-16.csv do not match them.
 //
-// Failures of the file system throw OutputError naming the path.
+// Failures of the file system throw OutputError naming the path; an output that exists and
+// may not be replaced (no --force) is an InputError naming it, raised before any work.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,10 +82,43 @@ class StagedFolder {
 // Writes text to path through a partial file and a rename. Throws OutputError.
 void write_text_file_atomically(const std::filesystem::path& path, const std::string& text);
 
-// Writes several files into dir (created if missing): every file is staged first, and only
-// when all are complete are they renamed into place; on any failure the partials, and dir
-// if this call created it, are removed. Throws OutputError.
-void write_files_atomically(const std::filesystem::path& dir,
-                            const std::vector<std::pair<std::string, std::string>>& name_and_text);
+// Refuses to replace existing outputs unless force: InputError naming the first file of
+// dir/names that exists ("... exists; use --force to overwrite or choose --out"). Tools call
+// it before the work starts, and write_output_files again when the files are written.
+void refuse_existing_outputs(const std::filesystem::path& dir, const std::vector<std::string>& names, bool force);
+
+// Refuses to replace the output folder target unless force, and even with force unless it
+// is empty or holds `marker` (a file every result of the tool has), so that --force never
+// deletes an unrelated folder. InputError naming the folder.
+void refuse_replacing_folder(const std::filesystem::path& target, bool force, const std::string& marker);
+
+// The files of one run, staged together: write() puts each under its partial name in its
+// folder below root (folders created as needed, root included), commit() renames them all
+// into place once every one is complete. Without commit() the destructor removes the
+// partials and the folders this object created, so a failed run leaves root as it was.
+class StagedFiles {
+ public:
+  explicit StagedFiles(std::filesystem::path root);
+  ~StagedFiles();
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+
+  const std::filesystem::path& root() const { return root_; }
+  // Stages text as root/name (name relative, may contain folders). Throws OutputError.
+  void write(const std::string& name, const std::string& text);
+  // Renames every staged file into place. Throws OutputError.
+  void commit();
+
+ private:
+  void create_folders(const std::filesystem::path& dir);
+  std::filesystem::path root_;
+  std::vector<std::unique_ptr<StagedFile>> files_;
+  std::vector<std::filesystem::path> created_;  // folders this object made, outermost first
+  bool committed_{false};
+};
+
+// All files or none into dir (created if missing): refuse_existing_outputs, then StagedFiles.
+void write_output_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& name_and_text, bool force);
 
 }  // namespace mrms

@@ -86,9 +86,10 @@ TEST(StagedOutputTest, FailedMultiFileWriteLeavesNothing) {
   // file after the first is staged: neither may remain, nor the folder this call created
   std::ofstream(root / "blocker") << "x";
   const auto before = snapshot(root);
-  EXPECT_THROW(write_files_atomically(root / "new" / "deeper", {{"a.txt", "a"}, {"../../blocker/b.txt", "b"}}), OutputError);
+  EXPECT_THROW(write_output_files(root / "new" / "deeper", {{"a.txt", "a"}, {"../../blocker/b.txt", "b"}}, false),
+               OutputError);
   EXPECT_EQ(snapshot(root), before);
-  write_files_atomically(root / "new", {{"a.txt", "a"}, {"b.txt", "b"}});
+  write_output_files(root / "new", {{"a.txt", "a"}, {"b.txt", "b"}}, false);
   EXPECT_EQ(mrms::testing::read_file(root / "new" / "b.txt"), "b");
   fs::remove_all(root);
 }
