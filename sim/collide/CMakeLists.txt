@@ -28,4 +28,4 @@ add_library(mrms_collide_map STATIC direction_map.cc)
 target_include_directories(mrms_collide_map PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_collide_map PUBLIC mrms_collide Threads::Threads PRIVATE mrms_options)
 
-# the tool is sim/tools/collide_main.cc (study_commands.cc holds its study subcommands)
+# the tool is sim/tools/collide_main.cc (its command functions are next to it)

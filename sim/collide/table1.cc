@@ -84,6 +84,24 @@ ExperimentConfig perturbed_config(const ExperimentConfig& cfg, std::uint64_t see
   return c;
 }
 
+RatioPair ratio_pair(const std::vector<TableRow>& rows, const std::string& scenario) {
+  std::vector<const TableRow*> in;
+  for (const auto& r : rows)
+    if (r.scenario == scenario) in.push_back(&r);
+  RatioPair p;
+  if (in.size() < 2) return p;
+  // the paper's stated MRM where every row of the scenario has one, else ours
+  bool stated = true;
+  for (const TableRow* r : in) stated = stated && std::isfinite(r->paper_mrm_kg);
+  const auto mrm = [&](const TableRow* r) { return stated ? r->paper_mrm_kg : r->mrm_kg; };
+  for (const TableRow* r : in) {
+    if (!p.low || mrm(r) < mrm(p.low)) p.low = r;
+    if (!p.high || mrm(r) > mrm(p.high)) p.high = r;
+  }
+  if (p.low == p.high || mrm(p.low) == mrm(p.high)) p = {};
+  return p;
+}
+
 Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::vector<RowSpec>& rows,
                   const RunOptions& o, std::vector<ReplayResult>* runs) {
   Table1 t;
@@ -147,15 +165,11 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
     row.repeats = o.repeat;
     t.rows.push_back(row);
   }
-  // ratios q_max / q_min per scenario
+  // ratios high-MRM / low-MRM posture (q_max / q_min) per scenario
   for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
-    const TableRow *lo = nullptr, *hi = nullptr;
-    for (const auto& r : t.rows) {
-      if (r.scenario != sc) continue;
-      if (r.configuration == "q_min") lo = &r;
-      if (r.configuration == "q_max") hi = &r;
-    }
-    if (!lo || !hi) continue;
+    const RatioPair pair = ratio_pair(t.rows, sc);
+    if (!pair.low || !pair.high) continue;
+    const TableRow *lo = pair.low, *hi = pair.high;
     t.ratios.push_back({sc, hi->paper_force_N / lo->paper_force_N, hi->sim_peak_force_N / lo->sim_peak_force_N,
                         hi->sim_peak_force_300hz_N / lo->sim_peak_force_300hz_N,
                         hi->predicted_force_mrm_N / lo->predicted_force_mrm_N,

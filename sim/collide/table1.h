@@ -50,7 +50,7 @@ struct Ratio {
 
 struct Table1 {
   std::vector<TableRow> rows;
-  std::vector<Ratio> ratios;            // q_max / q_min per scenario that has both
+  std::vector<Ratio> ratios;            // high / low MRM posture (ratio_pair) per scenario that has both
   std::vector<std::string> fitted_on;   // rows the cover was fitted on (empty: none)
   std::string cover_summary;
 };
@@ -60,6 +60,17 @@ struct RunOptions {
   bool perturb{false};
   std::uint64_t seed{1};
 };
+
+// The two rows of a scenario whose force ratio Table I compares: the postures the experiment
+// declares (its paper rows) with the lowest and the highest MRM - q_min and q_max in
+// experiments/table1.yaml. The MRM is the paper's stated one (paper rows' mrm_kg) when every
+// row of the scenario states it, else ours at the striking point. Both null when the
+// scenario has fewer than two rows or no MRM difference.
+struct RatioPair {
+  const TableRow* low{nullptr};
+  const TableRow* high{nullptr};
+};
+RatioPair ratio_pair(const std::vector<TableRow>& rows, const std::string& scenario);
 
 // A config with the uncertain parameters drawn for run index `run` (deterministic from
 // seed); v_scale receives the factor on the collision speed.

@@ -9,4 +9,4 @@ add_library(mrms_report STATIC
   identification_report.cc
   explain_report.cc)
 target_include_directories(mrms_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_report PUBLIC mrms_collide mrms_collide_map mrms_render PRIVATE mrms_options mrms_tool_common)
+target_link_libraries(mrms_report PUBLIC mrms_collide mrms_collide_map mrms_render PRIVATE mrms_options)

@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "sim/render/plot.h"
-#include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
@@ -39,19 +38,6 @@ std::string where(const MapDirection& d) {
          f(std::acos(std::clamp(d.u_W.x(), -1.0, 1.0)) * 180.0 / M_PI, "%.0f") + " deg from +x0)";
 }
 
-
-// directions of the simulated map as recorded in its CSV (checked against the config's grid)
-std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector<MapDirection>& dirs) {
-  if (csv.rows.size() != dirs.size())
-    throw InputError("simulated map: expected " + std::to_string(dirs.size()) + " directions from the map config, got " +
-                     std::to_string(csv.rows.size()));
-  for (size_t i = 0; i < dirs.size(); ++i) {
-    if (std::abs(collide::sim_number(csv, i, "lat_deg") - dirs[i].lat_deg) > 1e-9 ||
-        std::abs(collide::sim_number(csv, i, "lon_deg") - dirs[i].lon_deg) > 1e-9)
-      throw InputError("simulated map: direction " + std::to_string(i) + " is not the map config's grid");
-  }
-  return dirs;
-}
 
 bool sim_ok(const SimMapCsv& csv, size_t i, const collide::RatioRows& rr, bool leading) {
   if (collide::sim_number(csv, i, "rig_ok") != 1.0) return false;
@@ -94,26 +80,6 @@ MapVerdict sim_verdict(const SimMapCsv& csv, const std::vector<MapDirection>& di
 }
 
 namespace {
-
-nlohmann::json verdict_json(const MapVerdict& v, const collide::RatioRows& rr) {
-  nlohmann::json j;
-  j["what"] = v.what;
-  j["directions"] = v.directions;
-  nlohmann::json per = nlohmann::json::array();
-  for (size_t s = 0; s < rr.scenarios.size(); ++s) {
-    per.push_back({{"scenario", rr.scenarios[s]},
-                   {"paper_ratio", rr.paper_ratio[s]},
-                   {"max_ratio", v.max_ratio[s]},
-                   {"max_at_lat_deg", v.argmax[s].lat_deg},
-                   {"max_at_lon_deg", v.argmax[s].lon_deg},
-                   {"ratio_at_x0", v.ratio_at_x0[s]}});
-  }
-  j["scenarios"] = per;
-  nlohmann::json m = nlohmann::json::array();
-  for (const auto& d : v.matches) m.push_back({{"lat_deg", d.lat_deg}, {"lon_deg", d.lon_deg}});
-  j["directions_reproducing_both_ratios"] = m;
-  return j;
-}
 
 std::vector<std::string> verdict_row(const MapVerdict& v, const collide::RatioRows& rr) {
   std::vector<std::string> r{v.what, std::to_string(v.directions)};
@@ -332,98 +298,44 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
   return figures;
 }
 
-int run_map_command(const MapCommand& a) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const collide::ExperimentConfig cfg =
-      collide::load_experiment(a.experiment.empty() ? tools::default_experiment_path() : a.experiment);
-  const DirectionMapConfig mc =
-      collide::load_direction_map_config(a.map_config.empty() ? collide::default_direction_map_path() : a.map_config);
-  const Robot robot(cfg.robot);
-  for (const auto& p : mc.points) robot.point(p.point);  // validate every point before the long run
-  collide::SimMapOptions so;
-  so.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (a.threads < 0) throw InputError("--threads: expected a count >= 1, got " + std::to_string(a.threads));
-  if (!a.shard.empty()) {
-    const Shard sh = parse_shard_option(a.shard);
-    so.shard = sh.index;
-    so.shard_count = sh.count;
+namespace {
+nlohmann::json verdict_json(const MapVerdict& v, const collide::RatioRows& rr) {
+  nlohmann::json j;
+  j["what"] = v.what;
+  j["directions"] = v.directions;
+  nlohmann::json per = nlohmann::json::array();
+  for (size_t s = 0; s < rr.scenarios.size(); ++s) {
+    per.push_back({{"scenario", rr.scenarios[s]},
+                   {"paper_ratio", rr.paper_ratio[s]},
+                   {"max_ratio", v.max_ratio[s]},
+                   {"max_at_lat_deg", v.argmax[s].lat_deg},
+                   {"max_at_lon_deg", v.argmax[s].lon_deg},
+                   {"ratio_at_x0", v.ratio_at_x0[s]}});
   }
-  if (!a.merge.empty() && (so.shard_count > 1 || a.no_sim))
-    throw InputError("--merge combines parts into the full folder: drop --shard and --no-sim");
-  if (so.shard_count > 1 && a.no_sim) throw InputError("--shard splits the simulated map: drop --no-sim");
-  so.progress = !a.quiet && isatty(2);
-  const fs::path out = a.out.empty() ? fs::path("results") / "map" : fs::path(a.out);
-  const std::vector<MapDirection> sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  j["scenarios"] = per;
+  nlohmann::json m = nlohmann::json::array();
+  for (const auto& d : v.matches) m.push_back({{"lat_deg", d.lat_deg}, {"lon_deg", d.lon_deg}});
+  j["directions_reproducing_both_ratios"] = m;
+  return j;
+}
+}  // namespace
+
+std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector<MapDirection>& dirs) {
+  if (csv.rows.size() != dirs.size())
+    throw InputError("simulated map: expected " + std::to_string(dirs.size()) + " directions from the map config, got " +
+                     std::to_string(csv.rows.size()));
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    if (std::abs(collide::sim_number(csv, i, "lat_deg") - dirs[i].lat_deg) > 1e-9 ||
+        std::abs(collide::sim_number(csv, i, "lon_deg") - dirs[i].lon_deg) > 1e-9)
+      throw InputError("simulated map: direction " + std::to_string(i) + " is not the map config's grid");
+  }
+  return dirs;
+}
+
+std::string map_summary_json(const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc,
+                             const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
+                             const std::vector<MapDirection>& sim_dirs) {
   const collide::RatioRows rr = collide::ratio_rows(cfg);
-  const std::string header = "{\"map\":" + collide::to_json_line(mc) + ",\"experiment\":" +
-                             nlohmann::json(fs::path(cfg.source).filename().string()).dump() + ",\"robot\":" +
-                             tools::robot_json(robot).dump() + "}";
-
-  // a part of a split map: only its CSV
-  if (so.shard_count > 1) {
-    const fs::path part = out / shard_file_name({so.shard, so.shard_count});
-    refuse_existing_outputs(out, {part.filename().string()}, a.force);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_output_files(
-        out,
-        {{part.filename().string(),
-          collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count)}},
-        a.force);
-    if (!a.quiet)
-      std::printf("collide map: %zu directions x %zu rows simulated in %.1f s with %d threads -> %s\n", rows.size(),
-                  2 * rr.scenarios.size(), s, so.threads, part.string().c_str());
-    return 0;
-  }
-  const bool plots = !a.no_plots;
-  if (plots) {
-    const render::ToolStatus st = render::check_plotter_available();
-    if (!st.available) throw InputError("collide map draws its maps with gnuplot: " + st.message + " (or pass --no-plots)");
-  }
-  refuse_replacing_folder(out, a.force, "summary.json");
-
-  // the simulated map: merged parts or a full run, both through the same CSV text
-  SimMapCsv sim;
-  bool have_sim = false;
-  double sim_s = 0.0;
-  if (!a.merge.empty()) {
-    std::vector<SimMapCsv> parts;
-    for (const auto& f : a.merge) parts.push_back(collide::read_sim_map_csv(f));
-    sim = collide::merge_sim_map_parts(parts);
-    if (sim.header_json != header)
-      throw InputError("--merge: the parts come from another map config, experiment or robot than this run's");
-    have_sim = true;
-  } else if (!a.no_sim) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
-    sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sim = collide::parse_sim_map_csv(collide::sim_map_csv(rows, rr, header, static_cast<int>(sim_dirs.size())), "simulated map");
-    have_sim = true;
-  }
-  if (have_sim) check_sim_dirs(sim, sim_dirs);
-
-  // the eq. (16) maps, one per point
-  const std::vector<MapDirection> fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
-  std::vector<Eq16Map> eq16;
-  for (const auto& p : mc.points)
-    eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
-
-  refuse_replacing_folder(out, a.force, "summary.json");
-  StagedFolder dir(out);
-  std::vector<ReportFigure> figures;
-  std::vector<std::string> files;
-  for (const auto& m : eq16) {
-    const std::string name = "map_eq16_" + m.point.name + ".csv";
-    dir.write(name, collide::eq16_map_csv(m));
-    files.push_back(name);
-  }
-  if (have_sim) {
-    dir.write("map_sim.csv", collide::sim_map_csv_text(sim));
-    files.push_back("map_sim.csv");
-  }
-  if (plots) figures = draw_map_figures(dir.file(""), mc, eq16, have_sim ? &sim : nullptr, sim_dirs);
-  // summary and report
   nlohmann::json summary;
   summary["map_config"] = nlohmann::json::parse(collide::to_json_line(mc));
   summary["experiment"] = fs::path(cfg.source).filename().string();
@@ -432,45 +344,28 @@ int run_map_command(const MapCommand& a) {
     verdicts.push_back(verdict_json(eq16_verdict(m, true, mc.match_tolerance), rr));
     verdicts.push_back(verdict_json(eq16_verdict(m, false, mc.match_tolerance), rr));
   }
-  if (have_sim) {
-    verdicts.push_back(verdict_json(sim_verdict(sim, sim_dirs, rr, true, mc.match_tolerance), rr));
-    verdicts.push_back(verdict_json(sim_verdict(sim, sim_dirs, rr, false, mc.match_tolerance), rr));
+  if (sim) {
+    verdicts.push_back(verdict_json(sim_verdict(*sim, sim_dirs, rr, true, mc.match_tolerance), rr));
+    verdicts.push_back(verdict_json(sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance), rr));
   }
   summary["verdicts"] = verdicts;
-  dir.write("summary.json", summary.dump(2) + "\n");
-  files.push_back("summary.json");
-  ReportInputs in;
-  in.title = "Why the replay differs from Table I: direction and point map";
-  in.suite_version = suite_version();
-  in.mujoco_version = mj_versionString();
-  in.command_line = a.command_line;
-  in.data_files = files;
-  in.why = map_explanation(mc, eq16, have_sim ? &sim : nullptr, sim_dirs, figures);
-  in.parameters = {{"experiment file", cfg.source},
-                   {"map file", mc.source},
-                   {"eq. (16) grid", std::to_string(mc.eq16_latitudes) + " latitudes x " + std::to_string(mc.eq16_longitudes) +
-                                         " longitudes = " + std::to_string(fine.size()) + " directions"},
-                   {"simulated grid", std::to_string(mc.sim_latitudes) + " x " + std::to_string(mc.sim_longitudes) + " = " +
-                                          std::to_string(sim_dirs.size()) + " directions in |lat| <= " +
-                                          f(mc.max_elevation_deg, "%.0f") + " deg, x " +
-                                          std::to_string(2 * rr.scenarios.size()) + " Table I rows"}};
-  for (const auto& p : mc.points) in.parameters.push_back({"point " + p.name, p.point + ": " + p.note});
-  if (!plots) in.notes.push_back("maps not drawn (--no-plots)");
-  if (!have_sim) in.notes.push_back("no simulated map (--no-sim): eq. (16) maps only");
-  dir.write("report.md", report_markdown(in));
-  dir.write("report.html", report_html(in));
-  dir.commit();
-  if (!a.quiet) {
-    for (const auto& m : eq16)
-      std::printf("eq. (16) map, point %s: %zu directions in %.3f s (%d rig builds)\n", m.point.name.c_str(),
-                  m.cells.size(), m.wall_s, m.rig_builds);
-    if (have_sim && a.merge.empty())
-      std::printf("simulated map: %zu directions x %zu rows in %.1f s with %d threads\n", sim_dirs.size(),
-                  2 * rr.scenarios.size(), sim_s, so.threads);
-    std::printf("map written to %s (%.1f s)\n", out.string().c_str(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-  }
-  return 0;
+  return summary.dump(2) + "\n";
+}
+
+std::vector<std::pair<std::string, std::string>> map_parameters(const collide::ExperimentConfig& cfg,
+                                                                const DirectionMapConfig& mc, size_t eq16_directions,
+                                                                size_t sim_directions) {
+  const collide::RatioRows rr = collide::ratio_rows(cfg);
+  std::vector<std::pair<std::string, std::string>> p = {
+      {"experiment file", cfg.source},
+      {"map file", mc.source},
+      {"eq. (16) grid", std::to_string(mc.eq16_latitudes) + " latitudes x " + std::to_string(mc.eq16_longitudes) +
+                            " longitudes = " + std::to_string(eq16_directions) + " directions"},
+      {"simulated grid", std::to_string(mc.sim_latitudes) + " x " + std::to_string(mc.sim_longitudes) + " = " +
+                             std::to_string(sim_directions) + " directions in |lat| <= " + f(mc.max_elevation_deg, "%.0f") +
+                             " deg, x " + std::to_string(2 * rr.scenarios.size()) + " Table I rows"}};
+  for (const auto& pt : mc.points) p.push_back({"point " + pt.name, pt.point + ": " + pt.note});
+  return p;
 }
 
 }  // namespace mrms::report

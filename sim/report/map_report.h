@@ -1,5 +1,5 @@
 #pragma once
-// The folder `collide map` writes: the eq. (16) map per striking point and the simulated map
+// The folder `collide map` writes (the command is sim/tools/map_command.h): the eq. (16) map per striking point and the simulated map
 // as CSV, their latitude-longitude heat maps (gnuplot) with the paper's ratio as a contour
 // and our default direction marked, summary.json with the verdicts, and report.md/.html whose
 // section "Why the replay differs from Table I" holds the maps and the conclusion.
@@ -20,22 +20,20 @@
 
 namespace mrms::report {
 
-struct MapCommand {
-  std::string experiment;    // experiment file (empty: the shipped table1.yaml)
-  std::string map_config;    // map file (empty: the shipped direction_map.yaml)
-  std::string out;           // output folder (empty: results/map)
-  std::string shard;         // "K/N" or empty
-  std::vector<std::string> merge;  // part files to merge instead of simulating
-  int threads{0};            // 0: hardware concurrency
-  bool no_sim{false};        // eq. (16) maps only
-  bool no_plots{false};
-  bool force{false};
-  bool quiet{false};
-  std::string command_line;
-};
+// The simulated map's directions as its CSV records them, checked against the map config's
+// grid (InputError otherwise).
+std::vector<collide::MapDirection> check_sim_dirs(const collide::SimMapCsv& csv,
+                                                  const std::vector<collide::MapDirection>& dirs);
 
-// Runs `collide map`. Throws InputError for bad input before anything is written.
-int run_map_command(const MapCommand& c);
+// summary.json of a map folder: the map config, the experiment and every map's verdicts.
+std::string map_summary_json(const collide::ExperimentConfig& cfg, const collide::DirectionMapConfig& mc,
+                             const std::vector<collide::Eq16Map>& eq16, const collide::SimMapCsv* sim,
+                             const std::vector<collide::MapDirection>& sim_dirs);
+
+// The map report's parameter table: files, grids and points.
+std::vector<std::pair<std::string, std::string>> map_parameters(const collide::ExperimentConfig& cfg,
+                                                                const collide::DirectionMapConfig& mc,
+                                                                size_t eq16_directions, size_t sim_directions);
 
 // The "Why the replay differs from Table I" part of the direction map, from the maps (pure
 // text; figure paths relative to the folder). sim may be empty (no simulated map).

@@ -10,8 +10,7 @@ target_link_libraries(mrm PRIVATE mrms_tool_common mrms_render)
 
 # the libraries are defined in the folders after this one (sim/CMakeLists.txt); CMake
 # resolves the names when it generates
-add_executable(collide collide_main.cc collide_commands.cc ${PROJECT_SOURCE_DIR}/sim/collide/study_commands.cc
-               ${PROJECT_SOURCE_DIR}/sim/collide/safety_commands.cc)
+add_executable(collide collide_main.cc collide_commands.cc map_command.cc study_commands.cc safety_commands.cc)
 target_link_libraries(collide PRIVATE mrms_collide mrms_collide_map mrms_report mrms_tool_common)
 
 add_executable(cube cube_main.cc cube_commands.cc)

@@ -11,7 +11,7 @@
 
 #include "sim/collide/calibrate.h"
 #include "sim/collide/pendulum_rig.h"
-#include "sim/collide/safety_commands.h"
+#include "sim/tools/safety_commands.h"
 #include "sim/collide/table1.h"
 #include "sim/report/run_report.h"
 #include "sim/tools/tool_common.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The jobs of the `collide` tool that are not study commands (sim/collide/study_commands.h,
+// The jobs of the `collide` tool that are not study commands (sim/tools/study_commands.h,
 // sim/report/map_report.h): the Table I comparison (the default job), the export of the
 // rig's MJCF, and the fit of the free cover parameters. Each takes its parsed options and
 // returns the exit status; the computing is the library's (sim/collide/table1.h,

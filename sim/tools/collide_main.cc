@@ -16,10 +16,10 @@
 // The comparison is the tool's default job (no subcommand); every other job is a
 // subcommand. Exit status and --version: sim/tools/tool_main.h.
 
-#include "sim/collide/safety_commands.h"
-#include "sim/collide/study_commands.h"
-#include "sim/report/map_report.h"
+#include "sim/tools/safety_commands.h"
+#include "sim/tools/study_commands.h"
 #include "sim/tools/collide_commands.h"
+#include "sim/tools/map_command.h"
 #include "sim/tools/tool_main.h"
 
 int main(int argc, char** argv) {
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   mrms::collide::IdentifyArgs identify;
   mrms::collide::add_identify_options(calibrate, &identify);
 
-  mrms::report::MapCommand mapc;
+  mrms::tools::MapCommand mapc;
   CLI::App* map = app.add_subcommand("map", "q_max/q_min force ratio over striking directions and points (report in --out)");
   add_experiment_option(map, &mapc.experiment);
   map->add_option("--map", mapc.map_config, "map file (default: experiments/direction_map.yaml)");
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     if (check->parsed()) return mrms::collide::run_check_command(check_args, argc, argv);
     if (vmax->parsed()) return mrms::collide::run_vmax_command(vmax_args, argc, argv);
-    if (map->parsed()) return mrms::report::run_map_command(mapc);
+    if (map->parsed()) return mrms::tools::run_map_command(mapc);
     if (sens->parsed()) return mrms::collide::run_sensitivity_command(sensitivity, argc, argv);
     if (calibrate->parsed() && identify.active())
       return mrms::collide::run_identify_command(identify, cal.experiment, cal.output.out, cal.output.force, cal.fit, argc,

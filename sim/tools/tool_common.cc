@@ -74,10 +74,6 @@ nlohmann::json robot_json(const Robot& robot) {
           {"dof", robot.dof()}};
 }
 
-std::string default_experiment_path() {
-  return data_file("experiments/table1.yaml").string();
-}
-
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
   const YAML::Node root = io::load_yaml_file(path, "postures file");
   const YAML::Node postures = root["postures"];

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/common/data_path.h"
 #include "src/common/staged_output.h"
 #include "src/robot/robot.h"
 
@@ -38,7 +39,7 @@ void print_robot_warnings(const std::string& tool, const Robot& robot);
 nlohmann::json robot_json(const Robot& robot);
 
 // experiments/table1.yaml of the data folder (src/common/data_path.h).
-std::string default_experiment_path();
+using mrms::default_experiment_path;
 
 // Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the
 // file, the key and the valid posture names.

@@ -37,4 +37,6 @@ fs::path data_file(const std::string& relative) {
   return ec ? p : resolved;
 }
 
+std::string default_experiment_path() { return data_file("experiments/table1.yaml").string(); }
+
 }  // namespace mrms

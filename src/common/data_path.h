@@ -26,4 +26,7 @@ std::filesystem::path data_file(const std::string& relative);
 // ../share/mrm_suite. Empty when the executable cannot be found.
 std::filesystem::path installed_data_dir();
 
+// data_file("experiments/table1.yaml"): the experiment every tool uses when none is given.
+std::string default_experiment_path();
+
 }  // namespace mrms

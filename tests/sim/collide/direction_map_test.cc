@@ -12,7 +12,7 @@
 
 #include "sim/collide/pendulum_rig.h"
 #include "sim/collide/replay.h"
-#include "sim/tools/tool_common.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/metrics/collision_force.h"
 
@@ -20,7 +20,7 @@ namespace mrms::collide {
 namespace {
 
 const ExperimentConfig& shipped() {
-  static const ExperimentConfig c = load_experiment(tools::default_experiment_path());
+  static const ExperimentConfig c = load_experiment(default_experiment_path());
   return c;
 }
 const Robot& robot() {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace mrms::collide {
 namespace {
@@ -56,6 +57,40 @@ TEST(Table1Test, MissingPapersMrmIsShownAsMissing) {
   const nlohmann::json j = nlohmann::json::parse(table1_json(t, cfg));
   EXPECT_TRUE(j["rows"][0]["paper_mrm_kg"].is_null());
   EXPECT_NE(table1_md(t).find("| n/a |"), std::string::npos);
+}
+
+// The ratio's pair comes from what the experiment declares, whatever the postures are named:
+// its lowest and highest MRM rows of the scenario (the paper's stated MRM when all rows state
+// one, else ours), in any row order.
+TEST(Table1Test, RatioPairIsTheLowAndHighMrmPostureOfTheScenario) {
+  auto row = [](const char* sc, const char* conf, double mrm, double paper_mrm) {
+    TableRow r;
+    r.scenario = sc;
+    r.configuration = conf;
+    r.mrm_kg = mrm;
+    r.paper_mrm_kg = paper_mrm;
+    return r;
+  };
+  // stated MRM decides, though ours orders the two the other way
+  std::vector<TableRow> rows = {row("A", "tucked", 2.0, 3.0), row("A", "stretched", 1.0, 1.5), row("B", "tucked", 2.0, NAN)};
+  RatioPair p = ratio_pair(rows, "A");
+  ASSERT_NE(p.low, nullptr);
+  ASSERT_NE(p.high, nullptr);
+  EXPECT_EQ(p.low->configuration, "stretched");
+  EXPECT_EQ(p.high->configuration, "tucked");
+  // one row only: no ratio
+  p = ratio_pair(rows, "B");
+  EXPECT_EQ(p.low, nullptr);
+  EXPECT_EQ(p.high, nullptr);
+  // a row without a stated MRM: ours decides for the whole scenario
+  rows.push_back(row("B", "stretched", 1.0, 0.5));
+  p = ratio_pair(rows, "B");
+  ASSERT_NE(p.low, nullptr);
+  EXPECT_EQ(p.low->configuration, "stretched");
+  EXPECT_EQ(p.high->configuration, "tucked");
+  rows[3].mrm_kg = 3.0;
+  EXPECT_EQ(ratio_pair(rows, "B").high->configuration, "stretched");
+  EXPECT_EQ(ratio_pair(rows, "C").low, nullptr);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "sim/collide/direction_map.h"
-#include "sim/tools/tool_common.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "tests/support/tool_run.h"
 
@@ -91,7 +91,7 @@ TEST(report_Explanation, LevelsParseStrictly) {
 }
 
 const collide::ExperimentConfig& shipped() {
-  static const collide::ExperimentConfig c = collide::load_experiment(tools::default_experiment_path());
+  static const collide::ExperimentConfig c = collide::load_experiment(default_experiment_path());
   return c;
 }
 

@@ -1,4 +1,4 @@
-// Tests sim/collide/safety_commands.h: `collide check` and `collide vmax` as a user runs them: the result files agree with
+// Tests sim/tools/safety_commands.h: `collide check` and `collide vmax` as a user runs them: the result files agree with
 // the verdict rule, and bad input exits 2 naming the flag, with nothing written.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/collide/study_commands.h"
+#include "sim/tools/study_commands.h"
 
 #include <unistd.h>
 

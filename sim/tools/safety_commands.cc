@@ -1,4 +1,4 @@
-#include "sim/collide/safety_commands.h"
+#include "sim/tools/safety_commands.h"
 
 #include <chrono>
 #include <cstdio>
