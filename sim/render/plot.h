@@ -124,6 +124,20 @@ struct HeatMap {
   double value_min{0.0}, value_max{0.0};  // colour range; equal: the data's range
 };
 
+// A named curve of a line or scatter plot; x and y have equal length.
+struct XyCurve {
+  std::string title;  // legend entry
+  std::vector<double> x, y;
+};
+
+// Curves over a common x axis, e.g. the cube's radial averages (paper Figs. 6, 7).
+struct XyPlot {
+  std::string title;
+  std::string x_label, y_label;
+  std::vector<XyCurve> curves;
+  bool scatter{false};  // points only (else lines with points)
+};
+
 // Checks that gnuplot is on PATH and has the pngcairo and svg terminals.
 ToolStatus check_plotter_available(const std::string& gnuplot = "gnuplot");
 
@@ -139,6 +153,10 @@ void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_
 
 // As write_force_time_plot, for a heat map (throws std::invalid_argument for inconsistent sizes).
 void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem, const PlotOutputOptions& options = {});
+// As write_force_time_plot, for a line or scatter plot; also keeps <stem>.dat (the curves,
+// one gnuplot index each) and <stem>.gp (redraws the figure when run in stem's folder) next
+// to the images, so a figure can be restyled by hand.
+void write_xy_plot(const XyPlot& plot, const std::filesystem::path& stem, const PlotOutputOptions& options = {});
 // As write_force_time_plot, for a tornado chart.
 void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path& output_stem,
                          const PlotOutputOptions& options = {});

@@ -14,7 +14,7 @@
 #include "sim/collide/experiment_config.h"
 #include "sim/workspace/correlation_study.h"
 #include "sim/workspace/cube_config.h"
-#include "sim/workspace/cube_plots.h"
+#include "sim/render/plot.h"
 #include "sim/workspace/cube_results.h"
 #include "sim/workspace/cube_sweep.h"
 #include "sim/workspace/posture_optimiser.h"
@@ -37,8 +37,22 @@ std::string default_cube_config() {
   return mrms::data_file("experiments/cube.yaml").string();
 }
 
+// the cube's figures: the sizes they always had, in the render layer's look and palette
+render::PlotOutputOptions cube_plot_options() {
+  render::PlotOutputOptions o;
+  o.png_width_px = 1200;
+  o.png_height_px = 800;
+  o.png_font_pt = 16;
+  o.svg_width = 900;
+  o.svg_height = 600;
+  o.svg_font_pt = 13;
+  return o;
+}
+
+void write_figure(const render::XyPlot& plot, const fs::path& stem) { render::write_xy_plot(plot, stem, cube_plot_options()); }
+
 void require_gnuplot(const char* hint) {
-  if (!gnuplot_available()) throw InputError(std::string("gnuplot with pngcairo/svg not found; ") + hint);
+  if (!render::check_plotter_available().available) throw InputError(std::string("gnuplot with pngcairo/svg not found; ") + hint);
 }
 
 // ---- sweep and merge ------------------------------------------------------------------
@@ -46,11 +60,11 @@ void require_gnuplot(const char* hint) {
 
 // Figs. 6 and 7 of the paper from the radial averages, into the staged folder.
 void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedFolder& dir) {
-  PlotCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
+  render::XyCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
       f_gim{"at the GIM minimiser", {}, {}}, f_max{"maximum over the null space", {}, {}}, m_max{"maximum MRM", {}, {}},
       m_min{"minimum MRM", {}, {}}, m_gim{"MRM at the GIM minimiser", {}, {}};
   for (const RadialBin& b : bins) {
-    for (PlotCurve* c : {&f_min, &f_mrm, &f_gim, &f_max, &m_min, &m_gim, &m_max}) c->x.push_back(b.radius_m);
+    for (render::XyCurve* c : {&f_min, &f_mrm, &f_gim, &f_max, &m_min, &m_gim, &m_max}) c->x.push_back(b.radius_m);
     f_min.y.push_back(b.force_min_N);
     f_mrm.y.push_back(b.force_at_mrm_min_N);
     f_gim.y.push_back(b.force_at_gim_min_N);
@@ -64,17 +78,17 @@ void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& 
   std::snprintf(title, sizeof title, "Mean collision force (16) over the ISO 9283 cube (%s, %.3g m/s)", body.key.c_str(),
                 config.velocity_mps);
   const std::string radius = "radial distance from the base z axis [m]";
-  write_xy_plot({title, radius, "mean collision force [N]", {f_min, f_mrm, f_gim, f_max}}, dir.file("fig6"));
+  write_figure({title, radius, "mean collision force [N]", {f_min, f_mrm, f_gim, f_max}}, dir.file("fig6"));
   // the minimisers' curves lie within a few N of the minimum: their excess, magnified
-  PlotCurve e_mrm{"at the MRM minimiser", f_mrm.x, {}}, e_gim{"at the GIM minimiser", f_gim.x, {}};
+  render::XyCurve e_mrm{"at the MRM minimiser", f_mrm.x, {}}, e_gim{"at the GIM minimiser", f_gim.x, {}};
   for (size_t i = 0; i < bins.size(); ++i) {
     e_mrm.y.push_back(f_mrm.y[i] - f_min.y[i]);
     e_gim.y.push_back(f_gim.y[i] - f_min.y[i]);
   }
-  write_xy_plot({"Excess of the mean collision force over its null-space minimum", radius,
+  write_figure({"Excess of the mean collision force over its null-space minimum", radius,
                  "mean collision force - minimum [N]", {e_mrm, e_gim}},
                 dir.file("fig6_excess"));
-  write_xy_plot({"MRM over the ISO 9283 cube", radius, "MRM [kg]", {m_min, m_gim, m_max}}, dir.file("fig7"));
+  write_figure({"MRM over the ISO 9283 cube", radius, "MRM [kg]", {m_min, m_gim, m_max}}, dir.file("fig7"));
 }
 
 // Writes the complete result folder from a complete sweep (single run or merged parts).
@@ -217,20 +231,20 @@ std::string correlate_summary_json(const CorrelateArgs& a, const std::string& ex
 }
 
 void write_correlate_figures(const CorrelationResult& r, const StagedFolder& dir) {
-  PlotCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
+  render::XyCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
   for (const auto& smp : r.samples) {
     c_mrm.x.push_back(smp.mrm_kg);
     c_mu.x.push_back(smp.reflected_mass_normal_kg);
     c_gim.x.push_back(smp.gim_kg32);
-    for (PlotCurve* c : {&c_mrm, &c_mu, &c_gim}) c->y.push_back(smp.peak_force_300hz_N);
+    for (render::XyCurve* c : {&c_mrm, &c_mu, &c_gim}) c->y.push_back(smp.peak_force_300hz_N);
   }
   char title[200];
   std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs mass, %zu postures: rho MRM %.2f, m_u %.2f",
                 r.samples.size(), r.rho_mrm, r.rho_mu);
-  write_xy_plot({title, "mass at the TCP [kg]", "peak force, 300 Hz sensor [N]", {c_mrm, c_mu}, true},
+  write_figure({title, "mass at the TCP [kg]", "peak force, 300 Hz sensor [N]", {c_mrm, c_mu}, true},
                 dir.file("scatter_mass"));
   std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs GIM: rho %.2f", r.rho_gim);
-  write_xy_plot({title, "GIM [kg^1.5]", "peak force, 300 Hz sensor [N]", {c_gim}, true}, dir.file("scatter_gim"));
+  write_figure({title, "GIM [kg^1.5]", "peak force, 300 Hz sensor [N]", {c_gim}, true}, dir.file("scatter_gim"));
 }
 
 }  // namespace

@@ -9,7 +9,6 @@ add_library(mrms_workspace STATIC
   cube_sweep.cc
   manifold_minimum.cc
   cube_results.cc
-  cube_plots.cc
   posture_optimiser.cc
   spearman.cc
   correlation_study.cc)

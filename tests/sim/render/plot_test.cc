@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -220,6 +223,28 @@ TEST(PlotTest, QuotingNeutralisesGnuplotSyntax) {
   // a newline would end the command and let the rest run as gnuplot code
   EXPECT_EQ(gnuplot_quote("a\nsystem('rm x')"), "'a system(''rm x'')'");
   EXPECT_EQ(gnuplot_quote("q_min ± sd"), "'q_min ± sd'");
+}
+
+// The line plot keeps its data (one gnuplot index per curve, exactly the numbers given) and
+// a script that redraws the figure from its own folder.
+TEST(PlotTest, XyPlotKeepsItsDataAndARerunnableScript) {
+  if (!check_plotter_available().available) GTEST_SKIP() << "gnuplot with pngcairo/svg not installed";
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("xy_plot_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  XyPlot p{"title", "x [m]", "y [N]", {{"a", {0.0, 0.5}, {1.0, 2.0}}, {"b", {0.0}, {0.25}}}, false};
+  write_xy_plot(p, dir / "fig");
+  std::ifstream dat(dir / "fig.dat");
+  const std::string text((std::istreambuf_iterator<char>(dat)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "# a\n0 1\n0.5 2\n\n\n# b\n0 0.25\n\n\n");
+  std::ifstream gp(dir / "fig.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("set output 'fig.png'"), std::string::npos) << script;
+  EXPECT_NE(script.find("'fig.dat' index 1"), std::string::npos) << script;
+  EXPECT_TRUE(std::filesystem::exists(dir / "fig.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "fig.svg"));
+  p.curves[1].x.push_back(1.0);  // x and y of different lengths
+  EXPECT_THROW(write_xy_plot(p, dir / "bad"), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/workspace/cube_plots.h"
+#include "sim/render/plot.h"
 #include "sim/workspace/spearman.h"
 #include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
@@ -56,7 +56,7 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
 }
 
 TEST(CubeCliTest, PlotsAreWritten) {
-  if (!mrms::workspace::gnuplot_available()) GTEST_SKIP() << "gnuplot with pngcairo/svg not installed";
+  if (!mrms::render::check_plotter_available().available) GTEST_SKIP() << "gnuplot with pngcairo/svg not installed";
   const fs::path out = fresh_dir("cube_cli_plots");
   const ToolRun r = run("sweep --grid 3 --q7-samples 16 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
