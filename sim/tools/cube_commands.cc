@@ -14,14 +14,15 @@
 #include "sim/collide/experiment_config.h"
 #include "sim/workspace/correlation_study.h"
 #include "sim/workspace/cube_config.h"
-#include "sim/workspace/cube_plots.h"
+#include "sim/render/plot.h"
 #include "sim/workspace/cube_results.h"
 #include "sim/workspace/cube_sweep.h"
-#include "sim/workspace/output_dir.h"
 #include "sim/workspace/posture_optimiser.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/sharded_table.h"
+#include "src/common/staged_output.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/self_motion.h"
@@ -36,31 +37,34 @@ std::string default_cube_config() {
   return mrms::data_file("experiments/cube.yaml").string();
 }
 
+// the cube's figures: the sizes they always had, in the render layer's look and palette
+render::PlotOutputOptions cube_plot_options() {
+  render::PlotOutputOptions o;
+  o.png_width_px = 1200;
+  o.png_height_px = 800;
+  o.png_font_pt = 16;
+  o.svg_width = 900;
+  o.svg_height = 600;
+  o.svg_font_pt = 13;
+  return o;
+}
+
+void write_figure(const render::XyPlot& plot, const fs::path& stem) { render::write_xy_plot(plot, stem, cube_plot_options()); }
+
 void require_gnuplot(const char* hint) {
-  if (!gnuplot_available()) throw InputError(std::string("gnuplot with pngcairo/svg not found; ") + hint);
+  if (!render::check_plotter_available().available) throw InputError(std::string("gnuplot with pngcairo/svg not found; ") + hint);
 }
 
 // ---- sweep and merge ------------------------------------------------------------------
 
-void parse_shard(const std::string& text, int* k, int* n) {
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) throw InputError("--shard: expected K/N (e.g. 3/8), got '" + text + "'");
-  const double kk = parse_number(text.substr(0, slash), "--shard K");
-  const double nn = parse_number(text.substr(slash + 1), "--shard N");
-  if (kk != std::floor(kk) || nn != std::floor(nn) || nn < 1 || kk < 1 || kk > nn || nn > 1e6) {
-    throw InputError("--shard: expected integers 1 <= K <= N, got '" + text + "'");
-  }
-  *k = static_cast<int>(kk);
-  *n = static_cast<int>(nn);
-}
 
 // Figs. 6 and 7 of the paper from the radial averages, into the staged folder.
-void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedDirectory& dir) {
-  PlotCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
+void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedFolder& dir) {
+  render::XyCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
       f_gim{"at the GIM minimiser", {}, {}}, f_max{"maximum over the null space", {}, {}}, m_max{"maximum MRM", {}, {}},
       m_min{"minimum MRM", {}, {}}, m_gim{"MRM at the GIM minimiser", {}, {}};
   for (const RadialBin& b : bins) {
-    for (PlotCurve* c : {&f_min, &f_mrm, &f_gim, &f_max, &m_min, &m_gim, &m_max}) c->x.push_back(b.radius_m);
+    for (render::XyCurve* c : {&f_min, &f_mrm, &f_gim, &f_max, &m_min, &m_gim, &m_max}) c->x.push_back(b.radius_m);
     f_min.y.push_back(b.force_min_N);
     f_mrm.y.push_back(b.force_at_mrm_min_N);
     f_gim.y.push_back(b.force_at_gim_min_N);
@@ -74,24 +78,25 @@ void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& 
   std::snprintf(title, sizeof title, "Mean collision force (16) over the ISO 9283 cube (%s, %.3g m/s)", body.key.c_str(),
                 config.velocity_mps);
   const std::string radius = "radial distance from the base z axis [m]";
-  write_xy_plot({title, radius, "mean collision force [N]", {f_min, f_mrm, f_gim, f_max}}, dir.file("fig6"));
+  write_figure({title, radius, "mean collision force [N]", {f_min, f_mrm, f_gim, f_max}}, dir.file("fig6"));
   // the minimisers' curves lie within a few N of the minimum: their excess, magnified
-  PlotCurve e_mrm{"at the MRM minimiser", f_mrm.x, {}}, e_gim{"at the GIM minimiser", f_gim.x, {}};
+  render::XyCurve e_mrm{"at the MRM minimiser", f_mrm.x, {}}, e_gim{"at the GIM minimiser", f_gim.x, {}};
   for (size_t i = 0; i < bins.size(); ++i) {
     e_mrm.y.push_back(f_mrm.y[i] - f_min.y[i]);
     e_gim.y.push_back(f_gim.y[i] - f_min.y[i]);
   }
-  write_xy_plot({"Excess of the mean collision force over its null-space minimum", radius,
+  write_figure({"Excess of the mean collision force over its null-space minimum", radius,
                  "mean collision force - minimum [N]", {e_mrm, e_gim}},
                 dir.file("fig6_excess"));
-  write_xy_plot({"MRM over the ISO 9283 cube", radius, "MRM [kg]", {m_min, m_gim, m_max}}, dir.file("fig7"));
+  write_figure({"MRM over the ISO 9283 cube", radius, "MRM [kg]", {m_min, m_gim, m_max}}, dir.file("fig7"));
 }
 
 // Writes the complete result folder from a complete sweep (single run or merged parts).
 void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& csv) {
   const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
   const std::vector<RadialBin> bins = radial_averages(csv.rows, config.radial_bin_m);
-  StagedDirectory dir(out, force, "cube.csv");
+  refuse_replacing_folder(out, force, "cube.csv");
+  StagedFolder dir(out);
   dir.write("cube.csv", cube_csv(csv.header, csv.rows));
   dir.write("minima.csv", minima_csv(config, csv.rows));
   dir.write("radial.csv", radial_csv(bins));
@@ -103,9 +108,9 @@ void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& c
 // Refuses existing output (or a missing parent folder) before the long run.
 void check_sweep_output(const SweepArgs& a, const SweepOptions& o, const fs::path& part) {
   if (o.shard_count > 1) {
-    if (fs::exists(part) && !a.output.force) throw InputError("output '" + part.string() + "' exists (pass --force to replace it)");
-  } else if (fs::exists(a.output.out) && !a.output.force) {
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+    refuse_existing_outputs(part.parent_path(), {part.filename().string()}, a.output.force);
+  } else {
+    refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
   }
   const fs::path out_dir = o.shard_count > 1 ? fs::path(a.output.out) : fs::path(a.output.out).parent_path();
   const fs::path must_exist = o.shard_count > 1 ? out_dir.parent_path() : out_dir;
@@ -187,8 +192,7 @@ void check_correlate_args(const CorrelateArgs& a, const RobotArgs& robot_args) {
   if (a.n < 3 || a.n > 1000) throw InputError("--n: expected a count in [3, 1000], got " + std::to_string(a.n));
   if (a.q7_samples < 2 || a.q7_samples > 100000)
     throw InputError("--q7-samples: expected a count in [2, 100000], got " + std::to_string(a.q7_samples));
-  if (fs::exists(a.output.out) && !a.output.force)
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
   if (!a.no_plots) require_gnuplot("pass --no-plots");
 }
 
@@ -226,21 +230,21 @@ std::string correlate_summary_json(const CorrelateArgs& a, const std::string& ex
   return j.dump(2) + "\n";
 }
 
-void write_correlate_figures(const CorrelationResult& r, const StagedDirectory& dir) {
-  PlotCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
+void write_correlate_figures(const CorrelationResult& r, const StagedFolder& dir) {
+  render::XyCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
   for (const auto& smp : r.samples) {
     c_mrm.x.push_back(smp.mrm_kg);
     c_mu.x.push_back(smp.reflected_mass_normal_kg);
     c_gim.x.push_back(smp.gim_kg32);
-    for (PlotCurve* c : {&c_mrm, &c_mu, &c_gim}) c->y.push_back(smp.peak_force_300hz_N);
+    for (render::XyCurve* c : {&c_mrm, &c_mu, &c_gim}) c->y.push_back(smp.peak_force_300hz_N);
   }
   char title[200];
   std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs mass, %zu postures: rho MRM %.2f, m_u %.2f",
                 r.samples.size(), r.rho_mrm, r.rho_mu);
-  write_xy_plot({title, "mass at the TCP [kg]", "peak force, 300 Hz sensor [N]", {c_mrm, c_mu}, true},
+  write_figure({title, "mass at the TCP [kg]", "peak force, 300 Hz sensor [N]", {c_mrm, c_mu}, true},
                 dir.file("scatter_mass"));
   std::snprintf(title, sizeof title, "Simulated peak force (300 Hz) vs GIM: rho %.2f", r.rho_gim);
-  write_xy_plot({title, "GIM [kg^1.5]", "peak force, 300 Hz sensor [N]", {c_gim}, true}, dir.file("scatter_gim"));
+  write_figure({title, "GIM [kg^1.5]", "peak force, 300 Hz sensor [N]", {c_gim}, true}, dir.file("scatter_gim"));
 }
 
 }  // namespace
@@ -253,7 +257,11 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   SweepOptions o;
   o.threads = !a.threads.empty() ? static_cast<int>(parse_integer(a.threads, "--threads", 1, 1024))
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!a.shard.empty()) parse_shard(a.shard, &o.shard, &o.shard_count);
+  if (!a.shard.empty()) {
+    const Shard sh = parse_shard_option(a.shard);
+    o.shard = sh.index;
+    o.shard_count = sh.count;
+  }
   o.progress = !a.no_progress && isatty(2);
   if (a.output.out.empty()) throw InputError("--out is required");
   const bool plots = !a.no_plots && o.shard_count == 1;
@@ -262,7 +270,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   print_robot_warnings("cube", robot);
   robot.point(config.point);  // validate before the long run
   const fs::path part =
-      fs::path(a.output.out) / ("shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shard_count) + ".csv");
+      fs::path(a.output.out) / shard_file_name({o.shard, o.shard_count});
   check_sweep_output(a, o, part);
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -277,8 +285,8 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   std::fprintf(stderr, "cube: %zu points, %ld configurations, %.2f s with %d threads (thread CPU s: %s)\n", rows.size(),
                configurations, seconds, o.threads, cpu.c_str());
   if (o.shard_count > 1) {
-    fs::create_directories(a.output.out);
-    write_file_atomically(part, cube_csv(h, rows, o.shard, o.shard_count), a.output.force);
+    write_output_files(a.output.out, {{part.filename().string(), cube_csv(h, rows, o.shard, o.shard_count)}},
+                       a.output.force);
     std::printf("%s\n", part.string().c_str());
     return 0;
   }
@@ -294,8 +302,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
 int run_merge_command(const MergeArgs& a) {
   if (a.output.out.empty()) throw InputError("--out is required");
   if (!a.no_plots) require_gnuplot("pass --no-plots");
-  if (fs::exists(a.output.out) && !a.output.force)
-    throw InputError("output '" + a.output.out + "' exists (pass --force to replace it)");
+  refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
   std::vector<CubeCsv> parts;
   for (const auto& f : a.parts) parts.push_back(read_cube_csv(f));
   write_results(a.output.out, a.output.force, !a.no_plots, merge_cube_parts(parts));
@@ -405,7 +412,8 @@ int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args) {
   o.velocity_mps = scen->second;
   const CorrelationResult r = run_correlation_study(cfg, robot, task->second, o);
 
-  StagedDirectory dir(a.output.out, a.output.force, "correlate.csv");
+  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
+  StagedFolder dir(a.output.out);
   dir.write("correlate.csv", correlate_csv(r));
   dir.write("summary.json", correlate_summary_json(a, path, o, r));
   if (!a.no_plots) write_correlate_figures(r, dir);

@@ -74,10 +74,6 @@ nlohmann::json robot_json(const Robot& robot) {
           {"dof", robot.dof()}};
 }
 
-std::string default_experiment_path() {
-  return data_file("experiments/table1.yaml").string();
-}
-
 Eigen::VectorXd load_named_posture(const std::string& path, const std::string& name) {
   const YAML::Node root = io::load_yaml_file(path, "postures file");
   const YAML::Node postures = root["postures"];
@@ -94,15 +90,6 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
     q[static_cast<Eigen::Index>(i)] = parse_number(p[i].Scalar(), what);
   }
   return q;
-}
-
-void write_output_files(const std::filesystem::path& dir,
-                        const std::vector<std::pair<std::string, std::string>>& files, bool force) {
-  for (const auto& [name, text] : files) {
-    if (!force && std::filesystem::exists(dir / name))
-      throw InputError("output file '" + (dir / name).string() + "' exists; use --force to overwrite or choose --out");
-  }
-  write_files_atomically(dir, files);
 }
 
 std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s) {
