@@ -13,7 +13,8 @@ eq16_grid: {latitudes: 91, longitudes: 180}
 
 # Coarse grid of the simulated map, over the band the rig can be struck in (|lat| <=
 # max_elevation_deg), cell-centred in latitude: 9 x 24 = 216 directions (13.3 x 15 deg),
-# each replayed at the four Table I rows = 864 replays.
+# each replayed at the four Table I rows = 864 replays. At least 2 x 2 (it is drawn as a
+# heat map).
 sim_grid: {latitudes: 9, longitudes: 24}
 
 # The rig hangs the pendulum from a horizontal hinge; build_rig refuses directions within

@@ -205,8 +205,9 @@ DirectionMapConfig parse_direction_map_config(const std::string& yaml_text, cons
   }
   {
     Keys g = top.sub("sim_grid");
-    c.sim_latitudes = g.count("latitudes", 1, 1000);
-    c.sim_longitudes = g.count("longitudes", 1, 4000);
+    // at least 2 x 2: the simulated map is drawn as a heat map of cells
+    c.sim_latitudes = g.count("latitudes", 2, 1000);
+    c.sim_longitudes = g.count("longitudes", 2, 4000);
     g.finish();
   }
   c.max_elevation_deg = top.in_range("max_elevation_deg", 0.0, 60.0);

@@ -199,7 +199,7 @@ TEST(DirectionMapTest, ShippedFileLoadsAndTheLoaderIsStrict) {
   EXPECT_GE(m.sim_latitudes * m.sim_longitudes, 200);
   EXPECT_EQ(m.sim_point, "tcp");
   const std::string ok =
-      "eq16_grid: {latitudes: 5, longitudes: 8}\nsim_grid: {latitudes: 1, longitudes: 2}\nmax_elevation_deg: 60\n"
+      "eq16_grid: {latitudes: 5, longitudes: 8}\nsim_grid: {latitudes: 2, longitudes: 2}\nmax_elevation_deg: 60\n"
       "leading_tolerance_m: 0.002\nmatch_tolerance: 0.05\npoints:\n  - {name: tcp, point: tcp, note: x}\nsim_point: tcp\n";
   EXPECT_NO_THROW(parse_direction_map_config(ok, "t.yaml"));
   auto error_of = [](const std::string& text) {
@@ -220,6 +220,10 @@ TEST(DirectionMapTest, ShippedFileLoadsAndTheLoaderIsStrict) {
   bad = ok;
   bad.replace(bad.find("latitudes: 5"), 12, "latitudes: 2.5");
   EXPECT_NE(error_of(bad).find("eq16_grid.latitudes"), std::string::npos) << error_of(bad);
+  bad = ok;  // a single band cannot be drawn as the heat map (was an internal error at the plot)
+  bad.replace(bad.find("sim_grid: {latitudes: 2"), 23, "sim_grid: {latitudes: 1");
+  EXPECT_NE(error_of(bad).find("sim_grid.latitudes: expected an integer in [2, 1000], got 1"), std::string::npos)
+      << error_of(bad);
   bad = ok;
   bad.replace(bad.find("name: tcp"), 9, "name: T/CP");
   EXPECT_NE(error_of(bad).find("points[0].name"), std::string::npos) << error_of(bad);
