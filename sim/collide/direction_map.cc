@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -22,6 +21,9 @@
 #include "src/common/number_format.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
+#include "src/common/text_file.h"
+#include "src/io/yaml_file.h"
+#include "src/io/yaml_section.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/posture_metrics.h"
@@ -41,65 +43,16 @@ std::string g9(double x) {
   return b;
 }
 
-// ---- the map file: a strict reader (every key read once, unknown keys named) -----------
+// ---- the map file: read with io::Section (every key read once, unknown keys named) ----
 
-class Keys {
- public:
-  Keys(const YAML::Node& n, std::string path, const std::string& source) : n_(n), path_(std::move(path)), source_(source) {
-    if (!n_ || !n_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "expected a mapping");
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(source_ + ": " + key + ": " + what);
-  }
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-  YAML::Node take(const std::string& k) {
-    if (!n_[k]) fail(key(k), "missing (required)");
-    used_.insert(k);
-    return n_[k];
-  }
-  bool has(const std::string& k) const { return static_cast<bool>(n_[k]); }
-  double number(const std::string& k) {
-    const YAML::Node v = take(k);
-    if (!v.IsScalar()) fail(key(k), "expected a number");
-    try {
-      return parse_number(v.Scalar(), key(k));
-    } catch (const InputError&) {
-      fail(key(k), "expected a number, got '" + v.Scalar() + "'");
-    }
-  }
-  int count(const std::string& k, int lo, int hi) {
-    const double x = number(k);
-    if (x != std::floor(x) || x < lo || x > hi)
-      fail(key(k), "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + g9(x));
-    return static_cast<int>(x);
-  }
-  double in_range(const std::string& k, double lo, double hi) {
-    const double x = number(k);
-    if (!(x >= lo && x <= hi)) fail(key(k), "expected a value in [" + g9(lo) + ", " + g9(hi) + "], got " + g9(x));
-    return x;
-  }
-  std::string text(const std::string& k) {
-    const YAML::Node v = take(k);
-    if (!v.IsScalar()) fail(key(k), "expected a string");
-    return v.Scalar();
-  }
-  Keys sub(const std::string& k) { return Keys(take(k), key(k), source_); }
-  void finish() const {
-    for (const auto& kv : n_) {
-      const std::string k = kv.first.as<std::string>();
-      if (!used_.count(k)) {
-        std::string valid;
-        for (const auto& u : used_) valid += (valid.empty() ? "" : ", ") + u;
-        fail(key(k), "unknown key (valid here: " + valid + ")");
-      }
-    }
-  }
-
- private:
-  YAML::Node n_;
-  std::string path_, source_;
-  std::set<std::string> used_;
-};
+// An integer count in [lo, hi]
+int count(io::Section& sec, const std::string& k, int lo, int hi) {
+  const int n = sec.integer(k);
+  if (n < lo || n > hi)
+    sec.fail(sec.key(k), "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                             std::to_string(n));
+  return n;
+}
 
 // ---- geometry of the leading-point check --------------------------------------------------
 
@@ -188,36 +141,31 @@ bool rig_accepts(const Eigen::Vector3d& u, double max_elevation_deg) {
 // ---- config -------------------------------------------------------------------------------
 
 DirectionMapConfig parse_direction_map_config(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = io::parse_yaml_text(yaml_text, source);  // duplicate keys, UTF-8
   DirectionMapConfig c;
   c.source = source;
-  Keys top(root, "", source);
+  io::Section top(root, "", source);
   {
-    Keys g = top.sub("eq16_grid");
-    c.eq16_latitudes = g.count("latitudes", 3, 2001);
-    c.eq16_longitudes = g.count("longitudes", 4, 4000);
+    io::Section g = top.sub("eq16_grid");
+    c.eq16_latitudes = count(g, "latitudes", 3, 2001);
+    c.eq16_longitudes = count(g, "longitudes", 4, 4000);
     g.finish();
   }
   {
-    Keys g = top.sub("sim_grid");
+    io::Section g = top.sub("sim_grid");
     // at least 2 x 2: the simulated map is drawn as a heat map of cells
-    c.sim_latitudes = g.count("latitudes", 2, 1000);
-    c.sim_longitudes = g.count("longitudes", 2, 4000);
+    c.sim_latitudes = count(g, "latitudes", 2, 1000);
+    c.sim_longitudes = count(g, "longitudes", 2, 4000);
     g.finish();
   }
-  c.max_elevation_deg = top.in_range("max_elevation_deg", 0.0, 60.0);
-  c.leading_tolerance_m = top.in_range("leading_tolerance_m", 0.0, 0.1);
-  c.match_tolerance = top.in_range("match_tolerance", 0.0, 1.0);
+  c.max_elevation_deg = top.in_range("max_elevation_deg", 0.0, 60.0, "deg");
+  c.leading_tolerance_m = top.in_range("leading_tolerance_m", 0.0, 0.1, "m");
+  c.match_tolerance = top.in_range("match_tolerance", 0.0, 1.0, "");
   {
     const YAML::Node l = top.take("points");
     if (!l.IsSequence() || l.size() == 0) top.fail("points", "expected a non-empty list of {name, point, note}");
     for (size_t i = 0; i < l.size(); ++i) {
-      Keys p(l[i], "points[" + std::to_string(i) + "]", source);
+      io::Section p(l[i], "points[" + std::to_string(i) + "]", source);
       MapPoint m;
       m.name = p.text("name");
       m.point = p.text("point");
@@ -238,11 +186,7 @@ DirectionMapConfig parse_direction_map_config(const std::string& yaml_text, cons
 }
 
 DirectionMapConfig load_direction_map_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read map file '" + path + "' (missing or unreadable)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_direction_map_config(s.str(), path);
+  return parse_direction_map_config(read_text_file(path, "map file"), path);
 }
 
 std::string default_direction_map_path() {

@@ -220,6 +220,14 @@ TEST(DirectionMapTest, ShippedFileLoadsAndTheLoaderIsStrict) {
   bad = ok;
   bad.replace(bad.find("latitudes: 5"), 12, "latitudes: 2.5");
   EXPECT_NE(error_of(bad).find("eq16_grid.latitudes"), std::string::npos) << error_of(bad);
+  // the document checks of every settings file: a duplicate key is an error, not the first one
+  EXPECT_NE(error_of(ok + "sim_point: tcp\n").find("sim_point: duplicate key"), std::string::npos)
+      << error_of(ok + "sim_point: tcp\n");
+  EXPECT_NE(error_of(ok + "match_tolerance: 0.5\n").find("duplicate key"), std::string::npos);
+  bad = ok;  // a missing key names what was not read
+  bad.replace(bad.find("sim_point: tcp"), 14, "sim_pont: tcp");
+  EXPECT_NE(error_of(bad).find("sim_point: missing (required); not yet read here: sim_pont"), std::string::npos)
+      << error_of(bad);
   bad = ok;  // a single band cannot be drawn as the heat map (was an internal error at the plot)
   bad.replace(bad.find("sim_grid: {latitudes: 2"), 23, "sim_grid: {latitudes: 1");
   EXPECT_NE(error_of(bad).find("sim_grid.latitudes: expected an integer in [2, 1000], got 1"), std::string::npos)
