@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "src/io/yaml_file.h"
+#include "src/io/yaml_section.h"
 #include "src/common/errors.h"
 #include "src/common/text_file.h"
 #include "src/common/utf8.h"
@@ -115,19 +116,11 @@ JointTrajectory parse_trajectory_csv(const std::string& text, const std::string&
 
 JointTrajectory parse_trajectory_yaml(const std::string& text, const std::string& source, const Robot& robot) {
   const YAML::Node root = io::parse_yaml_text(text, source);
-  if (!root.IsMap()) throw InputError(source + ": expected a mapping with joints and samples");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k != "joints" && k != "samples") throw InputError(source + ": " + k + ": unknown key (valid here: joints, samples)");
-  }
-  const YAML::Node j = root["joints"], s = root["samples"];
-  if (!j || !j.IsSequence()) throw InputError(source + ": joints: expected a list of joint names");
-  if (!s || !s.IsSequence()) throw InputError(source + ": samples: expected a list of [t, q...] rows");
-  std::vector<std::string> names;
-  for (size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].IsScalar()) throw InputError(source + ": joints[" + std::to_string(i) + "]: expected a name");
-    names.push_back(j[i].Scalar());
-  }
+  io::Section top(root, "", source);  // a mapping with exactly joints and samples
+  const std::vector<std::string> names = top.strings("joints");
+  const YAML::Node s = top.take("samples");
+  top.finish();
+  if (!s.IsSequence()) top.fail("samples", "expected a list of [t, q...] rows");
   const std::vector<int> col = joint_columns(names, robot, source + ": joints");
   JointTrajectory traj;
   std::vector<double> values;

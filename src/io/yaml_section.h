@@ -24,7 +24,7 @@ namespace mrms::io {
 class Section {
  public:
   Section(const YAML::Node& node, std::string path, const std::string& source) : node_(node), path_(std::move(path)), source_(source) {
-    if (!node_ || !node_.IsMap()) fail(path_, "expected a mapping");
+    if (!node_ || !node_.IsMap()) fail(path_.empty() ? "top level" : path_, "expected a mapping");
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {

@@ -67,6 +67,12 @@ TEST(TrajectoryFile, MalformedFilesNameWhatIsWrong) {
   EXPECT_EQ(error_of(std::string(kHeader) + "0,1,2,3,4,5,6,1e999\n"),
             "t.csv: line 2, column 7: expected a finite number, got '1e999'");
   EXPECT_NE(error_of("joints: [panda_joint1]\nsamples: []\nspeed: 2\n", true).find("t.yaml: speed: unknown key"), std::string::npos);
+  EXPECT_EQ(error_of("- 1\n- 2\n", true), "t.yaml: top level: expected a mapping");
+  EXPECT_NE(error_of("joints: panda_joint1\nsamples: []\n", true).find("t.yaml: joints: expected a list of strings"),
+            std::string::npos);
+  EXPECT_NE(error_of("joints: [panda_joint1]\nsamples: 3\n", true).find("t.yaml: samples: expected a list of [t, q...] rows"),
+            std::string::npos);
+  EXPECT_NE(error_of("joints: [panda_joint1]\n", true).find("t.yaml: samples: missing (required)"), std::string::npos);
   EXPECT_NE(error_of("joints: panda_joint1\nsamples: []\n", true).find("t.yaml: joints: expected a list"), std::string::npos);
   EXPECT_NE(error_of("joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, "
                      "panda_joint7]\nsamples:\n  - [0, 1, 2]\n",
