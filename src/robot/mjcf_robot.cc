@@ -48,9 +48,20 @@ const std::set<std::string> kKept = {"compiler", "default", "worldbody"};
 // kinematics and inertia, or name files)
 const std::set<std::string> kWarned = {"asset", "actuator", "sensor", "tendon", "equality", "contact", "keyframe"};
 
+// Whether MuJoCo derives body b's mass and inertia from its geoms: always with
+// inertiafromgeom="true", and with the default "auto" when the body has no <inertial>.
+bool inertia_from_geoms(const tinyxml2::XMLElement& body, const std::string& inertiafromgeom) {
+  if (inertiafromgeom == "true") return true;
+  if (inertiafromgeom == "false") return false;
+  return body.FirstChildElement("inertial") == nullptr;
+}
+
 // Removes file and asset references below e; geoms that need an asset (mesh, height field)
-// are deleted in the world body and keep no asset attribute in defaults.
-void strip_assets(tinyxml2::XMLElement* e, bool in_default, std::vector<std::string>* warnings, int* dropped_geoms) {
+// are deleted in the world body and keep no asset attribute in defaults. A dropped geom that
+// carries mass (its body's inertia comes from its geoms) is refused: dropping it would make
+// the link lighter than the file says, and the reflected mass smaller than it is.
+void strip_assets(tinyxml2::XMLElement* e, bool in_default, const std::string& inertiafromgeom,
+                  std::vector<std::string>* warnings, int* dropped_geoms) {
   for (tinyxml2::XMLElement* c = e->FirstChildElement(); c;) {
     tinyxml2::XMLElement* next = c->NextSiblingElement();
     const std::string name = c->Name();
@@ -61,6 +72,12 @@ void strip_assets(tinyxml2::XMLElement* e, bool in_default, std::vector<std::str
       const char* type = c->Attribute("type");
       const bool asset_type = type && (std::string(type) == "mesh" || std::string(type) == "hfield" || std::string(type) == "sdf");
       if (!in_default && (c->Attribute("mesh") || c->Attribute("hfield") || asset_type)) {
+        if (std::string(e->Name()) == "body" && inertia_from_geoms(*e, inertiafromgeom))
+          throw InputError("MJCF body '" + std::string(e->Attribute("name") ? e->Attribute("name") : "") + "' (line " +
+                           std::to_string(c->GetLineNum()) +
+                           "): its mass and inertia come from a mesh or height-field geom, which is not read (no "
+                           "files are read); expected an <inertial> element in the body (and inertiafromgeom not "
+                           "\"true\")");
         e->DeleteChild(c);
         ++*dropped_geoms;
         c = next;
@@ -68,7 +85,7 @@ void strip_assets(tinyxml2::XMLElement* e, bool in_default, std::vector<std::str
       }
     }
     for (const char* attr : {"material", "mesh", "hfield", "texture", "file"}) c->DeleteAttribute(attr);
-    strip_assets(c, child_default, warnings, dropped_geoms);
+    strip_assets(c, child_default, inertiafromgeom, warnings, dropped_geoms);
     c = next;
   }
 }
@@ -276,7 +293,9 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
     c = next;
   }
   int dropped_geoms = 0;
-  strip_assets(root, false, &out.warnings, &dropped_geoms);
+  const tinyxml2::XMLElement* compiler_in = root->FirstChildElement("compiler");
+  const char* ifg = compiler_in ? compiler_in->Attribute("inertiafromgeom") : nullptr;
+  strip_assets(root, false, ifg ? ifg : "auto", &out.warnings, &dropped_geoms);
   if (dropped_geoms > 0)
     out.warnings.push_back("MJCF: " + std::to_string(dropped_geoms) + " mesh/height-field geoms dropped (no files are read)");
   // every body stays a body (points may name any), whatever the file's compiler says

@@ -210,6 +210,27 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
   }
 }
 
+TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
+  // link a's mass comes from its geoms (no <inertial>): without the mesh it would be the
+  // capsule's alone, a lighter link and a smaller reflected mass than the file describes
+  const std::string mesh_mass =
+      "<asset><mesh name=\"m\" file=\"/nonexistent/a.stl\"/></asset><worldbody><body name=\"a\">"
+      "<joint name=\"j\" type=\"hinge\"/><geom type=\"capsule\" fromto=\"0 0 0 0.3 0 0\" size=\"0.02\"/>"
+      "<geom type=\"mesh\" mesh=\"m\"/><body name=\"tip\" pos=\"0.3 0 0\"/></body></worldbody>";
+  const std::string e = error_of(mesh_mass);
+  EXPECT_NE(e.find("MJCF body 'a' (line 1): its mass and inertia come from a mesh"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected an <inertial> element"), std::string::npos) << e;
+  // with an <inertial> the mesh carries no mass (inertiafromgeom "auto"): dropped, accepted
+  std::string with_inertial = mesh_mass;
+  with_inertial.replace(with_inertial.find("<geom type=\"capsule\""), 0,
+                        "<inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>");
+  EXPECT_EQ(error_of(with_inertial), "");
+  // inertiafromgeom="true" makes the geoms count even then
+  const std::string forced = error_of("<compiler inertiafromgeom=\"true\"/>" + with_inertial);
+  EXPECT_NE(forced.find("its mass and inertia come from a mesh"), std::string::npos) << forced;
+  EXPECT_EQ(error_of("<compiler inertiafromgeom=\"false\"/>" + with_inertial), "");
+}
+
 TEST(MjcfRobot, MjcfIsRecognisedByItsRootElement) {
   EXPECT_TRUE(looks_like_mjcf("<mujoco/>"));
   EXPECT_TRUE(looks_like_mjcf("<?xml version=\"1.0\"?>\n<!-- c -->\n<mujoco model=\"x\">"));
