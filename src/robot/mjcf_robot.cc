@@ -293,16 +293,20 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
     c = next;
   }
   int dropped_geoms = 0;
-  const tinyxml2::XMLElement* compiler_in = root->FirstChildElement("compiler");
-  const char* ifg = compiler_in ? compiler_in->Attribute("inertiafromgeom") : nullptr;
+  // MuJoCo takes any number of <compiler> elements, in order, each setting the attributes it
+  // has: the last inertiafromgeom given is the one that counts
+  const char* ifg = nullptr;
+  for (const tinyxml2::XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler"))
+    if (const char* a = c->Attribute("inertiafromgeom")) ifg = a;
   strip_assets(root, false, ifg ? ifg : "auto", &out.warnings, &dropped_geoms);
   if (dropped_geoms > 0)
     out.warnings.push_back("MJCF: " + std::to_string(dropped_geoms) + " mesh/height-field geoms dropped (no files are read)");
-  // every body stays a body (points may name any), whatever the file's compiler says
-  tinyxml2::XMLElement* compiler = root->FirstChildElement("compiler");
-  if (!compiler) compiler = root->InsertNewChildElement("compiler");
-  compiler->SetAttribute("fusestatic", "false");
-  for (const char* attr : {"meshdir", "texturedir", "assetdir"}) compiler->DeleteAttribute(attr);
+  // every body stays a body (points may name any), whatever any of the file's compilers says
+  if (!root->FirstChildElement("compiler")) root->InsertNewChildElement("compiler");
+  for (tinyxml2::XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) {
+    c->SetAttribute("fusestatic", "false");
+    for (const char* attr : {"meshdir", "texturedir", "assetdir"}) c->DeleteAttribute(attr);
+  }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   CompiledTree t;

@@ -229,6 +229,25 @@ TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
   const std::string forced = error_of("<compiler inertiafromgeom=\"true\"/>" + with_inertial);
   EXPECT_NE(forced.find("its mass and inertia come from a mesh"), std::string::npos) << forced;
   EXPECT_EQ(error_of("<compiler inertiafromgeom=\"false\"/>" + with_inertial), "");
+  // MuJoCo reads every <compiler>, in order, each setting only its own attributes (checked on
+  // 2.2.2: a later inertiafromgeom="true" makes a stated link mass come from its geoms)
+  const std::string later = error_of("<compiler inertiafromgeom=\"false\"/><compiler inertiafromgeom=\"true\"/>" + with_inertial);
+  EXPECT_NE(later.find("its mass and inertia come from a mesh"), std::string::npos) << later;
+  const std::string kept = error_of("<compiler inertiafromgeom=\"true\"/><compiler angle=\"radian\"/>" + with_inertial);
+  EXPECT_NE(kept.find("its mass and inertia come from a mesh"), std::string::npos) << kept;
+  EXPECT_EQ(error_of("<compiler inertiafromgeom=\"true\"/><compiler inertiafromgeom=\"false\"/>" + with_inertial), "");
+}
+
+// fusestatic is forced off in every <compiler>: a later one cannot fuse a body a point names
+// away (the massless 'tip' would be fused into 'a')
+TEST(MjcfRobot, EveryCompilerKeepsStaticBodies) {
+  const std::string arm =
+      "<compiler angle=\"radian\"/><compiler fusestatic=\"true\"/><worldbody><body name=\"a\">"
+      "<joint name=\"j\" type=\"hinge\"/><inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>"
+      "<body name=\"tip\" pos=\"0.3 0 0\"/></body></worldbody>";
+  const Robot robot = load("<mujoco>" + arm + "</mujoco>");
+  EXPECT_NO_THROW(robot.point("tcp"));  // the TCP is in the flange link, load's 'tip'
+  EXPECT_NO_THROW(robot.point("tip"));
 }
 
 TEST(MjcfRobot, MjcfIsRecognisedByItsRootElement) {
