@@ -450,21 +450,18 @@ std::unique_ptr<PyRobot> make_robot(const std::string& path, RobotFormat format,
                                     const std::optional<Eigen::Vector3d>& tcp_offset) {
   const bool want_mjcf = format == RobotFormat::kMjcf;
   check_readable_file(path, want_mjcf ? "MJCF file" : "URDF file");
-  // (InputError, ValueError in Python, for a file larger than kMaxUrdfBytes)
-  const std::string text = read_text_file(path, want_mjcf ? "robot MJCF" : "robot URDF", kMaxUrdfBytes);
-  if (looks_like_mjcf(text) != want_mjcf) {
-    throw InputError(want_mjcf ? "'" + path + "' is not an MJCF file (its root element is not <mujoco>); "
-                                 "load a URDF with Robot.from_urdf"
-                               : "'" + path + "' is an MJCF file (root element <mujoco>), expected a URDF; "
-                                 "load it with Robot.from_mjcf");
-  }
   RobotOptions o;
   o.urdf_path = path;
+  o.format = want_mjcf ? RobotFileFormat::kMjcf : RobotFileFormat::kUrdf;  // the file is read once, by Robot
   o.hand = hand;
   o.armature_kgm2 = armature;
   if (flange) o.flange_link = *flange;
   if (tcp_offset) o.tcp_offset_F = *tcp_offset;
-  return std::make_unique<PyRobot>(o);
+  try {
+    return std::make_unique<PyRobot>(o);
+  } catch (const RobotFormatError& e) {
+    throw InputError(std::string(e.what()) + (want_mjcf ? "; load a URDF with Robot.from_urdf" : "; load it with Robot.from_mjcf"));
+  }
 }
 
 void bind_robot(py::module_& m) {

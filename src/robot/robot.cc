@@ -50,6 +50,10 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   const std::string urdf = read_urdf_file(options_.urdf_path);
   // an MJCF file (root <mujoco>) takes the MJCF route (mjcf_robot.h), anything else is URDF
   const bool mjcf = looks_like_mjcf(urdf);
+  if (options_.format == RobotFileFormat::kMjcf && !mjcf)
+    throw RobotFormatError("'" + options_.urdf_path + "' is not an MJCF file (its root element is not <mujoco>)");
+  if (options_.format == RobotFileFormat::kUrdf && mjcf)
+    throw RobotFormatError("'" + options_.urdf_path + "' is an MJCF file (root element <mujoco>), expected a URDF");
   try {
     mjcf_ = mjcf ? mjcf_to_robot_mjcf(urdf, mo) : urdf_to_mjcf(urdf, mo);
     mo.form = MjcfForm::kDynamics;

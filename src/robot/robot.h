@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/common/errors.h"
 #include "src/metrics/chain_dynamics.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/mujoco_handles.h"
@@ -36,8 +37,21 @@ inline constexpr double kMaxJointValue = 100.0;
 // franka_description (see models/panda/README.md). Robot checks them (InputError naming the
 // field): strings UTF-8 (they are written into results), the numbers within the ranges
 // given.
+// Which kind the robot file must be. kAny picks the route by the root element (<mujoco>:
+// MJCF, mjcf_robot.h; else URDF), as the tools do; kUrdf / kMjcf refuse the other kind with
+// RobotFormatError, so a caller that named the kind (Python's from_urdf / from_mjcf) reads
+// the file once.
+enum class RobotFileFormat { kAny, kUrdf, kMjcf };
+
+// A robot file of the other kind than RobotOptions::format asks for.
+class RobotFormatError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 struct RobotOptions {
   std::string urdf_path;                  // empty: the shipped models/panda/panda.urdf
+  RobotFileFormat format{RobotFileFormat::kAny};
   bool hand{true};                        // false drops the subtree rooted at hand_link
   std::string hand_link{"panda_hand"};
   double armature_kgm2{0.0};              // rotor inertia per joint, [0, kMaxArmature]; 0 as Gaz et al. (Menagerie: 0.1)

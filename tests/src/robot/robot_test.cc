@@ -430,5 +430,28 @@ TEST(RobotTest, ExtremeAcceptedOptionsGiveFiniteMetrics) {
   EXPECT_GE(regular, 3);  // at least q_min, a regular posture, at all three points
 }
 
+// A caller that names the file's kind gets the other kind refused (RobotFormatError) from
+// the one read Robot makes; kAny takes either, by the root element.
+TEST(RobotTest, ANamedFileKindRefusesTheOtherKind) {
+  const Robot urdf_robot(RobotOptions{});
+  const std::string xml = write_file("format_panda.xml", urdf_robot.mjcf_text());
+  RobotOptions o;
+  o.format = RobotFileFormat::kMjcf;  // the shipped URDF
+  EXPECT_THROW(Robot{o}, RobotFormatError);
+  EXPECT_NE(message_of(o).find("is not an MJCF file (its root element is not <mujoco>)"), std::string::npos) << message_of(o);
+  o.urdf_path = xml;
+  EXPECT_EQ(message_of(o), "(accepted)");
+  o.format = RobotFileFormat::kUrdf;
+  EXPECT_THROW(Robot{o}, RobotFormatError);
+  EXPECT_NE(message_of(o).find("format_panda.xml' is an MJCF file (root element <mujoco>), expected a URDF"), std::string::npos)
+      << message_of(o);
+  o.format = RobotFileFormat::kAny;
+  const Robot from_xml(o);
+  EXPECT_EQ(from_xml.dof(), urdf_robot.dof());
+  o.urdf_path.clear();
+  o.format = RobotFileFormat::kUrdf;
+  EXPECT_EQ(message_of(o), "(accepted)");
+}
+
 }  // namespace
 }  // namespace mrms
