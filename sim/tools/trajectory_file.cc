@@ -171,9 +171,19 @@ std::string trajectory_csv(const TrajectoryCheck& c) {
   s.reserve(c.t_s.size() * (80 + 30 * c.regions.size()));
   auto opt = [](double x) { return std::isfinite(x) ? g17(x) : std::string(); };
   for (size_t i = 0; i < c.t_s.size(); ++i) {
-    s += g17(c.t_s[i]) + "," + opt(c.mrm_kg[i]) + "," + g17(c.speed_mps[i]) + "," + opt(c.m_v_kg[i]);
-    for (const auto& r : c.regions) s += "," + g17(r.limit_mps[i]) + (r.violation[i] ? ",1" : ",0");
-    s += "\n";
+    // appended piece by piece: GCC 12 warns (-Wrestrict, a false positive of its inlined
+    // std::string operator+) on the chained form
+    for (const std::string& f : {g17(c.t_s[i]), opt(c.mrm_kg[i]), g17(c.speed_mps[i])}) {
+      s += f;
+      s += ',';
+    }
+    s += opt(c.m_v_kg[i]);
+    for (const auto& r : c.regions) {
+      s += ',';
+      s += g17(r.limit_mps[i]);
+      s += r.violation[i] ? ",1" : ",0";
+    }
+    s += '\n';
   }
   return s;
 }
