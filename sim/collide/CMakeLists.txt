@@ -10,6 +10,7 @@ add_library(mrms_collide STATIC
   force_sensor.cc
   replay.cc
   table1.cc
+  posture_pair.cc
   calibrate.cc
   unknowns.cc
   peak_model.cc

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "sim/collide/pendulum_rig.h"
+#include "sim/collide/posture_pair.h"
 #include "sim/collide/replay.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
@@ -237,21 +238,22 @@ std::vector<MapDirection> band_grid(int n_lat, int n_lon, double max_lat_deg) {
 }
 
 RatioRows ratio_rows(const ExperimentConfig& cfg) {
+  const std::vector<PosturePair> pairs = posture_pairs(cfg);
+  if (pairs.empty())
+    throw InputError(cfg.source + ": paper: collide map needs a scenario with two postures of different MRM in its rows");
   RatioRows r;
-  for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
-    const PaperRow *lo = nullptr, *hi = nullptr;
-    for (const auto& p : cfg.paper) {
-      if (p.scenario != sc) continue;
-      if (p.configuration == "q_min") lo = &p;
-      if (p.configuration == "q_max") hi = &p;
-    }
-    if (!lo || !hi) continue;
-    r.scenarios.push_back(sc);
-    r.velocity_mps.push_back(v);
-    r.paper_ratio.push_back(hi->force_N / lo->force_N);
+  r.low = pairs.front().low;
+  r.high = pairs.front().high;
+  for (const PosturePair& p : pairs) {
+    // one pair of postures for the whole map: its directions and leading points are theirs
+    if (p.low != r.low || p.high != r.high)
+      throw InputError(cfg.source + ": paper: collide map compares one pair of postures in every scenario, but scenario " +
+                       pairs.front().scenario + " compares " + pairs.front().label() + " and scenario " + p.scenario +
+                       " compares " + p.label());
+    r.scenarios.push_back(p.scenario);
+    r.velocity_mps.push_back(p.velocity_mps);
+    r.paper_ratio.push_back(p.paper_ratio());
   }
-  if (r.scenarios.empty())
-    throw InputError(cfg.source + ": paper: collide map needs a scenario with both a q_min and a q_max row");
   return r;
 }
 
@@ -307,8 +309,8 @@ Eq16Map compute_eq16_map(const ExperimentConfig& cfg, const Robot& robot, const 
   Eq16Map map;
   map.point = point;
   map.rows = ratio_rows(cfg);
-  const Eigen::VectorXd& q_min = posture(cfg, "q_min");
-  const Eigen::VectorXd& q_max = posture(cfg, "q_max");
+  const Eigen::VectorXd& q_min = posture(cfg, map.rows.low);
+  const Eigen::VectorXd& q_max = posture(cfg, map.rows.high);
   robot.check_posture(q_min, false);
   robot.check_posture(q_max, false);
   const PointOfInterest poi = robot.point(point.point);
@@ -371,9 +373,11 @@ Eq16Map compute_eq16_map(const ExperimentConfig& cfg, const Robot& robot, const 
 
 std::string eq16_map_csv(const Eq16Map& map) {
   std::ostringstream s;
-  s << "index,lat_deg,lon_deg,u_x,u_y,u_z,rig_ok,leading_ok_q_min,leading_ok_q_max,lead_gap_q_min_m,lead_gap_q_max_m,"
-       "lead_offset_q_min_m,lead_offset_q_max_m,m_u_q_min_kg,m_u_q_max_kg,m_u_ratio,m_pendulum_kg,"
-       "linear_ratio_fixed_pendulum";
+  const std::string& lo = map.rows.low;
+  const std::string& hi = map.rows.high;
+  s << "index,lat_deg,lon_deg,u_x,u_y,u_z,rig_ok,leading_ok_" << lo << ",leading_ok_" << hi << ",lead_gap_" << lo
+    << "_m,lead_gap_" << hi << "_m,lead_offset_" << lo << "_m,lead_offset_" << hi << "_m,m_u_" << lo << "_kg,m_u_" << hi
+    << "_kg,m_u_ratio,m_pendulum_kg,linear_ratio_fixed_pendulum";
   for (const auto& sc : map.rows.scenarios) s << ",eq16_ratio_" << sc;
   s << "\n";
   for (const Eq16MapRow& c : map.cells) {
@@ -398,8 +402,8 @@ std::vector<SimMapRow> compute_sim_map(const ExperimentConfig& cfg, const Robot&
   const auto pit = std::find_if(mc.points.begin(), mc.points.end(), [&](const MapPoint& p) { return p.name == mc.sim_point; });
   MRMS_CHECK(pit != mc.points.end(), "sim_point is validated by the config loader");
   const std::string point = pit->point;
-  const Eigen::VectorXd& q_min = posture(cfg, "q_min");
-  const Eigen::VectorXd& q_max = posture(cfg, "q_max");
+  const Eigen::VectorXd& q_min = posture(cfg, rr.low);
+  const Eigen::VectorXd& q_max = posture(cfg, rr.high);
   const LeadingGeometry lead_min(cfg, robot, q_min, point), lead_max(cfg, robot, q_max, point);
   const int n = range.end - range.begin;
   const int n_sc = static_cast<int>(rr.scenarios.size());
@@ -463,10 +467,11 @@ std::vector<SimMapRow> compute_sim_map(const ExperimentConfig& cfg, const Robot&
 
 namespace {
 std::vector<std::string> sim_columns(const RatioRows& rr) {
-  std::vector<std::string> c{"index", "lat_deg", "lon_deg", "u_x", "u_y", "u_z", "rig_ok", "leading_ok_q_min",
-                             "leading_ok_q_max", "lead_gap_q_min_m", "lead_gap_q_max_m"};
+  std::vector<std::string> c{"index",          "lat_deg",          "lon_deg",         "u_x",
+                             "u_y",            "u_z",              "rig_ok",          "leading_ok_" + rr.low,
+                             "leading_ok_" + rr.high, "lead_gap_" + rr.low + "_m", "lead_gap_" + rr.high + "_m"};
   for (const auto& sc : rr.scenarios) {
-    for (const char* conf : {"q_min", "q_max"}) {
+    for (const std::string& conf : {rr.low, rr.high}) {
       const std::string p = sc + "_" + conf + "_";
       for (const char* f : {"ok", "peak_300hz_N", "peak_full_N", "eq16_mu_N", "m_u_kg", "m_pendulum_kg"})
         c.push_back(p + f);
@@ -526,7 +531,9 @@ ShardedFormat sim_map_format() {
   f.format = kSimFormat;
   f.kind = "map part";
   f.total_key = "directions";
-  f.required_columns = {"index", "lat_deg", "lon_deg", "rig_ok", "leading_ok_q_min", "leading_ok_q_max", "status"};
+  // the columns named after the experiment's postures and scenarios are checked against the
+  // experiment (check_sim_map_columns), which the file alone does not name
+  f.required_columns = {"index", "lat_deg", "lon_deg", "rig_ok", "status"};
   return f;
 }
 
@@ -561,8 +568,15 @@ SimMapCsv read_sim_map_csv(const std::string& path) { return sim_map_from_table(
 
 int sim_column(const SimMapCsv& csv, const std::string& name) {
   const auto it = std::find(csv.columns.begin(), csv.columns.end(), name);
-  MRMS_CHECK(it != csv.columns.end(), "simulated map column missing");
+  if (it == csv.columns.end())
+    throw InputError(csv.source + ": the simulated map has no column '" + name +
+                     "'; expected the columns of this experiment's map (its postures and scenarios): was it made with "
+                     "another experiment file?");
   return static_cast<int>(it - csv.columns.begin());
+}
+
+void check_sim_map_columns(const SimMapCsv& csv, const RatioRows& rr) {
+  for (const std::string& c : sim_columns(rr)) sim_column(csv, c);
 }
 
 double sim_number(const SimMapCsv& csv, size_t row, const std::string& column) {

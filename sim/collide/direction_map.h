@@ -83,11 +83,14 @@ std::vector<MapDirection> sphere_grid(int n_lat, int n_lon);
 // The band |lat| <= max_lat_deg, cell-centred in latitude, longitudes as above.
 std::vector<MapDirection> band_grid(int n_lat, int n_lon, double max_lat_deg);
 
-// The two postures and scenarios a ratio is made of (q_max / q_min per scenario).
+// The two postures and scenarios a ratio is made of (high / low MRM posture, q_max / q_min,
+// per scenario: posture_pairs). The map compares one pair in every scenario; throws
+// InputError when no scenario has a pair or scenarios compare different pairs.
 struct RatioRows {
+  std::string low, high;                    // the postures (posture_pairs), "q_min" and "q_max"
   std::vector<std::string> scenarios;       // in the config's order, those with both postures
   std::vector<double> velocity_mps;         // per scenario
-  std::vector<double> paper_ratio;          // per scenario: the paper's q_max / q_min force ratio
+  std::vector<double> paper_ratio;          // per scenario: the paper's high / low force ratio
 };
 RatioRows ratio_rows(const ExperimentConfig& cfg);
 
@@ -186,8 +189,11 @@ struct SimMapCsv {
 };
 SimMapCsv read_sim_map_csv(const std::string& path);
 SimMapCsv parse_sim_map_csv(const std::string& text, const std::string& source);
-// Column index by name (MRMS_CHECK: the writer's own columns) and a field as a number.
+// Column index by name and a field as a number; a missing column is an InputError naming the
+// file (a map read from disk may come from another experiment).
 int sim_column(const SimMapCsv& csv, const std::string& name);
+// Every column this experiment's map has (its postures and scenarios), or InputError.
+void check_sim_map_columns(const SimMapCsv& csv, const RatioRows& rr);
 double sim_number(const SimMapCsv& csv, size_t row, const std::string& column);
 // Combines the parts of a split map (src/common/sharded_table.h: same header, every shard
 // once, each its complete range); throws InputError naming the part's file otherwise.

@@ -42,10 +42,23 @@ std::string resolve_beside(const std::string& file, const std::string& path) {
 }
 
 // postures: name -> joint angles [rad]
+// A posture or scenario name becomes part of file names (run_I_q_min.json), CSV column
+// names and row names ("I:q_min"): letters, digits, '_', '-' and '.', not starting with '.'
+void check_name(Section& s, const std::string& name, const char* what) {
+  bool ok = !name.empty() && name.size() <= 64 && name[0] != '.' && name[0] != '-';
+  for (char ch : name)
+    ok = ok && ((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == '.');
+  if (!ok)
+    s.fail(s.key(name), std::string("expected a ") + what +
+                            " name of 1..64 letters, digits, '_', '-' or '.' (not starting with '.' or '-'): it names "
+                            "result files and CSV columns");
+}
+
 void read_postures(Section& top, ExperimentConfig& c) {
   Section s = top.sub("postures");
   for (const auto& kv : s.node()) {
     const std::string name = kv.first.as<std::string>();
+    check_name(s, name, "posture");
     const auto v = s.numbers(name, 0);
     if (v.empty() || v.size() > kMaxJoints) s.fail(s.key(name), "expected 1.." + std::to_string(kMaxJoints) + " joint angles");
     for (size_t i = 0; i < v.size(); ++i) s.check(name + "[" + std::to_string(i) + "]", v[i], -kMaxAngleRad, kMaxAngleRad, "rad");
@@ -60,6 +73,7 @@ void read_scenarios(Section& top, ExperimentConfig& c) {
   Section s = top.sub("scenarios");
   for (const auto& kv : s.node()) {
     const std::string name = kv.first.as<std::string>();
+    check_name(s, name, "scenario");
     Section sc = s.sub(name);
     c.scenario_velocity_mps[name] = sc.in_range("velocity_mps", kMinVelocityMps, kMaxVelocityMps, "m/s");
     sc.finish();

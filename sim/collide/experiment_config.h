@@ -8,6 +8,8 @@
 // "rig.cover.thickness_m"), before any work starts. The ranges, and why:
 //   postures.*                  1..64 angles, each |q| <= 4 pi rad (two turns: beyond any
 //                               revolute range; the joint limits are checked on the robot)
+//   posture and scenario names  1..64 of [A-Za-z0-9_.-], not starting with '.' or '-': they
+//                               name result files (run_I_q_min.json) and CSV columns
 //   scenarios.*.velocity_mps    [1e-3, 2] m/s: the Panda's Cartesian limit is 1.7 m/s (FCI docs);
 //                               below 1 mm/s the approach is a quasi-static press
 //   paper[].force_N, sd_N       force in [1e-3, 1e4] N, sd in [0, force]

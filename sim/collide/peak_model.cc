@@ -5,6 +5,7 @@
 #include <mutex>
 #include <thread>
 
+#include "sim/collide/posture_pair.h"
 #include "sim/collide/replay.h"
 #include "src/common/errors.h"
 
@@ -44,15 +45,7 @@ std::vector<RowSpec> all_paper_rows(const ExperimentConfig& cfg) {
 
 std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg) {
   std::vector<std::string> out;
-  for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
-    bool lo = false, hi = false;
-    for (const auto& p : cfg.paper) {
-      if (p.scenario != sc) continue;
-      lo = lo || p.configuration == "q_min";
-      hi = hi || p.configuration == "q_max";
-    }
-    if (lo && hi) out.push_back(sc);
-  }
+  for (const auto& p : posture_pairs(cfg)) out.push_back(p.scenario);
   return out;
 }
 
@@ -60,12 +53,12 @@ namespace {
 std::vector<double> ratios_of(const ExperimentConfig& cfg, const std::vector<double>& f) {
   MRMS_CHECK(f.size() == cfg.paper.size(), "one force per paper row");
   std::vector<double> out;
-  for (const auto& sc : ratio_scenarios(cfg)) {
+  for (const auto& pair : posture_pairs(cfg)) {
     double lo = 0, hi = 0;
     for (size_t i = 0; i < cfg.paper.size(); ++i) {
-      if (cfg.paper[i].scenario != sc) continue;
-      if (cfg.paper[i].configuration == "q_min") lo = f[i];
-      if (cfg.paper[i].configuration == "q_max") hi = f[i];
+      if (cfg.paper[i].scenario != pair.scenario) continue;
+      if (cfg.paper[i].configuration == pair.low) lo = f[i];
+      if (cfg.paper[i].configuration == pair.high) hi = f[i];
     }
     out.push_back(hi / lo);
   }

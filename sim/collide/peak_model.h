@@ -21,11 +21,12 @@ using PeakModel = std::function<std::vector<double>(const ExperimentConfig&, con
 // and runs run_replay per row without logs. Safe to call from several threads at once.
 PeakModel replay_peak_model();
 
-// Every paper row in file order, and the scenarios that have both q_min and q_max.
+// Every paper row in file order, and the scenarios that have a posture pair (posture_pairs).
 std::vector<RowSpec> all_paper_rows(const ExperimentConfig& cfg);
 std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg);
 
-// q_max / q_min per scenario of ratio_scenarios, from peaks of all_paper_rows order.
+// high / low MRM posture (q_max / q_min) per scenario of ratio_scenarios, from peaks in
+// all_paper_rows order.
 std::vector<double> qmax_qmin_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows);
 // The same from the paper's forces.
 std::vector<double> paper_ratios(const ExperimentConfig& cfg);

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "sim/collide/posture_pair.h"
 #include "sim/collide/unknowns.h"
 #include "src/common/errors.h"
 #include "src/common/splitmix.h"
@@ -209,6 +210,7 @@ SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& 
   Study st{cfg, model, all_paper_rows(cfg), {}, res};
   for (const auto& r : st.rows) res.outputs.push_back(r.name());
   for (const auto& sc : ratio_scenarios(cfg)) res.outputs.push_back("ratio " + sc);
+  res.ratio_label = ratio_label(posture_pairs(cfg));
   for (const auto& p : cfg.paper) res.y_paper.push_back(p.force_N);
   for (double r : paper_ratios(cfg)) res.y_paper.push_back(r);
   for (const auto& p : res.params) st.ranges.push_back(unknown_range(cfg, p));

@@ -43,6 +43,7 @@ struct MorrisEntry {
 
 struct SensitivityResult {
   std::vector<std::string> outputs;  // "I:q_min", ..., "ratio I", "ratio II"
+  std::string ratio_label{"higher / lower MRM posture"};  // "q_max / q_min": ratio_label of posture_pairs
   std::vector<double> y_nominal, y_paper;
   std::vector<std::string> params;
   std::vector<OatEntry> oat;

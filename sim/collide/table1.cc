@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sim/collide/posture_pair.h"
 #include "src/common/errors.h"
 #include "src/common/splitmix.h"
 
@@ -86,20 +87,12 @@ ExperimentConfig perturbed_config(const ExperimentConfig& cfg, std::uint64_t see
 
 RatioPair ratio_pair(const std::vector<TableRow>& rows, const std::string& scenario) {
   std::vector<const TableRow*> in;
+  std::vector<double> stated;
   for (const auto& r : rows)
-    if (r.scenario == scenario) in.push_back(&r);
-  RatioPair p;
-  if (in.size() < 2) return p;
-  // the paper's stated MRM where every row of the scenario has one, else ours
-  bool stated = true;
-  for (const TableRow* r : in) stated = stated && std::isfinite(r->paper_mrm_kg);
-  const auto mrm = [&](const TableRow* r) { return stated ? r->paper_mrm_kg : r->mrm_kg; };
-  for (const TableRow* r : in) {
-    if (!p.low || mrm(r) < mrm(p.low)) p.low = r;
-    if (!p.high || mrm(r) > mrm(p.high)) p.high = r;
-  }
-  if (p.low == p.high || mrm(p.low) == mrm(p.high)) p = {};
-  return p;
+    if (r.scenario == scenario) in.push_back(&r), stated.push_back(r.paper_mrm_kg);
+  const auto pick = low_high_mrm(stated, [&](size_t i) { return in[i]->mrm_kg; });
+  if (!pick) return {};
+  return {in[pick->first], in[pick->second]};
 }
 
 Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::vector<RowSpec>& rows,
@@ -165,7 +158,7 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
     row.repeats = o.repeat;
     t.rows.push_back(row);
   }
-  // ratios high-MRM / low-MRM posture (q_max / q_min) per scenario
+  // ratios high-MRM / low-MRM posture (q_max / q_min in table1.yaml) per scenario
   for (const auto& [sc, v] : cfg.scenario_velocity_mps) {
     const RatioPair pair = ratio_pair(t.rows, sc);
     if (!pair.low || !pair.high) continue;
@@ -174,7 +167,7 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
                         hi->sim_peak_force_300hz_N / lo->sim_peak_force_300hz_N,
                         hi->predicted_force_mrm_N / lo->predicted_force_mrm_N,
                         hi->predicted_force_mu_N / lo->predicted_force_mu_N, hi->paper_mrm_kg / lo->paper_mrm_kg,
-                        hi->mrm_kg / lo->mrm_kg});
+                        hi->mrm_kg / lo->mrm_kg, lo->configuration, hi->configuration});
   }
   return t;
 }
@@ -265,6 +258,11 @@ std::string f2(double x) {
   return b;
 }
 std::string opt2(double x) { return std::isnan(x) ? std::string("n/a") : f2(x); }
+std::string table_ratio_label(const Table1& t, const char* slash) {
+  std::vector<std::pair<std::string, std::string>> hl;
+  for (const auto& r : t.ratios) hl.emplace_back(r.high, r.low);
+  return ratio_label(hl, slash);
+}
 std::string fitted_text(const Table1& t) {
   if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
   std::string s;
@@ -287,7 +285,7 @@ std::string table1_md(const Table1& t) {
       << f1(r.predicted_force_mrm_N) << " | " << f1(r.predicted_force_mu_N) << " | " << pct(r.rel(r.sim_peak_force_300hz_N))
       << " | " << pct(r.rel(r.predicted_force_mrm_N)) << " | " << pct(r.rel(r.predicted_force_mu_N)) << " |\n";
   }
-  s << "\nForce ratio q_max / q_min:\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u | "
+  s << "\nForce ratio " << table_ratio_label(t, " / ") << ":\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u | "
        "MRM ratio | paper's MRM ratio |\n"
     << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : t.ratios)
@@ -319,7 +317,7 @@ std::string table1_text(const Table1& t) {
                   pct(r.rel(r.predicted_force_mrm_N)).c_str(), pct(r.rel(r.predicted_force_mu_N)).c_str());
     s << b;
   }
-  s << "force ratio q_max/q_min:\n";
+  s << "force ratio " << table_ratio_label(t, "/") << ":\n";
   for (const auto& r : t.ratios) {
     std::snprintf(b, sizeof b, "  %-3s paper %.3f  sim %.3f  sim300 %.3f  pred MRM %.3f  pred m_u %.3f\n",
                   r.scenario.c_str(), r.paper, r.sim, r.sim_300hz, r.predicted_mrm, r.predicted_mu);

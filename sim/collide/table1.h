@@ -46,6 +46,7 @@ struct Ratio {
   std::string scenario;
   double paper{0}, sim{0}, sim_300hz{0}, predicted_mrm{0}, predicted_mu{0};
   double paper_mrm{0}, mrm{0};  // MRM ratios q_max / q_min: the paper's stated (NaN: not given), ours
+  std::string low, high;        // the postures (ratio_pair): high / low, "q_max" / "q_min"
 };
 
 struct Table1 {

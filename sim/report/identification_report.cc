@@ -23,8 +23,8 @@ std::vector<std::string> write_tornado_charts(const std::filesystem::path& out, 
   for (size_t j = 0; j < s.outputs.size(); ++j) {
     render::TornadoChart c;
     const bool ratio = s.outputs[j].rfind("ratio", 0) == 0;
-    c.title = "One at a time: " + (ratio ? s.outputs[j] + " (q_max / q_min, 300 Hz)" : "300 Hz peak " + s.outputs[j]);
-    c.x_label = ratio ? "q_max / q_min force ratio" : "peak force at 300 Hz [N]";
+    c.title = "One at a time: " + (ratio ? s.outputs[j] + " (" + s.ratio_label + ", 300 Hz)" : "300 Hz peak " + s.outputs[j]);
+    c.x_label = ratio ? s.ratio_label + " force ratio" : "peak force at 300 Hz [N]";
     c.nominal = s.y_nominal[j];
     std::vector<size_t> idx(s.oat.size());
     std::iota(idx.begin(), idx.end(), 0);
@@ -61,7 +61,7 @@ std::string fx(double x, int d) {
 std::string sensitivity_report_part(const collide::SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
   std::ostringstream o;
   o << "### Sensitivity of every unknown\n\n"
-    << "Outputs: the emulated 300 Hz sensor peak of each Table I row and the q_max / q_min ratio per scenario. "
+    << "Outputs: the emulated 300 Hz sensor peak of each Table I row and the " << s.ratio_label << " ratio per scenario. "
     << "Each documented unknown varies over its range (experiment file, `unknowns.ranges`, with sources). "
     << s.runs << " model runs (each all " << (s.outputs.size() - (s.outputs.size() > 4 ? 2 : 0))
     << " rows); one-at-a-time " << fx(s.oat_wall_s, 1) << " s";

@@ -102,8 +102,8 @@ std::vector<std::pair<std::string, std::string>> facts(const ReplayResult& r) {
 std::vector<std::string> paper_text_paragraphs(const collide::Table1& t) {
   std::string ratios;
   for (const auto& r : t.ratios)
-    ratios += (ratios.empty() ? "" : ", ") + r.scenario + ": q_max/q_min = " + g(r.paper, "%.3f") +
-              ", i.e. q_min " + g(100.0 * (1.0 - 1.0 / r.paper), "%.0f") + " % lower";
+    ratios += (ratios.empty() ? "" : ", ") + r.scenario + ": " + r.high + "/" + r.low + " = " + g(r.paper, "%.3f") +
+              ", i.e. " + r.low + " " + g(100.0 * (1.0 - 1.0 / r.paper), "%.0f") + " % lower";
   if (ratios.empty()) return {};
   return {"The paper's text (Sec. V) calls the force differences between the postures \"approximately 20 % in (I) "
           "and 30 % in (II)\"; its Table I means give " + ratios + "."};
