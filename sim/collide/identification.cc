@@ -85,107 +85,162 @@ bool FitResult::reproduces() const {
          max_abs_ratio_error() <= kRatioTolerance;
 }
 
-FitResult fit_unknowns(const ExperimentConfig& cfg, const std::string& set_name, const std::vector<std::string>& free,
-                       const std::vector<RowSpec>& fit_rows, const PeakModel& model, const FitOptions& o) {
+namespace {
+
+void check_fit_options(const FitOptions& o) {
   if (o.starts < 1) throw InputError("--starts: expected >= 1, got " + std::to_string(o.starts));
   if (o.max_evals_per_start < 1) throw InputError("--max-evals: expected >= 1, got " + std::to_string(o.max_evals_per_start));
   if (o.threads < 1) throw InputError("--threads: expected >= 1, got " + std::to_string(o.threads));
-  const auto t0 = std::chrono::steady_clock::now();
-  FitResult f;
-  f.set_name = set_name;
-  f.free = free;
+}
+
+// the documented range of each free parameter (continuous ones only, each named once)
+std::vector<UnknownRange> free_ranges(const ExperimentConfig& cfg, const std::vector<std::string>& free) {
   std::vector<UnknownRange> ranges;
   for (const auto& p : free) {
     if (find_unknown(p).boolean) throw InputError("--free: '" + p + "' is a switch; only continuous parameters can be fitted");
     if (std::count(free.begin(), free.end(), p) > 1) throw InputError("--free: '" + p + "' named twice");
     ranges.push_back(unknown_range(cfg, p));
   }
+  return ranges;
+}
+
+// the names of the fit rows, each a paper row named once; a fit of anything needs a row
+std::set<std::string> fit_row_names(const ExperimentConfig& cfg, const std::vector<std::string>& free,
+                                    const std::vector<RowSpec>& fit_rows) {
   std::set<std::string> fit_names;
   for (const auto& r : fit_rows) {
     paper_row(cfg, r);
     if (!fit_names.insert(r.name()).second) throw InputError("--fit: row " + r.name() + " named twice");
   }
   if (!free.empty() && fit_rows.empty()) throw InputError("--fit: a fit needs at least one row");
-  f.fit_rows = fit_rows;
-  f.rows = all_paper_rows(cfg);
-  for (const auto& r : f.rows) {
-    f.fitted_row.push_back(fit_names.count(r.name()) > 0);
-    if (!f.fitted_row.back()) f.held_out_rows.push_back(r);
-  }
-  std::vector<double> paper_fit;
-  for (const auto& r : fit_rows) paper_fit.push_back(paper_row(cfg, r).force_N);
+  return fit_names;
+}
 
-  std::vector<double> best_u;
-  if (!free.empty()) {
-    const size_t k = free.size();
-    std::vector<std::vector<double>> starts;
-    std::vector<double> u0;
-    for (size_t i = 0; i < k; ++i) u0.push_back(std::clamp(to_unit(ranges[i], unknown_nominal(cfg, free[i])), 0.0, 1.0));
-    starts.push_back(u0);
-    std::uint64_t s = o.seed * 0xD1B54A32D192ED03ull + 7;
-    for (int i = 1; i < o.starts; ++i) {
-      std::vector<double> u;
-      for (size_t j = 0; j < k; ++j) u.push_back(uniform01(&s));
-      starts.push_back(u);
-    }
-    std::vector<StartState> states(starts.size());
-    const auto results = parallel_map(static_cast<int>(starts.size()), o.threads, [&](int i) {
-      StartState& st = states[static_cast<size_t>(i)];
-      st = StartState{&cfg, &free, &ranges, &fit_rows, &paper_fit, &model, 0, INFINITY, {}, {}, nullptr};
-      nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, static_cast<unsigned>(k));
-      MRMS_CHECK(opt != nullptr, "nlopt_create");
-      st.opt = opt;
-      std::vector<double> lo(k, 0.0), hi(k, 1.0), u = starts[static_cast<size_t>(i)];
-      nlopt_set_lower_bounds(opt, lo.data());
-      nlopt_set_upper_bounds(opt, hi.data());
-      nlopt_set_min_objective(opt, nlopt_objective, &st);
-      nlopt_set_maxeval(opt, o.max_evals_per_start);
-      nlopt_set_xtol_abs1(opt, o.xtol_unit);
-      // first simplex: a fifth of each range, so one start explores its neighbourhood
-      nlopt_set_initial_step1(opt, 0.2);
-      double fmin = 0;
-      nlopt_optimize(opt, u.data(), &fmin);
-      nlopt_destroy(opt);
-      if (!st.error.empty()) throw InputError("fit of " + set_name + ": a model run failed: " + st.error);
-      return std::vector<double>{st.best_f};
-    });
-    double best = INFINITY;
-    for (size_t i = 0; i < states.size(); ++i) {
-      f.evaluations += states[i].evals;
-      if (results[i][0] < best) best = results[i][0], best_u = states[i].best_u;
-    }
-    MRMS_CHECK(!best_u.empty(), "every start evaluates its first point");
-    f.objective = best;
-    for (size_t i = 0; i < k; ++i) {
-      f.unit.push_back(std::clamp(best_u[i], 0.0, 1.0));
-      f.values.push_back(from_unit(ranges[i], f.unit.back()));
-      f.at_bound.push_back(f.unit.back() < kAtBoundUnit || f.unit.back() > 1.0 - kAtBoundUnit);
-    }
+// every paper row of the fit, marked fitted or held out
+void split_rows(FitResult* f, const ExperimentConfig& cfg, const std::vector<RowSpec>& fit_rows,
+                const std::set<std::string>& fit_names) {
+  f->fit_rows = fit_rows;
+  f->rows = all_paper_rows(cfg);
+  for (const auto& r : f->rows) {
+    f->fitted_row.push_back(fit_names.count(r.name()) > 0);
+    if (!f->fitted_row.back()) f->held_out_rows.push_back(r);
   }
-  // the evaluation: fit rows and held-out rows in separate calls, the held-out ones once
-  const ExperimentConfig c = fitted_config(cfg, f);
+}
+
+// the starts in the unit cube: the file's values, then seeded uniform points
+std::vector<std::vector<double>> start_points(const ExperimentConfig& cfg, const std::vector<std::string>& free,
+                                              const std::vector<UnknownRange>& ranges, const FitOptions& o) {
+  const size_t k = free.size();
+  std::vector<std::vector<double>> starts;
+  std::vector<double> u0;
+  for (size_t i = 0; i < k; ++i) u0.push_back(std::clamp(to_unit(ranges[i], unknown_nominal(cfg, free[i])), 0.0, 1.0));
+  starts.push_back(u0);
+  std::uint64_t s = o.seed * 0xD1B54A32D192ED03ull + 7;
+  for (int i = 1; i < o.starts; ++i) {
+    std::vector<double> u;
+    for (size_t j = 0; j < k; ++j) u.push_back(uniform01(&s));
+    starts.push_back(u);
+  }
+  return starts;
+}
+
+// one Nelder-Mead search from a start; returns the best objective it found
+double search_from(StartState& st, std::vector<double> u, const FitOptions& o, const std::string& set_name) {
+  const size_t k = u.size();
+  nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, static_cast<unsigned>(k));
+  MRMS_CHECK(opt != nullptr, "nlopt_create");
+  st.opt = opt;
+  std::vector<double> lo(k, 0.0), hi(k, 1.0);
+  nlopt_set_lower_bounds(opt, lo.data());
+  nlopt_set_upper_bounds(opt, hi.data());
+  nlopt_set_min_objective(opt, nlopt_objective, &st);
+  nlopt_set_maxeval(opt, o.max_evals_per_start);
+  nlopt_set_xtol_abs1(opt, o.xtol_unit);
+  // first simplex: a fifth of each range, so one start explores its neighbourhood
+  nlopt_set_initial_step1(opt, 0.2);
+  double fmin = 0;
+  nlopt_optimize(opt, u.data(), &fmin);
+  nlopt_destroy(opt);
+  if (!st.error.empty()) throw InputError("fit of " + set_name + ": a model run failed: " + st.error);
+  return st.best_f;
+}
+
+// the multi-start search (starts in parallel): sets f's objective, evaluation count and
+// the fitted values, unit coordinates and at-bound flags
+void search_free(FitResult* f, const ExperimentConfig& cfg, const std::vector<UnknownRange>& ranges,
+                 const std::vector<RowSpec>& fit_rows, const std::vector<double>& paper_fit, const PeakModel& model,
+                 const FitOptions& o) {
+  const std::vector<std::string>& free = f->free;
+  const size_t k = free.size();
+  const std::vector<std::vector<double>> starts = start_points(cfg, free, ranges, o);
+  std::vector<StartState> states(starts.size());
+  const auto results = parallel_map(static_cast<int>(starts.size()), o.threads, [&](int i) {
+    StartState& st = states[static_cast<size_t>(i)];
+    st = StartState{&cfg, &free, &ranges, &fit_rows, &paper_fit, &model, 0, INFINITY, {}, {}, nullptr};
+    return std::vector<double>{search_from(st, starts[static_cast<size_t>(i)], o, f->set_name)};
+  });
+  std::vector<double> best_u;
+  double best = INFINITY;
+  for (size_t i = 0; i < states.size(); ++i) {
+    f->evaluations += states[i].evals;
+    if (results[i][0] < best) best = results[i][0], best_u = states[i].best_u;
+  }
+  MRMS_CHECK(!best_u.empty(), "every start evaluates its first point");
+  f->objective = best;
+  for (size_t i = 0; i < k; ++i) {
+    f->unit.push_back(std::clamp(best_u[i], 0.0, 1.0));
+    f->values.push_back(from_unit(ranges[i], f->unit.back()));
+    f->at_bound.push_back(f->unit.back() < kAtBoundUnit || f->unit.back() > 1.0 - kAtBoundUnit);
+  }
+}
+
+// the evaluation at the fitted values: fit rows and held-out rows in separate calls, the
+// held-out ones once; sets every row's peak, paper force and relative error
+void evaluate_rows(FitResult* f, const ExperimentConfig& cfg, const std::vector<RowSpec>& fit_rows, const PeakModel& model) {
+  const ExperimentConfig c = fitted_config(cfg, *f);
   std::vector<double> fit_peaks = fit_rows.empty() ? std::vector<double>{} : model(c, fit_rows);
-  std::vector<double> held_peaks = f.held_out_rows.empty() ? std::vector<double>{} : model(c, f.held_out_rows);
+  std::vector<double> held_peaks = f->held_out_rows.empty() ? std::vector<double>{} : model(c, f->held_out_rows);
   size_t a = 0, b = 0;
-  for (size_t i = 0; i < f.rows.size(); ++i) {
+  for (size_t i = 0; i < f->rows.size(); ++i) {
     double peak = 0;
-    if (f.fitted_row[i]) {
+    if (f->fitted_row[i]) {
       for (size_t j = 0; j < fit_rows.size(); ++j)
-        if (fit_rows[j].name() == f.rows[i].name()) peak = fit_peaks[j];
+        if (fit_rows[j].name() == f->rows[i].name()) peak = fit_peaks[j];
       ++a;
     } else {
       peak = held_peaks[b++];
     }
-    f.peak_N.push_back(peak);
-    f.paper_N.push_back(paper_row(cfg, f.rows[i]).force_N);
-    f.rel_error.push_back((peak - f.paper_N.back()) / f.paper_N.back());
+    f->peak_N.push_back(peak);
+    f->paper_N.push_back(paper_row(cfg, f->rows[i]).force_N);
+    f->rel_error.push_back((peak - f->paper_N.back()) / f->paper_N.back());
   }
-  MRMS_CHECK(a == fit_rows.size() && b == f.held_out_rows.size(), "every row evaluated once");
-  if (free.empty()) {
-    f.objective = 0;
-    for (size_t i = 0; i < f.rows.size(); ++i)
-      if (f.fitted_row[i]) f.objective += std::pow(std::log(f.peak_N[i] / f.paper_N[i]), 2);
-  }
+  MRMS_CHECK(a == fit_rows.size() && b == f->held_out_rows.size(), "every row evaluated once");
+}
+
+// the objective of the prior (nothing searched): the misfit of its fit rows
+double prior_objective(const FitResult& f) {
+  double objective = 0;
+  for (size_t i = 0; i < f.rows.size(); ++i)
+    if (f.fitted_row[i]) objective += std::pow(std::log(f.peak_N[i] / f.paper_N[i]), 2);
+  return objective;
+}
+
+}  // namespace
+
+FitResult fit_unknowns(const ExperimentConfig& cfg, const std::string& set_name, const std::vector<std::string>& free,
+                       const std::vector<RowSpec>& fit_rows, const PeakModel& model, const FitOptions& o) {
+  check_fit_options(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  FitResult f;
+  f.set_name = set_name;
+  f.free = free;
+  const std::vector<UnknownRange> ranges = free_ranges(cfg, free);
+  split_rows(&f, cfg, fit_rows, fit_row_names(cfg, free, fit_rows));
+  std::vector<double> paper_fit;
+  for (const auto& r : fit_rows) paper_fit.push_back(paper_row(cfg, r).force_N);
+  if (!free.empty()) search_free(&f, cfg, ranges, fit_rows, paper_fit, model, o);
+  evaluate_rows(&f, cfg, fit_rows, model);
+  if (free.empty()) f.objective = prior_objective(f);
   f.ratio_scenarios = ratio_scenarios(cfg);
   f.ratio = qmax_qmin_ratios(cfg, f.peak_N);
   f.ratio_paper = paper_ratios(cfg);
