@@ -66,9 +66,8 @@ collide::FitOptions fit_options(const ExplainOptions& o) {
 
 // ---- the sensitivity part -----------------------------------------------------------------
 
-ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
-  ExplanationPart p;
-  p.heading = "Sensitivity of every unknown";
+// the opening paragraph: what was varied over which design, and which runs lack a peak
+std::string sensitivity_intro(const SensitivityResult& s) {
   const size_t n_rows = s.outputs.size() - (s.outputs.size() > 4 ? 2 : 0);
   std::string intro = "Every parameter the experiment file documents as unknown (" + std::to_string(s.params.size()) +
                       ", each with a range and a source in `unknowns.ranges`) varied over its range; outputs: the "
@@ -87,8 +86,11 @@ ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<s
              " runs had a row without a valid peak (no cover contact, the hand reaching the pendulum elsewhere, an "
              "unstable simulation, or a combination the replay refuses, such as a joint mode the timestep cannot "
              "resolve); their outputs are missing.";
-  p.paragraphs.push_back(intro);
-  // the reach of each output over every run
+  return intro;
+}
+
+// the reach of each output over every run
+ReportTable reach_table(const SensitivityResult& s) {
   ReportTable reach;
   reach.caption = "Reach of each output over every run (paper and replay for comparison):";
   reach.rows.push_back({"output", "paper", "replay (file's values)", "lowest", "highest"});
@@ -97,70 +99,92 @@ ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<s
     const char* fmt = ratio ? "%.3f" : "%.1f N";
     reach.rows.push_back({s.outputs[j], f(s.y_paper[j], fmt), f(s.y_nominal[j], fmt), f(s.y_min[j], fmt), f(s.y_max[j], fmt)});
   }
-  p.tables.push_back(reach);
-  // one at a time, on the ratios, sorted by span
-  if (!s.oat.empty()) {
-    std::vector<size_t> ratio_j;
-    for (size_t j = 0; j < s.outputs.size(); ++j)
-      if (s.outputs[j].rfind("ratio", 0) == 0) ratio_j.push_back(j);
-    std::vector<size_t> idx(s.oat.size());
-    for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    auto span = [&](size_t i) {
-      double m = 0.0;
-      for (size_t j : ratio_j) {
-        const double d = std::fabs(s.oat[i].y_high[j] - s.oat[i].y_low[j]);
-        if (std::isfinite(d)) m = std::max(m, d);
-      }
-      return m;
-    };
-    std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return span(a) > span(b); });
-    ReportTable t;
-    t.caption = "One at a time, the ratios at each parameter's low / high end (largest effect first):";
-    std::vector<std::string> head{"parameter", "range"};
-    for (size_t j : ratio_j) head.push_back(s.outputs[j] + " low / high");
-    t.rows.push_back(head);
-    for (size_t i : idx) {
-      std::vector<std::string> row{s.oat[i].param, f(s.oat[i].low, "%.4g") + " .. " + f(s.oat[i].high, "%.4g")};
-      for (size_t j : ratio_j) row.push_back(f(s.oat[i].y_low[j]) + " / " + f(s.oat[i].y_high[j]));
-      t.rows.push_back(row);
-    }
-    p.tables.push_back(t);
-  }
-  if (!s.morris.empty()) {
-    std::vector<size_t> ratio_j;
-    for (size_t j = 0; j < s.outputs.size(); ++j)
-      if (s.outputs[j].rfind("ratio", 0) == 0) ratio_j.push_back(j);
-    std::vector<size_t> idx(s.morris.size());
-    for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    const size_t j0 = ratio_j.empty() ? 0 : ratio_j.front();
-    auto key = [&](size_t i) { return std::isfinite(s.morris[i].mu_star[j0]) ? s.morris[i].mu_star[j0] : -1.0; };
-    std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return key(a) > key(b); });
-    ReportTable t;
-    t.caption = "Morris ranking by mu* (mean absolute elementary effect over the whole range; sigma: interactions and "
-                "non-linearity) of the ratios, the eight largest:";
-    std::vector<std::string> head{"parameter"};
+  return reach;
+}
+
+// the indices of the ratio outputs
+std::vector<size_t> ratio_outputs(const SensitivityResult& s) {
+  std::vector<size_t> ratio_j;
+  for (size_t j = 0; j < s.outputs.size(); ++j)
+    if (s.outputs[j].rfind("ratio", 0) == 0) ratio_j.push_back(j);
+  return ratio_j;
+}
+
+// one at a time, on the ratios, sorted by span
+ReportTable oat_table(const SensitivityResult& s) {
+  const std::vector<size_t> ratio_j = ratio_outputs(s);
+  std::vector<size_t> idx(s.oat.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  auto span = [&](size_t i) {
+    double m = 0.0;
     for (size_t j : ratio_j) {
-      head.push_back("mu* " + s.outputs[j]);
-      head.push_back("sigma " + s.outputs[j]);
+      const double d = std::fabs(s.oat[i].y_high[j] - s.oat[i].y_low[j]);
+      if (std::isfinite(d)) m = std::max(m, d);
     }
-    t.rows.push_back(head);
-    for (size_t k = 0; k < idx.size() && k < 8; ++k) {
-      const auto& m = s.morris[idx[k]];
-      std::vector<std::string> row{m.param};
-      for (size_t j : ratio_j) {
-        row.push_back(f(m.mu_star[j], "%.4f"));
-        row.push_back(f(m.sigma[j], "%.4f"));
-      }
-      t.rows.push_back(row);
-    }
-    p.tables.push_back(t);
+    return m;
+  };
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return span(a) > span(b); });
+  ReportTable t;
+  t.caption = "One at a time, the ratios at each parameter's low / high end (largest effect first):";
+  std::vector<std::string> head{"parameter", "range"};
+  for (size_t j : ratio_j) head.push_back(s.outputs[j] + " low / high");
+  t.rows.push_back(head);
+  for (size_t i : idx) {
+    std::vector<std::string> row{s.oat[i].param, f(s.oat[i].low, "%.4g") + " .. " + f(s.oat[i].high, "%.4g")};
+    for (size_t j : ratio_j) row.push_back(f(s.oat[i].y_low[j]) + " / " + f(s.oat[i].y_high[j]));
+    t.rows.push_back(row);
   }
+  return t;
+}
+
+// the Morris ranking of the ratios by mu* of the first one, the eight largest
+ReportTable morris_table(const SensitivityResult& s) {
+  const std::vector<size_t> ratio_j = ratio_outputs(s);
+  std::vector<size_t> idx(s.morris.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  const size_t j0 = ratio_j.empty() ? 0 : ratio_j.front();
+  auto key = [&](size_t i) { return std::isfinite(s.morris[i].mu_star[j0]) ? s.morris[i].mu_star[j0] : -1.0; };
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return key(a) > key(b); });
+  ReportTable t;
+  t.caption = "Morris ranking by mu* (mean absolute elementary effect over the whole range; sigma: interactions and "
+              "non-linearity) of the ratios, the eight largest:";
+  std::vector<std::string> head{"parameter"};
+  for (size_t j : ratio_j) {
+    head.push_back("mu* " + s.outputs[j]);
+    head.push_back("sigma " + s.outputs[j]);
+  }
+  t.rows.push_back(head);
+  for (size_t k = 0; k < idx.size() && k < 8; ++k) {
+    const auto& m = s.morris[idx[k]];
+    std::vector<std::string> row{m.param};
+    for (size_t j : ratio_j) {
+      row.push_back(f(m.mu_star[j], "%.4f"));
+      row.push_back(f(m.sigma[j], "%.4f"));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+// only the ratios' charts in the section; the per-row charts are linked as files
+std::vector<ReportFigure> tornado_figures(const std::vector<std::string>& tornado_pngs) {
+  std::vector<ReportFigure> figures;
   for (const auto& png : tornado_pngs) {
-    // only the ratios' charts in the section; the per-row charts are linked as files
     if (png.find("tornado_ratio") == std::string::npos) continue;
     const std::string stem = png.substr(0, png.size() - 4);
-    p.figures.push_back({"One at a time: " + stem.substr(stem.find("tornado_") + 8) + " (tornado chart)", png, stem + ".svg"});
+    figures.push_back({"One at a time: " + stem.substr(stem.find("tornado_") + 8) + " (tornado chart)", png, stem + ".svg"});
   }
+  return figures;
+}
+
+ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
+  ExplanationPart p;
+  p.heading = "Sensitivity of every unknown";
+  p.paragraphs.push_back(sensitivity_intro(s));
+  p.tables.push_back(reach_table(s));
+  if (!s.oat.empty()) p.tables.push_back(oat_table(s));
+  if (!s.morris.empty()) p.tables.push_back(morris_table(s));
+  p.figures = tornado_figures(tornado_pngs);
   return p;
 }
 
@@ -369,19 +393,13 @@ std::vector<std::string> explanation_output_files(const ExperimentConfig& cfg, c
   return files;
 }
 
-Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot, const ExplainOptions& o) {
-  const fs::path& out = staged->root();
-  Explanation ex;
-  if (o.level == ExplainLevel::kNone) return ex;
-  check_explain_inputs(cfg, o);
-  const DirectionMapConfig mc = map_config(o);
-  const RatioRows rr = collide::ratio_rows(cfg);
-  const bool full = o.level == ExplainLevel::kFull;
-  const auto points = mapped_points(mc, o.level);
-  for (const auto& p : points) robot.point(p.point);  // every point valid before the runs
+namespace {
 
-  // the eq. (16) maps
-  auto t0 = std::chrono::steady_clock::now();
+// the eq. (16) maps of the points, their CSV files and timing
+std::vector<Eq16Map> explain_eq16_maps(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot,
+                                       const DirectionMapConfig& mc, const std::vector<collide::MapPoint>& points,
+                                       Explanation* ex) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::vector<collide::MapDirection> fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
   std::vector<Eq16Map> eq16;
   for (const auto& p : points)
@@ -389,34 +407,36 @@ Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, 
   for (const auto& m : eq16) {
     const std::string name = "why/map_eq16_" + m.point.name + ".csv";
     staged->write(name, collide::eq16_map_csv(m));
-    ex.data_files.push_back(name);
+    ex->data_files.push_back(name);
   }
-  ex.timings.push_back("eq. (16) map: " + std::to_string(points.size()) + " point(s) x " + std::to_string(fine.size()) +
-                       " directions in " + f(seconds_since(t0), "%.2f") + " s");
-  // the simulated map
-  collide::SimMapCsv sim;
-  const std::vector<collide::MapDirection> sim_dirs =
-      collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
-  if (full) {
-    t0 = std::chrono::steady_clock::now();
-    collide::SimMapOptions so;
-    so.threads = o.threads;
-    so.progress = o.progress;
-    const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
-    const std::string text = collide::sim_map_csv(rows, rr, "{}", static_cast<int>(sim_dirs.size()));
-    sim = collide::parse_sim_map_csv(text, "simulated map");
-    staged->write("why/map_sim.csv", text);
-    ex.data_files.push_back("why/map_sim.csv");
-    ex.timings.push_back("simulated map: " + std::to_string(sim_dirs.size()) + " directions x " +
-                         std::to_string(2 * rr.scenarios.size()) + " rows in " + f(seconds_since(t0), "%.1f") + " s on " +
-                         std::to_string(o.threads) + " threads");
-  }
-  std::vector<ReportFigure> map_figures;
-  if (o.plots) map_figures = draw_map_figures(out, mc, eq16, full ? &sim : nullptr, sim_dirs);
-  const ExplanationSection maps = map_explanation(mc, eq16, full ? &sim : nullptr, sim_dirs, map_figures);
-  ex.section.intro = maps.intro;
-  ex.section.direction_map = maps.direction_map;
+  ex->timings.push_back("eq. (16) map: " + std::to_string(points.size()) + " point(s) x " + std::to_string(fine.size()) +
+                        " directions in " + f(seconds_since(t0), "%.2f") + " s");
+  return eq16;
+}
 
+// the simulated map on sim_dirs, its CSV file and timing
+collide::SimMapCsv explain_sim_map(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot,
+                                   const DirectionMapConfig& mc, const RatioRows& rr,
+                                   const std::vector<collide::MapDirection>& sim_dirs, const ExplainOptions& o,
+                                   Explanation* ex) {
+  const auto t0 = std::chrono::steady_clock::now();
+  collide::SimMapOptions so;
+  so.threads = o.threads;
+  so.progress = o.progress;
+  const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+  const std::string text = collide::sim_map_csv(rows, rr, "{}", static_cast<int>(sim_dirs.size()));
+  collide::SimMapCsv sim = collide::parse_sim_map_csv(text, "simulated map");
+  staged->write("why/map_sim.csv", text);
+  ex->data_files.push_back("why/map_sim.csv");
+  ex->timings.push_back("simulated map: " + std::to_string(sim_dirs.size()) + " directions x " +
+                        std::to_string(2 * rr.scenarios.size()) + " rows in " + f(seconds_since(t0), "%.1f") + " s on " +
+                        std::to_string(o.threads) + " threads");
+  return sim;
+}
+
+// what the maps show: the largest ratios per scenario and whether a direction matches
+ExplanationEvidence map_evidence(const DirectionMapConfig& mc, const RatioRows& rr, const std::vector<Eq16Map>& eq16,
+                                 const collide::SimMapCsv* sim, const std::vector<collide::MapDirection>& sim_dirs) {
   ExplanationEvidence ev;
   ev.scenarios = rr.scenarios;
   ev.paper_ratio = rr.paper_ratio;
@@ -429,102 +449,170 @@ Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, 
     for (size_t s = 0; s < rr.scenarios.size(); ++s) ev.eq16_max_ratio[s] = max_finite(ev.eq16_max_ratio[s], v.max_ratio[s]);
     ev.direction_match = ev.direction_match || !v.matches.empty();
   }
-  if (full) {
-    const collide::MapVerdict v = sim_verdict(sim, sim_dirs, rr, false, mc.match_tolerance);
+  if (sim) {
+    const collide::MapVerdict v = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
     ev.sim_map_max_ratio = v.max_ratio;
     ev.direction_match = ev.direction_match || !v.matches.empty();
   }
+  return ev;
+}
 
-  if (full) {
-    // the sensitivity of every unknown
-    t0 = std::chrono::steady_clock::now();
-    collide::SensitivityOptions so;
-    so.params = o.sensitivity_params;
-    so.morris_trajectories = o.morris_trajectories;
-    so.morris_levels = o.morris_levels;
-    so.seed = o.seed;
-    so.threads = o.threads;
-    const SensitivityResult s = collide::run_sensitivity(cfg, collide::replay_peak_model(), so);
-    staged->write("why/sensitivity.json", collide::sensitivity_json(s, cfg));
-    staged->write("why/sensitivity_oat.csv", collide::sensitivity_oat_csv(s));
-    staged->write("why/sensitivity_morris.csv", collide::sensitivity_morris_csv(s));
-    for (const char* n : {"why/sensitivity.json", "why/sensitivity_oat.csv", "why/sensitivity_morris.csv"})
-      ex.data_files.push_back(n);
-    std::vector<std::string> pngs;
-    if (o.plots) pngs = write_tornado_charts(out, s);
-    for (const auto& png : pngs)
-      if (png.find("tornado_ratio") == std::string::npos) ex.data_files.push_back(png);
-    staged->write("why/sensitivity_runs.csv", collide::sensitivity_runs_csv(s));
-    ex.data_files.push_back("why/sensitivity_runs.csv");
-    ex.section.sensitivity = sensitivity_part(s, pngs);
-    add_matching_runs(&ex.section.sensitivity, s, cfg, mc.match_tolerance);
-    {
-      const auto m = matching_runs(s, mc.match_tolerance);
-      ev.sensitivity_samples = static_cast<int>(s.morris_runs.size());
-      ev.sensitivity_ratio_matches = static_cast<int>(m.size());
-      for (const auto& r : m) ev.sensitivity_full_matches += r.row_error <= collide::kHeldOutTolerance;
+collide::SensitivityOptions sensitivity_options(const ExplainOptions& o) {
+  collide::SensitivityOptions so;
+  so.params = o.sensitivity_params;
+  so.morris_trajectories = o.morris_trajectories;
+  so.morris_levels = o.morris_levels;
+  so.seed = o.seed;
+  so.threads = o.threads;
+  return so;
+}
+
+// the sensitivity's data files and, with plots, its tornado charts (the ratios' charts go
+// into the section, the others are listed as files); returns every chart's PNG
+std::vector<std::string> write_sensitivity_files(StagedFiles* staged, const ExperimentConfig& cfg,
+                                                 const SensitivityResult& s, bool plots, Explanation* ex) {
+  staged->write("why/sensitivity.json", collide::sensitivity_json(s, cfg));
+  staged->write("why/sensitivity_oat.csv", collide::sensitivity_oat_csv(s));
+  staged->write("why/sensitivity_morris.csv", collide::sensitivity_morris_csv(s));
+  for (const char* n : {"why/sensitivity.json", "why/sensitivity_oat.csv", "why/sensitivity_morris.csv"})
+    ex->data_files.push_back(n);
+  std::vector<std::string> pngs;
+  if (plots) pngs = write_tornado_charts(staged->root(), s);
+  for (const auto& png : pngs)
+    if (png.find("tornado_ratio") == std::string::npos) ex->data_files.push_back(png);
+  staged->write("why/sensitivity_runs.csv", collide::sensitivity_runs_csv(s));
+  ex->data_files.push_back("why/sensitivity_runs.csv");
+  return pngs;
+}
+
+// what the sensitivity shows: the Morris runs that match, the largest ratio per scenario
+void add_sensitivity_evidence(ExplanationEvidence* ev, const SensitivityResult& s, const RatioRows& rr, double tol) {
+  const auto m = matching_runs(s, tol);
+  ev->sensitivity_samples = static_cast<int>(s.morris_runs.size());
+  ev->sensitivity_ratio_matches = static_cast<int>(m.size());
+  for (const auto& r : m) ev->sensitivity_full_matches += r.row_error <= collide::kHeldOutTolerance;
+  ev->sensitivity_ran = true;
+  for (size_t s_i = 0; s_i < rr.scenarios.size(); ++s_i)
+    for (size_t j = 0; j < s.outputs.size(); ++j)
+      if (s.outputs[j] == "ratio " + rr.scenarios[s_i]) ev->sensitivity_max_ratio[s_i] = s.y_max[j];
+}
+
+// the sensitivity of every unknown: its files, its part of the section, its evidence
+void explain_sensitivity(StagedFiles* staged, const ExperimentConfig& cfg, const DirectionMapConfig& mc,
+                         const RatioRows& rr, const ExplainOptions& o, Explanation* ex, ExplanationEvidence* ev) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SensitivityResult s = collide::run_sensitivity(cfg, collide::replay_peak_model(), sensitivity_options(o));
+  const std::vector<std::string> pngs = write_sensitivity_files(staged, cfg, s, o.plots, ex);
+  ex->section.sensitivity = sensitivity_part(s, pngs);
+  add_matching_runs(&ex->section.sensitivity, s, cfg, mc.match_tolerance);
+  add_sensitivity_evidence(ev, s, rr, mc.match_tolerance);
+  ex->timings.push_back("sensitivity: " + std::to_string(s.runs) + " model runs in " + f(seconds_since(t0), "%.1f") +
+                        " s on " + std::to_string(o.threads) + " threads");
+}
+
+// the prior and every candidate of the file, each fitted leave-one-row-out
+std::vector<FitResult> fit_candidates(const ExperimentConfig& cfg, const collide::FitOptions& fo, bool progress) {
+  const collide::PeakModel model = collide::replay_peak_model();
+  std::vector<FitResult> fits;
+  fits.push_back(collide::fit_unknowns(cfg, "prior", {}, {}, model, fo));
+  for (const auto& [name, params] : cfg.unknowns.candidates)
+    for (const auto& rows : collide::leave_one_out_row_sets(cfg)) {
+      fits.push_back(collide::fit_unknowns(cfg, name, params, rows, model, fo));
+      if (progress)
+        std::fprintf(stderr, "collide: candidate %s fitted on %zu rows: %d evaluations, %.1f s\n", name.c_str(),
+                     rows.size(), fits.back().evaluations, fits.back().wall_s);
     }
-    ex.timings.push_back("sensitivity: " + std::to_string(s.runs) + " model runs in " + f(seconds_since(t0), "%.1f") +
-                         " s on " + std::to_string(o.threads) + " threads");
-    ev.sensitivity_ran = true;
-    for (size_t s_i = 0; s_i < rr.scenarios.size(); ++s_i)
-      for (size_t j = 0; j < s.outputs.size(); ++j)
-        if (s.outputs[j] == "ratio " + rr.scenarios[s_i]) ev.sensitivity_max_ratio[s_i] = s.y_max[j];
+  return fits;
+}
 
-    // the candidate explanations, leave-one-row-out
-    if (!cfg.unknowns.candidates.empty()) {
-      t0 = std::chrono::steady_clock::now();
-      const collide::FitOptions fo = fit_options(o);
-      const collide::PeakModel model = collide::replay_peak_model();
-      std::vector<FitResult> fits;
-      fits.push_back(collide::fit_unknowns(cfg, "prior", {}, {}, model, fo));
-      for (const auto& [name, params] : cfg.unknowns.candidates)
-        for (const auto& rows : collide::leave_one_out_row_sets(cfg)) {
-          fits.push_back(collide::fit_unknowns(cfg, name, params, rows, model, fo));
-          if (o.progress)
-            std::fprintf(stderr, "collide: candidate %s fitted on %zu rows: %d evaluations, %.1f s\n", name.c_str(),
-                         rows.size(), fits.back().evaluations, fits.back().wall_s);
-        }
-      const double wall = seconds_since(t0);
-      staged->write("why/candidates.csv", collide::candidates_csv(fits));
-      staged->write("why/candidates.json", collide::candidates_json(fits, cfg, fo));
-      ex.data_files.push_back("why/candidates.csv");
-      ex.data_files.push_back("why/candidates.json");
-      ex.section.candidates = candidates_part(fits, fo, wall);
-      ex.timings.push_back("candidates: " + std::to_string(fits.size() - 1) + " fits in " + f(wall, "%.1f") + " s on " +
-                           std::to_string(o.threads) + " threads");
-      ev.candidates_ran = true;
-      double best = INFINITY;
-      for (const auto& fr : fits) {
-        if (fr.free.empty() || !fr.plausible()) continue;
-        if (fr.reproduces()) ev.reproducing_candidates.push_back(fr.set_name);
-        if (fr.max_abs_ratio_error() < best) {
-          best = fr.max_abs_ratio_error();
-          ev.best_candidate = fr.set_name + " (held out " + fr.held_out_rows.front().name() + ")";
-          ev.best_candidate_ratio = fr.ratio;
-        }
-      }
+// what the candidates show: the plausible ones that reproduce, the closest in its ratios
+void add_candidate_evidence(ExplanationEvidence* ev, const std::vector<FitResult>& fits) {
+  ev->candidates_ran = true;
+  double best = INFINITY;
+  for (const auto& fr : fits) {
+    if (fr.free.empty() || !fr.plausible()) continue;
+    if (fr.reproduces()) ev->reproducing_candidates.push_back(fr.set_name);
+    if (fr.max_abs_ratio_error() < best) {
+      best = fr.max_abs_ratio_error();
+      ev->best_candidate = fr.set_name + " (held out " + fr.held_out_rows.front().name() + ")";
+      ev->best_candidate_ratio = fr.ratio;
     }
   }
+}
+
+// the candidate explanations, leave-one-row-out: their files, part and evidence
+void explain_candidates(StagedFiles* staged, const ExperimentConfig& cfg, const ExplainOptions& o, Explanation* ex,
+                        ExplanationEvidence* ev) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const collide::FitOptions fo = fit_options(o);
+  const std::vector<FitResult> fits = fit_candidates(cfg, fo, o.progress);
+  const double wall = seconds_since(t0);
+  staged->write("why/candidates.csv", collide::candidates_csv(fits));
+  staged->write("why/candidates.json", collide::candidates_json(fits, cfg, fo));
+  ex->data_files.push_back("why/candidates.csv");
+  ex->data_files.push_back("why/candidates.json");
+  ex->section.candidates = candidates_part(fits, fo, wall);
+  ex->timings.push_back("candidates: " + std::to_string(fits.size() - 1) + " fits in " + f(wall, "%.1f") + " s on " +
+                        std::to_string(o.threads) + " threads");
+  add_candidate_evidence(ev, fits);
+}
+
+// the closing note of the fast level: what it shows and what the full level adds
+std::string fast_level_note() {
+  return "A direction or a point changes masses, and masses act alike at both speeds: with a rate-independent cover "
+         "whose force grows as a power of the compression, the force ratio between two struck masses is the same at "
+         "every speed (eq. (16) and its power-law form), while the paper's ratios of the two scenarios differ. This is "
+         "the fast part of the evidence. `collide --scenario all --explain full` adds the eq. (16) maps of the "
+         "other striking points, the simulated map, the sensitivity of every documented unknown (tornado charts and "
+         "Morris ranking) and the candidate explanations fitted with held-out rows; `collide map`, `collide "
+         "sensitivity` and `collide calibrate --free` run each study on its own.";
+}
+
+// the report's parameter rows of the explanation
+std::vector<std::pair<std::string, std::string>> explanation_parameters(const DirectionMapConfig& mc, const ExplainOptions& o,
+                                                                        bool full) {
+  std::vector<std::pair<std::string, std::string>> parameters;
+  parameters.push_back({"explanation", full ? "full" : "fast"});
+  parameters.push_back({"map file", mc.source});
+  if (full) {
+    parameters.push_back({"Morris design", "r = " + std::to_string(o.morris_trajectories) + ", p = " +
+                                               std::to_string(o.morris_levels) + ", seed " + std::to_string(o.seed)});
+    parameters.push_back({"candidate fits", std::to_string(o.fit_starts) + " starts x " +
+                                                std::to_string(o.fit_evals_per_start) + " evaluations, seed " +
+                                                std::to_string(o.seed)});
+  }
+  return parameters;
+}
+
+}  // namespace
+
+Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot, const ExplainOptions& o) {
+  Explanation ex;
+  if (o.level == ExplainLevel::kNone) return ex;
+  check_explain_inputs(cfg, o);
+  const DirectionMapConfig mc = map_config(o);
+  const RatioRows rr = collide::ratio_rows(cfg);
+  const bool full = o.level == ExplainLevel::kFull;
+  const auto points = mapped_points(mc, o.level);
+  for (const auto& p : points) robot.point(p.point);  // every point valid before the runs
+
+  const std::vector<Eq16Map> eq16 = explain_eq16_maps(staged, cfg, robot, mc, points, &ex);
+  const std::vector<collide::MapDirection> sim_dirs =
+      collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  collide::SimMapCsv sim;
+  if (full) sim = explain_sim_map(staged, cfg, robot, mc, rr, sim_dirs, o, &ex);
+  std::vector<ReportFigure> map_figures;
+  if (o.plots) map_figures = draw_map_figures(staged->root(), mc, eq16, full ? &sim : nullptr, sim_dirs);
+  const ExplanationSection maps = map_explanation(mc, eq16, full ? &sim : nullptr, sim_dirs, map_figures);
+  ex.section.intro = maps.intro;
+  ex.section.direction_map = maps.direction_map;
+
+  ExplanationEvidence ev = map_evidence(mc, rr, eq16, full ? &sim : nullptr, sim_dirs);
+  if (full) explain_sensitivity(staged, cfg, mc, rr, o, &ex, &ev);
+  if (full && !cfg.unknowns.candidates.empty()) explain_candidates(staged, cfg, o, &ex, &ev);
   ex.section.conclusion = explanation_conclusion(ev);
-  if (!full)
-    ex.section.conclusion.push_back(
-        "A direction or a point changes masses, and masses act alike at both speeds: with a rate-independent cover "
-        "whose force grows as a power of the compression, the force ratio between two struck masses is the same at "
-        "every speed (eq. (16) and its power-law form), while the paper's ratios of the two scenarios differ. This is "
-        "the fast part of the evidence. `collide --scenario all --explain full` adds the eq. (16) maps of the "
-        "other striking points, the simulated map, the sensitivity of every documented unknown (tornado charts and "
-        "Morris ranking) and the candidate explanations fitted with held-out rows; `collide map`, `collide "
-        "sensitivity` and `collide calibrate --free` run each study on its own.");
-  ex.parameters.push_back({"explanation", full ? "full" : "fast"});
-  ex.parameters.push_back({"map file", mc.source});
-  if (full) {
-    ex.parameters.push_back({"Morris design", "r = " + std::to_string(o.morris_trajectories) + ", p = " +
-                                                  std::to_string(o.morris_levels) + ", seed " + std::to_string(o.seed)});
-    ex.parameters.push_back({"candidate fits", std::to_string(o.fit_starts) + " starts x " +
-                                                   std::to_string(o.fit_evals_per_start) + " evaluations, seed " +
-                                                   std::to_string(o.seed)});
-  }
+  if (!full) ex.section.conclusion.push_back(fast_level_note());
+  ex.parameters = explanation_parameters(mc, o, full);
   return ex;
 }
 
@@ -535,21 +623,33 @@ Explanation write_explanation(const fs::path& out, const ExperimentConfig& cfg, 
   return ex;
 }
 
-std::vector<std::string> explanation_conclusion(const ExplanationEvidence& e) {
-  std::vector<std::string> c;
+namespace {
+
+// "I 1.223, II 1.440": one value per scenario of the evidence
+std::string scenario_list(const ExplanationEvidence& e, const std::vector<double>& v) {
   const size_t n = e.scenarios.size();
-  auto list = [&](const std::vector<double>& v) {
-    std::string s;
-    for (size_t i = 0; i < n && i < v.size(); ++i) s += (i ? ", " : "") + e.scenarios[i] + " " + f(v[i]);
-    return s;
-  };
-  // how far short of the paper's ratio every route fell (per scenario, the largest reached)
+  std::string s;
+  for (size_t i = 0; i < n && i < v.size(); ++i) s += (i ? ", " : "") + e.scenarios[i] + " " + f(v[i]);
+  return s;
+}
+
+// how far short of the paper's ratio every route fell (per scenario, the largest reached)
+std::vector<double> largest_reached(const ExplanationEvidence& e) {
+  const size_t n = e.scenarios.size();
   std::vector<double> reach(n, NAN);
   for (size_t i = 0; i < n; ++i) {
     if (i < e.eq16_max_ratio.size()) reach[i] = max_finite(reach[i], e.eq16_max_ratio[i]);
     if (i < e.sim_map_max_ratio.size()) reach[i] = max_finite(reach[i], e.sim_map_max_ratio[i]);
     if (i < e.sensitivity_max_ratio.size()) reach[i] = max_finite(reach[i], e.sensitivity_max_ratio[i]);
   }
+  return reach;
+}
+
+// the paper's ratios against the largest the maps and the sensitivity reached
+std::string ratios_paragraph(const ExplanationEvidence& e) {
+  const size_t n = e.scenarios.size();
+  auto list = [&](const std::vector<double>& v) { return scenario_list(e, v); };
+  const std::vector<double> reach = largest_reached(e);
   bool all_short = true;
   for (size_t i = 0; i < n; ++i) all_short = all_short && std::isfinite(reach[i]) && reach[i] < e.paper_ratio[i] - e.ratio_tolerance;
   std::string s = "The paper measured force ratios q_max / q_min of " + list(e.paper_ratio) + ". ";
@@ -568,49 +668,63 @@ std::vector<std::string> explanation_conclusion(const ExplanationEvidence& e) {
          "measured.";
   else
     s += "Ratios as large as the paper's occur, but no mapped direction gives both measured ratios together.";
-  c.push_back(s);
-  if (e.sensitivity_ran && e.sensitivity_samples > 0) {
-    std::string m = std::to_string(e.sensitivity_ratio_matches) + " of " + std::to_string(e.sensitivity_samples) +
-                    " Morris runs, each a combination of every unknown within its range, give both ratios within " +
-                    f(e.ratio_tolerance, "%.2f") + " of the paper's";
-    if (e.sensitivity_ratio_matches > 0)
-      m += ", and " + std::to_string(e.sensitivity_full_matches) + " of them also every row within 10 %: the unknowns "
-           "together can make the postures differ as measured where none does alone. Those runs are samples judged on "
-           "the rows they are compared with, not validated explanations (the table above lists them).";
-    else
-      m += ".";
-    c.push_back(m);
+  return s;
+}
+
+// how many Morris runs reproduce both ratios, and every row
+std::string morris_paragraph(const ExplanationEvidence& e) {
+  std::string m = std::to_string(e.sensitivity_ratio_matches) + " of " + std::to_string(e.sensitivity_samples) +
+                  " Morris runs, each a combination of every unknown within its range, give both ratios within " +
+                  f(e.ratio_tolerance, "%.2f") + " of the paper's";
+  if (e.sensitivity_ratio_matches > 0)
+    m += ", and " + std::to_string(e.sensitivity_full_matches) + " of them also every row within 10 %: the unknowns "
+         "together can make the postures differ as measured where none does alone. Those runs are samples judged on "
+         "the rows they are compared with, not validated explanations (the table above lists them).";
+  else
+    m += ".";
+  return m;
+}
+
+// the reproducing candidates, or the closest plausible one
+std::string candidates_paragraph(const ExplanationEvidence& e) {
+  if (!e.reproducing_candidates.empty()) {
+    std::string names;
+    for (const auto& r : e.reproducing_candidates) names += (names.empty() ? "" : ", ") + r;
+    return "Plausible candidates reproduce held-out rows within the tolerances: " + names +
+           ". They are explanations the data allow, to be checked against the real experiment, not defaults.";
   }
-  if (e.candidates_ran) {
-    if (!e.reproducing_candidates.empty()) {
-      std::string names;
-      for (const auto& r : e.reproducing_candidates) names += (names.empty() ? "" : ", ") + r;
-      c.push_back("Plausible candidates reproduce held-out rows within the tolerances: " + names +
-                  ". They are explanations the data allow, to be checked against the real experiment, not defaults.");
-    } else {
-      std::string best;
-      if (!e.best_candidate.empty())
-        best = " The closest plausible candidate, " + e.best_candidate + ", gives ratios " + list(e.best_candidate_ratio) + ".";
-      c.push_back("No plausible candidate (every fitted value inside its documented range) reproduces its held-out row "
-                  "within 10 % together with both ratios within 0.05." + best);
-    }
-  }
+  std::string best;
+  if (!e.best_candidate.empty())
+    best = " The closest plausible candidate, " + e.best_candidate + ", gives ratios " + scenario_list(e, e.best_candidate_ratio) + ".";
+  return "No plausible candidate (every fitted value inside its documented range) reproduces its held-out row "
+         "within 10 % together with both ratios within 0.05." + best;
+}
+
+// what the scenarios' ratios say about the kind of effect that is missing
+std::string missing_effect_paragraph(const ExplanationEvidence& e) {
+  const double paper_gap = std::fabs(e.paper_ratio[1] - e.paper_ratio[0]);
+  return "What would have to be true of the real experiment: the measured ratios of the two scenarios differ by " +
+         f(paper_gap) + ", but a change of direction, point or mass acts alike at both speeds: with a "
+         "rate-independent cover whose force grows as a power of the compression, the force ratio between two "
+         "struck masses is the same at every speed (eq. (16) and its power-law form). So the posture effect in Table I needs something that "
+         "depends on the speed and differs between the postures - the real controller's or collision reaction's "
+         "response, a rate-dependent cover beyond the modelled damping, or a struck mass much heavier than the "
+         "modelled pendulum together with such a rate effect - or the measured ratios are less certain than the "
+         "spread of their three runs suggests. The suite's defaults are not tuned to close the gap.";
+}
+
+}  // namespace
+
+std::vector<std::string> explanation_conclusion(const ExplanationEvidence& e) {
+  std::vector<std::string> c;
+  const size_t n = e.scenarios.size();
+  c.push_back(ratios_paragraph(e));
+  if (e.sensitivity_ran && e.sensitivity_samples > 0) c.push_back(morris_paragraph(e));
+  if (e.candidates_ran) c.push_back(candidates_paragraph(e));
+  // every route ran and none explains the ratios: say what kind of effect is missing
   if (!e.direction_match && e.reproducing_candidates.empty() && e.sensitivity_ran && e.candidates_ran &&
-      e.sensitivity_ratio_matches == 0) {
-    // what the scenarios' ratios say about the kind of effect that is missing
-    if (n >= 2 && e.paper_ratio.size() >= 2) {
-      const double paper_gap = std::fabs(e.paper_ratio[1] - e.paper_ratio[0]);
-      c.push_back(
-          "What would have to be true of the real experiment: the measured ratios of the two scenarios differ by " +
-          f(paper_gap) + ", but a change of direction, point or mass acts alike at both speeds: with a "
-          "rate-independent cover whose force grows as a power of the compression, the force ratio between two "
-          "struck masses is the same at every speed (eq. (16) and its power-law form). So the posture effect in Table I needs something that "
-          "depends on the speed and differs between the postures - the real controller's or collision reaction's "
-          "response, a rate-dependent cover beyond the modelled damping, or a struck mass much heavier than the "
-          "modelled pendulum together with such a rate effect - or the measured ratios are less certain than the "
-          "spread of their three runs suggests. The suite's defaults are not tuned to close the gap.");
-    }
-  }
+      e.sensitivity_ratio_matches == 0 && n >= 2 && e.paper_ratio.size() >= 2)
+    c.push_back(missing_effect_paragraph(e));
   return c;
 }
 
