@@ -112,22 +112,27 @@ render::HeatMap heat_map(const std::string& title, const std::string& value_labe
 
 }  // namespace
 
-ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
-                                   const std::vector<MapDirection>& sim_dirs, const std::vector<ReportFigure>& figures) {
-  ExplanationSection w;
-  MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
-  const collide::RatioRows& rr = eq16.front().rows;
+namespace {
+
+// "I 1.223, II 1.440": the paper's ratio per scenario
+std::string paper_ratios_text(const collide::RatioRows& rr) {
   std::string paper;
   for (size_t s = 0; s < rr.scenarios.size(); ++s)
     paper += (s ? ", " : "") + rr.scenarios[s] + " " + f(rr.paper_ratio[s]);
-  w.intro.push_back(
+  return paper;
+}
+
+std::string map_intro(const std::string& paper) {
+  return
       "The paper measured q_max / q_min force ratios of " + paper +
       " (Table I means); the replay, striking along +x0 with the TCP, gives far less. This section asks which "
       "unknowns of the real experiment could make the postures differ as measured. The paper does not state the "
-      "striking point or direction, so the first question is whether any direction or point would do it.");
-  ExplanationPart& p = w.direction_map;
-  p.heading = "Direction and point map";
-  p.paragraphs.push_back(
+      "striking point or direction, so the first question is whether any direction or point would do it.";
+}
+
+// how the rig is turned for a direction and which checks a direction must pass
+std::string rig_paragraph(const DirectionMapConfig& mc) {
+  return
       "How the rig is turned for a direction u: the robot approaches on a straight line along u; the pendulum's hinge "
       "stays horizontal and perpendicular to the horizontal part of u, its plate normal follows u (the cover faces "
       "the approaching point), and the pivot is placed so that the pendulum hangs at rest with the cover centre "
@@ -137,32 +142,51 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
       "named point is what touches the cover first - no other part of the robot's collision geometry in the plate's "
       "footprint lies more than " + f(1e3 * mc.leading_tolerance_m, "%.0f") +
       " mm further along u - and, for the simulated map, (approach) the straight approach is reachable within the "
-      "joint limits and the replay's contact checks pass. Faded cells fail a check.");
-  // what the maps show about Table I's ratio, at the TCP-like sim point
+      "joint limits and the replay's contact checks pass. Faded cells fail a check.";
+}
+
+// the map of the simulation point (the first map when the point is not mapped)
+const Eq16Map& sim_point_map(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16) {
   const Eq16Map* tcp = &eq16.front();
   for (const auto& m : eq16)
     if (m.point.name == mc.sim_point) tcp = &m;
-  {
-    const collide::Eq16MapRow *x0 = nullptr, *best_mu = nullptr, *best_lin = nullptr;
-    for (const auto& c : tcp->cells) {
-      if (c.dir.lat_deg == 0.0 && c.dir.lon_deg == 0.0) x0 = &c;
-      if (!best_mu || c.m_u_max_kg / c.m_u_min_kg > best_mu->m_u_max_kg / best_mu->m_u_min_kg) best_mu = &c;
-      if (!best_lin || c.linear_ratio_fixed > best_lin->linear_ratio_fixed) best_lin = &c;
-    }
-    std::string s = "Reflected mass at point " + tcp->point.name + ": ";
-    if (x0)
-      s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at q_min and " + f(x0->m_u_max_kg, "%.2f") +
-           " kg at q_max (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
-           "linear cover's force ratio would be at most sqrt of that, " + f(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg)) + ". ";
-    s += "Over the whole sphere the m_u ratio between the postures reaches " +
-         f(best_mu->m_u_max_kg / best_mu->m_u_min_kg) + " at " + where(best_mu->dir) + ": " +
-         f(best_mu->m_u_min_kg, "%.2f") + " vs " + f(best_mu->m_u_max_kg, "%.2f") + " kg. With the pendulum's effective "
-         "mass held at its +x0 value (" + f(tcp->m_pendulum_x0_kg, "%.2f") + " kg) a linear cover's force ratio "
-         "sqrt(mu_max / mu_min) stays at or below " + f(best_lin->linear_ratio_fixed) + " in every direction (largest at " +
-         where(best_lin->dir) + "): the struck mass caps the ratio.";
-    p.paragraphs.push_back(s);
+  return *tcp;
+}
+
+// what the reflected masses at the point say about Table I's ratio
+std::string reflected_mass_paragraph(const Eq16Map& tcp_map) {
+  const Eq16Map* tcp = &tcp_map;
+  const collide::Eq16MapRow *x0 = nullptr, *best_mu = nullptr, *best_lin = nullptr;
+  for (const auto& c : tcp->cells) {
+    if (c.dir.lat_deg == 0.0 && c.dir.lon_deg == 0.0) x0 = &c;
+    if (!best_mu || c.m_u_max_kg / c.m_u_min_kg > best_mu->m_u_max_kg / best_mu->m_u_min_kg) best_mu = &c;
+    if (!best_lin || c.linear_ratio_fixed > best_lin->linear_ratio_fixed) best_lin = &c;
   }
-  // verdict tables
+  std::string s = "Reflected mass at point " + tcp->point.name + ": ";
+  if (x0)
+    s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at q_min and " + f(x0->m_u_max_kg, "%.2f") +
+         " kg at q_max (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
+         "linear cover's force ratio would be at most sqrt of that, " + f(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg)) + ". ";
+  s += "Over the whole sphere the m_u ratio between the postures reaches " +
+       f(best_mu->m_u_max_kg / best_mu->m_u_min_kg) + " at " + where(best_mu->dir) + ": " +
+       f(best_mu->m_u_min_kg, "%.2f") + " vs " + f(best_mu->m_u_max_kg, "%.2f") + " kg. With the pendulum's effective "
+       "mass held at its +x0 value (" + f(tcp->m_pendulum_x0_kg, "%.2f") + " kg) a linear cover's force ratio "
+       "sqrt(mu_max / mu_min) stays at or below " + f(best_lin->linear_ratio_fixed) + " in every direction (largest at " +
+       where(best_lin->dir) + "): the struck mass caps the ratio.";
+  return s;
+}
+
+// whether some direction of a map reproduces both ratios: with every check, and with the
+// rig (and replay) checks only
+struct MapMatches {
+  bool any_match{false}, any_match_rig{false};  // eq. (16) maps
+  bool sim_match{false}, sim_match_rig{false};  // the simulated map
+};
+
+// the verdict of every map, two rows each (all checks, fewer checks)
+ReportTable verdict_table(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
+                          const std::vector<MapDirection>& sim_dirs, const std::string& paper, MapMatches* matches) {
+  const collide::RatioRows& rr = eq16.front().rows;
   std::vector<std::string> head{"map", "directions counted"};
   for (const auto& sc : rr.scenarios) {
     head.push_back("ratio " + sc + " at +x0");
@@ -176,51 +200,55 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
     t.rows.push_back(verdict_row(eq16_verdict(m, true, mc.match_tolerance), rr));
     t.rows.push_back(verdict_row(eq16_verdict(m, false, mc.match_tolerance), rr));
   }
-  bool any_match = false, any_match_rig = false;
   for (const auto& m : eq16) {
-    any_match = any_match || !eq16_verdict(m, true, mc.match_tolerance).matches.empty();
-    any_match_rig = any_match_rig || !eq16_verdict(m, false, mc.match_tolerance).matches.empty();
+    matches->any_match = matches->any_match || !eq16_verdict(m, true, mc.match_tolerance).matches.empty();
+    matches->any_match_rig = matches->any_match_rig || !eq16_verdict(m, false, mc.match_tolerance).matches.empty();
   }
-  bool sim_match = false, sim_match_rig = false;
-  MapVerdict sv, sv_rig;
   if (sim) {
-    sv = sim_verdict(*sim, sim_dirs, rr, true, mc.match_tolerance);
-    sv_rig = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
+    const MapVerdict sv = sim_verdict(*sim, sim_dirs, rr, true, mc.match_tolerance);
+    const MapVerdict sv_rig = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
     t.rows.push_back(verdict_row(sv, rr));
     t.rows.push_back(verdict_row(sv_rig, rr));
-    sim_match = !sv.matches.empty();
-    sim_match_rig = !sv_rig.matches.empty();
+    matches->sim_match = !sv.matches.empty();
+    matches->sim_match_rig = !sv_rig.matches.empty();
   }
-  p.tables.push_back(t);
-  // the simulation against eq. (16), direction by direction
-  if (sim) {
-    double worst = 0.0, sum = 0.0;
-    int n = 0;
-    for (size_t i = 0; i < sim_dirs.size(); ++i) {
-      if (!sim_ok(*sim, i, rr, false)) continue;
-      for (const auto& sc : rr.scenarios) {
-        for (const char* conf : {"_q_min_", "_q_max_"}) {
-          const double e = collide::sim_number(*sim, i, sc + conf + "peak_full_N") /
-                               collide::sim_number(*sim, i, sc + conf + "eq16_mu_N") - 1.0;
-          worst = std::max(worst, std::abs(e));
-          sum += std::abs(e);
-          ++n;
-        }
+  return t;
+}
+
+// the simulation against eq. (16), direction by direction (empty when no replay passed)
+std::string sim_against_eq16_paragraph(const SimMapCsv& sim, const std::vector<MapDirection>& sim_dirs,
+                                       const collide::RatioRows& rr) {
+  double worst = 0.0, sum = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < sim_dirs.size(); ++i) {
+    if (!sim_ok(sim, i, rr, false)) continue;
+    for (const auto& sc : rr.scenarios) {
+      for (const char* conf : {"_q_min_", "_q_max_"}) {
+        const double e = collide::sim_number(sim, i, sc + conf + "peak_full_N") /
+                             collide::sim_number(sim, i, sc + conf + "eq16_mu_N") - 1.0;
+        worst = std::max(worst, std::abs(e));
+        sum += std::abs(e);
+        ++n;
       }
     }
-    if (n)
-      p.paragraphs.push_back("The simulation against eq. (16), direction by direction: over the " + std::to_string(n) +
-                             " replays that passed their checks, the full-rate cover peak differs from eq. (16) with m_u "
-                             "and the pendulum's effective mass by " + f(100 * sum / n, "%.1f") + " % on average and at most " +
-                             f(100 * worst, "%.1f") + " %" +
-                             (sum / n <= 0.05 && worst <= 0.15
-                                  ? ", so the fast map is a faithful guide to the slow one."
-                                  : ": the fast map shows where the ratio is large, but not the simulated forces to "
-                                    "better than that (the controller, the approach and the 300 Hz sensor act in the "
-                                    "simulation and not in eq. (16))."));
   }
-  p.figures = figures;
-  // conclusion in plain words
+  if (!n) return {};
+  return "The simulation against eq. (16), direction by direction: over the " + std::to_string(n) +
+         " replays that passed their checks, the full-rate cover peak differs from eq. (16) with m_u "
+         "and the pendulum's effective mass by " + f(100 * sum / n, "%.1f") + " % on average and at most " +
+         f(100 * worst, "%.1f") + " %" +
+         (sum / n <= 0.05 && worst <= 0.15
+              ? ", so the fast map is a faithful guide to the slow one."
+              : ": the fast map shows where the ratio is large, but not the simulated forces to "
+                "better than that (the controller, the approach and the 300 Hz sensor act in the "
+                "simulation and not in eq. (16)).");
+}
+
+// the conclusion in plain words
+std::string map_conclusion(const DirectionMapConfig& mc, const Eq16Map& tcp_map, const MapMatches& matches) {
+  const Eq16Map* tcp = &tcp_map;
+  const bool any_match = matches.any_match, any_match_rig = matches.any_match_rig;
+  const bool sim_match = matches.sim_match, sim_match_rig = matches.sim_match_rig;
   std::string c;
   if (!any_match && !sim_match)
     c = "No striking direction the rig allows, at any of the mapped points of the hand and flange, reproduces both "
@@ -237,7 +265,32 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
          "cover first.";
   if (!sim_match && sim_match_rig)
     c += " In the simulated map, matching directions exist only where the leading-point check fails.";
-  w.conclusion.push_back(c);
+  return c;
+}
+
+}  // namespace
+
+ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
+                                   const std::vector<MapDirection>& sim_dirs, const std::vector<ReportFigure>& figures) {
+  ExplanationSection w;
+  MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
+  const collide::RatioRows& rr = eq16.front().rows;
+  const std::string paper = paper_ratios_text(rr);
+  w.intro.push_back(map_intro(paper));
+  ExplanationPart& p = w.direction_map;
+  p.heading = "Direction and point map";
+  p.paragraphs.push_back(rig_paragraph(mc));
+  // what the maps show about Table I's ratio, at the TCP-like sim point
+  const Eq16Map& tcp = sim_point_map(mc, eq16);
+  p.paragraphs.push_back(reflected_mass_paragraph(tcp));
+  MapMatches matches;
+  p.tables.push_back(verdict_table(mc, eq16, sim, sim_dirs, paper, &matches));
+  if (sim) {
+    const std::string text = sim_against_eq16_paragraph(*sim, sim_dirs, rr);
+    if (!text.empty()) p.paragraphs.push_back(text);
+  }
+  p.figures = figures;
+  w.conclusion.push_back(map_conclusion(mc, tcp, matches));
   return w;
 }
 
