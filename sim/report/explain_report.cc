@@ -401,9 +401,7 @@ std::vector<Eq16Map> explain_eq16_maps(StagedFiles* staged, const ExperimentConf
                                        Explanation* ex) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<collide::MapDirection> fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
-  std::vector<Eq16Map> eq16;
-  for (const auto& p : points)
-    eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
+  const std::vector<Eq16Map> eq16 = compute_eq16_maps(cfg, robot, mc, points, fine);
   for (const auto& m : eq16) {
     const std::string name = "why/map_eq16_" + m.point.name + ".csv";
     staged->write(name, collide::eq16_map_csv(m));

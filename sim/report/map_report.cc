@@ -421,4 +421,88 @@ std::vector<std::pair<std::string, std::string>> map_parameters(const collide::E
   return p;
 }
 
+std::vector<Eq16Map> compute_eq16_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
+                                       const DirectionMapConfig& mc, const std::vector<collide::MapPoint>& points,
+                                       const std::vector<MapDirection>& fine) {
+  std::vector<Eq16Map> eq16;
+  for (const auto& p : points)
+    eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
+  return eq16;
+}
+
+SimMapPart simulate_map_part(const collide::ExperimentConfig& cfg, const Robot& robot, const DirectionMapConfig& mc,
+                             const collide::RatioRows& rr, const std::string& header_json,
+                             const collide::SimMapOptions& so) {
+  const std::vector<MapDirection> sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+  SimMapPart part;
+  part.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  part.directions = rows.size();
+  part.csv = collide::sim_map_csv(rows, rr, header_json, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count);
+  return part;
+}
+
+DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
+                                     const DirectionMapConfig& mc, const collide::RatioRows& rr,
+                                     const std::string& header_json, const std::vector<std::string>& merge,
+                                     bool simulate, const collide::SimMapOptions& so) {
+  DirectionMaps maps;
+  maps.sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  // the simulated map: merged parts or a full run, both through the same CSV text
+  if (!merge.empty()) {
+    std::vector<SimMapCsv> parts;
+    for (const auto& f : merge) parts.push_back(collide::read_sim_map_csv(f));
+    maps.sim = collide::merge_sim_map_parts(parts);
+    if (maps.sim.header_json != header_json)
+      throw InputError("--merge: the parts come from another map config, experiment or robot than this run's");
+    maps.have_sim = true;
+  } else if (simulate) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = collide::compute_sim_map(cfg, robot, mc, maps.sim_dirs, so);
+    maps.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    maps.sim = collide::parse_sim_map_csv(collide::sim_map_csv(rows, rr, header_json, static_cast<int>(maps.sim_dirs.size())),
+                                          "simulated map");
+    maps.have_sim = true;
+  }
+  if (maps.have_sim) check_sim_dirs(maps.sim, maps.sim_dirs);
+  // the eq. (16) maps, one per point
+  maps.fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
+  maps.eq16 = compute_eq16_maps(cfg, robot, mc, mc.points, maps.fine);
+  return maps;
+}
+
+void write_direction_map_folder(const fs::path& out, const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc,
+                                const DirectionMaps& maps, bool plots, const std::string& command_line) {
+  const SimMapCsv* sim = maps.have_sim ? &maps.sim : nullptr;
+  StagedFolder dir(out);
+  std::vector<ReportFigure> figures;
+  std::vector<std::string> files;
+  for (const auto& m : maps.eq16) {
+    const std::string name = "map_eq16_" + m.point.name + ".csv";
+    dir.write(name, collide::eq16_map_csv(m));
+    files.push_back(name);
+  }
+  if (sim) {
+    dir.write("map_sim.csv", collide::sim_map_csv_text(*sim));
+    files.push_back("map_sim.csv");
+  }
+  if (plots) figures = draw_map_figures(dir.file(""), mc, maps.eq16, sim, maps.sim_dirs);
+  dir.write("summary.json", map_summary_json(cfg, mc, maps.eq16, sim, maps.sim_dirs));
+  files.push_back("summary.json");
+  ReportInputs in;
+  in.title = "Why the replay differs from Table I: direction and point map";
+  in.suite_version = suite_version();
+  in.mujoco_version = mj_versionString();
+  in.command_line = command_line;
+  in.data_files = files;
+  in.why = map_explanation(mc, maps.eq16, sim, maps.sim_dirs, figures);
+  in.parameters = map_parameters(cfg, mc, maps.fine.size(), maps.sim_dirs.size());
+  if (!plots) in.notes.push_back("maps not drawn (--no-plots)");
+  if (!sim) in.notes.push_back("no simulated map (--no-sim): eq. (16) maps only");
+  dir.write("report.md", report_markdown(in));
+  dir.write("report.html", report_html(in));
+  dir.commit();
+}
+
 }  // namespace mrms::report

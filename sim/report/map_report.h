@@ -17,8 +17,52 @@
 
 #include "sim/collide/direction_map.h"
 #include "sim/report/report_writer.h"
+#include "src/robot/robot.h"
 
 namespace mrms::report {
+
+// The eq. (16) map of each point on the directions of fine (mc's limits).
+std::vector<collide::Eq16Map> compute_eq16_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
+                                                const collide::DirectionMapConfig& mc,
+                                                const std::vector<collide::MapPoint>& points,
+                                                const std::vector<collide::MapDirection>& fine);
+
+// One part of a split simulated map (so.shard of so.shard_count on mc's simulated grid):
+// the part's CSV text (header_json: the run's identity, compared by the merge), its
+// direction count and the seconds spent simulating.
+struct SimMapPart {
+  std::string csv;
+  size_t directions{0};
+  double wall_s{0.0};
+};
+SimMapPart simulate_map_part(const collide::ExperimentConfig& cfg, const Robot& robot,
+                             const collide::DirectionMapConfig& mc, const collide::RatioRows& rr,
+                             const std::string& header_json, const collide::SimMapOptions& so);
+
+// The maps of a `collide map` folder: the eq. (16) map of every point of mc and the
+// simulated map, when there is one.
+struct DirectionMaps {
+  std::vector<collide::MapDirection> fine;      // the eq. (16) grid
+  std::vector<collide::MapDirection> sim_dirs;  // the simulated grid
+  std::vector<collide::Eq16Map> eq16;           // one per point of mc
+  bool have_sim{false};
+  collide::SimMapCsv sim;
+  double sim_s{0.0};  // seconds spent simulating (0 when merged or not simulated)
+};
+// The simulated map comes from the part files merge (when given: InputError if a part is
+// not of this run's header_json), else is simulated on so.threads threads when simulate,
+// else there is none; checked against mc's grid either way.
+DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
+                                     const collide::DirectionMapConfig& mc, const collide::RatioRows& rr,
+                                     const std::string& header_json, const std::vector<std::string>& merge,
+                                     bool simulate, const collide::SimMapOptions& so);
+
+// Writes the folder of the maps into out, all files or none (replacing out): the CSV files,
+// with plots the heat maps (gnuplot; ExternalToolError if it fails), summary.json and
+// report.md/.html (command_line: the tool's, for the report).
+void write_direction_map_folder(const std::filesystem::path& out, const collide::ExperimentConfig& cfg,
+                                const collide::DirectionMapConfig& mc, const DirectionMaps& maps, bool plots,
+                                const std::string& command_line);
 
 // The simulated map's directions as its CSV records them, checked against the map config's
 // grid (InputError otherwise).
