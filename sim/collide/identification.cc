@@ -248,6 +248,28 @@ FitResult fit_unknowns(const ExperimentConfig& cfg, const std::string& set_name,
   return f;
 }
 
+std::vector<FitResult> fit_parameter_sets(const ExperimentConfig& cfg, const std::vector<ParameterSet>& sets,
+                                          const std::vector<std::vector<RowSpec>>& row_sets, const PeakModel& model,
+                                          const FitOptions& o, const FitProgress& progress) {
+  std::vector<FitResult> fits;
+  fits.push_back(fit_unknowns(cfg, "prior", {}, {}, model, o));
+  for (const auto& [name, params] : sets)
+    for (const auto& rows : row_sets) {
+      fits.push_back(fit_unknowns(cfg, name, params, rows, model, o));
+      if (progress) progress(name, rows.size(), fits.back());
+    }
+  return fits;
+}
+
+ExperimentConfig with_synthetic_rows(const ExperimentConfig& cfg, const std::vector<std::string>& names,
+                                     const std::vector<double>& values, const PeakModel& model) {
+  ExperimentConfig c = cfg;
+  const ExperimentConfig truth = apply_unknowns(cfg, names, values);
+  const std::vector<double> peaks = model(truth, all_paper_rows(cfg));
+  for (size_t i = 0; i < c.paper.size(); ++i) c.paper[i].force_N = peaks[i];
+  return c;
+}
+
 std::vector<std::vector<RowSpec>> leave_one_out_row_sets(const ExperimentConfig& cfg) {
   const auto rows = all_paper_rows(cfg);
   std::vector<std::vector<RowSpec>> out;

@@ -15,7 +15,9 @@
 // the fitted values, after the search.
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/collide/peak_model.h"
@@ -67,6 +69,22 @@ struct FitResult {
 // twice, or bad options.
 FitResult fit_unknowns(const ExperimentConfig& cfg, const std::string& set_name, const std::vector<std::string>& free,
                        const std::vector<RowSpec>& fit_rows, const PeakModel& model, const FitOptions& o);
+
+// A named group of unknowns fitted together (one candidate explanation).
+using ParameterSet = std::pair<std::string, std::vector<std::string>>;
+// Told after each fit of a set (not the prior): the set's name, the number of fit rows, the fit.
+using FitProgress = std::function<void(const std::string& set_name, size_t fit_rows, const FitResult& fit)>;
+
+// The prior (fitted on nothing, every row held out), then every set fitted on every row set,
+// sets in order and row sets within a set in order. progress may be empty.
+std::vector<FitResult> fit_parameter_sets(const ExperimentConfig& cfg, const std::vector<ParameterSet>& sets,
+                                          const std::vector<std::vector<RowSpec>>& row_sets, const PeakModel& model,
+                                          const FitOptions& o, const FitProgress& progress = {});
+
+// cfg with every paper row's force replaced by model's at cfg with the unknowns names set to
+// values (a recovery test: a fit of those unknowns should find the values again).
+ExperimentConfig with_synthetic_rows(const ExperimentConfig& cfg, const std::vector<std::string>& names,
+                                     const std::vector<double>& values, const PeakModel& model);
 
 // Leave-one-row-out: one fit per paper row, on all the others.
 std::vector<std::vector<RowSpec>> leave_one_out_row_sets(const ExperimentConfig& cfg);

@@ -510,17 +510,14 @@ void explain_sensitivity(StagedFiles* staged, const ExperimentConfig& cfg, const
 
 // the prior and every candidate of the file, each fitted leave-one-row-out
 std::vector<FitResult> fit_candidates(const ExperimentConfig& cfg, const collide::FitOptions& fo, bool progress) {
-  const collide::PeakModel model = collide::replay_peak_model();
-  std::vector<FitResult> fits;
-  fits.push_back(collide::fit_unknowns(cfg, "prior", {}, {}, model, fo));
-  for (const auto& [name, params] : cfg.unknowns.candidates)
-    for (const auto& rows : collide::leave_one_out_row_sets(cfg)) {
-      fits.push_back(collide::fit_unknowns(cfg, name, params, rows, model, fo));
-      if (progress)
-        std::fprintf(stderr, "collide: candidate %s fitted on %zu rows: %d evaluations, %.1f s\n", name.c_str(),
-                     rows.size(), fits.back().evaluations, fits.back().wall_s);
-    }
-  return fits;
+  collide::FitProgress tell;
+  if (progress)
+    tell = [](const std::string& name, size_t rows, const FitResult& fit) {
+      std::fprintf(stderr, "collide: candidate %s fitted on %zu rows: %d evaluations, %.1f s\n", name.c_str(), rows,
+                   fit.evaluations, fit.wall_s);
+    };
+  return collide::fit_parameter_sets(cfg, cfg.unknowns.candidates, collide::leave_one_out_row_sets(cfg),
+                                     collide::replay_peak_model(), fo, tell);
 }
 
 // what the candidates show: the plausible ones that reproduce, the closest in its ratios

@@ -133,13 +133,12 @@ void add_identify_options(CLI::App* cal, IdentifyArgs* a) {
       ->delimiter(',');
 }
 
-int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
-                         const std::vector<std::string>& fit, int argc, char** argv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ExperimentConfig cfg = load_experiment(experiment_path(experiment));
-  if (cfg.unknowns.ranges.empty()) throw InputError(cfg.source + ": no `unknowns` section: nothing is documented to fit");
-  // parameter sets
-  std::vector<std::pair<std::string, std::vector<std::string>>> sets;
+namespace {
+
+// the parameter sets of --free, --free-set and --global (the experiment's unknowns.free,
+// also when nothing is named), every parameter documented
+std::vector<ParameterSet> parameter_sets(const IdentifyArgs& a, const ExperimentConfig& cfg) {
+  std::vector<ParameterSet> sets;
   if (!a.free.empty()) sets.push_back({"free", a.free});
   for (const auto& fs_text : a.free_sets) {
     const size_t eq = fs_text.find('=');
@@ -154,22 +153,55 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   }
   for (const auto& [name, params] : sets)
     for (const auto& p : params) unknown_range(cfg, p);
-  // row sets
+  return sets;
+}
+
+// the row sets: the --fit rows (default I:q_min) unless only --loo, then one per held-out row
+std::vector<std::vector<RowSpec>> fit_row_sets(const ExperimentConfig& cfg, const std::vector<std::string>& fit, bool loo) {
   std::vector<std::vector<RowSpec>> row_sets;
-  if (!fit.empty() || !a.loo) {
+  if (!fit.empty() || !loo) {
     std::vector<RowSpec> r;
     for (const auto& f : fit) r.push_back(parse_row(cfg, f));
     if (r.empty()) r.push_back(parse_row(cfg, "I:q_min"));
     row_sets.push_back(r);
   }
-  if (a.loo)
+  if (loo)
     for (const auto& r : leave_one_out_row_sets(cfg)) row_sets.push_back(r);
+  return row_sets;
+}
+
+FitOptions identify_fit_options(const IdentifyArgs& a) {
   FitOptions o;
   o.starts = a.starts;
   o.max_evals_per_start = a.max_evals;
   o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
   o.threads = a.threads;
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  return o;
+}
+
+// --synthetic name=value,...: the names and values, each name documented
+void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>& synthetic, std::vector<std::string>* names,
+                     std::vector<double>* values) {
+  for (const auto& kv : synthetic) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError("--synthetic: expected name=value, got '" + kv + "'");
+    names->push_back(kv.substr(0, eq));
+    values->push_back(parse_number(kv.substr(eq + 1), "--synthetic " + kv.substr(0, eq)));
+    unknown_range(cfg, names->back());
+  }
+}
+
+}  // namespace
+
+int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
+                         const std::vector<std::string>& fit, int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentConfig cfg = load_experiment(experiment_path(experiment));
+  if (cfg.unknowns.ranges.empty()) throw InputError(cfg.source + ": no `unknowns` section: nothing is documented to fit");
+  const std::vector<ParameterSet> sets = parameter_sets(a, cfg);
+  const std::vector<std::vector<RowSpec>> row_sets = fit_row_sets(cfg, fit, a.loo);
+  const FitOptions o = identify_fit_options(a);
   const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
   const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "report.md",
                                           "manifest.json"};
@@ -179,28 +211,16 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   if (!a.synthetic.empty()) {
     std::vector<std::string> sn;
     std::vector<double> sv;
-    for (const auto& kv : a.synthetic) {
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos) throw InputError("--synthetic: expected name=value, got '" + kv + "'");
-      sn.push_back(kv.substr(0, eq));
-      sv.push_back(parse_number(kv.substr(eq + 1), "--synthetic " + kv.substr(0, eq)));
-      unknown_range(cfg, sn.back());
-    }
-    const ExperimentConfig truth = apply_unknowns(cfg, sn, sv);
-    const std::vector<double> peaks = model(truth, all_paper_rows(cfg));
-    for (size_t i = 0; i < cfg.paper.size(); ++i) cfg.paper[i].force_N = peaks[i];
+    parse_synthetic(cfg, a.synthetic, &sn, &sv);
+    cfg = with_synthetic_rows(cfg, sn, sv, model);
     synthetic_note = "SYNTHETIC rows: the paper's forces are replaced by the model's at";
     for (const auto& kv : a.synthetic) synthetic_note += " " + kv;
   }
-  std::vector<FitResult> fits;
-  fits.push_back(fit_unknowns(cfg, "prior", {}, {}, model, o));
-  for (const auto& [name, params] : sets)
-    for (const auto& rows : row_sets) {
-      fits.push_back(fit_unknowns(cfg, name, params, rows, model, o));
-      const FitResult& f = fits.back();
-      std::fprintf(stderr, "collide: fitted %s on %zu rows: %d evaluations, %.1f s\n", name.c_str(), rows.size(),
-                   f.evaluations, f.wall_s);
-    }
+  const std::vector<FitResult> fits =
+      fit_parameter_sets(cfg, sets, row_sets, model, o, [](const std::string& name, size_t rows, const FitResult& f) {
+        std::fprintf(stderr, "collide: fitted %s on %zu rows: %d evaluations, %.1f s\n", name.c_str(), rows,
+                     f.evaluations, f.wall_s);
+      });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string md = candidates_md(fits, cfg);
   if (!synthetic_note.empty()) md = synthetic_note + "\n\n" + md;

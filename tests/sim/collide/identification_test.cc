@@ -126,5 +126,54 @@ TEST(IdentificationTest, BadRequestsAreInputErrors) {
   EXPECT_THROW(fit_unknowns(shipped(), "x", {"cover.modulus_scale"}, {}, analytic_model(), {}), InputError);
 }
 
+// The synthetic rows are the model's forces at the given values, row by row (the route of
+// with_rows_from above, which sets them one at a time), and nothing else of the file changes.
+TEST(IdentificationTest, SyntheticRowsAreTheModelsForcesAtTheValues) {
+  const std::vector<std::string> names = {"cover.modulus_scale", "plate.mass_kg"};
+  const ExperimentConfig c = with_synthetic_rows(shipped(), names, {1.4, 0.55}, analytic_model());
+  const ExperimentConfig expected = with_rows_from(apply_unknowns(shipped(), names, {1.4, 0.55}), shipped());
+  ASSERT_EQ(c.paper.size(), shipped().paper.size());
+  for (size_t i = 0; i < c.paper.size(); ++i) {
+    EXPECT_EQ(c.paper[i].force_N, expected.paper[i].force_N) << i;
+    EXPECT_NE(c.paper[i].force_N, shipped().paper[i].force_N) << i;
+    EXPECT_EQ(c.paper[i].sd_N, shipped().paper[i].sd_N) << i;
+  }
+  // only the rows: the unknowns themselves keep the file's values
+  EXPECT_EQ(c.cover.modulus_scale, shipped().cover.modulus_scale);
+  EXPECT_EQ(c.pendulum.plate_mass_kg, shipped().pendulum.plate_mass_kg);
+}
+
+// The prior first, then each set on each row set in order, each fit the one fit_unknowns
+// gives on its own; progress is told of every fit but the prior's.
+TEST(IdentificationTest, ParameterSetsFitThePriorThenEverySetOnEveryRowSet) {
+  const ExperimentConfig cfg = shipped();
+  const std::vector<ParameterSet> sets = {{"cover", {"cover.modulus_scale"}}, {"plate", {"plate.mass_kg"}}};
+  const auto row_sets = leave_one_out_row_sets(cfg);
+  FitOptions o;
+  o.starts = 2;
+  o.max_evals_per_start = 6;
+  std::vector<std::string> told;
+  const auto fits = fit_parameter_sets(cfg, sets, row_sets, analytic_model(), o,
+                                       [&](const std::string& name, size_t rows, const FitResult& f) {
+                                         told.push_back(name + "/" + std::to_string(rows) + "/" + f.set_name);
+                                       });
+  ASSERT_EQ(fits.size(), 1 + sets.size() * row_sets.size());
+  EXPECT_EQ(fits[0].set_name, "prior");
+  EXPECT_TRUE(fits[0].free.empty());
+  ASSERT_EQ(told.size(), sets.size() * row_sets.size());
+  for (size_t s = 0; s < sets.size(); ++s)
+    for (size_t r = 0; r < row_sets.size(); ++r) {
+      const FitResult& f = fits[1 + s * row_sets.size() + r];
+      const FitResult alone = fit_unknowns(cfg, sets[s].first, sets[s].second, row_sets[r], analytic_model(), o);
+      EXPECT_EQ(f.set_name, sets[s].first);
+      EXPECT_EQ(f.values, alone.values);
+      ASSERT_EQ(f.held_out_rows.size(), 1u);
+      EXPECT_EQ(f.held_out_rows[0].name(), alone.held_out_rows[0].name());
+      EXPECT_EQ(told[s * row_sets.size() + r], sets[s].first + "/" + std::to_string(row_sets[r].size()) + "/" + sets[s].first);
+    }
+  // an empty progress is allowed
+  EXPECT_EQ(fit_parameter_sets(cfg, {}, row_sets, analytic_model(), o).size(), 1u);
+}
+
 }  // namespace
 }  // namespace mrms::collide
