@@ -5,6 +5,7 @@ mrms_add_test(clip_timeline_test clip_timeline_test.cc LIBS mrms_render mrms_muj
 mrms_add_test(free_camera_test free_camera_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(png_writer_test png_writer_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(plot_test plot_test.cc LIBS mrms_render mrms_mujoco)
+mrms_add_test(trajectory_plot_test trajectory_plot_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(video_encoder_test video_encoder_test.cc LIBS mrms_render mrms_mujoco nlohmann_json::nlohmann_json)
 
 if(MRMS_WITH_RENDERING)
