@@ -91,6 +91,7 @@ struct RatioRows {
   std::vector<std::string> scenarios;       // in the config's order, those with both postures
   std::vector<double> velocity_mps;         // per scenario
   std::vector<double> paper_ratio;          // per scenario: the paper's high / low force ratio
+  std::string label(const std::string& slash = " / ") const { return high + slash + low; }  // "q_max / q_min"
 };
 RatioRows ratio_rows(const ExperimentConfig& cfg);
 

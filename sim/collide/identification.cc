@@ -242,7 +242,7 @@ FitResult fit_unknowns(const ExperimentConfig& cfg, const std::string& set_name,
   evaluate_rows(&f, cfg, fit_rows, model);
   if (free.empty()) f.objective = prior_objective(f);
   f.ratio_scenarios = ratio_scenarios(cfg);
-  f.ratio = qmax_qmin_ratios(cfg, f.peak_N);
+  f.ratio = high_low_ratios(cfg, f.peak_N);
   f.ratio_paper = paper_ratios(cfg);
   f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return f;

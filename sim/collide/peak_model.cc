@@ -66,7 +66,7 @@ std::vector<double> ratios_of(const ExperimentConfig& cfg, const std::vector<dou
 }
 }  // namespace
 
-std::vector<double> qmax_qmin_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows) {
+std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows) {
   return ratios_of(cfg, peaks_all_rows);
 }
 

@@ -27,7 +27,7 @@ std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg);
 
 // high / low MRM posture (q_max / q_min) per scenario of ratio_scenarios, from peaks in
 // all_paper_rows order.
-std::vector<double> qmax_qmin_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows);
+std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows);
 // The same from the paper's forces.
 std::vector<double> paper_ratios(const ExperimentConfig& cfg);
 

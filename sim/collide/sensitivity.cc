@@ -90,7 +90,7 @@ struct Study {
   std::vector<double> outputs(const ExperimentConfig& c) const {
     std::vector<double> y = model(c, rows);
     MRMS_CHECK(y.size() == rows.size(), "the model returns one peak per row");
-    for (double r : qmax_qmin_ratios(cfg, y)) y.push_back(r);
+    for (double r : high_low_ratios(cfg, y)) y.push_back(r);
     return y;
   }
   void track(const std::vector<double>& y) {

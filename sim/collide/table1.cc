@@ -69,6 +69,11 @@ const PaperRow& paper_row(const ExperimentConfig& cfg, const RowSpec& row) {
   throw InputError("no paper row " + row.name());
 }
 
+RowSpec default_fit_row(const ExperimentConfig& cfg) {
+  if (cfg.paper.empty()) throw InputError(cfg.source + ": paper: no rows, so no row to fit on (expected at least one)");
+  return {cfg.paper.front().scenario, cfg.paper.front().configuration};
+}
+
 ExperimentConfig perturbed_config(const ExperimentConfig& cfg, std::uint64_t seed, int run, double* v_scale) {
   std::uint64_t s = seed * 0x100000001B3ull + static_cast<std::uint64_t>(run) + 1;
   ExperimentConfig c = cfg;

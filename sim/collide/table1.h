@@ -24,6 +24,9 @@ std::vector<RowSpec> scenario_rows(const ExperimentConfig& cfg, const std::strin
 // Parses "I:q_min" (throws InputError listing the valid rows).
 RowSpec parse_row(const ExperimentConfig& cfg, const std::string& text);
 const PaperRow& paper_row(const ExperimentConfig& cfg, const RowSpec& row);
+// The row a calibration fits on when none is named: the experiment's first paper row
+// (I:q_min in experiments/table1.yaml).
+RowSpec default_fit_row(const ExperimentConfig& cfg);
 
 struct TableRow {
   std::string scenario, configuration;

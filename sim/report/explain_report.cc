@@ -71,7 +71,7 @@ std::string sensitivity_intro(const SensitivityResult& s) {
   const size_t n_rows = s.outputs.size() - (s.outputs.size() > 4 ? 2 : 0);
   std::string intro = "Every parameter the experiment file documents as unknown (" + std::to_string(s.params.size()) +
                       ", each with a range and a source in `unknowns.ranges`) varied over its range; outputs: the "
-                      "emulated 300 Hz sensor peak of each Table I row and the q_max / q_min ratio per scenario. " +
+                      "emulated 300 Hz sensor peak of each Table I row and the " + s.ratio_label + " ratio per scenario. " +
                       std::to_string(s.runs) + " model runs of all " + std::to_string(n_rows) +
                       " rows: one at a time (each parameter at both range ends, the others at the file's values)";
   if (!s.morris.empty())
@@ -438,6 +438,7 @@ ExplanationEvidence map_evidence(const DirectionMapConfig& mc, const RatioRows& 
   ExplanationEvidence ev;
   ev.scenarios = rr.scenarios;
   ev.paper_ratio = rr.paper_ratio;
+  ev.ratio_label = rr.label();
   ev.ratio_tolerance = mc.match_tolerance;
   ev.eq16_max_ratio.assign(rr.scenarios.size(), NAN);
   ev.sim_map_max_ratio.assign(rr.scenarios.size(), NAN);
@@ -647,7 +648,7 @@ std::string ratios_paragraph(const ExplanationEvidence& e) {
   const std::vector<double> reach = largest_reached(e);
   bool all_short = true;
   for (size_t i = 0; i < n; ++i) all_short = all_short && std::isfinite(reach[i]) && reach[i] < e.paper_ratio[i] - e.ratio_tolerance;
-  std::string s = "The paper measured force ratios q_max / q_min of " + list(e.paper_ratio) + ". ";
+  std::string s = "The paper measured force ratios " + e.ratio_label + " of " + list(e.paper_ratio) + ". ";
   s += "The largest ratios the evidence here reaches are " + list(reach) +
        " (over the mapped directions where the named point strikes first";
   if (e.sensitivity_ran) s += ", and over every sensitivity run";

@@ -79,6 +79,7 @@ Explanation write_explanation(const std::filesystem::path& out, const collide::E
 struct ExplanationEvidence {
   std::vector<std::string> scenarios;
   std::vector<double> paper_ratio;                // per scenario
+  std::string ratio_label{"higher / lower MRM posture"};  // the pair's postures, "q_max / q_min"
   std::vector<double> eq16_max_ratio;             // per scenario, over every mapped point/direction the checks allow
   std::vector<double> sim_map_max_ratio;          // per scenario (NaN: no simulated map)
   std::vector<double> sensitivity_max_ratio;      // per scenario, over every sensitivity run (NaN: none)

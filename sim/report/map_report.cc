@@ -41,11 +41,11 @@ std::string where(const MapDirection& d) {
 
 bool sim_ok(const SimMapCsv& csv, size_t i, const collide::RatioRows& rr, bool leading) {
   if (collide::sim_number(csv, i, "rig_ok") != 1.0) return false;
-  if (leading && (collide::sim_number(csv, i, "leading_ok_q_min") != 1.0 || collide::sim_number(csv, i, "leading_ok_q_max") != 1.0))
+  if (leading && (collide::sim_number(csv, i, "leading_ok_" + rr.low) != 1.0 || collide::sim_number(csv, i, "leading_ok_" + rr.high) != 1.0))
     return false;
   for (const auto& sc : rr.scenarios)
-    for (const char* conf : {"_q_min_ok", "_q_max_ok"})
-      if (collide::sim_number(csv, i, sc + conf) != 1.0) return false;
+    for (const std::string& conf : {rr.low, rr.high})
+      if (collide::sim_number(csv, i, sc + "_" + conf + "_ok") != 1.0) return false;
   return true;
 }
 
@@ -122,9 +122,9 @@ std::string paper_ratios_text(const collide::RatioRows& rr) {
   return paper;
 }
 
-std::string map_intro(const std::string& paper) {
+std::string map_intro(const std::string& paper, const collide::RatioRows& rr) {
   return
-      "The paper measured q_max / q_min force ratios of " + paper +
+      "The paper measured " + rr.label() + " force ratios of " + paper +
       " (Table I means); the replay, striking along +x0 with the TCP, gives far less. This section asks which "
       "unknowns of the real experiment could make the postures differ as measured. The paper does not state the "
       "striking point or direction, so the first question is whether any direction or point would do it.";
@@ -164,8 +164,8 @@ std::string reflected_mass_paragraph(const Eq16Map& tcp_map) {
   }
   std::string s = "Reflected mass at point " + tcp->point.name + ": ";
   if (x0)
-    s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at q_min and " + f(x0->m_u_max_kg, "%.2f") +
-         " kg at q_max (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
+    s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at " + tcp->rows.low + " and " + f(x0->m_u_max_kg, "%.2f") +
+         " kg at " + tcp->rows.high + " (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
          "linear cover's force ratio would be at most sqrt of that, " + f(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg)) + ". ";
   s += "Over the whole sphere the m_u ratio between the postures reaches " +
        f(best_mu->m_u_max_kg / best_mu->m_u_min_kg) + " at " + where(best_mu->dir) + ": " +
@@ -194,7 +194,7 @@ ReportTable verdict_table(const DirectionMapConfig& mc, const std::vector<Eq16Ma
   }
   head.push_back("directions reproducing both paper ratios within " + f(mc.match_tolerance, "%.2f"));
   ReportTable t;
-  t.caption = "Verdict of each map (ratio = q_max / q_min peak force; paper: " + paper + "):";
+  t.caption = "Verdict of each map (ratio = " + rr.label() + " peak force; paper: " + paper + "):";
   t.rows.push_back(head);
   for (const auto& m : eq16) {
     t.rows.push_back(verdict_row(eq16_verdict(m, true, mc.match_tolerance), rr));
@@ -223,9 +223,9 @@ std::string sim_against_eq16_paragraph(const SimMapCsv& sim, const std::vector<M
   for (size_t i = 0; i < sim_dirs.size(); ++i) {
     if (!sim_ok(sim, i, rr, false)) continue;
     for (const auto& sc : rr.scenarios) {
-      for (const char* conf : {"_q_min_", "_q_max_"}) {
-        const double e = collide::sim_number(sim, i, sc + conf + "peak_full_N") /
-                             collide::sim_number(sim, i, sc + conf + "eq16_mu_N") - 1.0;
+      for (const std::string& conf : {rr.low, rr.high}) {
+        const double e = collide::sim_number(sim, i, sc + "_" + conf + "_peak_full_N") /
+                             collide::sim_number(sim, i, sc + "_" + conf + "_eq16_mu_N") - 1.0;
         worst = std::max(worst, std::abs(e));
         sum += std::abs(e);
         ++n;
@@ -276,7 +276,7 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
   MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
   const collide::RatioRows& rr = eq16.front().rows;
   const std::string paper = paper_ratios_text(rr);
-  w.intro.push_back(map_intro(paper));
+  w.intro.push_back(map_intro(paper, rr));
   ExplanationPart& p = w.direction_map;
   p.heading = "Direction and point map";
   p.paragraphs.push_back(rig_paragraph(mc));
@@ -315,9 +315,9 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
     for (size_t s = 0; s < rr.scenarios.size(); ++s) {
       std::vector<double> v;
       for (const auto& c : m.cells) v.push_back(c.ratio[s]);
-      render::HeatMap h = heat_map("Eq. (16) force ratio q_max/q_min, scenario " + rr.scenarios[s] + ", point " +
+      render::HeatMap h = heat_map("Eq. (16) force ratio " + rr.label("/") + ", scenario " + rr.scenarios[s] + ", point " +
                                        m.point.name + " (faded: not possible)",
-                                   "q_max / q_min peak force", dirs, v, dim);
+                                   rr.label() + " peak force", dirs, v, dim);
       h.contour_levels = {rr.paper_ratio[s]};
       h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
       draw(h, "plots/map_eq16_" + m.point.name + "_" + rr.scenarios[s],
@@ -326,7 +326,7 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
     if (m.point.name == mc.sim_point) {
       std::vector<double> v;
       for (const auto& c : m.cells) v.push_back(c.m_u_max_kg / c.m_u_min_kg);
-      render::HeatMap h = heat_map("Reflected-mass ratio m_u(q_max)/m_u(q_min), point " + m.point.name + ", whole sphere",
+      render::HeatMap h = heat_map("Reflected-mass ratio m_u(" + rr.high + ")/m_u(" + rr.low + "), point " + m.point.name + ", whole sphere",
                                    "m_u ratio", dirs, v, {});
       draw(h, "plots/map_mu_ratio_" + m.point.name, "Reflected-mass ratio between the postures, point " + m.point.name);
     }
@@ -340,9 +340,9 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
       // pendulum, an unstable run) has no meaningful ratio: blank, and out of the colour range
       std::vector<double> v;
       for (size_t i = 0; i < values.size(); ++i) v.push_back(sim_ok(*sim_csv, i, rr, false) ? values[i][s] : NAN);
-      render::HeatMap h = heat_map("Simulated ratio q_max/q_min (300 Hz), scenario " + rr.scenarios[s] + ", point " +
+      render::HeatMap h = heat_map("Simulated ratio " + rr.label("/") + " (300 Hz), scenario " + rr.scenarios[s] + ", point " +
                                        mc.sim_point + " (blank: no valid replay; faded: point not leading)",
-                                   "q_max / q_min peak force", sim_dirs, v, dim);
+                                   rr.label() + " peak force", sim_dirs, v, dim);
       h.contour_levels = {rr.paper_ratio[s]};
       h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
       draw(h, "plots/map_sim_" + rr.scenarios[s], "Simulated force ratio (300 Hz), scenario " + rr.scenarios[s]);
@@ -465,7 +465,10 @@ DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const
                                           "simulated map");
     maps.have_sim = true;
   }
-  if (maps.have_sim) check_sim_dirs(maps.sim, maps.sim_dirs);
+  if (maps.have_sim) {
+    check_sim_dirs(maps.sim, maps.sim_dirs);
+    collide::check_sim_map_columns(maps.sim, rr);
+  }
   // the eq. (16) maps, one per point
   maps.fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
   maps.eq16 = compute_eq16_maps(cfg, robot, mc, mc.points, maps.fine);

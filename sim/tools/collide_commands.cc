@@ -190,7 +190,7 @@ int run_calibrate_command(const CalibrateArgs& a) {
   print_robot_warnings("collide", robot);
   std::vector<RowSpec> fit;
   for (const auto& f : a.fit) fit.push_back(parse_row(cfg, f));
-  if (fit.empty()) fit.push_back(parse_row(cfg, "I:q_min"));
+  if (fit.empty()) fit.push_back(default_fit_row(cfg));
   if (fit.size() == cfg.paper.size())
     std::fprintf(stderr, "collide: WARNING: fitting on all %zu rows leaves nothing held out: this is not a validation\n",
                  fit.size());

@@ -40,7 +40,7 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv);
 struct CalibrateArgs {
   std::string experiment;
   OutputArgs output;              // empty out: print only
-  std::vector<std::string> fit;   // rows, e.g. I:q_min (default I:q_min)
+  std::vector<std::string> fit;   // rows, e.g. I:q_min (default: default_fit_row, I:q_min)
   RobotArgs robot;
 };
 int run_calibrate_command(const CalibrateArgs& a);

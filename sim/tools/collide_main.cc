@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
 
   CalibrateArgs cal;
   CLI::App* calibrate = app.add_subcommand("calibrate", "fit the free cover parameters on named Table I rows");
-  calibrate->add_option("--fit", cal.fit, "rows to fit on, e.g. I:q_min (repeatable; default I:q_min)")->delimiter(',');
+  calibrate->add_option("--fit", cal.fit, "rows to fit on, e.g. I:q_min (repeatable; default: the first paper row, I:q_min)")->delimiter(',');
   add_output_options(calibrate, &cal.output, "write calibration.json and fitted_cover.yaml to DIR");
   add_experiment_option(calibrate, &cal.experiment);
   add_robot_options(*calibrate, &cal.robot);

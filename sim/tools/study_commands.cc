@@ -156,13 +156,13 @@ std::vector<ParameterSet> parameter_sets(const IdentifyArgs& a, const Experiment
   return sets;
 }
 
-// the row sets: the --fit rows (default I:q_min) unless only --loo, then one per held-out row
+// the row sets: the --fit rows (default: the first paper row, I:q_min) unless only --loo, then one per held-out row
 std::vector<std::vector<RowSpec>> fit_row_sets(const ExperimentConfig& cfg, const std::vector<std::string>& fit, bool loo) {
   std::vector<std::vector<RowSpec>> row_sets;
   if (!fit.empty() || !loo) {
     std::vector<RowSpec> r;
     for (const auto& f : fit) r.push_back(parse_row(cfg, f));
-    if (r.empty()) r.push_back(parse_row(cfg, "I:q_min"));
+    if (r.empty()) r.push_back(default_fit_row(cfg));
     row_sets.push_back(r);
   }
   if (loo)

@@ -71,7 +71,7 @@ TEST(PosturePairTest, PairsFollowTheDeclaredNamesAndTheirStatedMrm) {
   EXPECT_EQ(ratio_label(pairs), "tucked / stretched");
   // the studies and the map use the same pair
   EXPECT_EQ(ratio_scenarios(renamed()), (std::vector<std::string>{"I", "II"}));
-  const std::vector<double> r = qmax_qmin_ratios(renamed(), {150.0, 100.0, 60.0, 30.0});
+  const std::vector<double> r = high_low_ratios(renamed(), {150.0, 100.0, 60.0, 30.0});
   ASSERT_EQ(r.size(), 2u);
   EXPECT_DOUBLE_EQ(r[0], 1.5);
   EXPECT_DOUBLE_EQ(r[1], 2.0);
@@ -148,6 +148,15 @@ TEST(PosturePairTest, ExperimentRefusesNamesThatCannotNameFiles) {
   const std::string t = testing::with_yaml_key(text, "scenarios", "I I", "{velocity_mps: 0.1}");
   EXPECT_THROW(parse_experiment(t, "x.yaml"), InputError);
   EXPECT_NO_THROW(parse_experiment(testing::with_yaml_key(text, "postures", "q_mid-2.b", "[0, 0, 0, -1, 0, 1, 0]"), "x.yaml"));
+}
+
+// A calibration without --fit fits on the experiment's first row, whatever it is named
+TEST(PosturePairTest, TheDefaultFitRowIsTheFirstPaperRow) {
+  ExperimentConfig c = renamed();
+  EXPECT_EQ(default_fit_row(c).name(), "I:tucked");
+  c.paper.clear();
+  EXPECT_THROW(default_fit_row(c), InputError);
+  EXPECT_EQ(default_fit_row(testing::shipped_config()).name(), "I:q_min");
 }
 
 }  // namespace
