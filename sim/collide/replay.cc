@@ -271,6 +271,92 @@ Eq16Prediction predict_eq16(const CoverLaw& law, double m_robot_kg, double m_str
   return p;
 }
 
+namespace {
+
+// The masses at the striking point and the eq. (16) predictions, into r
+void strike_masses_and_predictions(RobotKinematics& kin, const Rig& rig, const Eigen::VectorXd& q_c, double v_r,
+                                   const CoverLaw& law, ReplayResult* r) {
+  const PostureMetrics pm = posture_metrics(kin, q_c, rig.poi);
+  if (pm.status == MetricsStatus::kSingular) throw InputError("contact posture is singular at the striking point");
+  r->mrm_kg = pm.mrm_kg;
+  r->reflected_mass_normal_kg = reflected_mass(pm.Lambda_v_inv, rig.u_W);
+  r->predicted_mrm = predict_eq16(law, r->mrm_kg, r->pendulum_effective_mass_kg, v_r);
+  r->predicted_mu = predict_eq16(law, r->reflected_mass_normal_kg, r->pendulum_effective_mass_kg, v_r);
+}
+
+// The robot's torque command: the impedance law evaluated every step (rate 0) or at rate_hz
+// with the torque held in between (ZOH), its rate of change limited
+struct ControlLoop {
+  double period{0.0}, rate_limit{0.0};
+  double t_next{0.0}, t_last{0.0};
+  Eigen::VectorXd tau, tau_new;
+  bool have_tau{false}, clamped{false};
+
+  ControlLoop(const ControlLoopConfig& c, int n)
+      : period(c.rate_hz > 0.0 ? 1.0 / c.rate_hz : 0.0),
+        rate_limit(c.torque_rate_limit_Nm_per_s),
+        tau(Eigen::VectorXd::Zero(n)),
+        tau_new(n) {}
+  bool due(double t, double dt) const { return period == 0.0 || t >= t_next - 0.5 * dt; }
+  void update(JointImpedance& controller, const mjModel* m, mjData* d, const JointReference& ref, double t,
+              ReplayResult* r) {
+    clamped = controller.compute(m, d, ref, &tau_new);
+    if (have_tau) limit_torque_rate(rate_limit, t - t_last, tau, &tau_new, &r->max_torque_rate_Nm_per_s);
+    tau = tau_new;
+    have_tau = true;
+    t_last = t;
+    if (period > 0.0) t_next += period;
+    ++r->control_updates;
+  }
+};
+
+// The collision reflex: once it fires, the reference stops and holds where the robot is
+struct Reflex {
+  bool holding{false};
+  JointReference hold;
+  std::vector<mjtNum> jacp;
+
+  explicit Reflex(const mjModel* m) : jacp(3 * m->nv) {}
+  void check(const mjModel* m, mjData* d, const CoverContactSet& contact, const ReflexConfig& reflex, int n, double t,
+             const CoverContactState& cs, const JointReference& ref, ReplayResult* r) {
+    if (r->reflex_triggered) return;
+    const int fired = reflex_trigger(m, d, contact, reflex, n, &jacp);
+    if (fired <= -2) return;
+    r->reflex_triggered = true;
+    r->t_reflex_s = t;
+    r->reflex_force_N = cs.force_N;
+    r->reflex_joint = fired;
+    holding = true;
+    hold = held_where_it_is(ref, d, n);
+  }
+};
+
+// What one step logs: the time series and the states (every log_every steps and near contact)
+void log_step(const ReplayOptions& options, int k, int log_every, double t, const CoverContactState& cs,
+              double f_sensor, double f_filtered, double v_point, double v_plate, double ref_v_mps, const mjModel* m,
+              const mjData* d, ReplayResult* r) {
+  if (options.log_series)
+    r->series.push_back({t, cs.delta_m, cs.delta_dot_mps, cs.force_N, f_sensor, f_filtered, v_point, v_plate, ref_v_mps});
+  if (options.log_states && (k % log_every == 0 || cs.delta_m > -1e-3))
+    r->states.push_back({t, std::vector<double>(d->qpos, d->qpos + m->nq), std::vector<double>(d->qvel, d->qvel + m->nv)});
+}
+
+// After the last step: counts, MuJoCo's instability warnings, the impact duration and the
+// 300 Hz sensor's peak after first contact
+void finish_replay(const mjData* d, int steps, const ContactEpisodes& episodes, const SampledSensor& sensor300,
+                   double v_r, ReplayResult* r) {
+  r->steps = steps;
+  for (const int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) r->mujoco_instabilities += d->warning[w].number;
+  if (episodes.first_open) r->impact_duration_s = d->time - episodes.t_first;
+  for (const auto& s : sensor300.samples()) {
+    if (s.t_s >= r->t_contact_s || !r->contact) r->peak_sensor_300hz_N = std::max(r->peak_sensor_300hz_N, s.force_N);
+  }
+  r->samples_300hz = sensor300.samples();
+  add_checks_and_warnings(v_r, r);
+}
+
+}  // namespace
+
 ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_c, double v_r,
                         const ReplayOptions& options) {
   check_replay_inputs(cfg, robot, q_c, v_r);
@@ -286,16 +372,9 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
   r.p_contact_W = rig.p_contact_W;
   r.u_W = rig.u_W;
   r.pendulum_effective_mass_kg = rig.pendulum_effective_mass_kg;
-
-  // masses at the striking point and the eq. (16) predictions
   RobotKinematics kin(robot);
-  const PostureMetrics pm = posture_metrics(kin, q_c, rig.poi);
-  if (pm.status == MetricsStatus::kSingular) throw InputError("contact posture is singular at the striking point");
-  r.mrm_kg = pm.mrm_kg;
-  r.reflected_mass_normal_kg = reflected_mass(pm.Lambda_v_inv, rig.u_W);
   const CoverLaw law(cover_law_params(cfg));
-  r.predicted_mrm = predict_eq16(law, r.mrm_kg, r.pendulum_effective_mass_kg, v_r);
-  r.predicted_mu = predict_eq16(law, r.reflected_mass_normal_kg, r.pendulum_effective_mass_kg, v_r);
+  strike_masses_and_predictions(kin, rig, q_c, v_r, law, &r);
 
   // controller: the impedance law at the contact posture, the joint springs if elastic
   kin.set_posture(q_c);
@@ -318,15 +397,9 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
 
   JointReference ref;
   reset_at_rest(m, d, traj, rig, jp, elastic, n, &ref);
-  // control loop: evaluated every step (rate 0) or at rate_hz with the torque held (ZOH)
-  const double control_period = ph.control_loop.rate_hz > 0.0 ? 1.0 / ph.control_loop.rate_hz : 0.0;
-  const double rate_limit = ph.control_loop.torque_rate_limit_Nm_per_s;
-  r.robot_physics_on = elastic || control_period > 0.0 || rate_limit > 0.0 || ph.reflex.enabled;
-  double t_next_control = 0.0, t_last_control = 0.0;
-  Eigen::VectorXd tau_cmd = Eigen::VectorXd::Zero(n), tau_new(n);
-  bool have_tau = false, clamped_held = false, holding = false;
-  JointReference hold;  // the reflex's reference: stop and hold where the robot is
-  std::vector<mjtNum> jacp(3 * m->nv);
+  ControlLoop loop(ph.control_loop, n);
+  Reflex reflex(m);
+  r.robot_physics_on = elastic || loop.period > 0.0 || loop.rate_limit > 0.0 || ph.reflex.enabled;
 
   const int steps = static_cast<int>(std::ceil(traj.end_time_s() / dt));
   if (options.log_series) r.series.reserve(steps);
@@ -343,38 +416,18 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     mj_step1(m, d);
     in_mujoco += Clock::now() - c0;
     traj.reference(t, &ref);
-    const JointReference& cmd_ref = holding ? hold : ref;
-    const bool control_update = control_period == 0.0 || t >= t_next_control - 0.5 * dt;
-    if (control_update) {
-      clamped_held = controller.compute(m, d, cmd_ref, &tau_new);
-      if (have_tau) {
-        limit_torque_rate(rate_limit, t - t_last_control, tau_cmd, &tau_new, &r.max_torque_rate_Nm_per_s);
-      }
-      tau_cmd = tau_new;
-      have_tau = true;
-      t_last_control = t;
-      if (control_period > 0.0) t_next_control += control_period;
-      ++r.control_updates;
-    }
-    controller.write(d, tau_cmd);
-    if (clamped_held) ++r.torque_clamped_steps;
+    const JointReference& cmd_ref = reflex.holding ? reflex.hold : ref;
+    const bool control_update = loop.due(t, dt);
+    if (control_update) loop.update(controller, m, d, cmd_ref, t, &r);
+    controller.write(d, loop.tau);
+    if (loop.clamped) ++r.torque_clamped_steps;
     if (options.log_torques) {
       r.torque_t_s.push_back(t);
-      r.torques.push_back(tau_cmd);
+      r.torques.push_back(loop.tau);
     }
     if (elastic) r.max_joint_deflection_rad = std::max(r.max_joint_deflection_rad, springs.apply(d));
     const CoverContactState cs = contact.update(m, d);
-    if (ph.reflex.enabled && !r.reflex_triggered && control_update) {
-      const int fired = reflex_trigger(m, d, contact, ph.reflex, n, &jacp);
-      if (fired > -2) {
-        r.reflex_triggered = true;
-        r.t_reflex_s = t;
-        r.reflex_force_N = cs.force_N;
-        r.reflex_joint = fired;
-        holding = true;
-        hold = held_where_it_is(ref, d, n);
-      }
-    }
+    if (ph.reflex.enabled && control_update) reflex.check(m, d, contact, ph.reflex, n, t, cs, ref, &r);
     if (cs.outside_cover) r.left_cover = true;
     double v_point = 0.0, v_plate = 0.0;
     speeds_along_u(m, d, rig, cs.point_W, &v_point, &v_plate);
@@ -389,26 +442,12 @@ ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const E
     const double f_sensor = d->sensordata[rig.ft_force_adr + 2];
     sensor300.feed(t, f_sensor);
     record_peaks(t, cs, f_sensor, contact.parts().front().law(), &r);
-    if (options.log_series) {
-      r.series.push_back({t, cs.delta_m, cs.delta_dot_mps, cs.force_N, f_sensor, sensor300.filtered(), v_point, v_plate,
-                          cmd_ref.v_mps});
-    }
-    if (options.log_states && (k % log_every == 0 || cs.delta_m > -1e-3)) {
-      r.states.push_back({t, std::vector<double>(d->qpos, d->qpos + m->nq), std::vector<double>(d->qvel, d->qvel + m->nv)});
-    }
+    log_step(options, k, log_every, t, cs, f_sensor, sensor300.filtered(), v_point, v_plate, cmd_ref.v_mps, m, d, &r);
     r.pendulum_speed_after_mps = v_plate;
   }
   r.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.mujoco_wall_s = std::chrono::duration<double>(in_mujoco).count();
-  r.steps = steps;
-  for (const int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) r.mujoco_instabilities += d->warning[w].number;
-  if (episodes.first_open) r.impact_duration_s = d->time - episodes.t_first;
-  for (const auto& s : sensor300.samples()) {
-    if (s.t_s >= r.t_contact_s || !r.contact) r.peak_sensor_300hz_N = std::max(r.peak_sensor_300hz_N, s.force_N);
-  }
-  r.samples_300hz = sensor300.samples();
-
-  add_checks_and_warnings(v_r, &r);
+  finish_replay(d, steps, episodes, sensor300, v_r, &r);
   return r;
 }
 
