@@ -188,11 +188,22 @@ ToolStatus check_plotter_available(const std::string& gnuplot) {
   return status;
 }
 
-void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::path& output_stem,
-                           const PlotOutputOptions& options) {
-  double x_min = INFINITY;
-  double x_max = -INFINITY;
-  double y_min = INFINITY;
+namespace {
+
+// the plot command of the given items, one per continued line
+std::string plot_command(const std::vector<std::string>& items) {
+  std::string cmd = "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) cmd += (i > 0 ? ", \\\n     " : "") + items[i];
+  return cmd + "\n";
+}
+
+// The data's span: x over the finite points (a unit range around a single x), and the lowest
+// y of the points, bands and lines
+struct ForceTimeRange {
+  double x_min{INFINITY}, x_max{-INFINITY}, y_min{INFINITY};
+};
+ForceTimeRange force_time_range(const ForceTimePlot& plot) {
+  ForceTimeRange r;
   for (const PlotSeries& series : plot.series) {
     if (series.x.size() != series.y.size()) {
       throw std::invalid_argument("ForceTimePlot series '" + series.name + "': expected x and y of equal length, got " +
@@ -200,39 +211,30 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
     }
     for (std::size_t i = 0; i < series.x.size(); ++i) {
       if (std::isfinite(series.x[i])) {
-        x_min = std::min(x_min, series.x[i]);
-        x_max = std::max(x_max, series.x[i]);
+        r.x_min = std::min(r.x_min, series.x[i]);
+        r.x_max = std::max(r.x_max, series.x[i]);
       }
       if (std::isfinite(series.y[i])) {
-        y_min = std::min(y_min, series.y[i]);
+        r.y_min = std::min(r.y_min, series.y[i]);
       }
     }
   }
   for (const PlotBand& band : plot.bands) {
-    y_min = std::min(y_min, band.center - band.half_width);
+    r.y_min = std::min(r.y_min, band.center - band.half_width);
   }
   for (const PlotLine& line : plot.lines) {
-    y_min = std::min(y_min, line.y);
+    r.y_min = std::min(r.y_min, line.y);
   }
-  if (!(x_max > x_min)) {
+  if (!(r.x_max > r.x_min)) {
     // no data to span: a unit range around whatever single x there is
-    x_min = std::isfinite(x_min) ? x_min - 0.5 : 0.0;
-    x_max = x_min + 1.0;
+    r.x_min = std::isfinite(r.x_min) ? r.x_min - 0.5 : 0.0;
+    r.x_max = r.x_min + 1.0;
   }
+  return r;
+}
 
-  ScratchDir data;
-  std::ostringstream gp;
-  gp << preamble(plot.title, plot.x_label, plot.y_label);
-  gp << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n";
-  // forces are non-negative: anchor the axis at zero so magnitudes compare by eye
-  gp << (y_min >= 0.0 ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
-  gp << "set offsets 0, 0, graph 0.05, 0\n";
-  // spans behind the curves; a span of zero width still shows as a thin line
-  for (std::size_t i = 0; i < plot.spans.size(); ++i) {
-    gp << "set object " << (i + 1) << " rect from " << number(plot.spans[i].x_begin) << ", graph 0 to "
-       << number(plot.spans[i].x_end) << ", graph 1 behind fc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'\n";
-  }
-
+// The plot items: the spans' key entry, the bands, the series and the horizontal lines
+std::vector<std::string> force_time_items(const ForceTimePlot& plot, const ForceTimeRange& r, const ScratchDir& data) {
   std::vector<std::string> items;
   if (!plot.spans.empty()) {
     items.push_back("keyentry with boxes fc rgb '#D55E00' fs transparent solid 0.2 title " + gnuplot_quote(plot.spans_label));
@@ -242,7 +244,7 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
     const std::string lo = number(band.center - band.half_width);
     const std::string hi = number(band.center + band.half_width);
     const std::string file = data_file(data.path(), "band" + std::to_string(i) + ".dat",
-                                       number(x_min) + " " + lo + " " + hi + "\n" + number(x_max) +
+                                       number(r.x_min) + " " + lo + " " + hi + "\n" + number(r.x_max) +
                                            " " + lo + " " + hi + "\n");
     std::ostringstream item;
     item << file << " using 1:2:3 with filledcurves fc rgb '" << kBandColors[i % kBandColors.size()]
@@ -269,19 +271,37 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
          << kLineColors[i % kLineColors.size()] << "' title " << gnuplot_quote(line.label);
     items.push_back(item.str());
   }
+  return items;
+}
+
+}  // namespace
+
+void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::path& output_stem,
+                           const PlotOutputOptions& options) {
+  const ForceTimeRange r = force_time_range(plot);
+  ScratchDir data;
+  std::ostringstream gp;
+  gp << preamble(plot.title, plot.x_label, plot.y_label);
+  gp << "set xrange [" << number(r.x_min) << ":" << number(r.x_max) << "]\n";
+  // forces are non-negative: anchor the axis at zero so magnitudes compare by eye
+  gp << (r.y_min >= 0.0 ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+  gp << "set offsets 0, 0, graph 0.05, 0\n";
+  // spans behind the curves; a span of zero width still shows as a thin line
+  for (std::size_t i = 0; i < plot.spans.size(); ++i) {
+    gp << "set object " << (i + 1) << " rect from " << number(plot.spans[i].x_begin) << ", graph 0 to "
+       << number(plot.spans[i].x_end) << ", graph 1 behind fc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'\n";
+  }
+  const std::vector<std::string> items = force_time_items(plot, r, data);
   if (items.empty()) {
     throw std::invalid_argument("ForceTimePlot '" + plot.title + "': expected at least one series, band or line");
   }
-  gp << "plot ";
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    gp << (i > 0 ? ", \\\n     " : "") << items[i];
-  }
-  gp << "\n";
+  gp << plot_command(items);
   run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
 }
 
-void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
-                     const PlotOutputOptions& options) {
+namespace {
+
+void check_bar_chart(const BarChart& chart) {
   const std::size_t n_groups = chart.groups.size();
   const std::size_t n_series = chart.series.size();
   if (n_groups == 0 || n_series == 0) {
@@ -299,10 +319,11 @@ void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_
                                   std::to_string(series.sd.size()));
     }
   }
+}
 
-  // groups at x = 0, 1, ...; the bars of a group fill 80 % of the unit spacing
-  const double bar_width = 0.8 / static_cast<double>(n_series);
-  ScratchDir data;
+// The axes: groups at x = 0, 1, ... named on the x axis, bars from zero
+std::string bar_chart_axes(const BarChart& chart, double bar_width) {
+  const std::size_t n_groups = chart.groups.size();
   std::ostringstream gp;
   gp << preamble(chart.title, "", chart.y_label);
   gp << "set xrange [-0.5:" << number(static_cast<double>(n_groups) - 0.5) << "]\n"
@@ -316,68 +337,79 @@ void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_
     gp << (g > 0 ? ", " : "") << gnuplot_quote(chart.groups[g]) << " " << g;
   }
   gp << ")\n";
+  return gp.str();
+}
 
-  // bars, error bars (only where an sd is given) and value labels per series
-  std::vector<std::string> bar_items;
-  std::vector<std::string> label_files;
-  for (std::size_t s = 0; s < n_series; ++s) {
-    const BarSeries& series = chart.series[s];
-    std::string bar_rows;    // x, value
-    std::string error_rows;  // x, value, sd
-    std::string label_rows;  // x, label height, text
-    for (std::size_t g = 0; g < n_groups; ++g) {
-      const double offset = static_cast<double>(s) - 0.5 * static_cast<double>(n_series - 1);
-      const double x = static_cast<double>(g) + offset * bar_width;
-      const double value = series.values[g];
-      const double sd = series.sd.empty() ? NAN : series.sd[g];
-      bar_rows += number(x) + " " + number(value) + "\n";
-      if (std::isfinite(value) && std::isfinite(sd)) {
-        error_rows += number(x) + " " + number(value) + " " + number(sd) + "\n";
-      }
-      if (std::isfinite(value)) {
-        char text[32];
-        std::snprintf(text, sizeof(text), "%.0f", value);
-        label_rows += number(x) + " " + number(value + (std::isfinite(sd) ? sd : 0.0)) + " " + text + "\n";
-      }
+// Series s: its bars, its error bars (only where an sd is given) and its value labels' file
+void add_bar_series(const BarChart& chart, std::size_t s, double bar_width, const ScratchDir& data,
+                    std::vector<std::string>* bar_items, std::vector<std::string>* label_files) {
+  const std::size_t n_groups = chart.groups.size();
+  const std::size_t n_series = chart.series.size();
+  const BarSeries& series = chart.series[s];
+  std::string bar_rows;    // x, value
+  std::string error_rows;  // x, value, sd
+  std::string label_rows;  // x, label height, text
+  for (std::size_t g = 0; g < n_groups; ++g) {
+    const double offset = static_cast<double>(s) - 0.5 * static_cast<double>(n_series - 1);
+    const double x = static_cast<double>(g) + offset * bar_width;
+    const double value = series.values[g];
+    const double sd = series.sd.empty() ? NAN : series.sd[g];
+    bar_rows += number(x) + " " + number(value) + "\n";
+    if (std::isfinite(value) && std::isfinite(sd)) {
+      error_rows += number(x) + " " + number(value) + " " + number(sd) + "\n";
     }
-    const std::string tag = std::to_string(s) + ".dat";
-    const char* color = kSeriesColors[s % kSeriesColors.size()];
-    bar_items.push_back(data_file(data.path(), "bars" + tag, bar_rows) + " using 1:2 with boxes lc rgb '" +
-                        color + "' title " + gnuplot_quote(series.name));
-    if (!error_rows.empty()) {
-      // drawn as vectors: gnuplot's yerrorbars leave a white gap around the (hidden) point
-      const std::string file = data_file(data.path(), "errors" + tag, error_rows);
-      const std::string cap = number(0.5 * kErrorCapFraction * bar_width);
-      bar_items.push_back(file + " using 1:($2-$3):(0):(2*$3) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
-      for (const char* end : {"($2-$3)", "($2+$3)"}) {
-        bar_items.push_back(file + " using ($1-" + cap + "):" + end + ":(2*" + cap +
-                            "):(0) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
-      }
-    }
-    if (chart.show_values && !label_rows.empty()) {
-      label_files.push_back(data_file(data.path(), "labels" + tag, label_rows));
+    if (std::isfinite(value)) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.0f", value);
+      label_rows += number(x) + " " + number(value + (std::isfinite(sd) ? sd : 0.0)) + " " + text + "\n";
     }
   }
+  const std::string tag = std::to_string(s) + ".dat";
+  const char* color = kSeriesColors[s % kSeriesColors.size()];
+  bar_items->push_back(data_file(data.path(), "bars" + tag, bar_rows) + " using 1:2 with boxes lc rgb '" + color +
+                       "' title " + gnuplot_quote(series.name));
+  if (!error_rows.empty()) {
+    // drawn as vectors: gnuplot's yerrorbars leave a white gap around the (hidden) point
+    const std::string file = data_file(data.path(), "errors" + tag, error_rows);
+    const std::string cap = number(0.5 * kErrorCapFraction * bar_width);
+    bar_items->push_back(file + " using 1:($2-$3):(0):(2*$3) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
+    for (const char* end : {"($2-$3)", "($2+$3)"}) {
+      bar_items->push_back(file + " using ($1-" + cap + "):" + end + ":(2*" + cap +
+                           "):(0) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
+    }
+  }
+  if (chart.show_values && !label_rows.empty()) {
+    label_files->push_back(data_file(data.path(), "labels" + tag, label_rows));
+  }
+}
+
+}  // namespace
+
+void write_bar_chart(const BarChart& chart, const std::filesystem::path& output_stem,
+                     const PlotOutputOptions& options) {
+  check_bar_chart(chart);
+  // the bars of a group fill 80 % of the unit spacing
+  const double bar_width = 0.8 / static_cast<double>(chart.series.size());
+  ScratchDir data;
+  const std::string axes = bar_chart_axes(chart, bar_width);
+  std::vector<std::string> bar_items;
+  std::vector<std::string> label_files;
+  for (std::size_t s = 0; s < chart.series.size(); ++s) add_bar_series(chart, s, bar_width, data, &bar_items, &label_files);
   // value labels a little smaller than the axis font, so neighbouring bars' labels fit
   const auto body = [&](int font_pt) {
-    std::ostringstream plot;
-    plot << gp.str() << "plot ";
-    bool first = true;
-    for (const std::string& item : bar_items) {
-      plot << (first ? "" : ", \\\n     ") << item;
-      first = false;
-    }
+    std::vector<std::string> items = bar_items;
     for (const std::string& file : label_files) {
-      plot << ", \\\n     " << file << " using 1:2:3 with labels center offset 0,0.7 font "
-           << font_spec(options.font, std::max(6, font_pt * 17 / 20)) << " notitle";
+      items.push_back(file + " using 1:2:3 with labels center offset 0,0.7 font " +
+                      font_spec(options.font, std::max(6, font_pt * 17 / 20)) + " notitle");
     }
-    plot << "\n";
-    return plot.str();
+    return axes + plot_command(items);
   };
   run_gnuplot(body(options.png_font_pt), body(options.svg_font_pt), output_stem, options, data);
 }
 
-void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem, const PlotOutputOptions& options) {
+namespace {
+
+void check_heat_map(const HeatMap& map) {
   const std::size_t nx = map.x.size(), ny = map.y.size();
   if (nx < 2 || ny < 2) throw std::invalid_argument("HeatMap '" + map.title + "': expected at least 2 x 2 cells");
   if (map.values.size() != nx * ny) {
@@ -390,6 +422,10 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
   if (map.contour_labels.size() != map.contour_levels.size()) {
     throw std::invalid_argument("HeatMap '" + map.title + "': expected one label per contour level");
   }
+}
+
+// The colour range: the map's own, else the finite values' span (a unit range if flat)
+std::pair<double, double> colour_range(const HeatMap& map) {
   double lo = map.value_min, hi = map.value_max;
   if (!(hi > lo)) {
     lo = INFINITY;
@@ -405,20 +441,35 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
       hi = lo + 1.0;
     }
   }
-  ScratchDir data;
-  // cells in gnuplot's grid format (a blank line after each row), for the image and contours
-  std::string cells, fade;
+  return {lo, hi};
+}
+
+// The cells in gnuplot's grid format (a blank line after each row), for the image and the
+// contours, and the white veil over the dimmed cells (empty: none dimmed)
+void heat_map_cells(const HeatMap& map, std::string* cells, std::string* fade) {
+  const std::size_t nx = map.x.size(), ny = map.y.size();
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const std::size_t k = j * nx + i;
-      cells += number(map.x[i]) + " " + number(map.y[j]) + " " + number(map.values[k]) + "\n";
+      *cells += number(map.x[i]) + " " + number(map.y[j]) + " " + number(map.values[k]) + "\n";
       if (!map.dimmed.empty()) {
-        fade += number(map.x[i]) + " " + number(map.y[j]) + " 255 255 255 " + (map.dimmed[k] ? "170" : "0") + "\n";
+        *fade += number(map.x[i]) + " " + number(map.y[j]) + " 255 255 255 " + (map.dimmed[k] ? "170" : "0") + "\n";
       }
     }
-    cells += "\n";
-    if (!fade.empty()) fade += "\n";
+    *cells += "\n";
+    if (!fade->empty()) *fade += "\n";
   }
+}
+
+}  // namespace
+
+void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem, const PlotOutputOptions& options) {
+  check_heat_map(map);
+  const std::size_t nx = map.x.size(), ny = map.y.size();
+  const auto [lo, hi] = colour_range(map);
+  ScratchDir data;
+  std::string cells, fade;
+  heat_map_cells(map, &cells, &fade);
   const std::string cells_file = data_file(data.path(), "cells.dat", cells);
   const double dx = (map.x.back() - map.x.front()) / static_cast<double>(nx - 1);
   const double dy = (map.y.back() - map.y.front()) / static_cast<double>(ny - 1);
@@ -456,9 +507,7 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
     items.push_back(file + " using 1:2 with points pt " + std::to_string(m % 2 ? 6 : 4) + " ps 2.5 lw 3 lc rgb '" +
                     (m % 2 ? "#D55E00" : "#FF00FF") + "' title " + gnuplot_quote(mk.label));
   }
-  gp << "plot ";
-  for (std::size_t i = 0; i < items.size(); ++i) gp << (i ? ", \\\n     " : "") << items[i];
-  gp << "\n";
+  gp << plot_command(items);
   run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
 }
 
@@ -528,11 +577,7 @@ void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path&
   const std::string nominal_rows = number(chart.nominal) + " " + y_lo + "\n" + number(chart.nominal) + " " + y_hi + "\n";
   items.push_back(data_file(data.path(), "nominal.dat", nominal_rows) +
                   " using 1:2 with lines lw 1.5 lc rgb '#444444' title 'nominal'");
-  gp << "plot ";
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    gp << (i > 0 ? ", \\\n     " : "") << items[i];
-  }
-  gp << "\n";
+  gp << plot_command(items);
   run_gnuplot(gp.str(), gp.str(), output_stem, options, data);
 }
 
