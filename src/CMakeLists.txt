@@ -12,6 +12,7 @@ add_library(mrms_metrics STATIC
   common/sharded_table.cc
   common/xml_escape.cc
   common/number_format.cc
+  common/result_table.cc
   metrics/carlson.cc
   metrics/quadrature.cc
   metrics/reflected_mass.cc

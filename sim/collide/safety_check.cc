@@ -14,7 +14,7 @@
 #include "sim/collide/pendulum_rig.h"
 #include "sim/collide/replay.h"
 #include "src/common/errors.h"
-#include "src/common/number_format.h"
+#include "src/common/result_table.h"
 #include "src/metrics/collision_force.h"
 #include "src/metrics/reflected_mass.h"
 #include "src/robot/posture_metrics.h"
@@ -24,14 +24,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string g17(double x) { return exact_number(x); }
 std::string fixed(double x, int digits) {
   if (std::isnan(x)) return "n/a";
   char b[40];
   std::snprintf(b, sizeof b, "%.*f", digits, x);
   return b;
 }
-nlohmann::json num_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 ExperimentConfig with_region(const ExperimentConfig& cfg, const std::string& region, bool clamped) {
   ExperimentConfig e = cfg;
@@ -243,69 +241,160 @@ std::vector<VmaxResult> find_vmax_regions(const ExperimentConfig& cfg, const Rob
 
 // ---- result files ----
 
+namespace {
+
+// The columns of a strike check, declared once for its CSV, JSON records and Markdown
+// table. The Markdown orders m_u before the MRM and, for a clamped region, shows the end
+// force and the quasi-static limit before the transient limit: those have their own
+// Markdown columns at that place.
+ResultTable<RegionCheck> check_table(const StrikeCase& c) {
+  using K = RegionCheck;
+  const bool clamped = c.clamped;
+  return ResultTable<K>({
+      {.key = "posture", .value = [p = c.posture](const K&) { return Cell::text(p); }, .in = CellIn::kCsv},
+      {.key = "velocity_mps", .value = [v = c.v_mps](const K&) { return Cell::number(v); }, .in = CellIn::kCsv},
+      {.key = "clamped", .value = [](const K& k) { return Cell::flag(k.clamped); }, .in = CellIn::kCsv},
+      {.key = "region", .value = [](const K& k) { return Cell::text(k.region_key); }},
+      {.key = "name",
+       .value = [](const K& k) { return Cell::text(k.region_name); },
+       .in = CellIn::kJson,
+       .heading = "region",
+       .markdown = [](const K& k) { return k.region_name; }},
+      {.key = "transient_permitted", .value = [](const K& k) { return Cell::flag(k.transient_permitted); }},
+      {.key = "region_mass_kg",
+       .value = number_of(&K::region_mass_kg),
+       .heading = "m_H",
+       .unit = "kg",
+       .markdown = [](const K& k) { return fixed(k.region_mass_kg, 1); }},
+      {.key = "region_stiffness_N_per_m",
+       .value = number_of(&K::region_k_N_per_m),
+       .heading = "k_H",
+       .unit = "N/mm",
+       .markdown = [](const K& k) { return fixed(1e-3 * k.region_k_N_per_m, 0); }},
+      {.key = "mrm_kg", .value = number_of(&K::mrm_kg)},
+      {.key = "reflected_mass_kg",
+       .value = number_of(&K::m_u_kg),
+       .heading = "m_u",
+       .unit = "kg",
+       .markdown = [](const K& k) { return fixed(k.m_u_kg, 3); }},
+      {.heading = "MRM", .unit = "kg", .markdown = [](const K& k) { return fixed(k.mrm_kg, 3); }},
+      {.key = "peak_force_N",
+       .value = number_of(&K::peak_force_N),
+       .heading = "sim peak",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.peak_force_N, 1); }},
+      {.key = "end_force_N", .value = number_of(&K::end_force_N)},
+      {.key = "eq16_force_mu_N",
+       .value = number_of(&K::eq16_mu_N),
+       .heading = "eq. (16) m_u",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.eq16_mu_N, 1); }},
+      {.key = "eq16_force_mrm_N",
+       .value = number_of(&K::eq16_mrm_N),
+       .heading = "eq. (16) MRM",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.eq16_mrm_N, 1); }},
+      {.heading = clamped ? "end force" : "", .unit = "N", .markdown = [](const K& k) { return fixed(k.end_force_N, 1); }},
+      {.key = "limit_transient_N", .value = [](const K& k) { return Cell::number_or_empty(k.limit_transient_N); }},
+      {.key = "limit_quasistatic_N",
+       .value = number_of(&K::limit_quasistatic_N),
+       .heading = clamped ? "quasi-static limit" : "",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.limit_quasistatic_N, 0); }},
+      {.heading = "transient limit",
+       .unit = "N",
+       .markdown = [](const K& k) { return k.transient_permitted ? fixed(k.limit_transient_N, 0) : "not permitted"; }},
+      {.key = "margin_N",
+       .value = [](const K& k) { return Cell::number_or_empty(k.margin_N); },
+       .heading = "margin",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.margin_N, 1); }},
+      {.key = "pass", .value = [](const K& k) { return Cell::flag(k.pass); }},
+      {.key = "verdict",
+       .value = [](const K& k) { return Cell::text(k.verdict); },
+       .in = CellIn::kJson,
+       .heading = "verdict",
+       .markdown = [](const K& k) { return k.verdict; }},
+      {.key = "impact_duration_s", .value = number_of(&K::impact_duration_s), .in = CellIn::kJson},
+      {.key = "warnings", .value = [](const K& k) { return Cell::texts(k.warnings); }, .in = CellIn::kJson},
+  });
+}
+
+// The columns of the largest safe speeds; the Markdown orders m_u before the MRM and adds
+// the ratio of the simulated to the eq. (16) speed.
+ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
+  using V = VmaxResult;
+  return ResultTable<V>({
+      {.key = "posture", .value = [p = c.posture](const V&) { return Cell::text(p); }, .in = CellIn::kCsv},
+      {.key = "clamped", .value = [](const V& v) { return Cell::flag(v.clamped); }, .in = CellIn::kCsv},
+      {.key = "region", .value = [](const V& v) { return Cell::text(v.region_key); }},
+      {.key = "name",
+       .value = [](const V& v) { return Cell::text(v.region_name); },
+       .in = CellIn::kJson,
+       .heading = "region",
+       .markdown = [](const V& v) { return v.region_name; }},
+      {.key = "transient_permitted", .value = [](const V& v) { return Cell::flag(v.transient_permitted); }},
+      {.key = "mrm_kg", .value = number_of(&V::mrm_kg)},
+      {.key = "reflected_mass_kg",
+       .value = number_of(&V::m_u_kg),
+       .heading = "m_u",
+       .unit = "kg",
+       .markdown = [](const V& v) { return fixed(v.m_u_kg, 3); }},
+      {.heading = "MRM", .unit = "kg", .markdown = [](const V& v) { return fixed(v.mrm_kg, 3); }},
+      {.key = "v_max_sim_mps",
+       .value = [](const V& v) { return Cell::number_or_empty(v.v_sim_mps); },
+       .heading = "v_max sim",
+       .unit = "m/s",
+       .markdown =
+           [](const V& v) {
+             return std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "");
+           }},
+      {.key = "v_max_eq16_mu_mps",
+       .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mu_mps); },
+       .heading = "v_max eq. (16) m_u",
+       .unit = "m/s",
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); }},
+      {.key = "v_max_eq16_mrm_mps",
+       .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mrm_mps); },
+       .heading = "v_max eq. (16) MRM",
+       .unit = "m/s",
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); }},
+      {.heading = "sim / eq. (16) m_u", .markdown = [](const V& v) { return fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3); }},
+      {.key = "peak_force_at_v_max_N", .value = number_of(&V::peak_at_vmax_N)},
+      {.key = "capped", .value = [](const V& v) { return Cell::flag(v.capped); }},
+      {.key = "replays", .value = [](const V& v) { return Cell::integer(v.replays); }},
+      {.key = "notes",
+       .value = [](const V& v) { return Cell::texts(v.notes); },
+       .in = CellIn::kJson,
+       .heading = "notes",
+       .markdown =
+           [](const V& v) {
+             std::string notes;
+             for (const auto& n : v.notes) notes += (notes.empty() ? "" : "; ") + n;
+             return notes;
+           }},
+  });
+}
+
+}  // namespace
+
 std::string check_json(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
   nlohmann::json j;
   j["posture"] = c.posture;
   j["velocity_mps"] = c.v_mps;
   j["target"] = c.clamped ? "body_region_clamped" : "body_region";
   j["standard"] = "ISO/TS 15066:2016 Annex A (transient limit = 2 x quasi-static)";
-  j["regions"] = nlohmann::json::array();
-  for (const auto& k : rows) {
-    nlohmann::json r;
-    r["region"] = k.region_key;
-    r["name"] = k.region_name;
-    r["transient_permitted"] = k.transient_permitted;
-    r["region_mass_kg"] = k.region_mass_kg;
-    r["region_stiffness_N_per_m"] = k.region_k_N_per_m;
-    r["mrm_kg"] = k.mrm_kg;
-    r["reflected_mass_kg"] = k.m_u_kg;
-    r["peak_force_N"] = k.peak_force_N;
-    r["end_force_N"] = k.end_force_N;
-    r["eq16_force_mu_N"] = k.eq16_mu_N;
-    r["eq16_force_mrm_N"] = k.eq16_mrm_N;
-    r["limit_transient_N"] = num_or_null(k.limit_transient_N);
-    r["limit_quasistatic_N"] = k.limit_quasistatic_N;
-    r["margin_N"] = num_or_null(k.margin_N);
-    r["pass"] = k.pass;
-    r["verdict"] = k.verdict;
-    r["impact_duration_s"] = k.impact_duration_s;
-    r["warnings"] = k.warnings;
-    j["regions"].push_back(r);
-  }
+  j["regions"] = check_table(c).json<nlohmann::json>(rows);
   return j.dump(2) + "\n";
 }
 
-std::string check_csv(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
-  std::ostringstream s;
-  s << "posture,velocity_mps,clamped,region,transient_permitted,region_mass_kg,region_stiffness_N_per_m,mrm_kg,"
-       "reflected_mass_kg,peak_force_N,end_force_N,eq16_force_mu_N,eq16_force_mrm_N,limit_transient_N,"
-       "limit_quasistatic_N,margin_N,pass\n";
-  for (const auto& k : rows) {
-    s << c.posture << "," << g17(c.v_mps) << "," << (k.clamped ? 1 : 0) << "," << k.region_key << ","
-      << (k.transient_permitted ? 1 : 0) << "," << g17(k.region_mass_kg) << "," << g17(k.region_k_N_per_m) << ","
-      << g17(k.mrm_kg) << "," << g17(k.m_u_kg) << "," << g17(k.peak_force_N) << "," << g17(k.end_force_N) << ","
-      << g17(k.eq16_mu_N) << "," << g17(k.eq16_mrm_N) << "," << (std::isnan(k.limit_transient_N) ? "" : g17(k.limit_transient_N))
-      << "," << g17(k.limit_quasistatic_N) << "," << (std::isnan(k.margin_N) ? "" : g17(k.margin_N)) << ","
-      << (k.pass ? 1 : 0) << "\n";
-  }
-  return s.str();
-}
+std::string check_csv(const std::vector<RegionCheck>& rows, const StrikeCase& c) { return check_table(c).csv(rows); }
 
 std::string check_md(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
   std::ostringstream s;
   s << "# ISO/TS 15066 strike check\n\nPosture " << c.posture << ", " << fixed(c.v_mps, 3) << " m/s, "
     << target_text(c.clamped) << ". Limits: ISO/TS 15066:2016 Annex A (transient = 2 x quasi-static).\n\n"
-    << "| region | m_H [kg] | k_H [N/mm] | m_u [kg] | MRM [kg] | sim peak [N] | eq. (16) m_u [N] | eq. (16) MRM [N] | "
-    << (c.clamped ? "end force [N] | quasi-static limit [N] | " : "") << "transient limit [N] | margin [N] | verdict |\n"
-    << "|---|---|---|---|---|---|---|---|" << (c.clamped ? "---|---|" : "") << "---|---|---|\n";
-  for (const auto& k : rows) {
-    s << "| " << k.region_name << " | " << fixed(k.region_mass_kg, 1) << " | " << fixed(1e-3 * k.region_k_N_per_m, 0) << " | "
-      << fixed(k.m_u_kg, 3) << " | " << fixed(k.mrm_kg, 3) << " | " << fixed(k.peak_force_N, 1) << " | "
-      << fixed(k.eq16_mu_N, 1) << " | " << fixed(k.eq16_mrm_N, 1) << " | ";
-    if (c.clamped) s << fixed(k.end_force_N, 1) << " | " << fixed(k.limit_quasistatic_N, 0) << " | ";
-    s << (k.transient_permitted ? fixed(k.limit_transient_N, 0) : "not permitted") << " | " << fixed(k.margin_N, 1)
-      << " | " << k.verdict << " |\n";
-  }
+    << check_table(c).markdown(rows);
   return s.str();
 }
 
@@ -331,53 +420,17 @@ std::string vmax_json(const std::vector<VmaxResult>& rows, const StrikeCase& c) 
   nlohmann::json j;
   j["posture"] = c.posture;
   j["target"] = c.clamped ? "body_region_clamped" : "body_region";
-  j["regions"] = nlohmann::json::array();
-  for (const auto& v : rows) {
-    nlohmann::json r;
-    r["region"] = v.region_key;
-    r["name"] = v.region_name;
-    r["transient_permitted"] = v.transient_permitted;
-    r["mrm_kg"] = v.mrm_kg;
-    r["reflected_mass_kg"] = v.m_u_kg;
-    r["v_max_sim_mps"] = num_or_null(v.v_sim_mps);
-    r["v_max_eq16_mu_mps"] = num_or_null(v.v_eq16_mu_mps);
-    r["v_max_eq16_mrm_mps"] = num_or_null(v.v_eq16_mrm_mps);
-    r["peak_force_at_v_max_N"] = v.peak_at_vmax_N;
-    r["capped"] = v.capped;
-    r["replays"] = v.replays;
-    r["notes"] = v.notes;
-    j["regions"].push_back(r);
-  }
+  j["regions"] = vmax_table(c).json<nlohmann::json>(rows);
   return j.dump(2) + "\n";
 }
 
-std::string vmax_csv(const std::vector<VmaxResult>& rows, const StrikeCase& c) {
-  std::ostringstream s;
-  s << "posture,clamped,region,transient_permitted,mrm_kg,reflected_mass_kg,v_max_sim_mps,v_max_eq16_mu_mps,"
-       "v_max_eq16_mrm_mps,peak_force_at_v_max_N,capped,replays\n";
-  auto opt = [](double x) { return std::isnan(x) ? std::string() : g17(x); };
-  for (const auto& v : rows) {
-    s << c.posture << "," << (v.clamped ? 1 : 0) << "," << v.region_key << "," << (v.transient_permitted ? 1 : 0) << ","
-      << g17(v.mrm_kg) << "," << g17(v.m_u_kg) << "," << opt(v.v_sim_mps) << "," << opt(v.v_eq16_mu_mps) << ","
-      << opt(v.v_eq16_mrm_mps) << "," << g17(v.peak_at_vmax_N) << "," << (v.capped ? 1 : 0) << "," << v.replays << "\n";
-  }
-  return s.str();
-}
+std::string vmax_csv(const std::vector<VmaxResult>& rows, const StrikeCase& c) { return vmax_table(c).csv(rows); }
 
 std::string vmax_md(const std::vector<VmaxResult>& rows, const StrikeCase& c) {
   std::ostringstream s;
   s << "# Largest safe speed per body region\n\nPosture " << c.posture << ", " << target_text(c.clamped)
     << ". Simulated: bisection on the simulated verdict to 1 mm/s. eq. (16): ISO/TS 15066 Annex A v_max = F / sqrt(mu k).\n\n"
-    << "| region | m_u [kg] | MRM [kg] | v_max sim [m/s] | v_max eq. (16) m_u [m/s] | v_max eq. (16) MRM [m/s] | sim / eq. (16) m_u | notes |\n"
-    << "|---|---|---|---|---|---|---|---|\n";
-  for (const auto& v : rows) {
-    std::string notes;
-    for (const auto& n : v.notes) notes += (notes.empty() ? "" : "; ") + n;
-    s << "| " << v.region_name << " | " << fixed(v.m_u_kg, 3) << " | " << fixed(v.mrm_kg, 3) << " | "
-      << (std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "")) << " | "
-      << fixed(v.v_eq16_mu_mps, 3) << " | " << fixed(v.v_eq16_mrm_mps, 3) << " | " << fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3)
-      << " | " << notes << " |\n";
-  }
+    << vmax_table(c).markdown(rows);
   return s.str();
 }
 

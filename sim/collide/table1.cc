@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/common/result_table.h"
 #include "src/common/splitmix.h"
 
 namespace mrms::collide {
@@ -37,6 +38,97 @@ void mean_sd(const std::vector<double>& x, double* mean, double* sd) {
   if (sd) *sd = x.size() > 1 ? std::sqrt(s / (x.size() - 1)) : 0.0;  // sample sd, as for the paper's 3 repetitions
 }
 
+
+std::string pct(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.1f%%", 100 * x);
+  return b;
+}
+std::string f1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
+std::string f2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+std::string opt2(double x) { return std::isnan(x) ? std::string("n/a") : f2(x); }
+std::string fitted_text(const Table1& t) {
+  if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
+  std::string s;
+  for (const auto& f : t.fitted_on) s += (s.empty() ? "" : ", ") + f;
+  return s + " (errors on these rows are not a validation)";
+}
+
+// The columns of Table I's rows, declared once for the CSV, the JSON records and the
+// Markdown table (rounded, with the paper's force and the simulated ones +- their sd). The
+// Markdown shows the paper's MRM before the paper's force: "paper F" has its own column.
+ResultTable<TableRow> table1_table() {
+  using R = TableRow;
+  const auto rel = [](double R::*x) { return [x](const R& r) { return Cell::number(r.rel(r.*x)); }; };
+  const auto with_sd = [](double R::*x, double R::*sd) {
+    return [x, sd](const R& r) { return f1(r.*x) + (r.repeats > 1 ? " +- " + f1(r.*sd) : ""); };
+  };
+  const auto flag = [](bool R::*x) { return [x](const R& r) { return Cell::flag(r.*x); }; };
+  return ResultTable<R>(
+      {
+          {.key = "scenario",
+           .value = [](const R& r) { return Cell::text(r.scenario); },
+           .heading = "scenario",
+           .markdown = [](const R& r) { return r.scenario; }},
+          {.key = "configuration",
+           .value = [](const R& r) { return Cell::text(r.configuration); },
+           .heading = "configuration",
+           .markdown = [](const R& r) { return r.configuration; }},
+          {.key = "velocity_mps",
+           .value = number_of(&R::velocity_mps),
+           .heading = "v_r",
+           .unit = "m/s",
+           .markdown = [](const R& r) { return g(r.velocity_mps, 3); }},
+          {.key = "mrm_kg", .value = number_of(&R::mrm_kg), .heading = "MRM", .unit = "kg",
+           .markdown = [](const R& r) { return f2(r.mrm_kg); }},
+          {.key = "reflected_mass_normal_kg", .value = number_of(&R::reflected_mass_normal_kg), .heading = "m_u",
+           .unit = "kg", .markdown = [](const R& r) { return f2(r.reflected_mass_normal_kg); }},
+          {.key = "pendulum_effective_mass_kg", .value = number_of(&R::pendulum_effective_mass_kg)},
+          {.key = "paper_force_N", .value = number_of(&R::paper_force_N)},
+          {.key = "paper_sd_N", .value = number_of(&R::paper_sd_N)},
+          {.key = "paper_mrm_kg", .value = number_of(&R::paper_mrm_kg), .heading = "paper's MRM", .unit = "kg",
+           .markdown = [](const R& r) { return opt2(r.paper_mrm_kg); }},
+          {.heading = "paper F", .unit = "N",
+           .markdown = [](const R& r) { return f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N); }},
+          {.key = "sim_peak_force_N", .value = number_of(&R::sim_peak_force_N), .heading = "sim peak", .unit = "N",
+           .markdown = with_sd(&R::sim_peak_force_N, &R::sim_peak_force_sd_N)},
+          {.key = "sim_peak_force_sd_N", .value = number_of(&R::sim_peak_force_sd_N)},
+          {.key = "sim_peak_force_300hz_N", .value = number_of(&R::sim_peak_force_300hz_N), .heading = "sim 300 Hz",
+           .unit = "N", .markdown = with_sd(&R::sim_peak_force_300hz_N, &R::sim_peak_force_300hz_sd_N)},
+          {.key = "sim_peak_force_300hz_sd_N", .value = number_of(&R::sim_peak_force_300hz_sd_N)},
+          {.key = "sim_peak_sensor_full_rate_N", .value = number_of(&R::sim_peak_sensor_full_N), .in = CellIn::kJson},
+          {.key = "predicted_force_mrm_N", .value = number_of(&R::predicted_force_mrm_N), .heading = "pred. MRM",
+           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mrm_N); }},
+          {.key = "predicted_force_mu_N", .value = number_of(&R::predicted_force_mu_N), .heading = "pred. m_u",
+           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mu_N); }},
+          {.key = "stiffness_mrm_N_per_m", .value = number_of(&R::stiffness_mrm_N_per_m), .in = CellIn::kJson},
+          {.key = "stiffness_mu_N_per_m", .value = number_of(&R::stiffness_mu_N_per_m), .in = CellIn::kJson},
+          {.key = "rel_error_sim_300hz", .value = rel(&R::sim_peak_force_300hz_N), .heading = "err sim 300 Hz",
+           .markdown = [](const R& r) { return pct(r.rel(r.sim_peak_force_300hz_N)); }},
+          {.key = "rel_error_sim_full", .value = rel(&R::sim_peak_force_N), .in = CellIn::kJson},
+          {.key = "rel_error_predicted_mrm", .value = rel(&R::predicted_force_mrm_N), .heading = "err pred. MRM",
+           .markdown = [](const R& r) { return pct(r.rel(r.predicted_force_mrm_N)); }},
+          {.key = "rel_error_predicted_mu", .value = rel(&R::predicted_force_mu_N), .heading = "err pred. m_u",
+           .markdown = [](const R& r) { return pct(r.rel(r.predicted_force_mu_N)); }},
+          {.key = "impact_duration_s", .value = number_of(&R::impact_duration_s)},
+          {.key = "max_penetration_m", .value = number_of(&R::max_penetration_m), .in = CellIn::kJson},
+          {.key = "v_contact_mps", .value = number_of(&R::v_contact_mps), .in = CellIn::kJson},
+          {.key = "posture_error_rad", .value = number_of(&R::posture_error_rad), .in = CellIn::kJson},
+          {.key = "velocity_ok", .value = flag(&R::velocity_ok), .in = CellIn::kJson},
+          {.key = "posture_ok", .value = flag(&R::posture_ok), .in = CellIn::kJson},
+          {.key = "repeats", .value = [](const R& r) { return Cell::integer(r.repeats); }, .in = CellIn::kJson},
+          {.key = "warnings", .value = [](const R& r) { return Cell::texts(r.warnings); }, .in = CellIn::kJson},
+      },
+      9);  // "%.9g", as the CSV always had
+}
 }  // namespace
 
 std::vector<RowSpec> scenario_rows(const ExperimentConfig& cfg, const std::string& scenario) {
@@ -186,40 +278,7 @@ std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
   j["cover_fitted_on"] = t.fitted_on;
   j["prediction_stiffness"] =
       "energy-equivalent linearisation of the undamped cover at each prediction's reduced mass and v_r";
-  json rows = json::array();
-  for (const auto& r : t.rows) {
-    rows.push_back({{"scenario", r.scenario},
-                    {"configuration", r.configuration},
-                    {"velocity_mps", r.velocity_mps},
-                    {"mrm_kg", r.mrm_kg},
-                    {"reflected_mass_normal_kg", r.reflected_mass_normal_kg},
-                    {"pendulum_effective_mass_kg", r.pendulum_effective_mass_kg},
-                    {"paper_force_N", r.paper_force_N},
-                    {"paper_sd_N", r.paper_sd_N},
-                    {"paper_mrm_kg", r.paper_mrm_kg},
-                    {"sim_peak_force_N", r.sim_peak_force_N},
-                    {"sim_peak_force_sd_N", r.sim_peak_force_sd_N},
-                    {"sim_peak_force_300hz_N", r.sim_peak_force_300hz_N},
-                    {"sim_peak_force_300hz_sd_N", r.sim_peak_force_300hz_sd_N},
-                    {"sim_peak_sensor_full_rate_N", r.sim_peak_sensor_full_N},
-                    {"predicted_force_mrm_N", r.predicted_force_mrm_N},
-                    {"predicted_force_mu_N", r.predicted_force_mu_N},
-                    {"stiffness_mrm_N_per_m", r.stiffness_mrm_N_per_m},
-                    {"stiffness_mu_N_per_m", r.stiffness_mu_N_per_m},
-                    {"rel_error_sim_300hz", r.rel(r.sim_peak_force_300hz_N)},
-                    {"rel_error_sim_full", r.rel(r.sim_peak_force_N)},
-                    {"rel_error_predicted_mrm", r.rel(r.predicted_force_mrm_N)},
-                    {"rel_error_predicted_mu", r.rel(r.predicted_force_mu_N)},
-                    {"impact_duration_s", r.impact_duration_s},
-                    {"max_penetration_m", r.max_penetration_m},
-                    {"v_contact_mps", r.v_contact_mps},
-                    {"posture_error_rad", r.posture_error_rad},
-                    {"velocity_ok", r.velocity_ok},
-                    {"posture_ok", r.posture_ok},
-                    {"repeats", r.repeats},
-                    {"warnings", r.warnings}});
-  }
-  j["rows"] = rows;
+  j["rows"] = table1_table().json<json>(t.rows);
   json ratios = json::array();
   for (const auto& r : t.ratios)
     ratios.push_back({{"scenario", r.scenario}, {"paper", r.paper}, {"sim_full_rate", r.sim}, {"sim_300hz", r.sim_300hz},
@@ -230,63 +289,12 @@ std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
   return j.dump(2) + "\n";
 }
 
-std::string table1_csv(const Table1& t) {
-  std::ostringstream s;
-  s << "scenario,configuration,velocity_mps,mrm_kg,reflected_mass_normal_kg,pendulum_effective_mass_kg,paper_force_N,"
-       "paper_sd_N,paper_mrm_kg,sim_peak_force_N,sim_peak_force_sd_N,sim_peak_force_300hz_N,sim_peak_force_300hz_sd_N,"
-       "predicted_force_mrm_N,predicted_force_mu_N,rel_error_sim_300hz,rel_error_predicted_mrm,rel_error_predicted_mu,"
-       "impact_duration_s\n";
-  for (const auto& r : t.rows) {
-    s << r.scenario << "," << r.configuration << "," << g(r.velocity_mps) << "," << g(r.mrm_kg) << ","
-      << g(r.reflected_mass_normal_kg) << "," << g(r.pendulum_effective_mass_kg) << "," << g(r.paper_force_N) << ","
-      << g(r.paper_sd_N) << "," << g(r.paper_mrm_kg) << "," << g(r.sim_peak_force_N) << "," << g(r.sim_peak_force_sd_N) << ","
-      << g(r.sim_peak_force_300hz_N) << "," << g(r.sim_peak_force_300hz_sd_N) << "," << g(r.predicted_force_mrm_N) << ","
-      << g(r.predicted_force_mu_N) << "," << g(r.rel(r.sim_peak_force_300hz_N)) << ","
-      << g(r.rel(r.predicted_force_mrm_N)) << "," << g(r.rel(r.predicted_force_mu_N)) << "," << g(r.impact_duration_s)
-      << "\n";
-  }
-  return s.str();
-}
-
-namespace {
-std::string pct(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.1f%%", 100 * x);
-  return b;
-}
-std::string f1(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", x);
-  return b;
-}
-std::string f2(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-std::string opt2(double x) { return std::isnan(x) ? std::string("n/a") : f2(x); }
-std::string fitted_text(const Table1& t) {
-  if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
-  std::string s;
-  for (const auto& f : t.fitted_on) s += (s.empty() ? "" : ", ") + f;
-  return s + " (errors on these rows are not a validation)";
-}
-}  // namespace
+std::string table1_csv(const Table1& t) { return table1_table().csv(t.rows); }
 
 std::string table1_md(const Table1& t) {
   std::ostringstream s;
   s << "# Table I replay\n\nCover: " << t.cover_summary << "\n\nCover fitted on: " << fitted_text(t) << "\n\n"
-    << "| scenario | configuration | v_r [m/s] | MRM [kg] | m_u [kg] | paper's MRM [kg] | paper F [N] | sim peak [N] | "
-       "sim 300 Hz [N] | pred. MRM [N] | pred. m_u [N] | err sim 300 Hz | err pred. MRM | err pred. m_u |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : t.rows) {
-    s << "| " << r.scenario << " | " << r.configuration << " | " << g(r.velocity_mps, 3) << " | " << f2(r.mrm_kg) << " | "
-      << f2(r.reflected_mass_normal_kg) << " | " << opt2(r.paper_mrm_kg) << " | " << f2(r.paper_force_N) << " +- " << f2(r.paper_sd_N) << " | "
-      << f1(r.sim_peak_force_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_sd_N) : "") << " | "
-      << f1(r.sim_peak_force_300hz_N) << (r.repeats > 1 ? " +- " + f1(r.sim_peak_force_300hz_sd_N) : "") << " | "
-      << f1(r.predicted_force_mrm_N) << " | " << f1(r.predicted_force_mu_N) << " | " << pct(r.rel(r.sim_peak_force_300hz_N))
-      << " | " << pct(r.rel(r.predicted_force_mrm_N)) << " | " << pct(r.rel(r.predicted_force_mu_N)) << " |\n";
-  }
+    << table1_table().markdown(t.rows);
   s << "\nForce ratio q_max / q_min:\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u | "
        "MRM ratio | paper's MRM ratio |\n"
     << "|---|---|---|---|---|---|---|---|\n";
