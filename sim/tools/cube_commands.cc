@@ -21,6 +21,7 @@
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
+#include "src/common/result_table.h"
 #include "src/common/sharded_table.h"
 #include "src/common/staged_output.h"
 #include "src/metrics/collision_force.h"
@@ -197,20 +198,22 @@ void check_correlate_args(const CorrelateArgs& a, const RobotArgs& robot_args) {
 }
 
 std::string correlate_csv(const CorrelationResult& r) {
-  std::string csv = "branch,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,mrm_kg,reflected_mass_normal_kg,gim_kg1.5,"
-                    "peak_force_300hz_N,peak_force_full_rate_N,velocity_ok,posture_ok\n";
-  char buf[128];
-  for (const auto& smp : r.samples) {
-    csv += std::to_string(smp.branch);
-    for (int j = 0; j < 7; ++j) {
-      std::snprintf(buf, sizeof buf, ",%.10g", smp.q[j]);
-      csv += buf;
-    }
-    std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d\n", smp.mrm_kg, smp.reflected_mass_normal_kg,
-                  smp.gim_kg32, smp.peak_force_300hz_N, smp.peak_force_N, smp.velocity_ok, smp.posture_ok);
-    csv += buf;
-  }
-  return csv;
+  using S = CorrelationSample;
+  std::vector<TableColumn<S>> columns;
+  const auto add = [&columns](std::string key, std::function<Cell(const S&)> value) {
+    columns.push_back({.key = std::move(key), .value = std::move(value)});
+  };
+  add("branch", [](const S& s) { return Cell::integer(s.branch); });
+  for (int j = 0; j < 7; ++j)
+    add(std::string("q") + std::to_string(j + 1) + "_rad", [j](const S& s) { return Cell::number(s.q[j]); });
+  add("mrm_kg", number_of(&S::mrm_kg));
+  add("reflected_mass_normal_kg", number_of(&S::reflected_mass_normal_kg));
+  add("gim_kg1.5", number_of(&S::gim_kg32));
+  add("peak_force_300hz_N", number_of(&S::peak_force_300hz_N));
+  add("peak_force_full_rate_N", number_of(&S::peak_force_N));
+  add("velocity_ok", [](const S& s) { return Cell::flag(s.velocity_ok); });
+  add("posture_ok", [](const S& s) { return Cell::flag(s.posture_ok); });
+  return ResultTable<S>(std::move(columns), 10).csv(r.samples);  // "%.10g", as the file always had
 }
 
 std::string correlate_summary_json(const CorrelateArgs& a, const std::string& experiment, const CorrelationOptions& o,

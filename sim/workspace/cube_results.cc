@@ -12,6 +12,7 @@
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
 #include "src/common/parse.h"
+#include "src/common/result_table.h"
 #include "src/common/sharded_table.h"
 #include "src/common/text_file.h"
 
@@ -209,14 +210,19 @@ std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows,
 }
 
 std::string radial_csv(const std::vector<RadialBin>& bins) {
-  std::ostringstream out;
-  out << "radius_m,points,force_min_N,force_at_mrm_min_N,force_at_gim_min_N,force_max_N,mrm_min_kg,mrm_at_gim_min_kg,mrm_max_kg\n";
-  for (const RadialBin& b : bins) {
-    out << g17(b.radius_m) << "," << b.points << "," << g17(b.force_min_N) << "," << g17(b.force_at_mrm_min_N) << ","
-        << g17(b.force_at_gim_min_N) << "," << g17(b.force_max_N) << "," << g17(b.mrm_min_kg) << ","
-        << g17(b.mrm_at_gim_min_kg) << "," << g17(b.mrm_max_kg) << "\n";
-  }
-  return out.str();
+  using B = RadialBin;
+  const ResultTable<B> table({
+      {.key = "radius_m", .value = number_of(&B::radius_m)},
+      {.key = "points", .value = [](const B& b) { return Cell::integer(b.points); }},
+      {.key = "force_min_N", .value = number_of(&B::force_min_N)},
+      {.key = "force_at_mrm_min_N", .value = number_of(&B::force_at_mrm_min_N)},
+      {.key = "force_at_gim_min_N", .value = number_of(&B::force_at_gim_min_N)},
+      {.key = "force_max_N", .value = number_of(&B::force_max_N)},
+      {.key = "mrm_min_kg", .value = number_of(&B::mrm_min_kg)},
+      {.key = "mrm_at_gim_min_kg", .value = number_of(&B::mrm_at_gim_min_kg)},
+      {.key = "mrm_max_kg", .value = number_of(&B::mrm_max_kg)},
+  });
+  return table.csv(bins);
 }
 
 std::string summary_json(const SweepHeader& h, const std::vector<CubePointResult>& rows) {
@@ -257,26 +263,36 @@ std::string summary_json(const SweepHeader& h, const std::vector<CubePointResult
 }
 
 std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResult>& rows) {
-  std::ostringstream out;
-  const Eigen::Matrix3d R_task = tool_orientation_W(config.tool_yaw_rad);
-  out << "x_m,y_m,z_m";
+  // a reachable point with the flange orientation of its MRM minimiser
+  struct Entry {
+    const CubePointResult* point;
+    Eigen::Matrix3d R_WF;
+  };
+  std::vector<TableColumn<Entry>> columns;
+  const auto add = [&columns](std::string key, std::function<double(const Entry&)> value) {
+    columns.push_back({.key = std::move(key), .value = [value](const Entry& e) { return Cell::number(value(e)); }});
+  };
+  add("x_m", [](const Entry& e) { return e.point->p_tcp_W.x(); });
+  add("y_m", [](const Entry& e) { return e.point->p_tcp_W.y(); });
+  add("z_m", [](const Entry& e) { return e.point->p_tcp_W.z(); });
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out << ",R_WF_" << i << j;
-  for (int j = 1; j <= 7; ++j) out << ",q" << j << "_rad";
-  out << ",mrm_kg\n";
+    for (int j = 0; j < 3; ++j)
+      add(std::string("R_WF_") + std::to_string(i) + std::to_string(j), [i, j](const Entry& e) { return e.R_WF(i, j); });
+  for (int j = 0; j < 7; ++j)
+    add(std::string("q") + std::to_string(j + 1) + "_rad", [j](const Entry& e) { return e.point->q_mrm_min[j]; });
+  add("mrm_kg", [](const Entry& e) { return e.point->mrm_min_kg; });
+
+  const Eigen::Matrix3d R_task = tool_orientation_W(config.tool_yaw_rad);
+  std::vector<Entry> entries;
   for (const CubePointResult& r : rows) {
     if (!reachable(r)) continue;
     // the 5-D task leaves the yaw free: the minimiser's own flange orientation (DH model,
     // which the self-motion checked against the robot to 1e-7)
     const Eigen::Matrix3d R =
         config.task == "tool_axis" ? Eigen::Matrix3d(panda_flange_pose_W(PandaDh{}, r.q_mrm_min).linear()) : R_task;
-    out << g17(r.p_tcp_W.x()) << "," << g17(r.p_tcp_W.y()) << "," << g17(r.p_tcp_W.z());
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out << "," << g17(R(i, j));
-    for (int j = 0; j < 7; ++j) out << "," << g17(r.q_mrm_min[j]);
-    out << "," << g17(r.mrm_min_kg) << "\n";
+    entries.push_back({&r, R});
   }
-  return out.str();
+  return ResultTable<Entry>(std::move(columns)).csv(entries);
 }
 
 std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
