@@ -96,6 +96,23 @@ struct ReplayResult {
   std::vector<StateSample> states;
 };
 
+// What a result row takes from the replay it was made from (a Table I row, a body-region
+// check): the masses at the striking point, the first contact's duration and the replay's
+// warnings. The row types derive from it: one copy of these fields and of their filling.
+struct ReplayRowFacts {
+  double mrm_kg{0.0};
+  double m_u_kg{0.0};  // reflected mass along the direction of motion (reflected_mass_normal_kg)
+  double impact_duration_s{0.0};  // first contact episode
+  std::vector<std::string> warnings;
+
+  void set_replay_facts(const ReplayResult& r) {
+    mrm_kg = r.mrm_kg;
+    m_u_kg = r.reflected_mass_normal_kg;
+    impact_duration_s = r.impact_duration_s;
+    warnings = r.warnings;
+  }
+};
+
 // Runs one collision at contact posture q_contact (checked against the joint limits) and
 // speed v_r_mps > 0. Throws InputError for bad input (posture, direction, unreachable path).
 ReplayResult run_replay(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact,

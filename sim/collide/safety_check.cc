@@ -116,19 +116,16 @@ RegionCheck check_region(const ExperimentConfig& cfg, const Robot& robot, const 
   o.log_states = false;
   const ReplayResult r = run_replay(e, robot, c.q_contact, c.v_mps, o);
   RegionCheck k;
+  k.set_replay_facts(r);
   k.region_key = std::string(br.key);
   k.region_name = std::string(br.name);
   k.clamped = c.clamped;
   k.transient_permitted = br.transient_permitted;
   k.v_mps = c.v_mps;
-  k.mrm_kg = r.mrm_kg;
-  k.m_u_kg = r.reflected_mass_normal_kg;
   k.region_mass_kg = br.m_kg;
   k.region_k_N_per_m = br.k_N_per_m;
   k.peak_force_N = r.peak_force_N;
   k.end_force_N = r.series.empty() ? 0.0 : r.series.back().cover_force_N;
-  k.impact_duration_s = r.impact_duration_s;
-  k.warnings = r.warnings;
   if (c.clamped) {
     k.eq16_mu_N = body_region_peak_clamped_N(br, k.m_u_kg, c.v_mps);
     k.eq16_mrm_N = body_region_peak_clamped_N(br, k.mrm_kg, c.v_mps);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
+#include "sim/collide/replay.h"
 #include "src/metrics/iso15066.h"
 #include "src/robot/robot.h"
 
@@ -29,12 +30,12 @@ struct StrikeCase {
   bool clamped{false};       // region backed by a wall
 };
 
-// One strike of one region.
-struct RegionCheck {
+// One strike of one region; the replay's masses at the striking point, impact duration and
+// warnings from ReplayRowFacts.
+struct RegionCheck : ReplayRowFacts {
   std::string region_key, region_name;
   bool clamped{false}, transient_permitted{true};
   double v_mps{0.0};
-  double mrm_kg{0.0}, m_u_kg{0.0};  // at the striking point; m_u along the direction of motion
   double region_mass_kg{0.0}, region_k_N_per_m{0.0};
   double peak_force_N{0.0};           // simulated peak of the region's spring force
   double end_force_N{0.0};            // at the end of the simulated window (clamped: quasi-static)
@@ -43,8 +44,6 @@ struct RegionCheck {
   double margin_N{0.0};   // binding limit minus the force it binds (< 0: fails)
   bool pass{false};
   std::string verdict;    // PASS, FAIL or "FAIL (no transient contact permitted)"
-  double impact_duration_s{0.0};
-  std::vector<std::string> warnings;  // the replay's
 };
 
 // Simulates the strike of the region key (cfg's target is replaced) at the case's posture

@@ -89,8 +89,8 @@ ResultTable<TableRow> table1_table() {
            .markdown = [](const R& r) { return g(r.velocity_mps, 3); }},
           {.key = "mrm_kg", .value = number_of(&R::mrm_kg), .heading = "MRM", .unit = "kg",
            .markdown = [](const R& r) { return f2(r.mrm_kg); }},
-          {.key = "reflected_mass_normal_kg", .value = number_of(&R::reflected_mass_normal_kg), .heading = "m_u",
-           .unit = "kg", .markdown = [](const R& r) { return f2(r.reflected_mass_normal_kg); }},
+          {.key = "reflected_mass_normal_kg", .value = number_of(&R::m_u_kg), .heading = "m_u",
+           .unit = "kg", .markdown = [](const R& r) { return f2(r.m_u_kg); }},
           {.key = "pendulum_effective_mass_kg", .value = number_of(&R::pendulum_effective_mass_kg)},
           {.key = "paper_force_N", .value = number_of(&R::paper_force_N)},
           {.key = "paper_sd_N", .value = number_of(&R::paper_sd_N)},
@@ -221,11 +221,10 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
       s300.push_back(r.peak_sensor_300hz_N);
       sensor_full.push_back(r.peak_sensor_N);
       if (k == 0) {
+        row.set_replay_facts(r);
         row.scenario = spec.scenario;
         row.configuration = spec.configuration;
         row.velocity_mps = v;
-        row.mrm_kg = r.mrm_kg;
-        row.reflected_mass_normal_kg = r.reflected_mass_normal_kg;
         row.pendulum_effective_mass_kg = r.pendulum_effective_mass_kg;
         row.paper_force_N = pr.force_N;
         row.paper_sd_N = pr.sd_N;
@@ -235,21 +234,22 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
         row.predicted_force_mu_N = r.predicted_mu.force_N;
         row.stiffness_mrm_N_per_m = r.predicted_mrm.stiffness_N_per_m;
         row.stiffness_mu_N_per_m = r.predicted_mu.stiffness_N_per_m;
-        row.impact_duration_s = r.impact_duration_s;
         row.max_penetration_m = r.max_penetration_m;
         row.v_contact_mps = r.v_contact_mps;
         row.posture_error_rad = r.posture_error_rad;
         row.velocity_ok = r.velocity_ok;
         row.posture_ok = r.posture_ok;
+      } else {
+        // the repetitions' warnings after the first one's
+        row.warnings.insert(row.warnings.end(), r.warnings.begin(), r.warnings.end());
       }
-      for (const auto& w : r.warnings) row.warnings.push_back(w);
       if (k == 0 && runs) runs->push_back(std::move(r));
     }
     if (o.perturb) {
       // predictions at the nominal parameters: rerun the prediction without perturbation
       const CoverLaw law(cover_law_params(cfg));
       row.predicted_force_mrm_N = predict_eq16(law, row.mrm_kg, row.pendulum_effective_mass_kg, v).force_N;
-      row.predicted_force_mu_N = predict_eq16(law, row.reflected_mass_normal_kg, row.pendulum_effective_mass_kg, v).force_N;
+      row.predicted_force_mu_N = predict_eq16(law, row.m_u_kg, row.pendulum_effective_mass_kg, v).force_N;
     }
     mean_sd(full, &row.sim_peak_force_N, &row.sim_peak_force_sd_N);
     mean_sd(s300, &row.sim_peak_force_300hz_N, &row.sim_peak_force_300hz_sd_N);
@@ -321,7 +321,7 @@ std::string table1_text(const Table1& t) {
       sim300 += "+-" + f1(r.sim_peak_force_300hz_sd_N);
     }
     std::snprintf(b, sizeof b, "%-3s %-6s %6.3f %6.3f %6.3f %6.3f %16s %9s %9s %9.1f %9.1f %8s %8s %8s\n",
-                  r.scenario.c_str(), r.configuration.c_str(), r.velocity_mps, r.mrm_kg, r.reflected_mass_normal_kg,
+                  r.scenario.c_str(), r.configuration.c_str(), r.velocity_mps, r.mrm_kg, r.m_u_kg,
                   r.pendulum_effective_mass_kg, paper.c_str(), sim.c_str(), sim300.c_str(), r.predicted_force_mrm_N,
                   r.predicted_force_mu_N, pct(r.rel(r.sim_peak_force_300hz_N)).c_str(),
                   pct(r.rel(r.predicted_force_mrm_N)).c_str(), pct(r.rel(r.predicted_force_mu_N)).c_str());

@@ -25,20 +25,21 @@ std::vector<RowSpec> scenario_rows(const ExperimentConfig& cfg, const std::strin
 RowSpec parse_row(const ExperimentConfig& cfg, const std::string& text);
 const PaperRow& paper_row(const ExperimentConfig& cfg, const RowSpec& row);
 
-struct TableRow {
+// A row of Table I; the first repetition's masses at the striking point and impact duration,
+// and every repetition's warnings, from ReplayRowFacts.
+struct TableRow : ReplayRowFacts {
   std::string scenario, configuration;
-  double velocity_mps{0}, mrm_kg{0}, reflected_mass_normal_kg{0}, pendulum_effective_mass_kg{0};
+  double velocity_mps{0}, pendulum_effective_mass_kg{0};
   double paper_force_N{0}, paper_sd_N{0};
   double paper_mrm_kg{0};  // the paper's stated MRM of the posture (its point and model); NaN: not given
   double sim_peak_force_N{0}, sim_peak_force_300hz_N{0}, sim_peak_sensor_full_N{0};
   double sim_peak_force_sd_N{0}, sim_peak_force_300hz_sd_N{0};  // over repeats
   double predicted_force_mrm_N{0}, predicted_force_mu_N{0};
   double stiffness_mrm_N_per_m{0}, stiffness_mu_N_per_m{0};
-  double impact_duration_s{0}, max_penetration_m{0};
+  double max_penetration_m{0};
   double v_contact_mps{0}, posture_error_rad{0};
   bool velocity_ok{false}, posture_ok{false};
   int repeats{1};
-  std::vector<std::string> warnings;
   double rel(double x) const { return (x - paper_force_N) / paper_force_N; }
 };
 

@@ -55,7 +55,7 @@ render::ForceTimePlot force_time_plot(const collide::ReplayResult& r, const coll
   std::snprintf(band, sizeof band, "paper %.2f +- %.2f N", row.paper_force_N, row.paper_sd_N);
   p.bands = {{band, row.paper_force_N, row.paper_sd_N}};
   std::snprintf(a, sizeof a, "eq. (16), MRM %.2f kg", row.mrm_kg);
-  std::snprintf(b, sizeof b, "eq. (16), m_u %.2f kg", row.reflected_mass_normal_kg);
+  std::snprintf(b, sizeof b, "eq. (16), m_u %.2f kg", row.m_u_kg);
   p.lines = {{a, row.predicted_force_mrm_N}, {b, row.predicted_force_mu_N}};
   return p;
 }
