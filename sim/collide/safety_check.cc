@@ -24,11 +24,15 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fixed(double x, int digits) {
-  if (std::isnan(x)) return "n/a";
+// "%.*f" as printf writes it (NaN as "nan"), for the console's numbers
+std::string printed(double x, int digits) {
   char b[40];
   std::snprintf(b, sizeof b, "%.*f", digits, x);
   return b;
+}
+std::string fixed(double x, int digits) {
+  if (std::isnan(x)) return "n/a";
+  return printed(x, digits);
 }
 
 ExperimentConfig with_region(const ExperimentConfig& cfg, const std::string& region, bool clamped) {
@@ -240,10 +244,10 @@ std::vector<VmaxResult> find_vmax_regions(const ExperimentConfig& cfg, const Rob
 
 namespace {
 
-// The columns of a strike check, declared once for its CSV, JSON records and Markdown
-// table. The Markdown orders m_u before the MRM and, for a clamped region, shows the end
-// force and the quasi-static limit before the transient limit: those have their own
-// Markdown columns at that place.
+// The columns of a strike check, declared once for its CSV, JSON records, Markdown table
+// and console table. The Markdown orders m_u before the MRM and, for a clamped region,
+// shows the end force and the quasi-static limit before the transient limit: those have
+// their own Markdown (and console) columns at that place.
 ResultTable<RegionCheck> check_table(const StrikeCase& c) {
   using K = RegionCheck;
   const bool clamped = c.clamped;
@@ -256,7 +260,10 @@ ResultTable<RegionCheck> check_table(const StrikeCase& c) {
        .value = [](const K& k) { return Cell::text(k.region_name); },
        .in = CellIn::kJson,
        .heading = "region",
-       .markdown = [](const K& k) { return k.region_name; }},
+       .markdown = [](const K& k) { return k.region_name; },
+       .label = "region",
+       .width = -16,
+       .text = [](const K& k) { return k.region_name; }},
       {.key = "transient_permitted", .value = [](const K& k) { return Cell::flag(k.transient_permitted); }},
       {.key = "region_mass_kg",
        .value = number_of(&K::region_mass_kg),
@@ -273,25 +280,42 @@ ResultTable<RegionCheck> check_table(const StrikeCase& c) {
        .value = number_of(&K::m_u_kg),
        .heading = "m_u",
        .unit = "kg",
-       .markdown = [](const K& k) { return fixed(k.m_u_kg, 3); }},
+       .markdown = [](const K& k) { return fixed(k.m_u_kg, 3); },
+       .label = "m_u[kg]",
+       .width = 8,
+       .text = [](const K& k) { return printed(k.m_u_kg, 3); }},
       {.heading = "MRM", .unit = "kg", .markdown = [](const K& k) { return fixed(k.mrm_kg, 3); }},
       {.key = "peak_force_N",
        .value = number_of(&K::peak_force_N),
        .heading = "sim peak",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.peak_force_N, 1); }},
+       .markdown = [](const K& k) { return fixed(k.peak_force_N, 1); },
+       .label = "peak[N]",
+       .width = 8,
+       .text = [](const K& k) { return printed(k.peak_force_N, 1); }},
       {.key = "end_force_N", .value = number_of(&K::end_force_N)},
       {.key = "eq16_force_mu_N",
        .value = number_of(&K::eq16_mu_N),
        .heading = "eq. (16) m_u",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.eq16_mu_N, 1); }},
+       .markdown = [](const K& k) { return fixed(k.eq16_mu_N, 1); },
+       .label = "eq16m_u[N]",
+       .width = 9,
+       .text = [](const K& k) { return printed(k.eq16_mu_N, 1); }},
       {.key = "eq16_force_mrm_N",
        .value = number_of(&K::eq16_mrm_N),
        .heading = "eq. (16) MRM",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.eq16_mrm_N, 1); }},
-      {.heading = clamped ? "end force" : "", .unit = "N", .markdown = [](const K& k) { return fixed(k.end_force_N, 1); }},
+       .markdown = [](const K& k) { return fixed(k.eq16_mrm_N, 1); },
+       .label = "eq16MRM[N]",
+       .width = 9,
+       .text = [](const K& k) { return printed(k.eq16_mrm_N, 1); }},
+      {.heading = clamped ? "end force" : "",
+       .unit = "N",
+       .markdown = [](const K& k) { return fixed(k.end_force_N, 1); },
+       .label = clamped ? "end[N]" : "",
+       .width = 9,
+       .text = [clamped](const K& k) { return clamped ? fixed(k.end_force_N, 1) : ""; }},
       {.key = "limit_transient_N", .value = [](const K& k) { return Cell::number_or_empty(k.limit_transient_N); }},
       {.key = "limit_quasistatic_N",
        .value = number_of(&K::limit_quasistatic_N),
@@ -300,27 +324,45 @@ ResultTable<RegionCheck> check_table(const StrikeCase& c) {
        .markdown = [](const K& k) { return fixed(k.limit_quasistatic_N, 0); }},
       {.heading = "transient limit",
        .unit = "N",
-       .markdown = [](const K& k) { return k.transient_permitted ? fixed(k.limit_transient_N, 0) : "not permitted"; }},
+       .markdown = [](const K& k) { return k.transient_permitted ? fixed(k.limit_transient_N, 0) : "not permitted"; },
+       .label = "limit[N]",
+       .width = 11,
+       .text =
+           [clamped](const K& k) {
+             const std::string limit = k.transient_permitted ? fixed(k.limit_transient_N, 0) : "none";
+             return clamped ? limit + "/" + fixed(k.limit_quasistatic_N, 0) : limit;
+           }},
       {.key = "margin_N",
        .value = [](const K& k) { return Cell::number_or_empty(k.margin_N); },
        .heading = "margin",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.margin_N, 1); }},
+       .markdown = [](const K& k) { return fixed(k.margin_N, 1); },
+       .label = "margin[N]",
+       .width = 10,
+       .text = [](const K& k) { return fixed(k.margin_N, 1); }},
       {.key = "pass", .value = [](const K& k) { return Cell::flag(k.pass); }},
       {.key = "verdict",
        .value = [](const K& k) { return Cell::text(k.verdict); },
        .in = CellIn::kJson,
        .heading = "verdict",
-       .markdown = [](const K& k) { return k.verdict; }},
+       .markdown = [](const K& k) { return k.verdict; },
+       .label = "verdict",
+       .text = [](const K& k) { return k.verdict; },
+       .gap = "  "},
       {.key = "impact_duration_s", .value = number_of(&K::impact_duration_s), .in = CellIn::kJson},
       {.key = "warnings", .value = [](const K& k) { return Cell::texts(k.warnings); }, .in = CellIn::kJson},
   });
 }
 
-// The columns of the largest safe speeds; the Markdown orders m_u before the MRM and adds
-// the ratio of the simulated to the eq. (16) speed.
+// The columns of the largest safe speeds (CSV, JSON, Markdown, console); the Markdown and
+// the console order m_u before the MRM and add the ratio of the simulated to the eq. (16)
+// speed.
 ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
   using V = VmaxResult;
+  const auto v_sim = [](const V& v) {
+    return std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "");
+  };
+  const auto ratio = [](const V& v) { return fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3); };
   return ResultTable<V>({
       {.key = "posture", .value = [p = c.posture](const V&) { return Cell::text(p); }, .in = CellIn::kCsv},
       {.key = "clamped", .value = [](const V& v) { return Cell::flag(v.clamped); }, .in = CellIn::kCsv},
@@ -329,34 +371,55 @@ ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
        .value = [](const V& v) { return Cell::text(v.region_name); },
        .in = CellIn::kJson,
        .heading = "region",
-       .markdown = [](const V& v) { return v.region_name; }},
+       .markdown = [](const V& v) { return v.region_name; },
+       .label = "region",
+       .width = -16,
+       .text = [](const V& v) { return v.region_name; }},
       {.key = "transient_permitted", .value = [](const V& v) { return Cell::flag(v.transient_permitted); }},
       {.key = "mrm_kg", .value = number_of(&V::mrm_kg)},
       {.key = "reflected_mass_kg",
        .value = number_of(&V::m_u_kg),
        .heading = "m_u",
        .unit = "kg",
-       .markdown = [](const V& v) { return fixed(v.m_u_kg, 3); }},
-      {.heading = "MRM", .unit = "kg", .markdown = [](const V& v) { return fixed(v.mrm_kg, 3); }},
+       .markdown = [](const V& v) { return fixed(v.m_u_kg, 3); },
+       .label = "m_u[kg]",
+       .width = 8,
+       .text = [](const V& v) { return printed(v.m_u_kg, 3); }},
+      {.heading = "MRM",
+       .unit = "kg",
+       .markdown = [](const V& v) { return fixed(v.mrm_kg, 3); },
+       .label = "MRM[kg]",
+       .width = 8,
+       .text = [](const V& v) { return printed(v.mrm_kg, 3); }},
       {.key = "v_max_sim_mps",
        .value = [](const V& v) { return Cell::number_or_empty(v.v_sim_mps); },
        .heading = "v_max sim",
        .unit = "m/s",
-       .markdown =
-           [](const V& v) {
-             return std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "");
-           }},
+       .markdown = v_sim,
+       .label = "v_sim[m/s]",
+       .width = 12,
+       .text = v_sim},
       {.key = "v_max_eq16_mu_mps",
        .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mu_mps); },
        .heading = "v_max eq. (16) m_u",
        .unit = "m/s",
-       .markdown = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); }},
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); },
+       .label = "v_eq16_m_u[m/s]",
+       .width = 14,
+       .text = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); }},
       {.key = "v_max_eq16_mrm_mps",
        .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mrm_mps); },
        .heading = "v_max eq. (16) MRM",
        .unit = "m/s",
-       .markdown = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); }},
-      {.heading = "sim / eq. (16) m_u", .markdown = [](const V& v) { return fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3); }},
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); },
+       .label = "v_eq16_MRM[m/s]",
+       .width = 14,
+       .text = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); }},
+      {.heading = "sim / eq. (16) m_u",
+       .markdown = ratio,
+       .label = "sim/eq16",
+       .width = 8,
+       .text = ratio},
       {.key = "peak_force_at_v_max_N", .value = number_of(&V::peak_at_vmax_N)},
       {.key = "capped", .value = [](const V& v) { return Cell::flag(v.capped); }},
       {.key = "replays", .value = [](const V& v) { return Cell::integer(v.replays); }},
@@ -396,21 +459,8 @@ std::string check_md(const std::vector<RegionCheck>& rows, const StrikeCase& c) 
 }
 
 std::string check_text(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
-  std::ostringstream s;
-  char b[512];
-  s << "posture " << c.posture << ", v = " << fixed(c.v_mps, 3) << " m/s, " << target_text(c.clamped) << "\n";
-  std::snprintf(b, sizeof b, "%-16s %8s %8s %9s %9s %9s %s%11s %10s  %s\n", "region", "m_u[kg]", "peak[N]", "eq16m_u[N]",
-                "eq16MRM[N]", c.clamped ? "end[N]" : "", c.clamped ? "" : "", "limit[N]", "margin[N]", "verdict");
-  s << b;
-  for (const auto& k : rows) {
-    const std::string limit = k.transient_permitted ? fixed(k.limit_transient_N, 0) : "none";
-    std::snprintf(b, sizeof b, "%-16s %8.3f %8.1f %9.1f %9.1f %9s %11s %10s  %s\n", k.region_name.c_str(), k.m_u_kg,
-                  k.peak_force_N, k.eq16_mu_N, k.eq16_mrm_N, c.clamped ? fixed(k.end_force_N, 1).c_str() : "",
-                  (c.clamped ? limit + "/" + fixed(k.limit_quasistatic_N, 0) : limit).c_str(), fixed(k.margin_N, 1).c_str(),
-                  k.verdict.c_str());
-    s << b;
-  }
-  return s.str();
+  return "posture " + c.posture + ", v = " + fixed(c.v_mps, 3) + " m/s, " + target_text(c.clamped) + "\n" +
+         check_table(c).text(rows);
 }
 
 std::string vmax_json(const std::vector<VmaxResult>& rows, const StrikeCase& c) {
@@ -432,20 +482,7 @@ std::string vmax_md(const std::vector<VmaxResult>& rows, const StrikeCase& c) {
 }
 
 std::string vmax_text(const std::vector<VmaxResult>& rows, const StrikeCase& c) {
-  std::ostringstream s;
-  char b[512];
-  s << "posture " << c.posture << ", " << target_text(c.clamped) << "\n";
-  std::snprintf(b, sizeof b, "%-16s %8s %8s %12s %14s %14s %8s\n", "region", "m_u[kg]", "MRM[kg]", "v_sim[m/s]",
-                "v_eq16_m_u[m/s]", "v_eq16_MRM[m/s]", "sim/eq16");
-  s << b;
-  for (const auto& v : rows) {
-    const std::string vs = std::isnan(v.v_sim_mps) ? "not permitted" : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "");
-    std::snprintf(b, sizeof b, "%-16s %8.3f %8.3f %12s %14s %14s %8s\n", v.region_name.c_str(), v.m_u_kg, v.mrm_kg, vs.c_str(),
-                  fixed(v.v_eq16_mu_mps, 3).c_str(), fixed(v.v_eq16_mrm_mps, 3).c_str(),
-                  fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3).c_str());
-    s << b;
-  }
-  return s.str();
+  return "posture " + c.posture + ", " + target_text(c.clamped) + "\n" + vmax_table(c).text(rows);
 }
 
 }  // namespace mrms::collide

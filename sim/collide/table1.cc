@@ -49,6 +49,11 @@ std::string f1(double x) {
   std::snprintf(b, sizeof b, "%.1f", x);
   return b;
 }
+std::string f3(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", x);
+  return b;
+}
 std::string f2(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", x);
@@ -62,62 +67,84 @@ std::string fitted_text(const Table1& t) {
   return s + " (errors on these rows are not a validation)";
 }
 
-// The columns of Table I's rows, declared once for the CSV, the JSON records and the
-// Markdown table (rounded, with the paper's force and the simulated ones +- their sd). The
-// Markdown shows the paper's MRM before the paper's force: "paper F" has its own column.
+// The columns of Table I's rows, declared once for the CSV, the JSON records, the Markdown
+// table and the console table (both rounded, with the paper's force and the simulated ones
+// +- their sd). The Markdown shows the paper's MRM before the paper's force: "paper F" has
+// its own column.
 ResultTable<TableRow> table1_table() {
   using R = TableRow;
   const auto rel = [](double R::*x) { return [x](const R& r) { return Cell::number(r.rel(r.*x)); }; };
-  const auto with_sd = [](double R::*x, double R::*sd) {
-    return [x, sd](const R& r) { return f1(r.*x) + (r.repeats > 1 ? " +- " + f1(r.*sd) : ""); };
+  // a simulated force, +- its sd over the repetitions (if more than one)
+  const auto with_sd = [](double R::*x, double R::*sd, std::string pm) {
+    return [x, sd, pm](const R& r) { return f1(r.*x) + (r.repeats > 1 ? pm + f1(r.*sd) : ""); };
   };
+  const auto err = [](double R::*x) { return [x](const R& r) { return pct(r.rel(r.*x)); }; };
+  const auto paper = [](const R& r) { return f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N); };
   const auto flag = [](bool R::*x) { return [x](const R& r) { return Cell::flag(r.*x); }; };
   return ResultTable<R>(
       {
           {.key = "scenario",
            .value = [](const R& r) { return Cell::text(r.scenario); },
            .heading = "scenario",
-           .markdown = [](const R& r) { return r.scenario; }},
+           .markdown = [](const R& r) { return r.scenario; },
+           .label = "sc",
+           .width = -3,
+           .text = [](const R& r) { return r.scenario; }},
           {.key = "configuration",
            .value = [](const R& r) { return Cell::text(r.configuration); },
            .heading = "configuration",
-           .markdown = [](const R& r) { return r.configuration; }},
+           .markdown = [](const R& r) { return r.configuration; },
+           .label = "conf",
+           .width = -6,
+           .text = [](const R& r) { return r.configuration; }},
           {.key = "velocity_mps",
            .value = number_of(&R::velocity_mps),
            .heading = "v_r",
            .unit = "m/s",
-           .markdown = [](const R& r) { return g(r.velocity_mps, 3); }},
+           .markdown = [](const R& r) { return g(r.velocity_mps, 3); },
+           .label = "v_r",
+           .width = 6,
+           .text = [](const R& r) { return f3(r.velocity_mps); }},
           {.key = "mrm_kg", .value = number_of(&R::mrm_kg), .heading = "MRM", .unit = "kg",
-           .markdown = [](const R& r) { return f2(r.mrm_kg); }},
+           .markdown = [](const R& r) { return f2(r.mrm_kg); },
+           .label = "MRM", .width = 6, .text = [](const R& r) { return f3(r.mrm_kg); }},
           {.key = "reflected_mass_normal_kg", .value = number_of(&R::m_u_kg), .heading = "m_u",
-           .unit = "kg", .markdown = [](const R& r) { return f2(r.m_u_kg); }},
-          {.key = "pendulum_effective_mass_kg", .value = number_of(&R::pendulum_effective_mass_kg)},
+           .unit = "kg", .markdown = [](const R& r) { return f2(r.m_u_kg); },
+           .label = "m_u", .width = 6, .text = [](const R& r) { return f3(r.m_u_kg); }},
+          {.key = "pendulum_effective_mass_kg", .value = number_of(&R::pendulum_effective_mass_kg),
+           .label = "m_pend", .width = 6, .text = [](const R& r) { return f3(r.pendulum_effective_mass_kg); }},
           {.key = "paper_force_N", .value = number_of(&R::paper_force_N)},
           {.key = "paper_sd_N", .value = number_of(&R::paper_sd_N)},
           {.key = "paper_mrm_kg", .value = number_of(&R::paper_mrm_kg), .heading = "paper's MRM", .unit = "kg",
            .markdown = [](const R& r) { return opt2(r.paper_mrm_kg); }},
-          {.heading = "paper F", .unit = "N",
-           .markdown = [](const R& r) { return f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N); }},
+          {.heading = "paper F", .unit = "N", .markdown = paper, .label = "paper F [N]", .width = 16, .text = paper},
           {.key = "sim_peak_force_N", .value = number_of(&R::sim_peak_force_N), .heading = "sim peak", .unit = "N",
-           .markdown = with_sd(&R::sim_peak_force_N, &R::sim_peak_force_sd_N)},
+           .markdown = with_sd(&R::sim_peak_force_N, &R::sim_peak_force_sd_N, " +- "),
+           .label = "sim [N]", .width = 9, .text = with_sd(&R::sim_peak_force_N, &R::sim_peak_force_sd_N, "+-")},
           {.key = "sim_peak_force_sd_N", .value = number_of(&R::sim_peak_force_sd_N)},
           {.key = "sim_peak_force_300hz_N", .value = number_of(&R::sim_peak_force_300hz_N), .heading = "sim 300 Hz",
-           .unit = "N", .markdown = with_sd(&R::sim_peak_force_300hz_N, &R::sim_peak_force_300hz_sd_N)},
+           .unit = "N", .markdown = with_sd(&R::sim_peak_force_300hz_N, &R::sim_peak_force_300hz_sd_N, " +- "),
+           .label = "sim300", .width = 9, .text = with_sd(&R::sim_peak_force_300hz_N, &R::sim_peak_force_300hz_sd_N, "+-")},
           {.key = "sim_peak_force_300hz_sd_N", .value = number_of(&R::sim_peak_force_300hz_sd_N)},
           {.key = "sim_peak_sensor_full_rate_N", .value = number_of(&R::sim_peak_sensor_full_N), .in = CellIn::kJson},
           {.key = "predicted_force_mrm_N", .value = number_of(&R::predicted_force_mrm_N), .heading = "pred. MRM",
-           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mrm_N); }},
+           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mrm_N); },
+           .label = "pred MRM", .width = 9, .text = [](const R& r) { return f1(r.predicted_force_mrm_N); }},
           {.key = "predicted_force_mu_N", .value = number_of(&R::predicted_force_mu_N), .heading = "pred. m_u",
-           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mu_N); }},
+           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mu_N); },
+           .label = "pred m_u", .width = 9, .text = [](const R& r) { return f1(r.predicted_force_mu_N); }},
           {.key = "stiffness_mrm_N_per_m", .value = number_of(&R::stiffness_mrm_N_per_m), .in = CellIn::kJson},
           {.key = "stiffness_mu_N_per_m", .value = number_of(&R::stiffness_mu_N_per_m), .in = CellIn::kJson},
           {.key = "rel_error_sim_300hz", .value = rel(&R::sim_peak_force_300hz_N), .heading = "err sim 300 Hz",
-           .markdown = [](const R& r) { return pct(r.rel(r.sim_peak_force_300hz_N)); }},
+           .markdown = err(&R::sim_peak_force_300hz_N), .label = "err300", .width = 8,
+           .text = err(&R::sim_peak_force_300hz_N)},
           {.key = "rel_error_sim_full", .value = rel(&R::sim_peak_force_N), .in = CellIn::kJson},
           {.key = "rel_error_predicted_mrm", .value = rel(&R::predicted_force_mrm_N), .heading = "err pred. MRM",
-           .markdown = [](const R& r) { return pct(r.rel(r.predicted_force_mrm_N)); }},
+           .markdown = err(&R::predicted_force_mrm_N), .label = "errMRM", .width = 8,
+           .text = err(&R::predicted_force_mrm_N)},
           {.key = "rel_error_predicted_mu", .value = rel(&R::predicted_force_mu_N), .heading = "err pred. m_u",
-           .markdown = [](const R& r) { return pct(r.rel(r.predicted_force_mu_N)); }},
+           .markdown = err(&R::predicted_force_mu_N), .label = "errm_u", .width = 8,
+           .text = err(&R::predicted_force_mu_N)},
           {.key = "impact_duration_s", .value = number_of(&R::impact_duration_s)},
           {.key = "max_penetration_m", .value = number_of(&R::max_penetration_m), .in = CellIn::kJson},
           {.key = "v_contact_mps", .value = number_of(&R::v_contact_mps), .in = CellIn::kJson},
@@ -310,23 +337,7 @@ std::string table1_text(const Table1& t) {
   std::ostringstream s;
   char b[512];
   s << "cover: " << t.cover_summary << "\ncover fitted on: " << fitted_text(t) << "\n";
-  std::snprintf(b, sizeof b, "%-3s %-6s %6s %6s %6s %6s %16s %9s %9s %9s %9s %8s %8s %8s\n", "sc", "conf", "v_r", "MRM",
-                "m_u", "m_pend", "paper F [N]", "sim [N]", "sim300", "pred MRM", "pred m_u", "err300", "errMRM", "errm_u");
-  s << b;
-  for (const auto& r : t.rows) {
-    const std::string paper = f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N);
-    std::string sim = f1(r.sim_peak_force_N), sim300 = f1(r.sim_peak_force_300hz_N);
-    if (r.repeats > 1) {
-      sim += "+-" + f1(r.sim_peak_force_sd_N);
-      sim300 += "+-" + f1(r.sim_peak_force_300hz_sd_N);
-    }
-    std::snprintf(b, sizeof b, "%-3s %-6s %6.3f %6.3f %6.3f %6.3f %16s %9s %9s %9.1f %9.1f %8s %8s %8s\n",
-                  r.scenario.c_str(), r.configuration.c_str(), r.velocity_mps, r.mrm_kg, r.m_u_kg,
-                  r.pendulum_effective_mass_kg, paper.c_str(), sim.c_str(), sim300.c_str(), r.predicted_force_mrm_N,
-                  r.predicted_force_mu_N, pct(r.rel(r.sim_peak_force_300hz_N)).c_str(),
-                  pct(r.rel(r.predicted_force_mrm_N)).c_str(), pct(r.rel(r.predicted_force_mu_N)).c_str());
-    s << b;
-  }
+  s << table1_table().text(t.rows);
   s << "force ratio q_max/q_min:\n";
   for (const auto& r : t.ratios) {
     std::snprintf(b, sizeof b, "  %-3s paper %.3f  sim %.3f  sim300 %.3f  pred MRM %.3f  pred m_u %.3f\n",

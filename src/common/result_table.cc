@@ -1,6 +1,7 @@
 #include "src/common/result_table.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 namespace mrms {
@@ -79,6 +80,25 @@ std::string markdown_table(const std::vector<std::string>& headings, const std::
     MRMS_CHECK(r.size() == headings.size(), "markdown table: a row with another count of cells than headings");
     out += markdown_line(r);
   }
+  return out;
+}
+
+std::string fixed_width_table(const std::vector<std::string>& labels, const std::vector<int>& widths,
+                              const std::vector<std::string>& gaps, const std::vector<std::vector<std::string>>& rows) {
+  MRMS_CHECK(widths.size() == labels.size() && gaps.size() == labels.size(), "fixed-width table: one width and gap per label");
+  const auto line = [&](const std::vector<std::string>& cells) {
+    MRMS_CHECK(cells.size() == labels.size(), "fixed-width table: a row with another count of cells than labels");
+    std::string out;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i) out += gaps[i];
+      const size_t w = static_cast<size_t>(std::abs(widths[i]));
+      const std::string fill(cells[i].size() < w ? w - cells[i].size() : 0, ' ');
+      out += widths[i] < 0 ? cells[i] + fill : fill + cells[i];
+    }
+    return out + "\n";
+  };
+  std::string out = line(labels);
+  for (const auto& r : rows) out += line(r);
   return out;
 }
 

@@ -16,7 +16,8 @@
 // Numbers with a fixed count of significant digits ("%.*g"; 17 reads back as the same
 // double). Markdown: "| a | b |", a "|---|---|" line, one line per row ('|' in a cell
 // written as "\|"). JSON: an array with one object per row, built with the caller's JSON
-// type (nlohmann::json), so this header does not depend on a JSON library.
+// type (nlohmann::json), so this header does not depend on a JSON library. A console table
+// (fixed width, its own short labels) may be declared with the same columns.
 
 #include <cstddef>
 #include <functional>
@@ -72,6 +73,11 @@ std::string csv_line(const std::vector<std::string>& fields);
 // (each row as many cells as headings); '|' in a heading or cell written as "\|".
 std::string markdown_table(const std::vector<std::string>& headings, const std::vector<std::vector<std::string>>& rows);
 
+// A fixed-width table's text: a line of labels, one line per row of cells; column i's
+// label and cells padded to widths[i] as printf's "%*s" pads, after gaps[i] (i > 0).
+std::string fixed_width_table(const std::vector<std::string>& labels, const std::vector<int>& widths,
+                              const std::vector<std::string>& gaps, const std::vector<std::vector<std::string>>& rows);
+
 // Which of CSV and JSON a column with a key is in.
 enum class CellIn { kCsvAndJson, kCsv, kJson };
 
@@ -83,6 +89,13 @@ struct TableColumn {
   std::string heading{};                           // Markdown heading; empty: not in the Markdown
   std::string unit{};                              // written as "heading [unit]"; empty: no unit
   std::function<std::string(const Row&)> markdown{};  // the Markdown text (needed with a heading)
+  // console table (fixed width, read on a terminal): in it when text is set; label and text
+  // padded to width as printf pads ("%*s": > 0 right-aligned, < 0 left-aligned, never cut),
+  // after gap (not before the first column)
+  std::string label{};
+  int width{0};
+  std::function<std::string(const Row&)> text{};
+  std::string gap{" "};
 };
 
 // The value of a double member as a number: number_of(&Region::mass_kg).
@@ -138,6 +151,25 @@ class ResultTable {
         if (!c.heading.empty()) cells.back().push_back(c.markdown(r));
     }
     return markdown_table(headings, cells);
+  }
+
+  // The console table: the columns with a text, fixed width.
+  std::string text(const std::vector<Row>& rows) const {
+    std::vector<std::string> labels, gaps;
+    std::vector<int> widths;
+    for (const auto& c : columns_) {
+      if (!c.text) continue;
+      labels.push_back(c.label);
+      widths.push_back(c.width);
+      gaps.push_back(c.gap);
+    }
+    std::vector<std::vector<std::string>> cells;
+    for (const Row& r : rows) {
+      cells.emplace_back();
+      for (const auto& c : columns_)
+        if (c.text) cells.back().push_back(c.text(r));
+    }
+    return fixed_width_table(labels, widths, gaps, cells);
   }
 
   // An array of one object per row: the JSON columns' keys and values.

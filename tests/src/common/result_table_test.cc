@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -97,6 +98,30 @@ TEST(ResultTableTest, EmptyTableIsHeaderOnly) {
   EXPECT_EQ(sample_table().csv({}), "name,mass_kg,limit_N,count,pass\n");
   EXPECT_EQ(sample_table().markdown({}), "| sample | m [kg] | limit [N] | verdict |\n|---|---|---|---|\n");
   EXPECT_EQ(sample_table().json<nlohmann::json>({}).dump(), "[]");
+}
+
+// the console table: printf-style padding (right, left, never cut) and the gap per column
+TEST(ResultTableTest, ConsoleTablePadsAsPrintfDoes) {
+  using Columns = std::vector<TableColumn<Sample>>;
+  const ResultTable<Sample> table(Columns{
+      {.key = "name", .value = [](const Sample& s) { return Cell::text(s.name); }, .label = "name", .width = -6,
+       .text = [](const Sample& s) { return s.name; }},
+      {.key = "mass_kg", .value = number_of(&Sample::mass_kg), .label = "m[kg]", .width = 6,
+       .text = [](const Sample& s) { return one_decimal(s.mass_kg); }},
+      {.label = "verdict", .text = [](const Sample& s) { return std::string(s.pass ? "PASS" : "FAIL"); }, .gap = "  "},
+  });
+  EXPECT_EQ(table.text(kRows),
+            "name    m[kg]  verdict\n"
+            "chest    40.0  PASS\n"
+            "face, \"upper\"    4.4  FAIL\n");
+  // the console columns are not in the CSV unless they have a key
+  EXPECT_EQ(table.csv({}), "name,mass_kg\n");
+}
+
+TEST(ResultTableTest, FixedWidthTableMatchesPrintf) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%-4s %5s|%s\n", "ab", "xyz", "tail");
+  EXPECT_EQ(fixed_width_table({"ab", "xyz", "tail"}, {-4, 5, 0}, {"", " ", "|"}, {}), b);
 }
 
 TEST(ResultTableTest, NumberTextAndFields) {
