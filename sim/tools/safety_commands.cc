@@ -1,6 +1,8 @@
 #include "sim/tools/safety_commands.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -158,7 +160,12 @@ int run_vmax_command(const SafetyArgs& a, int argc, char** argv) {
                 p.out.string().c_str());
     if (!note.empty()) std::printf("note: %s\n", note.c_str());
   }
-  if (plots) {
+  const bool any_speed = std::any_of(rows.begin(), rows.end(), [](const VmaxResult& v) {
+    return std::isfinite(v.v_sim_mps) || std::isfinite(v.v_eq16_mu_mps) || std::isfinite(v.v_eq16_mrm_mps);
+  });
+  if (plots && !any_speed)
+    std::fprintf(stderr, "collide: note: no bar chart: no region has a safe speed to draw (no transient contact permitted)\n");
+  if (plots && any_speed) {
     render::BarChart chart;
     chart.title = "Largest safe speed, posture " + p.strike.posture + (p.strike.clamped ? ", clamped" : ", free region");
     chart.y_label = "largest safe speed [m/s]";

@@ -88,6 +88,19 @@ TEST(collide_SafetyCommands, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
   EXPECT_FALSE(nlohmann::json::parse(mrms::testing::read_file(c2 / "check.json"))["regions"][0]["pass"].get<bool>());
 }
 
+// A region where no transient contact is permitted has no safe speed: the tables say so and
+// the bar chart, which would have nothing to draw, is left out with a note (gnuplot failed
+// on the all-empty chart before)
+TEST(collide_SafetyCommands, VmaxWithNoSafeSpeedWritesItsTablesAndNoChart) {
+  const fs::path d = fresh_dir("vmax_skull");
+  const ToolRun r = run("vmax --region skull --posture q_min --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("no bar chart: no region has a safe speed"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(mrms::testing::read_file(d / "vmax.json"));
+  EXPECT_TRUE(j["regions"][0]["v_max_sim_mps"].is_null());
+  EXPECT_FALSE(fs::exists(d / "vmax_limits.png"));
+}
+
 }  // namespace
 
 namespace {
