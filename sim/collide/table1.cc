@@ -157,6 +157,26 @@ ResultTable<TableRow> table1_table() {
       },
       9);  // "%.9g", as the CSV always had
 }
+
+// The force ratios high / low MRM posture per scenario (JSON and Markdown)
+ResultTable<Ratio> ratio_table() {
+  using R = Ratio;
+  const auto g4 = [](double R::*x) { return [x](const R& r) { return g(r.*x, 4); }; };
+  return ResultTable<Ratio>({
+      {.key = "scenario", .value = [](const R& r) { return Cell::text(r.scenario); }, .heading = "scenario",
+       .markdown = [](const R& r) { return r.scenario; }},
+      {.key = "paper", .value = number_of(&R::paper), .heading = "paper", .markdown = g4(&R::paper)},
+      {.key = "sim_full_rate", .value = number_of(&R::sim), .heading = "sim (full rate)", .markdown = g4(&R::sim)},
+      {.key = "sim_300hz", .value = number_of(&R::sim_300hz), .heading = "sim (300 Hz)", .markdown = g4(&R::sim_300hz)},
+      {.key = "predicted_mrm", .value = number_of(&R::predicted_mrm), .heading = "pred. MRM",
+       .markdown = g4(&R::predicted_mrm)},
+      {.key = "predicted_mu", .value = number_of(&R::predicted_mu), .heading = "pred. m_u",
+       .markdown = g4(&R::predicted_mu)},
+      {.key = "mrm", .value = number_of(&R::mrm), .heading = "MRM ratio", .markdown = g4(&R::mrm)},
+      {.key = "paper_mrm", .value = number_of(&R::paper_mrm), .heading = "paper's MRM ratio",
+       .markdown = [](const R& r) { return std::isnan(r.paper_mrm) ? std::string("n/a") : g(r.paper_mrm, 4); }},
+  });
+}
 }  // namespace
 
 std::vector<RowSpec> scenario_rows(const ExperimentConfig& cfg, const std::string& scenario) {
@@ -304,12 +324,8 @@ std::string table1_json(const Table1& t, const ExperimentConfig& cfg) {
   j["prediction_stiffness"] =
       "energy-equivalent linearisation of the undamped cover at each prediction's reduced mass and v_r";
   j["rows"] = table1_table().json<json>(t.rows);
-  json ratios = json::array();
-  for (const auto& r : t.ratios)
-    ratios.push_back({{"scenario", r.scenario}, {"paper", r.paper}, {"sim_full_rate", r.sim}, {"sim_300hz", r.sim_300hz},
-                      {"predicted_mrm", r.predicted_mrm}, {"predicted_mu", r.predicted_mu},
-                      {"paper_mrm", r.paper_mrm}, {"mrm", r.mrm}});
-  j["ratios_qmax_over_qmin"] = ratios;
+  // the key keeps its name (readers depend on it); its rows are high / low MRM posture
+  j["ratios_qmax_over_qmin"] = ratio_table().json<json>(t.ratios);
   j["paper_mrm_note"] = kPaperMrmNote;
   return j.dump(2) + "\n";
 }
@@ -328,13 +344,7 @@ std::string table1_md(const Table1& t) {
   std::ostringstream s;
   s << "# Table I replay\n\nCover: " << t.cover_summary << "\n\nCover fitted on: " << fitted_text(t) << "\n\n"
     << table1_table().markdown(t.rows);
-  s << "\nForce ratio " << table_ratio_label(t, " / ") << ":\n\n| scenario | paper | sim (full rate) | sim (300 Hz) | pred. MRM | pred. m_u | "
-       "MRM ratio | paper's MRM ratio |\n"
-    << "|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : t.ratios)
-    s << "| " << r.scenario << " | " << g(r.paper, 4) << " | " << g(r.sim, 4) << " | " << g(r.sim_300hz, 4) << " | "
-      << g(r.predicted_mrm, 4) << " | " << g(r.predicted_mu, 4) << " | " << g(r.mrm, 4) << " | "
-      << (std::isnan(r.paper_mrm) ? std::string("n/a") : g(r.paper_mrm, 4)) << " |\n";
+  s << "\nForce ratio " << table_ratio_label(t, " / ") << ":\n\n" << ratio_table().markdown(t.ratios);
   s << "\n" << kPaperMrmNote << "\n";
   return s.str();
 }
