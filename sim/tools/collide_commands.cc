@@ -115,8 +115,11 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (a.repeat < 1 || a.repeat > 1000) throw InputError("--repeat: expected a count in [1, 1000], got " + std::to_string(a.repeat));
   const auto seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
-  const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
-  const Robot robot(collide::collide_robot_options(cfg, a.robot));
+  ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
+  // the robot flags go into the config: the explanation's studies build their robot from it
+  // (replay_peak_model), so the table and the explanation strike with the same robot
+  cfg.robot = collide::collide_robot_options(cfg, a.robot);
+  const Robot robot(cfg.robot);
   print_robot_warnings("collide", robot);
   if (a.print_mjcf || !a.save_mjcf.empty()) return export_rig_mjcf(a, cfg, robot);
   const std::vector<RowSpec> rows = scenario_rows(cfg, a.scenario);
