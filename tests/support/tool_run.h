@@ -42,6 +42,14 @@ inline std::filesystem::path fresh_temp_dir(const std::string& name) {
   return d;
 }
 
+// The same folder, created: for a test's own input files (a fixed name in the shared temp
+// dir would be written by parallel tests and checkouts at once).
+inline std::filesystem::path fresh_created_temp_dir(const std::string& name) {
+  const std::filesystem::path d = fresh_temp_dir(name);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 // Every entry below dir (hidden ones too) with its content ("<dir>" for folders): equal
 // snapshots before and after a run mean the run left the folder byte-identical.
 inline std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {

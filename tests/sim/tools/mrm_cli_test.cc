@@ -84,7 +84,7 @@ TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
   // malformed files: a URDF that is not XML, a postures file that is not YAML or lacks the key
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = mrms::testing::fresh_created_temp_dir("mrm_cli_test_inputs").string() + "/";
   std::ofstream(dir + "bad.urdf") << "<robot name='x'><link name='a'/><joint";
   std::ofstream(dir + "bad.yaml") << "postures: [unclosed";
   std::ofstream(dir + "nokey.yaml") << "other: 1\n";
@@ -147,7 +147,7 @@ TEST(MrmCliTest, HostileRobotInputExitsWith2NamingTheInput) {
     std::vector<std::string> in_message;
   };
   const std::string q = std::string("--q ") + kQmin + " --json";
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = mrms::testing::fresh_created_temp_dir("mrm_cli_test_inputs").string() + "/";
   // a regression: mass="nan" on a link used to give q_min an MRM of 1.19 kg, exit 0
   const std::string nan_mass = write_temp("panda_nan_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"nan\"/>"));
   const std::string neg_mass = write_temp("panda_neg_mass.urdf", panda_edit("<mass value=\"0.646926\"/>", "<mass value=\"-0.6\"/>"));

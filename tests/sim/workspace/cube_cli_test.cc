@@ -69,7 +69,7 @@ TEST(CubeCliTest, PlotsAreWritten) {
 
 TEST(CubeCliTest, BadInputExitsTwoAndWritesNothing) {
   const fs::path out = fresh_dir("cube_cli_bad");
-  const fs::path cfg = fs::path(::testing::TempDir()) / "cube_cli_bad.yaml";
+  const fs::path cfg = mrms::testing::fresh_created_temp_dir("cube_cli_bad_config") / "cube_cli_bad.yaml";
   std::ofstream(cfg) << "grid_points: 3\nq7_sample: 10\n";
   ToolRun r = run("sweep --no-plots --config " + cfg.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 2);

@@ -5,6 +5,7 @@
 #include "sim/workspace/cube_sweep.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/tool_run.h"
 
 #include <cmath>
 #include <filesystem>
@@ -46,7 +47,7 @@ TEST(CubeSweepTest, ShardsMergeIntoTheSingleRun) {
   const CubeConfig c = small_config();
   const auto all = run_cube_sweep(robot, c, {});
   const std::string single = cube_csv(header(c), all);
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "cube_sweep_test_shards";
+  const auto dir = mrms::testing::fresh_created_temp_dir("cube_sweep_test_shards");
   std::filesystem::create_directories(dir);
   std::vector<CubeCsv> parts;
   for (int k : {3, 1, 4, 2}) {  // any order
@@ -128,13 +129,13 @@ TEST(CubeSweepTest, CsvRoundTripIsExact) {
   const Robot robot{RobotOptions{}};
   const CubeConfig c = small_config();
   const auto rows = run_cube_sweep(robot, c, {});
-  const auto path = std::filesystem::path(::testing::TempDir()) / "cube_sweep_test_roundtrip.csv";
+  const auto path = mrms::testing::fresh_created_temp_dir("cube_sweep_test_roundtrip") / "cube.csv";
   std::ofstream(path) << cube_csv(header(c), rows);
   const CubeCsv back = read_cube_csv(path);
   EXPECT_EQ(cube_csv(back.header, back.rows), cube_csv(header(c), rows));
   EXPECT_EQ(cube_config_from_json_line(back.header.config_json).grid_points, 3);
   // the minima database carries the minimisers
-  const auto db_path = std::filesystem::path(::testing::TempDir()) / "cube_sweep_test_minima.csv";
+  const auto db_path = path.parent_path() / "minima.csv";
   std::ofstream(db_path) << minima_csv(c, rows);
   const auto db = read_minima_csv(db_path);
   ASSERT_FALSE(db.empty());
@@ -142,7 +143,7 @@ TEST(CubeSweepTest, CsvRoundTripIsExact) {
 }
 
 TEST(CubeConfigTest, UnknownKeyAndBadValuesAreRejectedByName) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / "cube_config_test.yaml";
+  const auto path = mrms::testing::fresh_created_temp_dir("cube_config_test") / "cube.yaml";
   auto message = [&](const std::string& text) {
     std::ofstream(path) << text;
     try {

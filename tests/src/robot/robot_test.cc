@@ -1,6 +1,7 @@
 #include "src/robot/robot.h"
 
 #include <gtest/gtest.h>
+#include "tests/support/tool_run.h"
 
 #include <unistd.h>
 
@@ -179,7 +180,7 @@ TEST(RobotTest, PostureMetricsMatchDenseRoutesForAnyDofCount) {
   const std::string j7 = "<joint name=\"panda_joint7\" type=\"revolute\">";
   ASSERT_NE(six.find(j7), std::string::npos);
   six.replace(six.find(j7), j7.size(), "<joint name=\"panda_joint7\" type=\"fixed\">");
-  const std::string six_path = testing::TempDir() + "/panda_six_dof.urdf";
+  const std::string six_path = (mrms::testing::fresh_created_temp_dir("robot_test_six_dof") / "panda_six_dof.urdf").string();
   std::ofstream(six_path) << six;
   struct Case {
     std::string urdf, flange, point;
@@ -351,7 +352,7 @@ TEST(RobotTest, OptionsOutsideTheirRangesAreRejected) {
     change(o);
     return o;
   };
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = mrms::testing::fresh_created_temp_dir("robot_test_options").string() + "/";
   cases.push_back({"negative armature", with([](RobotOptions& o) { o.armature_kgm2 = -1.0; }), "armature_kgm2"});
   cases.push_back({"huge armature", with([](RobotOptions& o) { o.armature_kgm2 = 1e300; }), "[0, 1000] kg m^2"});
   cases.push_back({"armature above the bound", with([](RobotOptions& o) { o.armature_kgm2 = 1000.5; }), "armature_kgm2"});
