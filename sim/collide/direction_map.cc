@@ -240,14 +240,15 @@ std::vector<MapDirection> band_grid(int n_lat, int n_lon, double max_lat_deg) {
 RatioRows ratio_rows(const ExperimentConfig& cfg) {
   const std::vector<PosturePair> pairs = posture_pairs(cfg);
   if (pairs.empty())
-    throw InputError(cfg.source + ": paper: collide map needs a scenario with two postures of different MRM in its rows");
+    throw InputError(cfg.source + ": paper: expected a scenario with two postures of different MRM in its rows (the force "
+                     "ratio the direction map compares)");
   RatioRows r;
   r.low = pairs.front().low;
   r.high = pairs.front().high;
   for (const PosturePair& p : pairs) {
     // one pair of postures for the whole map: its directions and leading points are theirs
     if (p.low != r.low || p.high != r.high)
-      throw InputError(cfg.source + ": paper: collide map compares one pair of postures in every scenario, but scenario " +
+      throw InputError(cfg.source + ": paper: the direction map compares one pair of postures in every scenario, but scenario " +
                        pairs.front().scenario + " compares " + pairs.front().label() + " and scenario " + p.scenario +
                        " compares " + p.label());
     r.scenarios.push_back(p.scenario);

@@ -49,11 +49,11 @@ std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg) {
   return out;
 }
 
-namespace {
-std::vector<double> ratios_of(const ExperimentConfig& cfg, const std::vector<double>& f) {
+std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<PosturePair>& pairs,
+                                    const std::vector<double>& f) {
   MRMS_CHECK(f.size() == cfg.paper.size(), "one force per paper row");
   std::vector<double> out;
-  for (const auto& pair : posture_pairs(cfg)) {
+  for (const auto& pair : pairs) {
     double lo = 0, hi = 0;
     for (size_t i = 0; i < cfg.paper.size(); ++i) {
       if (cfg.paper[i].scenario != pair.scenario) continue;
@@ -64,16 +64,15 @@ std::vector<double> ratios_of(const ExperimentConfig& cfg, const std::vector<dou
   }
   return out;
 }
-}  // namespace
 
 std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows) {
-  return ratios_of(cfg, peaks_all_rows);
+  return high_low_ratios(cfg, posture_pairs(cfg), peaks_all_rows);
 }
 
 std::vector<double> paper_ratios(const ExperimentConfig& cfg) {
   std::vector<double> f;
   for (const auto& p : cfg.paper) f.push_back(p.force_N);
-  return ratios_of(cfg, f);
+  return high_low_ratios(cfg, f);
 }
 
 std::vector<std::vector<double>> parallel_map(int n, int threads, const std::function<std::vector<double>(int)>& fn) {

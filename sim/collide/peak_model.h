@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
+#include "sim/collide/posture_pair.h"
 #include "sim/collide/table1.h"
 
 namespace mrms::collide {
@@ -28,6 +29,9 @@ std::vector<std::string> ratio_scenarios(const ExperimentConfig& cfg);
 // high / low MRM posture (q_max / q_min) per scenario of ratio_scenarios, from peaks in
 // all_paper_rows order.
 std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<double>& peaks_all_rows);
+// The same with the pairs found once (posture_pairs may build the robot): for loops over runs.
+std::vector<double> high_low_ratios(const ExperimentConfig& cfg, const std::vector<PosturePair>& pairs,
+                                    const std::vector<double>& peaks_all_rows);
 // The same from the paper's forces.
 std::vector<double> paper_ratios(const ExperimentConfig& cfg);
 

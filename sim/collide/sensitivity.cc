@@ -86,11 +86,12 @@ struct Study {
   std::vector<RowSpec> rows;
   std::vector<UnknownRange> ranges;  // of res.params, in order
   SensitivityResult& res;
+  std::vector<PosturePair> pairs;    // the ratios' postures, found once for every run
 
   std::vector<double> outputs(const ExperimentConfig& c) const {
     std::vector<double> y = model(c, rows);
     MRMS_CHECK(y.size() == rows.size(), "the model returns one peak per row");
-    for (double r : high_low_ratios(cfg, y)) y.push_back(r);
+    for (double r : high_low_ratios(cfg, pairs, y)) y.push_back(r);
     return y;
   }
   void track(const std::vector<double>& y) {
@@ -207,10 +208,10 @@ SensitivityResult run_sensitivity(const ExperimentConfig& cfg, const PeakModel& 
   SensitivityResult res;
   res.seed = o.seed;
   res.params = studied_params(cfg, o);
-  Study st{cfg, model, all_paper_rows(cfg), {}, res};
+  Study st{cfg, model, all_paper_rows(cfg), {}, res, posture_pairs(cfg)};
   for (const auto& r : st.rows) res.outputs.push_back(r.name());
-  for (const auto& sc : ratio_scenarios(cfg)) res.outputs.push_back("ratio " + sc);
-  res.ratio_label = ratio_label(posture_pairs(cfg));
+  for (const auto& p : st.pairs) res.outputs.push_back("ratio " + p.scenario);
+  res.ratio_label = ratio_label(st.pairs);
   for (const auto& p : cfg.paper) res.y_paper.push_back(p.force_N);
   for (double r : paper_ratios(cfg)) res.y_paper.push_back(r);
   for (const auto& p : res.params) st.ranges.push_back(unknown_range(cfg, p));

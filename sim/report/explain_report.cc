@@ -348,9 +348,13 @@ void check_explain_inputs(const ExperimentConfig& cfg, const ExplainOptions& o) 
   const DirectionMapConfig mc = map_config(o);
   if (mapped_points(mc, o.level).empty())
     throw InputError(mc.source + ": sim_point '" + mc.sim_point + "' is not one of the map's points");
-  if (collide::ratio_rows(cfg).scenarios.empty())
-    throw InputError(cfg.source + ": no scenario has both postures in the paper's rows: there is no ratio to explain "
-                     "(use --explain none)");
+  // the explanation is about the ratio: without one (or with one the map cannot take) say
+  // how to run the table alone
+  try {
+    collide::ratio_rows(cfg);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--explain: ") + e.what() + " (use --explain none for the table alone)");
+  }
   if (o.level != ExplainLevel::kFull) return;
   if (cfg.unknowns.ranges.empty())
     throw InputError(cfg.source + ": --explain full varies the documented unknowns, but the file has no `unknowns` section");

@@ -166,6 +166,28 @@ TEST(report_Explanation, NoneWritesNothing) {
   EXPECT_TRUE(explanation_output_files(shipped(), o).empty());
 }
 
+// An experiment without a ratio (one posture per scenario) is told to run the table alone
+TEST(report_Explanation, AnExperimentWithoutARatioIsPointedToExplainNone) {
+  collide::ExperimentConfig single = shipped();
+  std::vector<collide::PaperRow> rows;
+  for (const auto& p : single.paper)
+    if (p.configuration == "q_min") rows.push_back(p);
+  single.paper = rows;
+  ExplainOptions o;
+  o.level = ExplainLevel::kFast;
+  try {
+    check_explain_inputs(single, o);
+    FAIL() << "an experiment without a ratio was accepted for the explanation";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--explain: "), std::string::npos) << m;
+    EXPECT_NE(m.find("two postures of different MRM"), std::string::npos) << m;
+    EXPECT_NE(m.find("use --explain none"), std::string::npos) << m;
+  }
+  o.level = ExplainLevel::kNone;
+  EXPECT_NO_THROW(check_explain_inputs(single, o));
+}
+
 TEST(report_Explanation, BadOptionsAreRefusedBeforeAnyRun) {
   ExplainOptions o;
   o.level = ExplainLevel::kFull;
