@@ -61,11 +61,12 @@ add_library(mrms_options INTERFACE)
 target_compile_features(mrms_options INTERFACE cxx_std_20)
 target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic)
 
-# MRMS_SOURCE_DIR is for the tests' inputs and report.md's git version, never for the
-# shipped data: the tools find models/ and experiments/ at run time (src/common/data_path.h)
-# in share/mrm_suite next to their bin/ folder. The build tree gets that folder as links to
-# the sources, the installed tree a copy.
-# The two folder names are fixed (data_path.cc looks for ../share/mrm_suite from bin/).
+# No path of the source tree is compiled into the libraries or tools: they find models/
+# and experiments/ at run time (src/common/data_path.h) in share/mrm_suite next to their
+# bin/ folder. The build tree gets that folder as links to the sources, the installed tree
+# a copy. The two folder names are fixed (data_path.cc looks for ../share/mrm_suite from
+# bin/). The tests read their inputs from MRMS_SOURCE_DIR, defined for them alone
+# (tests/CMakeLists.txt).
 include(GNUInstallDirs)
 set(MRMS_BIN_INSTALL_DIR bin)
 set(MRMS_DATA_INSTALL_DIR share/mrm_suite)
@@ -73,9 +74,6 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${MRMS_DATA_INSTALL_DIR})
 foreach(d models experiments)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${d} ${PROJECT_BINARY_DIR}/${MRMS_DATA_INSTALL_DIR}/${d} SYMBOLIC)
 endforeach()
-target_compile_definitions(mrms_options INTERFACE
-  MRMS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  MRMS_VERSION="${PROJECT_VERSION}")
 
 # before the subdirectories: sim/examples registers its programs as tests
 if(MRMS_BUILD_TESTS)

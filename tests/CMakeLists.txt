@@ -12,6 +12,8 @@ function(mrms_add_test name)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${PROJECT_SOURCE_DIR}/tests/support/mujoco_test_environment.cc)
   target_link_libraries(${name} PRIVATE GTest::gtest_main mrms_options mujoco::mujoco ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # the tests' inputs (tests/data, experiments/, models/); never compiled into a library
+  target_compile_definitions(${name} PRIVATE MRMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRMS_VERSION="${PROJECT_VERSION}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   # the folder of its first source file: tests/src/metrics/x_test.cc -> metrics
   list(GET ARG_UNPARSED_ARGUMENTS 0 first_source)

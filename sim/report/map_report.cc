@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "sim/render/plot.h"
+#include "src/common/build_info.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
@@ -495,7 +496,7 @@ void write_direction_map_folder(const fs::path& out, const collide::ExperimentCo
   files.push_back("summary.json");
   ReportInputs in;
   in.title = "Why the replay differs from Table I: direction and point map";
-  in.suite_version = suite_version();
+  in.suite_version = mrms::suite_version();
   in.mujoco_version = mj_versionString();
   in.command_line = command_line;
   in.data_files = files;

@@ -212,15 +212,4 @@ std::vector<std::string> report_links(const ReportInputs& in) {
   return out;
 }
 
-std::string suite_version() {
-  std::string v = MRMS_VERSION;
-  const std::filesystem::path git = render::find_executable("git");
-  if (git.empty()) return v + " (git: not available)";
-  const render::ProcessExit e = render::run_process({git.string(), "-C", MRMS_SOURCE_DIR, "describe", "--always", "--dirty"});
-  std::string d = e.stdout_text;
-  while (!d.empty() && (d.back() == '\n' || d.back() == '\r')) d.pop_back();
-  if (!e.succeeded() || d.empty()) return v + " (git: not available)";
-  return v + " (git " + d + ")";
-}
-
 }  // namespace mrms::report

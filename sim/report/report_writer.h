@@ -58,7 +58,7 @@ struct ReportInputs {
   std::vector<ReportRun> runs;
   std::vector<std::pair<std::string, std::string>> parameters;  // key, value
   std::vector<std::string> data_files;  // relative paths of the result files to link
-  std::string suite_version;            // suite_version() below
+  std::string suite_version;            // src/common/build_info.h's suite_version()
   std::string mujoco_version;
   std::string command_line;
   std::vector<std::string> notes;  // e.g. why clips or plots are missing
@@ -70,9 +70,5 @@ std::string report_html(const ReportInputs& in);
 
 // Every relative file the report links or embeds (for tests and for the up-front checks).
 std::vector<std::string> report_links(const ReportInputs& in);
-
-// "0.1.0 (git 6fd62fa-dirty)": MRMS_VERSION and `git describe --always --dirty` of the
-// source tree at run time, or "(git: not available)" without git or a repository.
-std::string suite_version();
 
 }  // namespace mrms::report

@@ -11,6 +11,7 @@
 #include "sim/render/video_encoder.h"
 #include "sim/report/replay_plots.h"
 #include "sim/report/report_writer.h"
+#include "src/common/build_info.h"
 #include "src/common/errors.h"
 
 namespace mrms::report {
@@ -168,7 +169,7 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
   in.title = "Table I replay: scenario " + desc.scenario;
   in.table1_markdown = collide::table1_md(table);
   in.table1_paragraphs = paper_text_paragraphs(table);
-  in.suite_version = suite_version();
+  in.suite_version = mrms::suite_version();
   in.mujoco_version = mj_versionString();
   in.command_line = desc.command_line;
   in.notes = desc.notes;

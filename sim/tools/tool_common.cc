@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "src/common/data_path.h"
+#include "src/common/build_info.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/staged_output.h"
@@ -100,7 +101,7 @@ std::string run_manifest_json(const std::string& tool, int argc, char** argv, do
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::string cmd;
   for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-  nlohmann::json j = {{"tool", tool},  {"version", MRMS_VERSION}, {"mujoco", mj_versionString()},
+  nlohmann::json j = {{"tool", tool},  {"version", suite_version_number()}, {"mujoco", mj_versionString()},
                       {"host", host},  {"time_utc", when},        {"command", cmd},
                       {"wall_time_s", wall_s}};
   return j.dump(2) + "\n";

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "src/common/build_info.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/utf8.h"
@@ -53,7 +54,7 @@ std::string argument_name(int argc, char** argv, int i) {
 }  // namespace
 
 ToolMain::ToolMain(const std::string& name, const std::string& description) : app_(description, name) {
-  app_.set_version_flag("--version", name + " " + MRMS_VERSION + " (MuJoCo " + mj_versionString() + ")",
+  app_.set_version_flag("--version", name + " " + suite_version_number() + " (MuJoCo " + mj_versionString() + ")",
                         "print the version and exit");
 }
 

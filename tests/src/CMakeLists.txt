@@ -36,6 +36,7 @@ mrms_add_test(staged_output_test common/staged_output_test.cc LIBS mrms_metrics)
 mrms_add_test(sharded_table_test common/sharded_table_test.cc LIBS mrms_metrics)
 mrms_add_test(result_table_test common/result_table_test.cc LIBS mrms_metrics nlohmann_json::nlohmann_json)
 mrms_add_test(errors_test common/errors_test.cc LIBS mrms_metrics)
+mrms_add_test(build_info_test common/build_info_test.cc LIBS mrms_common)
 # the run-time data folder; one case runs a copy of the mrm tool away from the build tree
 mrms_add_test(data_path_test common/data_path_test.cc LIBS mrms_metrics)
 add_dependencies(data_path_test mrm)

@@ -63,9 +63,4 @@ TEST(ReportWriterTest, LinksListEveryReferencedFile) {
   EXPECT_EQ(links, expected);
 }
 
-TEST(ReportWriterTest, SuiteVersionStartsWithTheProjectVersion) {
-  const std::string v = mrms::report::suite_version();
-  EXPECT_EQ(v.rfind(std::string(MRMS_VERSION) + " (git", 0), 0u) << v;
-}
-
 }  // namespace
