@@ -56,10 +56,33 @@ if(MRMS_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every library is position-independent: the Python module (sim/python) links them into a
+# shared object, and one set of flags lets all of them share one precompiled header.
+# -fno-semantic-interposition keeps GCC inlining within a library as without -fPIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # project-wide warnings and language level, applied per target
 add_library(mrms_options INTERFACE)
 target_compile_features(mrms_options INTERFACE cxx_std_20)
-target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(mrms_options INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+
+# Precompiled headers: the heavy third-party headers most sources include (Eigen, MuJoCo,
+# nlohmann/json, yaml-cpp, CLI11; GoogleTest for the tests) are parsed once per build tree,
+# not once per source file: parsing them is most of a source file's compile time here.
+# mrms_precompile_headers(TARGET) gives a library or tool target the library PCH (built by
+# the object library mrms_pch, whose flags every library shares); the tests build their own
+# (tests/CMakeLists.txt). The sources still include what they use: the PCH only makes it
+# cheap. OFF for a compiler or tool that cannot use them.
+option(MRMS_PRECOMPILED_HEADERS "Precompile Eigen, MuJoCo, nlohmann/json, yaml-cpp, CLI11 (and GoogleTest) once per build" ON)
+set(MRMS_PCH_HEADERS
+  <algorithm> <cmath> <cstdio> <filesystem> <functional> <map> <memory> <optional> <set> <sstream>
+  <string> <utility> <vector>
+  <Eigen/Core> <Eigen/Geometry> <Eigen/Dense> <mujoco/mujoco.h> <nlohmann/json.hpp> <yaml-cpp/yaml.h>)
+function(mrms_precompile_headers target)
+  if(MRMS_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} REUSE_FROM mrms_pch)
+  endif()
+endfunction()
 
 # No path of the source tree is compiled into the libraries or tools: they find models/
 # and experiments/ at run time (src/common/data_path.h) in share/mrm_suite next to their
@@ -79,8 +102,20 @@ endforeach()
 if(MRMS_BUILD_TESTS)
   enable_testing()
 endif()
+if(MRMS_PRECOMPILED_HEADERS)
+  # an object library of one empty source whose only product is the PCH the libraries reuse
+  file(WRITE ${PROJECT_BINARY_DIR}/generated/pch.cc "// the library PCH's own source (CMakeLists.txt)\n")
+  add_library(mrms_pch OBJECT ${PROJECT_BINARY_DIR}/generated/pch.cc)
+  target_link_libraries(mrms_pch PRIVATE mrms_options Eigen3::Eigen mujoco::mujoco nlohmann_json::nlohmann_json yaml-cpp)
+  target_precompile_headers(mrms_pch PRIVATE ${MRMS_PCH_HEADERS})
+endif()
 add_subdirectory(src)
 add_subdirectory(sim)
+# every library but mrms_common (standard library only) compiles with the library PCH
+foreach(t mrms_metrics mrms_mujoco mrms_robot mrms_render mrms_collide mrms_studies mrms_safety mrms_report
+          mrms_workspace mrms_tool_common)
+  mrms_precompile_headers(${t})
+endforeach()
 
 # install: the tools, the shipped data, and the metrics core as a CMake package
 # (src/CMakeLists.txt: find_package(mrm_suite) gives mrms::metrics and mrms::robot)

@@ -22,6 +22,7 @@ add_library(mrms_common STATIC
   common/xml_escape.cc
   common/number_format.cc
   common/result_table.cc
+  common/parallel_for.cc
   ${MRMS_BUILD_INFO_CC}
 )
 # the version and git description of the sources, rewritten on every build only when it
@@ -55,7 +56,7 @@ foreach(t mrms_common mrms_metrics)
 endforeach()
 # The project's warnings (mrms_options) reach the project's own targets only: an installed
 # consumer gets the include path, C++20 and the dependencies.
-target_link_libraries(mrms_common PUBLIC $<BUILD_INTERFACE:mrms_options>)
+target_link_libraries(mrms_common PUBLIC Threads::Threads $<BUILD_INTERFACE:mrms_options>)
 target_link_libraries(mrms_metrics PUBLIC mrms_common Eigen3::Eigen $<BUILD_INTERFACE:mrms_options>)
 
 # MuJoCo behind one adapter: the only target of src/ that calls mj_* or reads MuJoCo's

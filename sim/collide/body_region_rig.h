@@ -1,7 +1,7 @@
 #pragma once
 // The body-region rig: the robot and one ISO/TS 15066 body region (body_region.h) in one
 // scene, the region's surface at the striking point at the contact posture with its normal
-// along the direction of motion. The same Rig as the pendulum's (pendulum_rig.h), so the
+// along the direction of motion. The same Rig as the pendulum's (rig.h), so the
 // Table I replay (replay.h) drives it unchanged: same controller, approach, robot physics.
 //
 // What differs from the pendulum: the target body is the region (its mass on a slide along
@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "sim/collide/experiment_config.h"
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "src/robot/robot.h"
 
 namespace mrms::collide {

@@ -2,13 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "sim/collide/unknowns.h"
+#include "sim/studies/unknowns.h"
 #include "src/common/errors.h"
 #include "src/common/parse.h"
 #include "src/common/text_file.h"
@@ -333,6 +334,73 @@ void read_target(Section& top, ExperimentConfig& c) {
   s.finish();
 }
 
+// The `unknowns` section as data: every entry's shape, range and source (what each entry
+// means, and whether the file documents every parameter, is checked against the registry
+// by sim/studies/unknowns.h's check_unknowns).
+UnknownRange read_unknown_range(Section& ranges, const std::string& name, const std::string& source) {
+  const std::string key = ranges.key(name);
+  const YAML::Node node = ranges.take(name);
+  if (!node.IsMap()) ranges.fail(key, "expected a mapping with keys low, high, scale, source");
+  Section e(node, key, source);
+  UnknownRange r;
+  r.name = name;
+  r.low = e.number("low");
+  r.high = e.number("high");
+  r.scale = e.text("scale");
+  r.source = e.text("source");
+  e.finish();
+  if (r.scale != "linear" && r.scale != "log" && r.scale != "boolean")
+    e.fail(e.key("scale"), "expected one of linear, log, boolean, got '" + r.scale + "'");
+  if (r.scale == "boolean" && !(r.low == 0.0 && r.high == 1.0)) e.fail(key, "expected low 0 and high 1 for a boolean");
+  if (!(r.low < r.high)) e.fail(key, "expected low < high, got " + Section::fmt(r.low) + " and " + Section::fmt(r.high));
+  if (r.scale == "log" && !(r.low > 0.0)) e.fail(e.key("low"), "expected a value > 0 for scale log");
+  if (r.source.find_first_not_of(" \t") == std::string::npos) e.fail(e.key("source"), "expected a non-empty source");
+  return r;
+}
+
+// A list of parameter names, each named once; at least one unless allow_empty.
+std::vector<std::string> read_unknown_names(const Section& s, const YAML::Node& list, const std::string& key,
+                                            bool allow_empty) {
+  if (!list.IsSequence() || (!allow_empty && list.size() == 0))
+    s.fail(key, allow_empty ? "expected a list of parameter names" : "expected a non-empty list of parameter names");
+  std::vector<std::string> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!list[i].IsScalar()) s.fail(k, "expected a parameter name");
+    const std::string name = list[i].Scalar();
+    if (std::find(names.begin(), names.end(), name) != names.end()) s.fail(k, "'" + name + "' named twice");
+    names.push_back(name);
+  }
+  return names;
+}
+
+UnknownsConfig read_unknowns(Section& top, const std::string& source) {
+  const YAML::Node node = top.take("unknowns");
+  if (!node.IsMap()) throw InputError(source + ": unknowns: expected a mapping with keys ranges, free and (optional) candidates");
+  Section s(node, "unknowns", source);
+  UnknownsConfig out;
+  const YAML::Node ranges = s.take("ranges");
+  if (!ranges.IsMap()) s.fail(s.key("ranges"), "expected a mapping of parameter name -> {low, high, scale, source}");
+  Section rs(ranges, s.key("ranges"), source);
+  for (const auto& kv : ranges) out.ranges.push_back(read_unknown_range(rs, kv.first.as<std::string>(), source));
+  if (!s.has("free")) s.fail(s.key("free"), "missing (required; [] for none)");
+  out.free = read_unknown_names(s, s.take("free"), s.key("free"), true);
+  if (s.has("candidates")) {
+    const YAML::Node cands = s.take("candidates");
+    if (!cands.IsMap() || cands.size() == 0)
+      s.fail(s.key("candidates"), "expected a mapping of candidate name -> list of parameter names");
+    for (const auto& kv : cands) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string key = s.key("candidates") + "." + name;
+      if (name.empty() || name.find_first_of(" ,=") != std::string::npos)
+        s.fail(key, "expected a name without spaces, commas or '='");
+      out.candidates.push_back({name, read_unknown_names(s, kv.second, key, false)});
+    }
+  }
+  s.finish();
+  return out;
+}
+
 }  // namespace
 
 const char* to_string(CoverLawKind k) {
@@ -378,7 +446,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   read_simulation(top, c);
   read_perturb(top, c);
   if (top.has("target")) read_target(top, c);
-  if (top.has("unknowns")) c.unknowns = parse_unknowns(top.take("unknowns"), c, "unknowns");
+  if (top.has("unknowns")) c.unknowns = read_unknowns(top, source);
   top.finish();
   return c;
 }

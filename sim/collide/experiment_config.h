@@ -181,7 +181,7 @@ struct PerturbConfig {
 };
 
 // The documented range of one unknown of the experiment (YAML `unknowns.ranges`), read
-// strictly; the parameters themselves are the registry of sim/collide/unknowns.h.
+// strictly; the parameters themselves are the registry of sim/studies/unknowns.h.
 struct UnknownRange {
   std::string name;      // registry name, e.g. "pendulum.length_m"
   double low{0}, high{0};
@@ -212,7 +212,7 @@ struct ExperimentConfig {
   ApproachConfig approach;
   SimConfig sim;
   PerturbConfig perturb;
-  UnknownsConfig unknowns;  // optional section; sim/collide/unknowns.h applies it
+  UnknownsConfig unknowns;  // optional section; sim/studies/unknowns.h applies it
   // optional section target: {kind, region}; default the pendulum. A body-region target
   // replaces the pendulum and its cover by the region (body_region.h), whose law
   // cover_law_params then returns

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "sim/collide/body_region_rig.h"
 #include "sim/collide/rig_scene.h"
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
@@ -50,21 +49,7 @@ MjcfElement impactor_geom(const std::string& name, double radius_m, const Eigen:
       .set("rgba", kImpactorColour);
 }
 
-}  // namespace
 
-StrikeFrame strike_frame(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact) {
-  StrikeFrame f;
-  f.poi = robot.point(cfg.strike.point);
-  RobotKinematics kin(robot);
-  kin.set_posture(q_contact);
-  f.p_W = kin.point_position_W(f.poi);
-  f.R_WL = kin.link_pose_W(f.poi).linear();
-  f.u_W = cfg.strike.direction_mode == DirectionMode::kToolZ ? Eigen::Vector3d(f.R_WL.col(2)) : cfg.strike.direction_W;
-  f.u_W.normalize();
-  return f;
-}
-
-namespace {
 
 // The pendulum's frames for the direction of motion u: P (x_P the horizontal part of u,
 // y_P = z_W x x_P the hinge axis, z_P = z_W) and the plate frame L (z_L = -u out of the
@@ -236,8 +221,8 @@ double pendulum_effective_mass_kg(const Rig& rig, const Eigen::VectorXd& q_conta
 
 }  // namespace
 
-Rig build_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact) {
-  if (is_body_region(cfg.target.kind)) return build_body_region_rig(cfg, robot, q_contact);
+Rig build_pendulum_rig(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_contact) {
+  MRMS_CHECK(cfg.target.kind == TargetKind::kPendulum, "build_pendulum_rig needs a pendulum target");
   const StrikeFrame sf = strike_frame(cfg, robot, q_contact);
   const Eigen::Vector3d u = sf.u_W;
   const PendulumFrames frames = pendulum_frames(u);

@@ -4,7 +4,7 @@
 #include <map>
 #include <memory>
 
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "src/common/errors.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/robot.h"

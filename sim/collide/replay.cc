@@ -262,6 +262,17 @@ void add_checks_and_warnings(double v_r, ReplayResult* result) {
 
 }  // namespace
 
+StrikeOutcome strike_outcome(const ReplayResult& r) {
+  const auto no = [](const char* why) { return StrikeOutcome{false, why}; };
+  if (!r.contact || !(r.peak_sensor_300hz_N > 0.0)) return no("no contact with the target");
+  if (r.mujoco_instabilities > 0) return no("unstable simulation (MuJoCo reset the state)");
+  if (r.mujoco_contact_steps > 0) return no("robot geometry touched the rig outside the target's surface");
+  if (!r.velocity_ok) return no("contact speed off the commanded speed");
+  if (!r.posture_ok) return no("contact posture off the commanded posture");
+  if (!r.separated) return no("the first contact did not end within the simulated time");
+  return {true, ""};
+}
+
 Eq16Prediction predict_eq16(const CoverLaw& law, double m_robot_kg, double m_struck_kg, double v_mps) {
   Eq16Prediction p;
   p.robot_mass_kg = m_robot_kg;

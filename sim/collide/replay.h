@@ -12,7 +12,7 @@
 
 #include "sim/collide/experiment_config.h"
 #include "sim/collide/force_sensor.h"
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "src/robot/robot.h"
 
 namespace mrms::collide {
@@ -112,6 +112,18 @@ struct ReplayRowFacts {
     warnings = r.warnings;
   }
 };
+
+// Whether a replay struck as the experiment says, and if not, the first reason why: the
+// striking point met the target's law with a peak, no other robot geometry touched the
+// rig (MuJoCo contact with the pendulum's arm, load or sensor), MuJoCo did not reset an
+// unstable state, the point met the target at the commanded speed and posture (the
+// replay's checks at first contact), and the first contact ended within the simulated
+// time. Every study decides with this one predicate what counts as a strike.
+struct StrikeOutcome {
+  bool struck{false};
+  std::string why_not;  // empty when struck
+};
+StrikeOutcome strike_outcome(const ReplayResult& r);
 
 // Runs one collision at contact posture q_contact (checked against the joint limits) and
 // speed v_r_mps > 0. Throws InputError for bad input (posture, direction, unreachable path).

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "src/robot/mjcf_element.h"
 #include "src/robot/urdf_to_mjcf.h"
 

@@ -1,10 +1,9 @@
 #include "sim/python/batch_metrics.h"
 
 #include <algorithm>
-#include <exception>
-#include <thread>
 
 #include "sim/python/mujoco_errors.h"
+#include "src/common/parallel_for.h"
 
 namespace mrms::python {
 namespace {
@@ -36,28 +35,18 @@ std::vector<std::string> metrics_batch(const Robot& robot, const PointOfInterest
                                        std::size_t n_rows, int threads, const BatchOutput& out) {
   const std::size_t by_rows = std::max<std::size_t>(1, n_rows / kMinRowsPerThread);
   const std::size_t n_threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), by_rows);
-  std::vector<std::exception_ptr> errors(n_threads);
+  // one contiguous block of rows per worker (its own kinematics workspace); the MuJoCo
+  // warnings are thread-local, so each worker collects its own when it ends
   std::vector<std::vector<std::string>> warnings(n_threads);
-  auto work = [&](std::size_t t) {
-    const std::size_t begin = n_rows * t / n_threads, end = n_rows * (t + 1) / n_threads;
-    try {
-      evaluate_rows(robot, poi, Q, begin, end, out);
-    } catch (...) {
-      errors[t] = std::current_exception();
-    }
-    warnings[t] = take_mujoco_warnings();
-  };
-  if (n_threads == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(n_threads - 1);
-    for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
-    work(0);  // the calling thread takes the first block
-    for (auto& th : pool) th.join();
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  ParallelHooks hooks;
+  hooks.worker_end = [&](int w) { warnings[static_cast<std::size_t>(w)] = take_mujoco_warnings(); };
+  parallel_for(
+      static_cast<int>(n_threads), static_cast<int>(n_threads),
+      [&](int b, int) {
+        const std::size_t t = static_cast<std::size_t>(b);
+        evaluate_rows(robot, poi, Q, n_rows * t / n_threads, n_rows * (t + 1) / n_threads, out);
+      },
+      hooks);
   std::vector<std::string> all;
   for (auto& w : warnings) all.insert(all.end(), w.begin(), w.end());
   return all;

@@ -27,11 +27,13 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
+#include "sim/studies/unknowns.h"
 #include "sim/collide/table1.h"
 #include "sim/python/batch_metrics.h"
 #include "sim/python/mujoco_errors.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
+#include "src/common/parallel_for.h"
 #include "src/common/text_file.h"
 #include "src/metrics/iso15066.h"
 #include "src/metrics/reflected_mass.h"
@@ -171,7 +173,7 @@ PyMetricsBatch metrics_batch(PyRobot& self, const DoubleArray& Q, const std::str
     throw InputError("threads: expected 0 (all cores) or a count in [1, " + std::to_string(kMaxThreads) + "], got " +
                      std::to_string(threads));
   }
-  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 0) threads = hardware_threads();
   // a copy: another Python thread may change the robot's point cache while this one runs
   const PointOfInterest poi = self.point(point);
   const auto rows = static_cast<std::size_t>(Q.shape(0));
@@ -245,7 +247,7 @@ py::dict replay(const py::object& experiment, const std::string& scenario) {
     py::gil_scoped_release release;
     try {
       // what `collide --scenario S --experiment FILE` runs (collide_main.cc: run_compare)
-      const collide::ExperimentConfig cfg = collide::load_experiment(path);
+      const collide::ExperimentConfig cfg = studies::load_experiment(path);
       const Robot robot(cfg.robot);
       o.rows = collide::scenario_rows(cfg, scenario);
       const collide::Table1 t = collide::run_table1(cfg, robot, o.rows, collide::RunOptions{}, &o.runs);
@@ -684,7 +686,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "postures",
       [](const py::object& experiment) {
-        return mrms::collide::load_experiment(experiment_path(experiment)).postures;
+        return mrms::studies::load_experiment(experiment_path(experiment)).postures;
       },
       py::arg("experiment") = py::none(),
       "Named postures of an experiment file (its postures: section) as {name: array (dof,) [rad]};\n"

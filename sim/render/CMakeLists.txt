@@ -11,7 +11,6 @@ add_library(mrms_render STATIC
   plot.cc
   png_writer.cc
   subprocess.cc
-  trajectory_plot.cc
   video_encoder.cc)
 target_include_directories(mrms_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(mrms_render PUBLIC cxx_std_20)

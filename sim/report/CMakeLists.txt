@@ -7,6 +7,7 @@ add_library(mrms_report STATIC
   run_report.cc
   map_report.cc
   identification_report.cc
-  explain_report.cc)
+  explain_report.cc
+  trajectory_plot.cc)
 target_include_directories(mrms_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrms_report PUBLIC mrms_collide mrms_collide_map mrms_render PRIVATE mrms_options)
+target_link_libraries(mrms_report PUBLIC mrms_collide mrms_studies mrms_render PRIVATE mrms_options)

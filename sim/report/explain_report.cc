@@ -5,10 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/collide/direction_map.h"
-#include "sim/collide/peak_model.h"
-#include "sim/collide/sensitivity.h"
-#include "sim/collide/unknowns.h"
+#include "sim/studies/direction_map.h"
+#include "sim/studies/direction_map_files.h"
+#include "sim/studies/peak_model.h"
+#include "sim/studies/sensitivity.h"
+#include "sim/studies/unknowns.h"
 #include "sim/report/identification_report.h"
 #include "sim/report/map_report.h"
 #include "src/common/errors.h"
@@ -18,12 +19,12 @@ namespace mrms::report {
 namespace {
 
 namespace fs = std::filesystem;
-using collide::DirectionMapConfig;
-using collide::Eq16Map;
+using studies::DirectionMapConfig;
+using studies::Eq16Map;
 using collide::ExperimentConfig;
-using collide::FitResult;
-using collide::RatioRows;
-using collide::SensitivityResult;
+using studies::FitResult;
+using studies::RatioRows;
+using studies::SensitivityResult;
 
 std::string f(double x, const char* fmt = "%.3f") {
   if (!std::isfinite(x)) return "n/a";
@@ -37,11 +38,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 DirectionMapConfig map_config(const ExplainOptions& o) {
-  return collide::load_direction_map_config(o.map_config.empty() ? collide::default_direction_map_path() : o.map_config);
+  return studies::load_direction_map_config(o.map_config.empty() ? studies::default_direction_map_path() : o.map_config);
 }
 
 // the points a level maps: the simulation point alone (fast) or every point (full)
-std::vector<collide::MapPoint> mapped_points(const DirectionMapConfig& mc, ExplainLevel level) {
+std::vector<studies::MapPoint> mapped_points(const DirectionMapConfig& mc, ExplainLevel level) {
   if (level == ExplainLevel::kFull) return mc.points;
   for (const auto& p : mc.points)
     if (p.name == mc.sim_point) return {p};
@@ -50,13 +51,13 @@ std::vector<collide::MapPoint> mapped_points(const DirectionMapConfig& mc, Expla
 
 std::vector<std::string> sensitivity_outputs(const ExperimentConfig& cfg) {
   std::vector<std::string> out;
-  for (const auto& r : collide::all_paper_rows(cfg)) out.push_back(r.name());
-  for (const auto& sc : collide::ratio_scenarios(cfg)) out.push_back("ratio " + sc);
+  for (const auto& r : studies::all_paper_rows(cfg)) out.push_back(r.name());
+  for (const auto& sc : studies::ratio_scenarios(cfg)) out.push_back("ratio " + sc);
   return out;
 }
 
-collide::FitOptions fit_options(const ExplainOptions& o) {
-  collide::FitOptions fo;
+studies::FitOptions fit_options(const ExplainOptions& o) {
+  studies::FitOptions fo;
   fo.starts = o.fit_starts;
   fo.max_evals_per_start = o.fit_evals_per_start;
   fo.seed = o.seed;
@@ -188,7 +189,7 @@ ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<s
   return p;
 }
 
-std::string from_unit_text(const collide::UnknownRange& r, double u) { return f(collide::from_unit(r, u), "%.4g"); }
+std::string from_unit_text(const collide::UnknownRange& r, double u) { return f(studies::from_unit(r, u), "%.4g"); }
 
 // Morris runs whose ratios all lie within tol of the paper's; rows_ok: and every row within
 // kHeldOutTolerance of the paper's force
@@ -220,9 +221,9 @@ std::string run_values_text(const SensitivityResult& s, size_t run, const Experi
   std::string on, values;
   for (size_t p = 0; p < s.params.size(); ++p) {
     const double v = s.morris_runs[run].values[p];
-    if (collide::find_unknown(s.params[p]).boolean) {
+    if (studies::find_unknown(s.params[p]).boolean) {
       if (v >= 0.5) on += (on.empty() ? "" : ", ") + s.params[p];
-    } else if (v != collide::unknown_nominal(cfg, s.params[p])) {
+    } else if (v != studies::unknown_nominal(cfg, s.params[p])) {
       values += (values.empty() ? "" : ", ") + s.params[p] + " = " + f(v, "%.4g");
     }
   }
@@ -233,11 +234,11 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
   if (s.morris_runs.empty()) return;
   const auto m = matching_runs(s, tol);
   size_t full = 0;
-  for (const auto& r : m) full += r.row_error <= collide::kHeldOutTolerance;
+  for (const auto& r : m) full += r.row_error <= studies::kHeldOutTolerance;
   std::string text = "Of the " + std::to_string(s.morris_runs.size()) + " Morris runs (each a combination of every "
                      "unknown within its range), " + std::to_string(m.size()) + " give both ratios within " +
                      f(tol, "%.2f") + " of the paper's, and " + std::to_string(full) + " of those also every row's force "
-                     "within " + f(100 * collide::kHeldOutTolerance, "%.0f") + " % (all runs: why/sensitivity_runs.csv).";
+                     "within " + f(100 * studies::kHeldOutTolerance, "%.0f") + " % (all runs: why/sensitivity_runs.csv).";
   if (!m.empty())
     text += " These are single samples judged on all four rows, not fits with held-out rows: leads to examine, not "
             "explanations.";
@@ -264,9 +265,9 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
   // design's own balance (every level equally often)
   std::string common;
   for (size_t q = 0; q < s.params.size(); ++q) {
-    const collide::UnknownRange& r = collide::unknown_range(cfg, s.params[q]);
+    const collide::UnknownRange& r = studies::unknown_range(cfg, s.params[q]);
     std::vector<double> u;
-    for (const auto& x : m) u.push_back(collide::to_unit(r, s.morris_runs[x.run].values[q]));
+    for (const auto& x : m) u.push_back(studies::to_unit(r, s.morris_runs[x.run].values[q]));
     std::sort(u.begin(), u.end());
     const double med = u.size() % 2 ? u[u.size() / 2] : 0.5 * (u[u.size() / 2 - 1] + u[u.size() / 2]);
     double on = 0.0;
@@ -287,7 +288,7 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
 
 // ---- the candidates part ------------------------------------------------------------------
 
-ExplanationPart candidates_part(const std::vector<FitResult>& fits, const collide::FitOptions& fo, double wall_s) {
+ExplanationPart candidates_part(const std::vector<FitResult>& fits, const studies::FitOptions& fo, double wall_s) {
   ExplanationPart p;
   p.heading = "Candidate explanations (fits judged on held-out rows)";
   p.paragraphs.push_back(
@@ -299,7 +300,7 @@ ExplanationPart candidates_part(const std::vector<FitResult>& fits, const collid
       " evaluations each, objective sum log(F_sim_300Hz / F_paper)^2 over the fit rows; " + f(wall_s, "%.0f") +
       " s in all. A value within 1 % of its range's end is AT BOUND: the search wanted to leave the documented "
       "range, so the candidate is not plausible. \"Reproduces\" means plausible, the held-out row within " +
-      f(100 * collide::kHeldOutTolerance, "%.0f") + " % and both ratios within " + f(collide::kRatioTolerance, "%.2f") +
+      f(100 * studies::kHeldOutTolerance, "%.0f") + " % and both ratios within " + f(studies::kRatioTolerance, "%.2f") +
       " of the paper's.");
   ReportTable t;
   t.caption = "Candidates (prior: the file's values, fitted on nothing):";
@@ -323,7 +324,7 @@ ExplanationPart candidates_part(const std::vector<FitResult>& fits, const collid
     t.rows.push_back(row);
   }
   p.tables.push_back(t);
-  p.paragraphs.push_back(collide::candidates_verdict(fits));
+  p.paragraphs.push_back(studies::candidates_verdict(fits));
   return p;
 }
 
@@ -351,7 +352,7 @@ void check_explain_inputs(const ExperimentConfig& cfg, const ExplainOptions& o) 
   // the explanation is about the ratio: without one (or with one the map cannot take) say
   // how to run the table alone
   try {
-    collide::ratio_rows(cfg);
+    studies::ratio_rows(cfg);
   } catch (const InputError& e) {
     throw InputError(std::string("--explain: ") + e.what() + " (use --explain none for the table alone)");
   }
@@ -371,7 +372,7 @@ std::vector<std::string> explanation_output_files(const ExperimentConfig& cfg, c
   std::vector<std::string> files;
   if (o.level == ExplainLevel::kNone) return files;
   const DirectionMapConfig mc = map_config(o);
-  const RatioRows rr = collide::ratio_rows(cfg);
+  const RatioRows rr = studies::ratio_rows(cfg);
   for (const auto& p : mapped_points(mc, o.level)) {
     files.push_back("why/map_eq16_" + p.name + ".csv");
     if (!o.plots) continue;
@@ -401,14 +402,14 @@ namespace {
 
 // the eq. (16) maps of the points, their CSV files and timing
 std::vector<Eq16Map> explain_eq16_maps(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot,
-                                       const DirectionMapConfig& mc, const std::vector<collide::MapPoint>& points,
+                                       const DirectionMapConfig& mc, const std::vector<studies::MapPoint>& points,
                                        Explanation* ex) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<collide::MapDirection> fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
+  const std::vector<studies::MapDirection> fine = studies::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
   const std::vector<Eq16Map> eq16 = compute_eq16_maps(cfg, robot, mc, points, fine);
   for (const auto& m : eq16) {
     const std::string name = "why/map_eq16_" + m.point.name + ".csv";
-    staged->write(name, collide::eq16_map_csv(m));
+    staged->write(name, studies::eq16_map_csv(m));
     ex->data_files.push_back(name);
   }
   ex->timings.push_back("eq. (16) map: " + std::to_string(points.size()) + " point(s) x " + std::to_string(fine.size()) +
@@ -417,17 +418,17 @@ std::vector<Eq16Map> explain_eq16_maps(StagedFiles* staged, const ExperimentConf
 }
 
 // the simulated map on sim_dirs, its CSV file and timing
-collide::SimMapCsv explain_sim_map(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot,
+studies::SimMapCsv explain_sim_map(StagedFiles* staged, const ExperimentConfig& cfg, const Robot& robot,
                                    const DirectionMapConfig& mc, const RatioRows& rr,
-                                   const std::vector<collide::MapDirection>& sim_dirs, const ExplainOptions& o,
+                                   const std::vector<studies::MapDirection>& sim_dirs, const ExplainOptions& o,
                                    Explanation* ex) {
   const auto t0 = std::chrono::steady_clock::now();
-  collide::SimMapOptions so;
+  studies::SimMapOptions so;
   so.threads = o.threads;
   so.progress = o.progress;
-  const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
-  const std::string text = collide::sim_map_csv(rows, rr, "{}", static_cast<int>(sim_dirs.size()));
-  collide::SimMapCsv sim = collide::parse_sim_map_csv(text, "simulated map");
+  const auto rows = studies::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+  const std::string text = studies::sim_map_csv(rows, rr, "{}", static_cast<int>(sim_dirs.size()));
+  studies::SimMapCsv sim = studies::parse_sim_map_csv(text, "simulated map");
   staged->write("why/map_sim.csv", text);
   ex->data_files.push_back("why/map_sim.csv");
   ex->timings.push_back("simulated map: " + std::to_string(sim_dirs.size()) + " directions x " +
@@ -438,7 +439,7 @@ collide::SimMapCsv explain_sim_map(StagedFiles* staged, const ExperimentConfig& 
 
 // what the maps show: the largest ratios per scenario and whether a direction matches
 ExplanationEvidence map_evidence(const DirectionMapConfig& mc, const RatioRows& rr, const std::vector<Eq16Map>& eq16,
-                                 const collide::SimMapCsv* sim, const std::vector<collide::MapDirection>& sim_dirs) {
+                                 const studies::SimMapCsv* sim, const std::vector<studies::MapDirection>& sim_dirs) {
   ExplanationEvidence ev;
   ev.scenarios = rr.scenarios;
   ev.paper_ratio = rr.paper_ratio;
@@ -448,20 +449,20 @@ ExplanationEvidence map_evidence(const DirectionMapConfig& mc, const RatioRows& 
   ev.sim_map_max_ratio.assign(rr.scenarios.size(), NAN);
   ev.sensitivity_max_ratio.assign(rr.scenarios.size(), NAN);
   for (const auto& m : eq16) {
-    const collide::MapVerdict v = eq16_verdict(m, true, mc.match_tolerance);
+    const studies::MapVerdict v = eq16_verdict(m, true, mc.match_tolerance);
     for (size_t s = 0; s < rr.scenarios.size(); ++s) ev.eq16_max_ratio[s] = max_finite(ev.eq16_max_ratio[s], v.max_ratio[s]);
     ev.direction_match = ev.direction_match || !v.matches.empty();
   }
   if (sim) {
-    const collide::MapVerdict v = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
+    const studies::MapVerdict v = sim_verdict(*sim, sim_dirs, rr, false, mc.match_tolerance);
     ev.sim_map_max_ratio = v.max_ratio;
     ev.direction_match = ev.direction_match || !v.matches.empty();
   }
   return ev;
 }
 
-collide::SensitivityOptions sensitivity_options(const ExplainOptions& o) {
-  collide::SensitivityOptions so;
+studies::SensitivityOptions sensitivity_options(const ExplainOptions& o) {
+  studies::SensitivityOptions so;
   so.params = o.sensitivity_params;
   so.morris_trajectories = o.morris_trajectories;
   so.morris_levels = o.morris_levels;
@@ -474,16 +475,16 @@ collide::SensitivityOptions sensitivity_options(const ExplainOptions& o) {
 // into the section, the others are listed as files); returns every chart's PNG
 std::vector<std::string> write_sensitivity_files(StagedFiles* staged, const ExperimentConfig& cfg,
                                                  const SensitivityResult& s, bool plots, Explanation* ex) {
-  staged->write("why/sensitivity.json", collide::sensitivity_json(s, cfg));
-  staged->write("why/sensitivity_oat.csv", collide::sensitivity_oat_csv(s));
-  staged->write("why/sensitivity_morris.csv", collide::sensitivity_morris_csv(s));
+  staged->write("why/sensitivity.json", studies::sensitivity_json(s, cfg));
+  staged->write("why/sensitivity_oat.csv", studies::sensitivity_oat_csv(s));
+  staged->write("why/sensitivity_morris.csv", studies::sensitivity_morris_csv(s));
   for (const char* n : {"why/sensitivity.json", "why/sensitivity_oat.csv", "why/sensitivity_morris.csv"})
     ex->data_files.push_back(n);
   std::vector<std::string> pngs;
   if (plots) pngs = write_tornado_charts(staged->root(), s);
   for (const auto& png : pngs)
     if (png.find("tornado_ratio") == std::string::npos) ex->data_files.push_back(png);
-  staged->write("why/sensitivity_runs.csv", collide::sensitivity_runs_csv(s));
+  staged->write("why/sensitivity_runs.csv", studies::sensitivity_runs_csv(s));
   ex->data_files.push_back("why/sensitivity_runs.csv");
   return pngs;
 }
@@ -493,7 +494,7 @@ void add_sensitivity_evidence(ExplanationEvidence* ev, const SensitivityResult& 
   const auto m = matching_runs(s, tol);
   ev->sensitivity_samples = static_cast<int>(s.morris_runs.size());
   ev->sensitivity_ratio_matches = static_cast<int>(m.size());
-  for (const auto& r : m) ev->sensitivity_full_matches += r.row_error <= collide::kHeldOutTolerance;
+  for (const auto& r : m) ev->sensitivity_full_matches += r.row_error <= studies::kHeldOutTolerance;
   ev->sensitivity_ran = true;
   for (size_t s_i = 0; s_i < rr.scenarios.size(); ++s_i)
     for (size_t j = 0; j < s.outputs.size(); ++j)
@@ -504,7 +505,7 @@ void add_sensitivity_evidence(ExplanationEvidence* ev, const SensitivityResult& 
 void explain_sensitivity(StagedFiles* staged, const ExperimentConfig& cfg, const DirectionMapConfig& mc,
                          const RatioRows& rr, const ExplainOptions& o, Explanation* ex, ExplanationEvidence* ev) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SensitivityResult s = collide::run_sensitivity(cfg, collide::replay_peak_model(), sensitivity_options(o));
+  const SensitivityResult s = studies::run_sensitivity(cfg, studies::replay_peak_model(), sensitivity_options(o));
   const std::vector<std::string> pngs = write_sensitivity_files(staged, cfg, s, o.plots, ex);
   ex->section.sensitivity = sensitivity_part(s, pngs);
   add_matching_runs(&ex->section.sensitivity, s, cfg, mc.match_tolerance);
@@ -514,15 +515,15 @@ void explain_sensitivity(StagedFiles* staged, const ExperimentConfig& cfg, const
 }
 
 // the prior and every candidate of the file, each fitted leave-one-row-out
-std::vector<FitResult> fit_candidates(const ExperimentConfig& cfg, const collide::FitOptions& fo, bool progress) {
-  collide::FitProgress tell;
+std::vector<FitResult> fit_candidates(const ExperimentConfig& cfg, const studies::FitOptions& fo, bool progress) {
+  studies::FitProgress tell;
   if (progress)
     tell = [](const std::string& name, size_t rows, const FitResult& fit) {
       std::fprintf(stderr, "collide: candidate %s fitted on %zu rows: %d evaluations, %.1f s\n", name.c_str(), rows,
                    fit.evaluations, fit.wall_s);
     };
-  return collide::fit_parameter_sets(cfg, cfg.unknowns.candidates, collide::leave_one_out_row_sets(cfg),
-                                     collide::replay_peak_model(), fo, tell);
+  return studies::fit_parameter_sets(cfg, cfg.unknowns.candidates, studies::leave_one_out_row_sets(cfg),
+                                     studies::replay_peak_model(), fo, tell);
 }
 
 // what the candidates show: the plausible ones that reproduce, the closest in its ratios
@@ -544,11 +545,11 @@ void add_candidate_evidence(ExplanationEvidence* ev, const std::vector<FitResult
 void explain_candidates(StagedFiles* staged, const ExperimentConfig& cfg, const ExplainOptions& o, Explanation* ex,
                         ExplanationEvidence* ev) {
   const auto t0 = std::chrono::steady_clock::now();
-  const collide::FitOptions fo = fit_options(o);
+  const studies::FitOptions fo = fit_options(o);
   const std::vector<FitResult> fits = fit_candidates(cfg, fo, o.progress);
   const double wall = seconds_since(t0);
-  staged->write("why/candidates.csv", collide::candidates_csv(fits));
-  staged->write("why/candidates.json", collide::candidates_json(fits, cfg, fo));
+  staged->write("why/candidates.csv", studies::candidates_csv(fits));
+  staged->write("why/candidates.json", studies::candidates_json(fits, cfg, fo));
   ex->data_files.push_back("why/candidates.csv");
   ex->data_files.push_back("why/candidates.json");
   ex->section.candidates = candidates_part(fits, fo, wall);
@@ -591,15 +592,15 @@ Explanation write_explanation(StagedFiles* staged, const ExperimentConfig& cfg, 
   if (o.level == ExplainLevel::kNone) return ex;
   check_explain_inputs(cfg, o);
   const DirectionMapConfig mc = map_config(o);
-  const RatioRows rr = collide::ratio_rows(cfg);
+  const RatioRows rr = studies::ratio_rows(cfg);
   const bool full = o.level == ExplainLevel::kFull;
   const auto points = mapped_points(mc, o.level);
   for (const auto& p : points) robot.point(p.point);  // every point valid before the runs
 
   const std::vector<Eq16Map> eq16 = explain_eq16_maps(staged, cfg, robot, mc, points, &ex);
-  const std::vector<collide::MapDirection> sim_dirs =
-      collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
-  collide::SimMapCsv sim;
+  const std::vector<studies::MapDirection> sim_dirs =
+      studies::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  studies::SimMapCsv sim;
   if (full) sim = explain_sim_map(staged, cfg, robot, mc, rr, sim_dirs, o, &ex);
   std::vector<ReportFigure> map_figures;
   if (o.plots) map_figures = draw_map_figures(staged->root(), mc, eq16, full ? &sim : nullptr, sim_dirs);

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
-#include "sim/collide/identification.h"
+#include "sim/studies/identification.h"
 #include "sim/report/report_writer.h"
 #include "src/common/staged_output.h"
 #include "src/robot/robot.h"

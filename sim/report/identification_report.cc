@@ -8,14 +8,14 @@
 
 namespace mrms::report {
 
-std::string tornado_stem(const collide::SensitivityResult& s, size_t j) {
+std::string tornado_stem(const studies::SensitivityResult& s, size_t j) {
   std::string name = s.outputs[j];
   for (char& c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) c = '_';
   return "plots/tornado_" + name;
 }
 
-std::vector<std::string> write_tornado_charts(const std::filesystem::path& out, const collide::SensitivityResult& s,
+std::vector<std::string> write_tornado_charts(const std::filesystem::path& out, const studies::SensitivityResult& s,
                                               const render::PlotOutputOptions& options) {
   std::vector<std::string> pngs;
   if (s.oat.empty()) return pngs;
@@ -58,7 +58,7 @@ std::string fx(double x, int d) {
 }
 }  // namespace
 
-std::string sensitivity_report_part(const collide::SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
+std::string sensitivity_report_part(const studies::SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
   std::ostringstream o;
   o << "### Sensitivity of every unknown\n\n"
     << "Outputs: the emulated 300 Hz sensor peak of each Table I row and the " << s.ratio_label << " ratio per scenario. "
@@ -68,13 +68,13 @@ std::string sensitivity_report_part(const collide::SensitivityResult& s, const s
   if (!s.morris.empty())
     o << ", Morris (r = " << s.morris_trajectories << ", p = " << s.morris_levels << ", seed " << s.seed << ", "
       << s.morris_trajectories * (s.params.size() + 1) << " runs) " << fx(s.morris_wall_s, 1) << " s";
-  o << ".\n\n" << collide::sensitivity_md(s) << "\n";
+  o << ".\n\n" << studies::sensitivity_md(s) << "\n";
   for (size_t j = 0; j < tornado_pngs.size(); ++j) o << "![tornado " << s.outputs[j] << "](" << tornado_pngs[j] << ")\n\n";
   return o.str();
 }
 
-std::string candidates_report_part(const std::vector<collide::FitResult>& fits, const collide::ExperimentConfig& cfg,
-                                   const collide::FitOptions& opt) {
+std::string candidates_report_part(const std::vector<studies::FitResult>& fits, const collide::ExperimentConfig& cfg,
+                                   const studies::FitOptions& opt) {
   std::ostringstream o;
   o << "### Candidate explanations (fits with held-out rows)\n\n"
     << "Each candidate fits its free parameters, bounded to their documented ranges, on the rows named; the other rows "
@@ -82,7 +82,7 @@ std::string candidates_report_part(const std::vector<collide::FitResult>& fits, 
     << opt.starts << " starts (the file's value and seeded uniform ones, seed " << opt.seed << "), at most "
     << opt.max_evals_per_start << " evaluations each; objective sum log(F_sim_300Hz / F_paper)^2 over the fit rows. "
     << "A value within 1 % of a range end is flagged AT BOUND (the search wanted to leave the documented range).\n\n"
-    << collide::candidates_md(fits, cfg) << "\n";
+    << studies::candidates_md(fits, cfg) << "\n";
   return o.str();
 }
 

@@ -21,11 +21,11 @@ namespace mrms::report {
 namespace {
 
 namespace fs = std::filesystem;
-using collide::DirectionMapConfig;
-using collide::Eq16Map;
-using collide::MapDirection;
-using collide::MapVerdict;
-using collide::SimMapCsv;
+using studies::DirectionMapConfig;
+using studies::Eq16Map;
+using studies::MapDirection;
+using studies::MapVerdict;
+using studies::SimMapCsv;
 
 std::string f(double x, const char* fmt = "%.3f") {
   if (std::isnan(x)) return "n/a";
@@ -40,20 +40,20 @@ std::string where(const MapDirection& d) {
 }
 
 
-bool sim_ok(const SimMapCsv& csv, size_t i, const collide::RatioRows& rr, bool leading) {
-  if (collide::sim_number(csv, i, "rig_ok") != 1.0) return false;
-  if (leading && (collide::sim_number(csv, i, "leading_ok_" + rr.low) != 1.0 || collide::sim_number(csv, i, "leading_ok_" + rr.high) != 1.0))
+bool sim_ok(const SimMapCsv& csv, size_t i, const studies::RatioRows& rr, bool leading) {
+  if (studies::sim_number(csv, i, "rig_ok") != 1.0) return false;
+  if (leading && (studies::sim_number(csv, i, "leading_ok_" + rr.low) != 1.0 || studies::sim_number(csv, i, "leading_ok_" + rr.high) != 1.0))
     return false;
   for (const auto& sc : rr.scenarios)
     for (const std::string& conf : {rr.low, rr.high})
-      if (collide::sim_number(csv, i, sc + "_" + conf + "_ok") != 1.0) return false;
+      if (studies::sim_number(csv, i, sc + "_" + conf + "_ok") != 1.0) return false;
   return true;
 }
 
-std::vector<std::vector<double>> sim_values(const SimMapCsv& csv, const collide::RatioRows& rr, const std::string& prefix) {
+std::vector<std::vector<double>> sim_values(const SimMapCsv& csv, const studies::RatioRows& rr, const std::string& prefix) {
   std::vector<std::vector<double>> v(csv.rows.size());
   for (size_t i = 0; i < csv.rows.size(); ++i)
-    for (const auto& sc : rr.scenarios) v[i].push_back(collide::sim_number(csv, i, prefix + sc));
+    for (const auto& sc : rr.scenarios) v[i].push_back(studies::sim_number(csv, i, prefix + sc));
   return v;
 }
 
@@ -68,21 +68,21 @@ MapVerdict eq16_verdict(const Eq16Map& m, bool leading, double tol) {
     values.push_back(c.ratio);
     feasible.push_back(c.rig_ok && (!leading || (c.lead_min.ok && c.lead_max.ok)));
   }
-  return collide::map_verdict("eq. (16), point " + m.point.name + (leading ? ", rig and leading checks" : ", rig check only"),
+  return studies::map_verdict("eq. (16), point " + m.point.name + (leading ? ", rig and leading checks" : ", rig check only"),
                               dirs, values, feasible, m.rows, tol);
 }
 
-MapVerdict sim_verdict(const SimMapCsv& csv, const std::vector<MapDirection>& dirs, const collide::RatioRows& rr,
+MapVerdict sim_verdict(const SimMapCsv& csv, const std::vector<MapDirection>& dirs, const studies::RatioRows& rr,
                        bool leading, double tol) {
   std::vector<bool> feasible;
   for (size_t i = 0; i < dirs.size(); ++i) feasible.push_back(sim_ok(csv, i, rr, leading));
-  return collide::map_verdict(std::string("simulation, 300 Hz sensor") + (leading ? ", all checks" : ", rig and replay checks"),
+  return studies::map_verdict(std::string("simulation, 300 Hz sensor") + (leading ? ", all checks" : ", rig and replay checks"),
                               dirs, sim_values(csv, rr, "ratio_300hz_"), feasible, rr, tol);
 }
 
 namespace {
 
-std::vector<std::string> verdict_row(const MapVerdict& v, const collide::RatioRows& rr) {
+std::vector<std::string> verdict_row(const MapVerdict& v, const studies::RatioRows& rr) {
   std::vector<std::string> r{v.what, std::to_string(v.directions)};
   for (size_t s = 0; s < rr.scenarios.size(); ++s) {
     r.push_back(f(v.ratio_at_x0[s]));
@@ -116,14 +116,14 @@ render::HeatMap heat_map(const std::string& title, const std::string& value_labe
 namespace {
 
 // "I 1.223, II 1.440": the paper's ratio per scenario
-std::string paper_ratios_text(const collide::RatioRows& rr) {
+std::string paper_ratios_text(const studies::RatioRows& rr) {
   std::string paper;
   for (size_t s = 0; s < rr.scenarios.size(); ++s)
     paper += (s ? ", " : "") + rr.scenarios[s] + " " + f(rr.paper_ratio[s]);
   return paper;
 }
 
-std::string map_intro(const std::string& paper, const collide::RatioRows& rr) {
+std::string map_intro(const std::string& paper, const studies::RatioRows& rr) {
   return
       "The paper measured " + rr.label() + " force ratios of " + paper +
       " (Table I means); the replay, striking along +x0 with the TCP, gives far less. This section asks which "
@@ -157,7 +157,7 @@ const Eq16Map& sim_point_map(const DirectionMapConfig& mc, const std::vector<Eq1
 // what the reflected masses at the point say about Table I's ratio
 std::string reflected_mass_paragraph(const Eq16Map& tcp_map) {
   const Eq16Map* tcp = &tcp_map;
-  const collide::Eq16MapRow *x0 = nullptr, *best_mu = nullptr, *best_lin = nullptr;
+  const studies::Eq16MapRow *x0 = nullptr, *best_mu = nullptr, *best_lin = nullptr;
   for (const auto& c : tcp->cells) {
     if (c.dir.lat_deg == 0.0 && c.dir.lon_deg == 0.0) x0 = &c;
     if (!best_mu || c.m_u_max_kg / c.m_u_min_kg > best_mu->m_u_max_kg / best_mu->m_u_min_kg) best_mu = &c;
@@ -187,7 +187,7 @@ struct MapMatches {
 // the verdict of every map, two rows each (all checks, fewer checks)
 ReportTable verdict_table(const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
                           const std::vector<MapDirection>& sim_dirs, const std::string& paper, MapMatches* matches) {
-  const collide::RatioRows& rr = eq16.front().rows;
+  const studies::RatioRows& rr = eq16.front().rows;
   std::vector<std::string> head{"map", "directions counted"};
   for (const auto& sc : rr.scenarios) {
     head.push_back("ratio " + sc + " at +x0");
@@ -218,15 +218,15 @@ ReportTable verdict_table(const DirectionMapConfig& mc, const std::vector<Eq16Ma
 
 // the simulation against eq. (16), direction by direction (empty when no replay passed)
 std::string sim_against_eq16_paragraph(const SimMapCsv& sim, const std::vector<MapDirection>& sim_dirs,
-                                       const collide::RatioRows& rr) {
+                                       const studies::RatioRows& rr) {
   double worst = 0.0, sum = 0.0;
   int n = 0;
   for (size_t i = 0; i < sim_dirs.size(); ++i) {
     if (!sim_ok(sim, i, rr, false)) continue;
     for (const auto& sc : rr.scenarios) {
       for (const std::string& conf : {rr.low, rr.high}) {
-        const double e = collide::sim_number(sim, i, sc + "_" + conf + "_peak_full_N") /
-                             collide::sim_number(sim, i, sc + "_" + conf + "_eq16_mu_N") - 1.0;
+        const double e = studies::sim_number(sim, i, sc + "_" + conf + "_peak_full_N") /
+                             studies::sim_number(sim, i, sc + "_" + conf + "_eq16_mu_N") - 1.0;
         worst = std::max(worst, std::abs(e));
         sum += std::abs(e);
         ++n;
@@ -275,7 +275,7 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
                                    const std::vector<MapDirection>& sim_dirs, const std::vector<ReportFigure>& figures) {
   ExplanationSection w;
   MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
-  const collide::RatioRows& rr = eq16.front().rows;
+  const studies::RatioRows& rr = eq16.front().rows;
   const std::string paper = paper_ratios_text(rr);
   w.intro.push_back(map_intro(paper, rr));
   ExplanationPart& p = w.direction_map;
@@ -298,7 +298,7 @@ ExplanationSection map_explanation(const DirectionMapConfig& mc, const std::vect
 std::vector<ReportFigure> draw_map_figures(const fs::path& root, const DirectionMapConfig& mc, const std::vector<Eq16Map>& eq16,
                                            const SimMapCsv* sim_csv, const std::vector<MapDirection>& sim_dirs) {
   MRMS_CHECK(!eq16.empty(), "at least one eq. (16) map");
-  const collide::RatioRows& rr = eq16.front().rows;
+  const studies::RatioRows& rr = eq16.front().rows;
   const bool have_sim = sim_csv != nullptr;
   std::vector<ReportFigure> figures;
   fs::create_directories(root / "plots");
@@ -353,7 +353,7 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
 }
 
 namespace {
-nlohmann::json verdict_json(const MapVerdict& v, const collide::RatioRows& rr) {
+nlohmann::json verdict_json(const MapVerdict& v, const studies::RatioRows& rr) {
   nlohmann::json j;
   j["what"] = v.what;
   j["directions"] = v.directions;
@@ -379,8 +379,8 @@ std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector
     throw InputError("simulated map: expected " + std::to_string(dirs.size()) + " directions from the map config, got " +
                      std::to_string(csv.rows.size()));
   for (size_t i = 0; i < dirs.size(); ++i) {
-    if (std::abs(collide::sim_number(csv, i, "lat_deg") - dirs[i].lat_deg) > 1e-9 ||
-        std::abs(collide::sim_number(csv, i, "lon_deg") - dirs[i].lon_deg) > 1e-9)
+    if (std::abs(studies::sim_number(csv, i, "lat_deg") - dirs[i].lat_deg) > 1e-9 ||
+        std::abs(studies::sim_number(csv, i, "lon_deg") - dirs[i].lon_deg) > 1e-9)
       throw InputError("simulated map: direction " + std::to_string(i) + " is not the map config's grid");
   }
   return dirs;
@@ -389,9 +389,9 @@ std::vector<MapDirection> check_sim_dirs(const SimMapCsv& csv, const std::vector
 std::string map_summary_json(const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc,
                              const std::vector<Eq16Map>& eq16, const SimMapCsv* sim,
                              const std::vector<MapDirection>& sim_dirs) {
-  const collide::RatioRows rr = collide::ratio_rows(cfg);
+  const studies::RatioRows rr = studies::ratio_rows(cfg);
   nlohmann::json summary;
-  summary["map_config"] = nlohmann::json::parse(collide::to_json_line(mc));
+  summary["map_config"] = nlohmann::json::parse(studies::to_json_line(mc));
   summary["experiment"] = fs::path(cfg.source).filename().string();
   nlohmann::json verdicts = nlohmann::json::array();
   for (const auto& m : eq16) {
@@ -409,7 +409,7 @@ std::string map_summary_json(const collide::ExperimentConfig& cfg, const Directi
 std::vector<std::pair<std::string, std::string>> map_parameters(const collide::ExperimentConfig& cfg,
                                                                 const DirectionMapConfig& mc, size_t eq16_directions,
                                                                 size_t sim_directions) {
-  const collide::RatioRows rr = collide::ratio_rows(cfg);
+  const studies::RatioRows rr = studies::ratio_rows(cfg);
   std::vector<std::pair<std::string, std::string>> p = {
       {"experiment file", cfg.source},
       {"map file", mc.source},
@@ -423,55 +423,55 @@ std::vector<std::pair<std::string, std::string>> map_parameters(const collide::E
 }
 
 std::vector<Eq16Map> compute_eq16_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
-                                       const DirectionMapConfig& mc, const std::vector<collide::MapPoint>& points,
+                                       const DirectionMapConfig& mc, const std::vector<studies::MapPoint>& points,
                                        const std::vector<MapDirection>& fine) {
   std::vector<Eq16Map> eq16;
   for (const auto& p : points)
-    eq16.push_back(collide::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
+    eq16.push_back(studies::compute_eq16_map(cfg, robot, p, fine, mc.max_elevation_deg, mc.leading_tolerance_m));
   return eq16;
 }
 
 SimMapPart simulate_map_part(const collide::ExperimentConfig& cfg, const Robot& robot, const DirectionMapConfig& mc,
-                             const collide::RatioRows& rr, const std::string& header_json,
-                             const collide::SimMapOptions& so) {
-  const std::vector<MapDirection> sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+                             const studies::RatioRows& rr, const std::string& header_json,
+                             const studies::SimMapOptions& so) {
+  const std::vector<MapDirection> sim_dirs = studies::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto rows = collide::compute_sim_map(cfg, robot, mc, sim_dirs, so);
+  const auto rows = studies::compute_sim_map(cfg, robot, mc, sim_dirs, so);
   SimMapPart part;
   part.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   part.directions = rows.size();
-  part.csv = collide::sim_map_csv(rows, rr, header_json, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count);
+  part.csv = studies::sim_map_csv(rows, rr, header_json, static_cast<int>(sim_dirs.size()), so.shard, so.shard_count);
   return part;
 }
 
 DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const Robot& robot,
-                                     const DirectionMapConfig& mc, const collide::RatioRows& rr,
+                                     const DirectionMapConfig& mc, const studies::RatioRows& rr,
                                      const std::string& header_json, const std::vector<std::string>& merge,
-                                     bool simulate, const collide::SimMapOptions& so) {
+                                     bool simulate, const studies::SimMapOptions& so) {
   DirectionMaps maps;
-  maps.sim_dirs = collide::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
+  maps.sim_dirs = studies::band_grid(mc.sim_latitudes, mc.sim_longitudes, mc.max_elevation_deg);
   // the simulated map: merged parts or a full run, both through the same CSV text
   if (!merge.empty()) {
     std::vector<SimMapCsv> parts;
-    for (const auto& f : merge) parts.push_back(collide::read_sim_map_csv(f));
-    maps.sim = collide::merge_sim_map_parts(parts);
+    for (const auto& f : merge) parts.push_back(studies::read_sim_map_csv(f));
+    maps.sim = studies::merge_sim_map_parts(parts);
     if (maps.sim.header_json != header_json)
       throw InputError("--merge: the parts come from another map config, experiment or robot than this run's");
     maps.have_sim = true;
   } else if (simulate) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto rows = collide::compute_sim_map(cfg, robot, mc, maps.sim_dirs, so);
+    const auto rows = studies::compute_sim_map(cfg, robot, mc, maps.sim_dirs, so);
     maps.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    maps.sim = collide::parse_sim_map_csv(collide::sim_map_csv(rows, rr, header_json, static_cast<int>(maps.sim_dirs.size())),
+    maps.sim = studies::parse_sim_map_csv(studies::sim_map_csv(rows, rr, header_json, static_cast<int>(maps.sim_dirs.size())),
                                           "simulated map");
     maps.have_sim = true;
   }
   if (maps.have_sim) {
     check_sim_dirs(maps.sim, maps.sim_dirs);
-    collide::check_sim_map_columns(maps.sim, rr);
+    studies::check_sim_map_columns(maps.sim, rr);
   }
   // the eq. (16) maps, one per point
-  maps.fine = collide::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
+  maps.fine = studies::sphere_grid(mc.eq16_latitudes, mc.eq16_longitudes);
   maps.eq16 = compute_eq16_maps(cfg, robot, mc, mc.points, maps.fine);
   return maps;
 }
@@ -484,11 +484,11 @@ void write_direction_map_folder(const fs::path& out, const collide::ExperimentCo
   std::vector<std::string> files;
   for (const auto& m : maps.eq16) {
     const std::string name = "map_eq16_" + m.point.name + ".csv";
-    dir.write(name, collide::eq16_map_csv(m));
+    dir.write(name, studies::eq16_map_csv(m));
     files.push_back(name);
   }
   if (sim) {
-    dir.write("map_sim.csv", collide::sim_map_csv_text(*sim));
+    dir.write("map_sim.csv", studies::sim_map_csv_text(*sim));
     files.push_back("map_sim.csv");
   }
   if (plots) figures = draw_map_figures(dir.file(""), mc, maps.eq16, sim, maps.sim_dirs);

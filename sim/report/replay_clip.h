@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "sim/collide/replay.h"
 #include "sim/render/clip_timeline.h"
 #include "sim/render/free_camera.h"

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/collide/pendulum_rig.h"
+#include "sim/collide/rig.h"
 #include "sim/render/offscreen_context.h"
 #include "sim/render/plot.h"
 #include "src/common/staged_output.h"

@@ -9,10 +9,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "sim/collide/calibrate.h"
-#include "sim/collide/pendulum_rig.h"
+#include "sim/studies/calibrate.h"
+#include "sim/collide/rig.h"
 #include "sim/tools/safety_commands.h"
 #include "sim/collide/table1.h"
+#include "sim/studies/unknowns.h"
 #include "sim/report/run_report.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
@@ -23,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace mrms::collide;
+using namespace mrms::studies;
 using Files = std::vector<std::pair<std::string, std::string>>;
 
 std::string experiment_path(const std::string& given) { return given.empty() ? default_experiment_path() : given; }
@@ -115,10 +117,10 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (a.repeat < 1 || a.repeat > 1000) throw InputError("--repeat: expected a count in [1, 1000], got " + std::to_string(a.repeat));
   const auto seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
-  ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
+  ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
   // the robot flags go into the config: the explanation's studies build their robot from it
   // (replay_peak_model), so the table and the explanation strike with the same robot
-  cfg.robot = collide::collide_robot_options(cfg, a.robot);
+  cfg.robot = collide_robot_options(cfg, a.robot);
   const Robot robot(cfg.robot);
   print_robot_warnings("collide", robot);
   if (a.print_mjcf || !a.save_mjcf.empty()) return export_rig_mjcf(a, cfg, robot);
@@ -188,8 +190,8 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
 }
 
 int run_calibrate_command(const CalibrateArgs& a) {
-  const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
-  const Robot robot(collide::collide_robot_options(cfg, a.robot));
+  const ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
+  const Robot robot(collide_robot_options(cfg, a.robot));
   print_robot_warnings("collide", robot);
   std::vector<RowSpec> fit;
   for (const auto& f : a.fit) fit.push_back(parse_row(cfg, f));

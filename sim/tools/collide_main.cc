@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   add_output_options(calibrate, &cal.output, "write calibration.json and fitted_cover.yaml to DIR");
   add_experiment_option(calibrate, &cal.experiment);
   add_robot_options(*calibrate, &cal.robot);
-  mrms::collide::IdentifyArgs identify;
-  mrms::collide::add_identify_options(calibrate, &identify);
+  mrms::tools::IdentifyArgs identify;
+  mrms::tools::add_identify_options(calibrate, &identify);
 
   mrms::tools::MapCommand mapc;
   CLI::App* map = app.add_subcommand("map", "q_max/q_min force ratio over striking directions and points (report in --out)");
@@ -72,20 +72,20 @@ int main(int argc, char** argv) {
   map->add_flag("--quiet", mapc.quiet, "print nothing on success");
   for (int i = 0; i < argc; ++i) mapc.command_line += (i ? " " : "") + std::string(argv[i]);
 
-  mrms::collide::SensitivityArgs sensitivity;
-  CLI::App* sens = mrms::collide::add_sensitivity_command(app, &sensitivity);
+  mrms::tools::SensitivityArgs sensitivity;
+  CLI::App* sens = mrms::tools::add_sensitivity_command(app, &sensitivity);
 
-  mrms::collide::SafetyArgs check_args, vmax_args;
-  CLI::App* check = mrms::collide::add_check_command(app, &check_args);
-  CLI::App* vmax = mrms::collide::add_vmax_command(app, &vmax_args);
+  mrms::tools::SafetyArgs check_args, vmax_args;
+  CLI::App* check = mrms::tools::add_check_command(app, &check_args);
+  CLI::App* vmax = mrms::tools::add_vmax_command(app, &vmax_args);
 
   return tool.run(argc, argv, [&] {
-    if (check->parsed()) return mrms::collide::run_check_command(check_args, argc, argv);
-    if (vmax->parsed()) return mrms::collide::run_vmax_command(vmax_args, argc, argv);
+    if (check->parsed()) return mrms::tools::run_check_command(check_args, argc, argv);
+    if (vmax->parsed()) return mrms::tools::run_vmax_command(vmax_args, argc, argv);
     if (map->parsed()) return mrms::tools::run_map_command(mapc);
-    if (sens->parsed()) return mrms::collide::run_sensitivity_command(sensitivity, argc, argv);
+    if (sens->parsed()) return mrms::tools::run_sensitivity_command(sensitivity, argc, argv);
     if (calibrate->parsed() && identify.active())
-      return mrms::collide::run_identify_command(identify, cal.experiment, cal.output.out, cal.output.force, cal.fit, argc,
+      return mrms::tools::run_identify_command(identify, cal.experiment, cal.output.out, cal.output.force, cal.fit, argc,
                                                  argv);
     return calibrate->parsed() ? run_calibrate_command(cal) : run_compare_command(cmp, argc, argv);
   });

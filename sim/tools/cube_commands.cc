@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "sim/collide/experiment_config.h"
+#include "sim/studies/unknowns.h"
 #include "sim/workspace/correlation_study.h"
 #include "sim/workspace/cube_config.h"
 #include "sim/render/plot.h"
@@ -20,6 +21,7 @@
 #include "sim/workspace/posture_optimiser.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
+#include "src/common/parallel_for.h"
 #include "src/common/parse.h"
 #include "src/common/result_table.h"
 #include "src/common/sharded_table.h"
@@ -259,7 +261,7 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   validate(config);
   SweepOptions o;
   o.threads = !a.threads.empty() ? static_cast<int>(parse_integer(a.threads, "--threads", 1, 1024))
-                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+                                 : hardware_threads();
   if (!a.shard.empty()) {
     const Shard sh = parse_shard_option(a.shard);
     o.shard = sh.index;
@@ -398,7 +400,7 @@ int run_optimise_command(const OptimiseArgs& a, const RobotArgs& robot_args) {
 int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args) {
   check_correlate_args(a, robot_args);
   const std::string path = a.experiment.empty() ? default_experiment_path() : a.experiment;
-  const collide::ExperimentConfig cfg = collide::load_experiment(path);
+  const collide::ExperimentConfig cfg = studies::load_experiment(path);
   const auto task = cfg.postures.find(a.task);
   if (task == cfg.postures.end()) {
     std::string names;

@@ -10,20 +10,22 @@
 
 #include "sim/render/plot.h"
 #include "sim/report/map_report.h"
+#include "sim/studies/unknowns.h"
 #include "sim/tools/tool_common.h"
 #include "src/common/errors.h"
+#include "src/common/parallel_for.h"
 #include "src/common/sharded_table.h"
 #include "src/common/staged_output.h"
 
 namespace mrms::tools {
 namespace {
 namespace fs = std::filesystem;
-using collide::DirectionMapConfig;
+using studies::DirectionMapConfig;
 
 // the simulated map's threads and shard from the options, checked against each other
-collide::SimMapOptions sim_map_options(const MapCommand& a) {
-  collide::SimMapOptions so;
-  so.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+studies::SimMapOptions sim_map_options(const MapCommand& a) {
+  studies::SimMapOptions so;
+  so.threads = a.threads > 0 ? a.threads : hardware_threads();
   if (a.threads < 0) throw InputError("--threads: expected a count >= 1, got " + std::to_string(a.threads));
   if (!a.shard.empty()) {
     const Shard sh = parse_shard_option(a.shard);
@@ -39,14 +41,14 @@ collide::SimMapOptions sim_map_options(const MapCommand& a) {
 
 // the identity of a map run that the parts of a split map must share
 std::string map_header(const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc, const Robot& robot) {
-  return "{\"map\":" + collide::to_json_line(mc) + ",\"experiment\":" +
+  return "{\"map\":" + studies::to_json_line(mc) + ",\"experiment\":" +
          nlohmann::json(fs::path(cfg.source).filename().string()).dump() + ",\"robot\":" + robot_json(robot).dump() + "}";
 }
 
 // a part of a split map: only its CSV
 int run_map_part(const MapCommand& a, const collide::ExperimentConfig& cfg, const Robot& robot,
-                 const DirectionMapConfig& mc, const collide::RatioRows& rr, const std::string& header,
-                 const collide::SimMapOptions& so, const fs::path& out) {
+                 const DirectionMapConfig& mc, const studies::RatioRows& rr, const std::string& header,
+                 const studies::SimMapOptions& so, const fs::path& out) {
   const fs::path part_path = out / shard_file_name({so.shard, so.shard_count});
   refuse_existing_outputs(out, {part_path.filename().string()}, a.force);
   const report::SimMapPart part = report::simulate_map_part(cfg, robot, mc, rr, header, so);
@@ -57,8 +59,8 @@ int run_map_part(const MapCommand& a, const collide::ExperimentConfig& cfg, cons
   return 0;
 }
 
-void print_map_summary(const MapCommand& a, const report::DirectionMaps& maps, const collide::RatioRows& rr,
-                       const collide::SimMapOptions& so, const fs::path& out,
+void print_map_summary(const MapCommand& a, const report::DirectionMaps& maps, const studies::RatioRows& rr,
+                       const studies::SimMapOptions& so, const fs::path& out,
                        std::chrono::steady_clock::time_point wall0) {
   for (const auto& m : maps.eq16)
     std::printf("eq. (16) map, point %s: %zu directions in %.3f s (%d rig builds)\n", m.point.name.c_str(),
@@ -75,14 +77,14 @@ void print_map_summary(const MapCommand& a, const report::DirectionMaps& maps, c
 int run_map_command(const MapCommand& a) {
   const auto wall0 = std::chrono::steady_clock::now();
   const collide::ExperimentConfig cfg =
-      collide::load_experiment(a.experiment.empty() ? default_experiment_path() : a.experiment);
+      studies::load_experiment(a.experiment.empty() ? default_experiment_path() : a.experiment);
   const DirectionMapConfig mc =
-      collide::load_direction_map_config(a.map_config.empty() ? collide::default_direction_map_path() : a.map_config);
+      studies::load_direction_map_config(a.map_config.empty() ? studies::default_direction_map_path() : a.map_config);
   const Robot robot(cfg.robot);
   for (const auto& p : mc.points) robot.point(p.point);  // validate every point before the long run
-  const collide::SimMapOptions so = sim_map_options(a);
+  const studies::SimMapOptions so = sim_map_options(a);
   const fs::path out = a.out.empty() ? fs::path("results") / "map" : fs::path(a.out);
-  const collide::RatioRows rr = collide::ratio_rows(cfg);
+  const studies::RatioRows rr = studies::ratio_rows(cfg);
   const std::string header = map_header(cfg, mc, robot);
   if (so.shard_count > 1) return run_map_part(a, cfg, robot, mc, rr, header, so, out);
 

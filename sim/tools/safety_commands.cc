@@ -7,16 +7,21 @@
 #include <filesystem>
 #include <iostream>
 
-#include "sim/collide/safety_check.h"
+#include "sim/safety/regions.h"
+#include "sim/safety/strike_check.h"
+#include "sim/safety/vmax_search.h"
+#include "sim/studies/unknowns.h"
 #include "sim/render/plot.h"
 #include "src/common/errors.h"
 #include "src/common/staged_output.h"
 #include "src/common/parse.h"
 
-namespace mrms::collide {
+namespace mrms::tools {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace mrms::collide;
+using namespace mrms::safety;
 
 // speeds as the experiment file's scenarios accept them (experiment_config.h)
 constexpr double kMinSpeed_mps = 1e-3, kMaxSpeed_mps = 2.0;
@@ -53,7 +58,7 @@ Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_spee
   Prepared p;
   if (a.threads < 1 || a.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(a.threads));
   p.regions = region_keys(a.region);
-  p.cfg = load_experiment(a.experiment.empty() ? tools::default_experiment_path() : a.experiment);
+  p.cfg = studies::load_experiment(a.experiment.empty() ? tools::default_experiment_path() : a.experiment);
   if (!p.cfg.postures.count(a.posture)) {
     std::string names;
     for (const auto& [n, q] : p.cfg.postures) names += (names.empty() ? "" : ", ") + n;
@@ -197,4 +202,4 @@ int run_vmax_command(const SafetyArgs& a, int argc, char** argv) {
   return 0;
 }
 
-}  // namespace mrms::collide
+}  // namespace mrms::tools

@@ -11,7 +11,7 @@
 #include "sim/collide/experiment_config.h"
 #include "sim/tools/tool_common.h"
 
-namespace mrms::collide {
+namespace mrms::tools {
 
 struct SafetyArgs {
   std::string experiment, out, region, posture{"q_min"}, velocity{"0.3"}, direction, point, max_speed{"2"};
@@ -26,6 +26,6 @@ int run_check_command(const SafetyArgs& a, int argc, char** argv);
 int run_vmax_command(const SafetyArgs& a, int argc, char** argv);
 
 // The experiment's robot options with those given on the command line replacing them.
-RobotOptions collide_robot_options(const ExperimentConfig& cfg, const tools::RobotArgs& a);
+RobotOptions collide_robot_options(const collide::ExperimentConfig& cfg, const RobotArgs& a);
 
-}  // namespace mrms::collide
+}  // namespace mrms::tools

@@ -12,9 +12,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "sim/collide/identification.h"
-#include "sim/collide/sensitivity.h"
-#include "sim/collide/unknowns.h"
+#include "sim/studies/identification.h"
+#include "sim/studies/sensitivity.h"
+#include "sim/studies/unknowns.h"
 #include "sim/report/identification_report.h"
 #include "sim/render/plot.h"
 #include "sim/tools/tool_common.h"
@@ -23,10 +23,12 @@
 #include "src/common/staged_output.h"
 #include "src/common/parse.h"
 
-namespace mrms::collide {
+namespace mrms::tools {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace mrms::collide;
+using namespace mrms::studies;
 
 
 
@@ -67,7 +69,7 @@ CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
 
 int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ExperimentConfig cfg = load_experiment(experiment_path(a.experiment));
+  const ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
   SensitivityOptions o;
   o.params = a.params;
   o.oat = !a.no_oat;
@@ -197,7 +199,7 @@ void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>
 int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
                          const std::vector<std::string>& fit, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentConfig cfg = load_experiment(experiment_path(experiment));
+  ExperimentConfig cfg = studies::load_experiment(experiment_path(experiment));
   if (cfg.unknowns.ranges.empty()) throw InputError(cfg.source + ": no `unknowns` section: nothing is documented to fit");
   const std::vector<ParameterSet> sets = parameter_sets(a, cfg);
   const std::vector<std::vector<RowSpec>> row_sets = fit_row_sets(cfg, fit, a.loo);
@@ -238,4 +240,4 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   return 0;
 }
 
-}  // namespace mrms::collide
+}  // namespace mrms::tools

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace mrms::collide {
+namespace mrms::tools {
 
 struct SensitivityArgs {
   std::string experiment, out;
@@ -35,4 +35,4 @@ void add_identify_options(CLI::App* calibrate, IdentifyArgs* a);
 int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out, bool force,
                          const std::vector<std::string>& fit, int argc, char** argv);
 
-}  // namespace mrms::collide
+}  // namespace mrms::tools

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "sim/render/plot.h"
-#include "sim/render/trajectory_plot.h"
+#include "sim/report/trajectory_plot.h"
 #include "sim/tools/tool_common.h"
 #include "sim/tools/trajectory_file.h"
 #include "src/common/errors.h"
@@ -86,7 +86,7 @@ int run_trajectory_command(const TrajectoryArgs& a, const Robot& robot, const st
   }
   if (!plots) return 0;
   try {
-    render::write_force_time_plot(render::trajectory_speed_plot(c, point), out / "trajectory_speed");
+    render::write_force_time_plot(report::trajectory_speed_plot(c, point), out / "trajectory_speed");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mrm: error: plot failed (results are written): %s\n", e.what());
     return kExitExternalTool;

@@ -3,16 +3,16 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
-#include <thread>
+#include <memory>
 
 #include "sim/workspace/manifold_minimum.h"
 #include "src/common/errors.h"
+#include "src/common/parallel_for.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 
@@ -74,43 +74,40 @@ std::vector<CubePointResult> run_cube_sweep(const Robot& robot, const CubeConfig
 
   const int n = range.end - range.begin;
   std::vector<CubePointResult> results(static_cast<size_t>(n));
-  std::atomic<int> done{0};
-  const int threads = std::min(o.threads, std::max(n, 1));
+  const int threads = parallel_workers(n, o.threads);
   std::vector<double> cpu_s(static_cast<size_t>(threads), 0.0);
-  // strided partition: neighbouring points (similar cost) go to different threads
+  std::vector<std::unique_ptr<RobotKinematics>> kin(static_cast<size_t>(threads));  // one workspace per worker
   auto thread_cpu_s = [] {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   };
-  auto worker = [&](int t) {
-    const double cpu0 = thread_cpu_s();
-    RobotKinematics kin(robot);
-    for (int i = t; i < n; i += threads) {
-      results[static_cast<size_t>(i)] = evaluate_cube_point(kin, self_motion, poi, config, range.begin + i);
-      done.fetch_add(1, std::memory_order_relaxed);
-    }
-    cpu_s[static_cast<size_t>(t)] = thread_cpu_s() - cpu0;
+  ParallelHooks hooks;
+  hooks.worker_begin = [&](int w) {
+    cpu_s[static_cast<size_t>(w)] = -thread_cpu_s();
+    kin[static_cast<size_t>(w)] = std::make_unique<RobotKinematics>(robot);
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  hooks.worker_end = [&](int w) { cpu_s[static_cast<size_t>(w)] += thread_cpu_s(); };
   if (o.progress) {
-    pool.emplace_back(worker, 0);
     const auto t0 = std::chrono::steady_clock::now();
-    for (;;) {
-      const int d = done.load(std::memory_order_relaxed);
-      const int width = 40, filled = n > 0 ? width * d / n : width;
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    hooks.progress = [t0, last = t0 - std::chrono::seconds(1)](int d, int total) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (d < total && now - last < std::chrono::milliseconds(200)) return;
+      last = now;
+      const int width = 40, filled = width * d / total;
+      const double s = std::chrono::duration<double>(now - t0).count();
       std::fprintf(stderr, "\r[%s%s] %d/%d points  %.1f s", std::string(static_cast<size_t>(filled), '#').c_str(),
-                   std::string(static_cast<size_t>(width - filled), ' ').c_str(), d, n, s);
-      if (d >= n) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    std::fprintf(stderr, "\n");
-  } else {
-    worker(0);
+                   std::string(static_cast<size_t>(width - filled), ' ').c_str(), d, total, s);
+      if (d == total) std::fprintf(stderr, "\n");
+    };
   }
-  for (auto& th : pool) th.join();
+  parallel_for(
+      n, threads,
+      [&](int i, int w) {
+        results[static_cast<size_t>(i)] =
+            evaluate_cube_point(*kin[static_cast<size_t>(w)], self_motion, poi, config, range.begin + i);
+      },
+      hooks);
   if (timing) timing->thread_cpu_s = cpu_s;
   return results;
 }

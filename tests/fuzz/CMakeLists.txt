@@ -3,7 +3,7 @@
 # TARGET -> library it exercises, and a shipped file the target must accept (proves the
 # harness gets past the parser's first check).
 set(MRMS_FUZZ_TARGETS experiment_config cube_config urdf_to_mjcf cube_merge mjcf_robot)
-set(MRMS_FUZZ_LIB_experiment_config mrms_collide)
+set(MRMS_FUZZ_LIB_experiment_config mrms_studies)
 set(MRMS_FUZZ_LIB_cube_config mrms_workspace)
 set(MRMS_FUZZ_LIB_urdf_to_mjcf mrms_robot)
 set(MRMS_FUZZ_LIB_cube_merge mrms_workspace)

@@ -10,7 +10,7 @@
 namespace mrms::testing {
 
 inline const collide::ExperimentConfig& shipped_config() {
-  static const collide::ExperimentConfig c = collide::load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
+  static const collide::ExperimentConfig c = collide::load_experiment(MRMS_SOURCE_DIR "/experiments/table1.yaml");
   return c;
 }
 

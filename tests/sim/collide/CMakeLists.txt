@@ -1,21 +1,19 @@
-# one test file per header of sim/collide; `ctest -L collide` selects these (label: the folder)
-mrms_add_test(cover_law_test cover_law_test.cc LIBS mrms_collide)
-mrms_add_test(cover_contact_test cover_contact_test.cc LIBS mrms_collide)
-mrms_add_test(experiment_config_test experiment_config_test.cc LIBS mrms_collide)
-mrms_add_test(replay_test replay_test.cc LIBS mrms_collide)
-mrms_add_test(elastic_joints_test elastic_joints_test.cc LIBS mrms_collide)
-mrms_add_test(collide_cli_test collide_cli_test.cc LIBS mrms_collide)
-mrms_add_test(direction_map_test direction_map_test.cc LIBS mrms_collide_map mrms_tool_common)
-mrms_add_test(table1_test table1_test.cc LIBS mrms_collide)
-mrms_add_test(posture_pair_test posture_pair_test.cc LIBS mrms_collide_map)
-mrms_add_test(unknowns_test unknowns_test.cc LIBS mrms_collide)
-mrms_add_test(sensitivity_test sensitivity_test.cc LIBS mrms_collide)
-mrms_add_test(identification_test identification_test.cc LIBS mrms_collide)
-mrms_add_test(body_region_test body_region_test.cc LIBS mrms_collide)
-mrms_add_test(safety_check_test safety_check_test.cc LIBS mrms_collide)
-mrms_add_test(body_region_rig_test body_region_rig_test.cc LIBS mrms_collide)
-mrms_add_test(force_sensor_test force_sensor_test.cc LIBS mrms_collide)
-mrms_add_test(joint_impedance_test joint_impedance_test.cc LIBS mrms_collide)
-mrms_add_test(approach_trajectory_test approach_trajectory_test.cc LIBS mrms_collide)
-mrms_add_test(pendulum_rig_test pendulum_rig_test.cc LIBS mrms_collide)
-mrms_add_test(rig_scene_test rig_scene_test.cc LIBS mrms_collide)
+# Tests of sim/collide, one file per header; `ctest -L collide` selects them (label: the
+# folder). The posture-pair and replay tests also check that the studies (sim/studies) use
+# the same pairs and flags.
+mrms_add_test(collide_tests
+  experiment_config_test.cc
+  cover_law_test.cc
+  cover_contact_test.cc
+  approach_trajectory_test.cc
+  joint_impedance_test.cc
+  elastic_joints_test.cc
+  force_sensor_test.cc
+  rig_scene_test.cc
+  pendulum_rig_test.cc
+  body_region_test.cc
+  body_region_rig_test.cc
+  replay_test.cc
+  table1_test.cc
+  posture_pair_test.cc
+  LIBS mrms_collide mrms_studies)

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/collide/direction_map.h"
-#include "sim/collide/pendulum_rig.h"
-#include "sim/collide/peak_model.h"
+#include "sim/studies/direction_map.h"
+#include "sim/collide/rig.h"
+#include "sim/studies/peak_model.h"
 #include "sim/collide/table1.h"
 #include "src/common/errors.h"
 #include "src/robot/posture_metrics.h"
@@ -18,6 +18,7 @@
 #include "tests/support/yaml_edit.h"
 
 namespace mrms::collide {
+using namespace studies;  // the studies use the same rule and pairs
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -2,7 +2,7 @@
 // timestep convergence, and that the checks do fire when the motion is poor.
 #include "sim/collide/replay.h"
 
-#include "sim/collide/peak_model.h"
+#include "sim/studies/peak_model.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include "tests/support/shipped_experiment.h"
 
 namespace mrms::collide {
+using namespace studies;  // the studies use the same rule and pairs
 namespace {
 
 using mrms::testing::shipped_config;

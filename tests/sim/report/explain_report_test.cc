@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "sim/collide/direction_map.h"
+#include "sim/studies/direction_map.h"
 #include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "tests/support/tool_run.h"
@@ -145,7 +145,7 @@ TEST(report_Explanation, FastLevelWritesWhatItAnnouncesAndReportsTheMapsMaximum)
     ++rows;
     if (f[rig] == "1" && f[lmin] == "1" && f[lmax] == "1") best = std::max(best, std::stod(f[rI]));
   }
-  const collide::DirectionMapConfig mc = collide::load_direction_map_config(collide::default_direction_map_path());
+  const studies::DirectionMapConfig mc = studies::load_direction_map_config(studies::default_direction_map_path());
   EXPECT_EQ(rows, mc.eq16_latitudes * mc.eq16_longitudes);
   ASSERT_GT(best, 0.0);
   char expect[64];

@@ -18,7 +18,7 @@ namespace mrms::report {
 namespace {
 
 namespace fs = std::filesystem;
-using collide::DirectionMapConfig;
+using studies::DirectionMapConfig;
 
 const collide::ExperimentConfig& shipped() {
   static const collide::ExperimentConfig c = collide::load_experiment(default_experiment_path());
@@ -31,7 +31,7 @@ const Robot& robot() {
 // the shipped map's first and last point on small grids: 5 x 8 eq. (16) directions, a
 // 2 x 2 simulated grid (16 replays)
 DirectionMapConfig small_map() {
-  DirectionMapConfig mc = collide::load_direction_map_config(collide::default_direction_map_path());
+  DirectionMapConfig mc = studies::load_direction_map_config(studies::default_direction_map_path());
   mc.eq16_latitudes = 5;
   mc.eq16_longitudes = 8;
   mc.sim_latitudes = 2;
@@ -42,9 +42,9 @@ DirectionMapConfig small_map() {
 
 TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   const DirectionMapConfig mc = small_map();
-  const collide::RatioRows rr = collide::ratio_rows(shipped());
+  const studies::RatioRows rr = studies::ratio_rows(shipped());
   const std::string header = "{\"run\":\"test\"}";
-  collide::SimMapOptions so;
+  studies::SimMapOptions so;
   so.threads = 2;
   const DirectionMaps single = compute_direction_maps(shipped(), robot(), mc, rr, header, {}, true, so);
   ASSERT_TRUE(single.have_sim);
@@ -53,8 +53,8 @@ TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   EXPECT_EQ(single.fine.size(), 40u);
   // the eq. (16) maps are the direct ones, point by point
   for (size_t i = 0; i < mc.points.size(); ++i)
-    EXPECT_EQ(collide::eq16_map_csv(single.eq16[i]),
-              collide::eq16_map_csv(collide::compute_eq16_map(shipped(), robot(), mc.points[i], single.fine,
+    EXPECT_EQ(studies::eq16_map_csv(single.eq16[i]),
+              studies::eq16_map_csv(studies::compute_eq16_map(shipped(), robot(), mc.points[i], single.fine,
                                                               mc.max_elevation_deg, mc.leading_tolerance_m)));
 
   const fs::path dir = mrms::testing::fresh_temp_dir("map_report_parts");
@@ -62,7 +62,7 @@ TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   std::vector<std::string> parts;
   size_t directions = 0;
   for (int k = 2; k >= 1; --k) {
-    collide::SimMapOptions ok = so;
+    studies::SimMapOptions ok = so;
     ok.threads = 1;
     ok.shard = k;
     ok.shard_count = 2;
@@ -75,7 +75,7 @@ TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   const DirectionMaps merged = compute_direction_maps(shipped(), robot(), mc, rr, header, parts, true, so);
   ASSERT_TRUE(merged.have_sim);
   EXPECT_EQ(merged.sim_s, 0.0);  // nothing simulated
-  EXPECT_EQ(collide::sim_map_csv_text(merged.sim), collide::sim_map_csv_text(single.sim));
+  EXPECT_EQ(studies::sim_map_csv_text(merged.sim), studies::sim_map_csv_text(single.sim));
   // parts of another run (another header) are refused
   EXPECT_THROW(compute_direction_maps(shipped(), robot(), mc, rr, "{\"run\":\"other\"}", parts, true, so), InputError);
   // no simulated map asked for: none
@@ -96,7 +96,7 @@ TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
                                           "report.md",
                                           "report.html"};
   EXPECT_EQ(files, expected);
-  EXPECT_EQ(mrms::testing::read_file(out / "map_sim.csv"), collide::sim_map_csv_text(single.sim));
+  EXPECT_EQ(mrms::testing::read_file(out / "map_sim.csv"), studies::sim_map_csv_text(single.sim));
   fs::remove_all(dir);
 }
 
