@@ -39,7 +39,9 @@ find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 
 if(MRMS_SANITIZE)
-  add_compile_options(-fsanitize=${MRMS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -O1 (after the build type's -O3, so it wins): the usual level for sanitizer builds,
+  # about twice as fast to compile; -g1: line tables, enough for the reports' stack traces
+  add_compile_options(-fsanitize=${MRMS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${MRMS_SANITIZE})
   if(MRMS_SANITIZE MATCHES "undefined" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC leaves this check out of "undefined" (clang includes it): a double outside the

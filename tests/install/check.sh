@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The installed suite without its sources: builds a copy of the source tree (no tests, no
-# renderer), installs it into a prefix, deletes the copy and its build folder, then
+# The installed suite without its sources: builds a copy of the source tree (the installed
+# targets only: no tests, examples, Python module or renderer), installs it into a prefix, deletes the copy and its build folder, then
 #   1. runs the installed collide --scenario I and compares its result files with those of
 #      the reference build's collide (same bytes except manifest.json's time/host and the
 #      lines of report.md/html that name the run: git commit, experiment path, command),
@@ -21,15 +21,16 @@ fail() { echo "install check: FAIL: $*" >&2; exit 1; }
 # a copy of the sources without build folders or results, built and installed
 mkdir "$work/src"
 tar -C "$src" --exclude='./build*' --exclude=./results --exclude=./.git -cf - . | tar -C "$work/src" -xf -
+# only what is installed: the tools and the libraries they link (the Python module is
+# installed and imported by the main build's python_installed_import test)
 cmake -S "$work/src" -B "$work/src/build" -DCMAKE_BUILD_TYPE=Release -DMRMS_BUILD_TESTS=OFF \
-  -DMRMS_BUILD_EXAMPLES=OFF -DMRMS_WITH_RENDERING=OFF ${MRMS_CMAKE_ARGS:-} >/dev/null
-cmake --build "$work/src/build" -j"$(nproc)" >/dev/null
+  -DMRMS_BUILD_EXAMPLES=OFF -DMRMS_WITH_RENDERING=OFF -DMRMS_BUILD_PYTHON=OFF ${MRMS_CMAKE_ARGS:-} >/dev/null
+cmake --build "$work/src/build" -j"$(nproc)" --target mrm collide cube >/dev/null
 cmake --install "$work/src/build" --prefix "$prefix" >/dev/null
 rm -rf "$work/src"
 [ ! -e "$work/src" ] || fail "the source copy is still there"
 # the installed data, headers and CMake package do not name the deleted tree (the binaries
-# do, in MRMS_CHECK's file names and the report's git-version query, which then falls back
-# to "git: not available"; neither is a path the tools read data from)
+# do, in MRMS_CHECK's file names, which is not a path the tools read data from)
 for d in share include lib/cmake; do
   if grep -rlF "$work/src" "$prefix/$d" >/dev/null; then fail "installed files name the source tree: $(grep -rlF "$work/src" "$prefix/$d")"; fi
 done

@@ -19,9 +19,11 @@ if(MRMS_WITH_RENDERING)
   add_dependencies(render_tests render_bench)
 
   # the rendering tests again in a binary that also links libGL ahead of OSMesa, so that
-  # libGL's gl* symbols win: the render layer must still reach OSMesa (offscreen_context.h)
+  # libGL's gl* symbols win: the render layer must still reach OSMesa (offscreen_context.h).
+  # A question of link order, not of memory safety: the sanitizer build leaves it out.
+  option(MRMS_TEST_LIBGL "Build the rendering tests linked against libGL as well" ON)
   find_library(MRMS_LIBGL_LIBRARY NAMES GL)
-  if(MRMS_LIBGL_LIBRARY)
+  if(MRMS_LIBGL_LIBRARY AND MRMS_TEST_LIBGL)
     mrms_add_test(render_with_libgl_tests frame_renderer_test.cc
       LIBS ${MRMS_LIBGL_LIBRARY} mrms_render mrms_robot)
     # keep libGL although nothing references it, as a viewer linked in would
