@@ -118,6 +118,15 @@ foreach(t mrms_metrics mrms_mujoco mrms_robot mrms_render mrms_collide mrms_stud
           mrms_workspace mrms_tool_common)
   mrms_precompile_headers(${t})
 endforeach()
+# the tools' own sources: executables compile position-independent for an executable
+# (-fPIE), which the libraries' PCH (-fPIC) does not serve, so the first tool builds the
+# same headers once for the others
+if(MRMS_PRECOMPILED_HEADERS)
+  target_precompile_headers(mrm PRIVATE ${MRMS_PCH_HEADERS})
+  foreach(t collide cube)
+    target_precompile_headers(${t} REUSE_FROM mrm)
+  endforeach()
+endif()
 
 # install: the tools, the shipped data, and the metrics core as a CMake package
 # (src/CMakeLists.txt: find_package(mrm_suite) gives mrms::metrics and mrms::robot)

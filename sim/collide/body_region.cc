@@ -6,16 +6,12 @@
 
 #include "src/common/errors.h"
 #include "src/metrics/collision_force.h"
+#include "src/common/number_format.h"
 
 namespace mrms::collide {
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << std::setprecision(17) << x;
-  return s.str();
-}
-std::string vec(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
+std::string vec(const Eigen::Vector3d& v) { return exact_number(v[0]) + " " + exact_number(v[1]) + " " + exact_number(v[2]); }
 
 // orientation of L: z_L = -u, x_L any unit vector normal to it (horizontal where possible)
 Eigen::Matrix3d surface_frame(const Eigen::Vector3d& u_W) {
@@ -70,12 +66,12 @@ MjcfElement body_region_body(const BodyRegion& region, bool clamped, const Eigen
     body.children.push_back(MjcfElement{
         "joint", {{"name", "body_region_slide"}, {"type", "slide"}, {"axis", "0 0 -1"}, {"limited", "false"}, {"damping", "0"}}, {}});
   body.children.push_back(MjcfElement{
-      "inertial", {{"pos", "0 0 " + num(-d)}, {"mass", num(m)}, {"diaginertia", num(ixx) + " " + num(ixx) + " " + num(izz)}}, {}});
+      "inertial", {{"pos", "0 0 " + exact_number(-d)}, {"mass", exact_number(m)}, {"diaginertia", exact_number(ixx) + " " + exact_number(ixx) + " " + exact_number(izz)}}, {}});
   body.children.push_back(MjcfElement{"geom",
                                       {{"name", "body_region"},
                                        {"type", "box"},
-                                       {"size", num(0.4 * h) + " " + num(0.4 * h) + " " + num(d)},
-                                       {"pos", "0 0 " + num(-d)},
+                                       {"size", exact_number(0.4 * h) + " " + exact_number(0.4 * h) + " " + exact_number(d)},
+                                       {"pos", "0 0 " + exact_number(-d)},
                                        {"contype", "0"},
                                        {"conaffinity", "0"},
                                        {"rgba", kSkinColour}},
@@ -101,7 +97,7 @@ std::vector<MjcfElement> body_region_weight(const BodyRegion& region, bool clamp
                                     {"joint", "body_region_slide"},
                                     {"gainprm", "0"},
                                     {"biastype", "affine"},
-                                    {"biasprm", num(f) + " 0 0"}},
+                                    {"biasprm", exact_number(f) + " 0 0"}},
                                    {}}}}};
 }
 

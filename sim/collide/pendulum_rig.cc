@@ -11,8 +11,7 @@
 namespace mrms::collide {
 namespace {
 
-std::string num(double x) { return exact_number(x); }
-std::string vec(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
+std::string vec(const Eigen::Vector3d& v) { return exact_number(v[0]) + " " + exact_number(v[1]) + " " + exact_number(v[2]); }
 // xyaxes attribute of a rotation (columns: the body axes in the parent frame)
 std::string xyaxes(const Eigen::Matrix3d& R) { return vec(R.col(0)) + " " + vec(R.col(1)); }
 
@@ -22,9 +21,9 @@ MjcfElement inertial(const Mass& a) {
   const Eigen::Matrix3d& I = a.inertia_B;
   return MjcfElement{"inertial",
                      {{"pos", vec(a.com_B)},
-                      {"mass", num(a.mass_kg)},
-                      {"fullinertia", num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " " + num(I(0, 1)) + " " +
-                                          num(I(0, 2)) + " " + num(I(1, 2))}},
+                      {"mass", exact_number(a.mass_kg)},
+                      {"fullinertia", exact_number(I(0, 0)) + " " + exact_number(I(1, 1)) + " " + exact_number(I(2, 2)) + " " + exact_number(I(0, 1)) + " " +
+                                          exact_number(I(0, 2)) + " " + exact_number(I(1, 2))}},
                      {}};
 }
 Mass box(double m, const Eigen::Vector3d& half, const Eigen::Vector3d& c) {
@@ -42,7 +41,7 @@ constexpr const char* kImpactorColour = "0.85 0.10 0.10 1";
 
 // a striking sphere: drawn, but without MuJoCo contact (the cover law acts instead)
 MjcfElement impactor_geom(const std::string& name, double radius_m, const Eigen::Vector3d& centre_B) {
-  return MjcfElement{"geom", {{"name", name}, {"type", "sphere"}, {"size", num(radius_m)}, {"pos", vec(centre_B)}}, {}}
+  return MjcfElement{"geom", {{"name", name}, {"type", "sphere"}, {"size", exact_number(radius_m)}, {"pos", vec(centre_B)}}, {}}
       .set("contype", "0")
       .set("conaffinity", "0")
       .set("group", "0")
@@ -153,21 +152,21 @@ std::vector<MjcfElement> pendulum_elements(const ExperimentConfig& cfg, const Pe
   MjcfElement plate = scene_element(
       "body", {{"name", "pendulum_plate"}, {"pos", vec(plate_P - sensor_P)}, {"xyaxes", xyaxes(f.R_PL)}},
       {inertial(l.plate_L),
-       scene_element("geom", {{"name", "cover"}, {"type", "box"}, {"size", num(half) + " " + num(half) + " " + num(0.5 * tc)},
-                        {"pos", "0 0 " + num(-0.5 * tc)}, {"contype", "0"}, {"conaffinity", "0"}, {"rgba", kCoverColour}}),
-       scene_element("geom", {{"name", "plate"}, {"type", "box"}, {"size", num(half) + " " + num(half) + " " + num(0.5 * tp)},
-                        {"pos", "0 0 " + num(-tc - 0.5 * tp)}, {"contype", "0"}, {"conaffinity", "0"}, {"rgba", "0.75 0.75 0.78 1"}}),
+       scene_element("geom", {{"name", "cover"}, {"type", "box"}, {"size", exact_number(half) + " " + exact_number(half) + " " + exact_number(0.5 * tc)},
+                        {"pos", "0 0 " + exact_number(-0.5 * tc)}, {"contype", "0"}, {"conaffinity", "0"}, {"rgba", kCoverColour}}),
+       scene_element("geom", {{"name", "plate"}, {"type", "box"}, {"size", exact_number(half) + " " + exact_number(half) + " " + exact_number(0.5 * tp)},
+                        {"pos", "0 0 " + exact_number(-tc - 0.5 * tp)}, {"contype", "0"}, {"conaffinity", "0"}, {"rgba", "0.75 0.75 0.78 1"}}),
        scene_element("site", {{"name", "ft_site"}, {"pos", vec(l.back_L)}, {"size", "0.005"}})});
   MjcfElement ft_sensor = scene_element(
       "body", {{"name", "ft_sensor"}, {"pos", vec(sensor_P - load_P)}},
       {inertial(sensor),
-       scene_element("geom", {{"name", "ft_sensor"}, {"type", "cylinder"}, {"size", num(rs) + " " + num(0.5 * ts)}, {"xyaxes", xyaxes(R_x_to_z)},
+       scene_element("geom", {{"name", "ft_sensor"}, {"type", "cylinder"}, {"size", exact_number(rs) + " " + exact_number(0.5 * ts)}, {"xyaxes", xyaxes(R_x_to_z)},
                         {"contype", "1"}, {"conaffinity", "2"}, {"rgba", kSensorColour}}),
        plate});
   MjcfElement load_body = scene_element(
       "body", {{"name", "pendulum_load"}, {"pos", vec(load_P)}},
       {inertial(load),
-       scene_element("geom", {{"name", "pendulum_load"}, {"type", "sphere"}, {"size", num(rl)}, {"contype", "1"}, {"conaffinity", "2"},
+       scene_element("geom", {{"name", "pendulum_load"}, {"type", "sphere"}, {"size", exact_number(rl)}, {"contype", "1"}, {"conaffinity", "2"},
                         {"rgba", kPendulumColour}}),
        ft_sensor});
   MjcfElement arm = scene_element(

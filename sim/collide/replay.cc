@@ -13,6 +13,7 @@
 #include "src/common/errors.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
+#include "src/common/number_format.h"
 
 namespace mrms::collide {
 namespace {
@@ -22,12 +23,6 @@ namespace {
 constexpr double kSpeedTolerance = 0.01;     // 1 % of v_r
 constexpr double kPostureToleranceRad = 1e-3;  // 1 mrad per joint
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
 
 // Throws InputError unless the speed, the posture and the per-joint lists fit the robot.
 void check_replay_inputs(const ExperimentConfig& cfg, const Robot& robot, const Eigen::VectorXd& q_c, double v_r) {
@@ -76,7 +71,7 @@ JointImpedanceParams impedance_params(const ExperimentConfig& cfg, const Robot& 
     const double omega = std::sqrt(e.stiffness_Nm_per_rad[i] * (1.0 / e.rotor_inertia_kgm2[i] + M_inv(i, i)));
     if (omega * dt > 0.5)
       throw InputError("robot_physics.joint_elasticity.stiffness_Nm_per_rad[" + std::to_string(i) + "]: the joint mode (" +
-                       fmt(omega) + " rad/s) needs simulation.timestep_s <= " + fmt(0.5 / omega) + " s, got " + fmt(dt));
+                       significant(omega, 4) + " rad/s) needs simulation.timestep_s <= " + significant(0.5 / omega, 4) + " s, got " + significant(dt, 4));
     // collocated motor-side damping on the inertia the rotor drives: the link's and its own
     // (the rigid law's D on a robot with armature J_m)
     jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * (M(i, i) + e.rotor_inertia_kgm2[i]));
@@ -246,10 +241,10 @@ void add_checks_and_warnings(double v_r, ReplayResult* result) {
                          " times after NaN/Inf or huge values in qpos/qvel/qacc; this run's numbers are meaningless");
   if (!r.contact) r.warnings.push_back("no contact: the striking point never reached the cover");
   if (r.contact && !r.velocity_ok)
-    r.warnings.push_back("contact speed " + fmt(r.v_contact_mps) + " m/s misses v_r = " + fmt(v_r) + " m/s by " +
-                         fmt(100 * r.v_contact_rel_error) + " % (tolerance 1 %)");
+    r.warnings.push_back("contact speed " + significant(r.v_contact_mps, 4) + " m/s misses v_r = " + significant(v_r, 4) + " m/s by " +
+                         significant(100 * r.v_contact_rel_error, 4) + " % (tolerance 1 %)");
   if (r.contact && !r.posture_ok)
-    r.warnings.push_back("posture at contact is " + fmt(1e3 * r.posture_error_rad) + " mrad off the contact posture (tolerance 1 mrad)");
+    r.warnings.push_back("posture at contact is " + significant(1e3 * r.posture_error_rad, 4) + " mrad off the contact posture (tolerance 1 mrad)");
   if (r.contact && !r.separated) r.warnings.push_back("the first contact did not end within approach.after_contact_s");
   if (r.mujoco_contact_steps > 0)
     r.warnings.push_back("robot geoms touched the pendulum arm in " + std::to_string(r.mujoco_contact_steps) + " steps");
@@ -257,7 +252,7 @@ void add_checks_and_warnings(double v_r, ReplayResult* result) {
   if (r.torque_clamped_steps > 0)
     r.warnings.push_back("joint torques were clamped at the effort limits in " + std::to_string(r.torque_clamped_steps) + " steps");
   if (r.max_layer_chi > 1.0)
-    r.warnings.push_back("cover compressed beyond the layer correction's range (chi = " + fmt(r.max_layer_chi) + " > 1)");
+    r.warnings.push_back("cover compressed beyond the layer correction's range (chi = " + significant(r.max_layer_chi, 4) + " > 1)");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "src/common/errors.h"
 #include "src/common/result_table.h"
 #include "src/common/splitmix.h"
+#include "src/common/number_format.h"
 
 namespace mrms::collide {
 namespace {
@@ -21,11 +22,6 @@ constexpr const char* kPaperMrmNote =
     "experiment; the paper's own robot model, the point not named), read from the experiment file; not computed here "
     "and not used to tune anything. MRM and m_u are ours, at the configured striking point.";
 
-std::string g(double x, int digits = 9) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
 
 double uniform_pm(std::uint64_t* s) { return 2.0 * uniform01(s) - 1.0; }
 
@@ -40,27 +36,6 @@ void mean_sd(const std::vector<double>& x, double* mean, double* sd) {
 }
 
 
-std::string pct(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.1f%%", 100 * x);
-  return b;
-}
-std::string f1(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", x);
-  return b;
-}
-std::string f3(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", x);
-  return b;
-}
-std::string f2(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-std::string opt2(double x) { return std::isnan(x) ? std::string("n/a") : f2(x); }
 std::string fitted_text(const Table1& t) {
   if (t.fitted_on.empty()) return "none (cover parameters from the prior: Shore A -> modulus, no fit)";
   std::string s;
@@ -77,10 +52,10 @@ ResultTable<TableRow> table1_table() {
   const auto rel = [](double R::*x) { return [x](const R& r) { return Cell::number(r.rel(r.*x)); }; };
   // a simulated force, +- its sd over the repetitions (if more than one)
   const auto with_sd = [](double R::*x, double R::*sd, std::string pm) {
-    return [x, sd, pm](const R& r) { return f1(r.*x) + (r.repeats > 1 ? pm + f1(r.*sd) : ""); };
+    return [x, sd, pm](const R& r) { return fixed(r.*x, 1) + (r.repeats > 1 ? pm + fixed(r.*sd, 1) : ""); };
   };
-  const auto err = [](double R::*x) { return [x](const R& r) { return pct(r.rel(r.*x)); }; };
-  const auto paper = [](const R& r) { return f2(r.paper_force_N) + " +- " + f2(r.paper_sd_N); };
+  const auto err = [](double R::*x) { return [x](const R& r) { return signed_percent(r.rel(r.*x)); }; };
+  const auto paper = [](const R& r) { return fixed(r.paper_force_N, 2) + " +- " + fixed(r.paper_sd_N, 2); };
   const auto flag = [](bool R::*x) { return [x](const R& r) { return Cell::flag(r.*x); }; };
   return ResultTable<R>(
       {
@@ -102,22 +77,22 @@ ResultTable<TableRow> table1_table() {
            .value = number_of(&R::velocity_mps),
            .heading = "v_r",
            .unit = "m/s",
-           .markdown = [](const R& r) { return g(r.velocity_mps, 3); },
+           .markdown = [](const R& r) { return significant(r.velocity_mps, 3); },
            .label = "v_r",
            .width = 6,
-           .text = [](const R& r) { return f3(r.velocity_mps); }},
+           .text = [](const R& r) { return fixed(r.velocity_mps, 3); }},
           {.key = "mrm_kg", .value = number_of(&R::mrm_kg), .heading = "MRM", .unit = "kg",
-           .markdown = [](const R& r) { return f2(r.mrm_kg); },
-           .label = "MRM", .width = 6, .text = [](const R& r) { return f3(r.mrm_kg); }},
+           .markdown = [](const R& r) { return fixed(r.mrm_kg, 2); },
+           .label = "MRM", .width = 6, .text = [](const R& r) { return fixed(r.mrm_kg, 3); }},
           {.key = "reflected_mass_normal_kg", .value = number_of(&R::m_u_kg), .heading = "m_u",
-           .unit = "kg", .markdown = [](const R& r) { return f2(r.m_u_kg); },
-           .label = "m_u", .width = 6, .text = [](const R& r) { return f3(r.m_u_kg); }},
+           .unit = "kg", .markdown = [](const R& r) { return fixed(r.m_u_kg, 2); },
+           .label = "m_u", .width = 6, .text = [](const R& r) { return fixed(r.m_u_kg, 3); }},
           {.key = "pendulum_effective_mass_kg", .value = number_of(&R::pendulum_effective_mass_kg),
-           .label = "m_pend", .width = 6, .text = [](const R& r) { return f3(r.pendulum_effective_mass_kg); }},
+           .label = "m_pend", .width = 6, .text = [](const R& r) { return fixed(r.pendulum_effective_mass_kg, 3); }},
           {.key = "paper_force_N", .value = number_of(&R::paper_force_N)},
           {.key = "paper_sd_N", .value = number_of(&R::paper_sd_N)},
           {.key = "paper_mrm_kg", .value = number_of(&R::paper_mrm_kg), .heading = "paper's MRM", .unit = "kg",
-           .markdown = [](const R& r) { return opt2(r.paper_mrm_kg); }},
+           .markdown = [](const R& r) { return fixed(r.paper_mrm_kg, 2, NonFinite::kNotAvailable); }},
           {.heading = "paper F", .unit = "N", .markdown = paper, .label = "paper F [N]", .width = 16, .text = paper},
           {.key = "sim_peak_force_N", .value = number_of(&R::sim_peak_force_N), .heading = "sim peak", .unit = "N",
            .markdown = with_sd(&R::sim_peak_force_N, &R::sim_peak_force_sd_N, " +- "),
@@ -129,11 +104,11 @@ ResultTable<TableRow> table1_table() {
           {.key = "sim_peak_force_300hz_sd_N", .value = number_of(&R::sim_peak_force_300hz_sd_N)},
           {.key = "sim_peak_sensor_full_rate_N", .value = number_of(&R::sim_peak_sensor_full_N), .in = CellIn::kJson},
           {.key = "predicted_force_mrm_N", .value = number_of(&R::predicted_force_mrm_N), .heading = "pred. MRM",
-           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mrm_N); },
-           .label = "pred MRM", .width = 9, .text = [](const R& r) { return f1(r.predicted_force_mrm_N); }},
+           .unit = "N", .markdown = [](const R& r) { return fixed(r.predicted_force_mrm_N, 1); },
+           .label = "pred MRM", .width = 9, .text = [](const R& r) { return fixed(r.predicted_force_mrm_N, 1); }},
           {.key = "predicted_force_mu_N", .value = number_of(&R::predicted_force_mu_N), .heading = "pred. m_u",
-           .unit = "N", .markdown = [](const R& r) { return f1(r.predicted_force_mu_N); },
-           .label = "pred m_u", .width = 9, .text = [](const R& r) { return f1(r.predicted_force_mu_N); }},
+           .unit = "N", .markdown = [](const R& r) { return fixed(r.predicted_force_mu_N, 1); },
+           .label = "pred m_u", .width = 9, .text = [](const R& r) { return fixed(r.predicted_force_mu_N, 1); }},
           {.key = "stiffness_mrm_N_per_m", .value = number_of(&R::stiffness_mrm_N_per_m), .in = CellIn::kJson},
           {.key = "stiffness_mu_N_per_m", .value = number_of(&R::stiffness_mu_N_per_m), .in = CellIn::kJson},
           {.key = "rel_error_sim_300hz", .value = rel(&R::sim_peak_force_300hz_N), .heading = "err sim 300 Hz",
@@ -161,7 +136,7 @@ ResultTable<TableRow> table1_table() {
 // The force ratios high / low MRM posture per scenario (JSON and Markdown)
 ResultTable<Ratio> ratio_table() {
   using R = Ratio;
-  const auto g4 = [](double R::*x) { return [x](const R& r) { return g(r.*x, 4); }; };
+  const auto g4 = [](double R::*x) { return [x](const R& r) { return significant(r.*x, 4); }; };
   return ResultTable<Ratio>({
       {.key = "scenario", .value = [](const R& r) { return Cell::text(r.scenario); }, .heading = "scenario",
        .markdown = [](const R& r) { return r.scenario; }},
@@ -174,7 +149,7 @@ ResultTable<Ratio> ratio_table() {
        .markdown = g4(&R::predicted_mu)},
       {.key = "mrm", .value = number_of(&R::mrm), .heading = "MRM ratio", .markdown = g4(&R::mrm)},
       {.key = "paper_mrm", .value = number_of(&R::paper_mrm), .heading = "paper's MRM ratio",
-       .markdown = [](const R& r) { return std::isnan(r.paper_mrm) ? std::string("n/a") : g(r.paper_mrm, 4); }},
+       .markdown = [](const R& r) { return std::isnan(r.paper_mrm) ? std::string("n/a") : significant(r.paper_mrm, 4); }},
   });
 }
 }  // namespace
@@ -245,10 +220,10 @@ Table1 run_table1(const ExperimentConfig& cfg, const Robot& robot, const std::ve
   t.fitted_on = cfg.cover.fitted_on;
   const CoverLawParams cp = cover_law_params(cfg);
   std::ostringstream cs;
-  cs << to_string(cfg.cover.law) << ": " << cfg.cover.shore_a << " ShA -> E = " << g(cp.youngs_modulus_Pa / 1e6, 4)
-     << " MPa (" << to_string(cfg.cover.hardness_relation) << "), modulus_scale " << g(cfg.cover.modulus_scale, 6)
-     << ", t = " << g(1e3 * cfg.cover.thickness_m, 4) << " mm, R = " << g(1e3 * cfg.strike.impactor_radius_m, 4)
-     << " mm, alpha = " << g(cfg.cover.damping_s_per_m, 4) << " s/m";
+  cs << to_string(cfg.cover.law) << ": " << cfg.cover.shore_a << " ShA -> E = " << significant(cp.youngs_modulus_Pa / 1e6, 4)
+     << " MPa (" << to_string(cfg.cover.hardness_relation) << "), modulus_scale " << significant(cfg.cover.modulus_scale, 6)
+     << ", t = " << significant(1e3 * cfg.cover.thickness_m, 4) << " mm, R = " << significant(1e3 * cfg.strike.impactor_radius_m, 4)
+     << " mm, alpha = " << significant(cfg.cover.damping_s_per_m, 4) << " s/m";
   t.cover_summary = cs.str();
   ReplayOptions ro;
   for (const RowSpec& spec : rows) {
@@ -368,9 +343,9 @@ std::string run_series_csv(const ReplayResult& r) {
   s << "time_s,penetration_m,penetration_rate_mps,cover_force_N,sensor_force_N,sensor_filtered_N,"
        "striking_point_speed_mps,plate_speed_mps,commanded_speed_mps\n";
   for (const auto& p : r.series) {
-    s << g(p.t_s, 10) << "," << g(p.delta_m) << "," << g(p.delta_dot_mps) << "," << g(p.cover_force_N) << ","
-      << g(p.sensor_force_N) << "," << g(p.sensor_filtered_N) << "," << g(p.v_point_mps) << "," << g(p.v_plate_mps) << ","
-      << g(p.ref_v_mps) << "\n";
+    s << significant(p.t_s, 10) << "," << significant(p.delta_m, 9) << "," << significant(p.delta_dot_mps, 9) << "," << significant(p.cover_force_N, 9) << ","
+      << significant(p.sensor_force_N, 9) << "," << significant(p.sensor_filtered_N, 9) << "," << significant(p.v_point_mps, 9) << "," << significant(p.v_plate_mps, 9) << ","
+      << significant(p.ref_v_mps, 9) << "\n";
   }
   return s.str();
 }
@@ -378,7 +353,7 @@ std::string run_series_csv(const ReplayResult& r) {
 std::string run_samples_csv(const ReplayResult& r) {
   std::ostringstream s;
   s << "time_s,sensor_force_300hz_N\n";
-  for (const auto& p : r.samples_300hz) s << g(p.t_s, 10) << "," << g(p.force_N) << "\n";
+  for (const auto& p : r.samples_300hz) s << significant(p.t_s, 10) << "," << significant(p.force_N, 9) << "\n";
   return s.str();
 }
 

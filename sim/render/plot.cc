@@ -58,13 +58,6 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-// Round-trip precision; gnuplot reads "nan" as an undefined (skipped) point.
-std::string number(double value) {
-  if (std::isnan(value)) {
-    return "NaN";
-  }
-  return exact_number(value);
-}
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -241,10 +234,10 @@ std::vector<std::string> force_time_items(const ForceTimePlot& plot, const Force
   }
   for (std::size_t i = 0; i < plot.bands.size(); ++i) {
     const PlotBand& band = plot.bands[i];
-    const std::string lo = number(band.center - band.half_width);
-    const std::string hi = number(band.center + band.half_width);
+    const std::string lo = exact_number(band.center - band.half_width);
+    const std::string hi = exact_number(band.center + band.half_width);
     const std::string file = data_file(data.path(), "band" + std::to_string(i) + ".dat",
-                                       number(r.x_min) + " " + lo + " " + hi + "\n" + number(r.x_max) +
+                                       exact_number(r.x_min) + " " + lo + " " + hi + "\n" + exact_number(r.x_max) +
                                            " " + lo + " " + hi + "\n");
     std::ostringstream item;
     item << file << " using 1:2:3 with filledcurves fc rgb '" << kBandColors[i % kBandColors.size()]
@@ -255,7 +248,7 @@ std::vector<std::string> force_time_items(const ForceTimePlot& plot, const Force
     const PlotSeries& series = plot.series[i];
     std::string rows;
     for (std::size_t k = 0; k < series.x.size(); ++k) {
-      rows += number(series.x[k]) + " " + number(series.y[k]) + "\n";
+      rows += exact_number(series.x[k]) + " " + exact_number(series.y[k]) + "\n";
     }
     const std::string file = data_file(data.path(), "series" + std::to_string(i) + ".dat", rows);
     std::ostringstream item;
@@ -267,7 +260,7 @@ std::vector<std::string> force_time_items(const ForceTimePlot& plot, const Force
     const PlotLine& line = plot.lines[i];
     std::ostringstream item;
     // dash patterns 2.. differ from the solid curves and from each other
-    item << number(line.y) << " with lines lw 2 dt " << (2 + i % 4) << " lc rgb '"
+    item << exact_number(line.y) << " with lines lw 2 dt " << (2 + i % 4) << " lc rgb '"
          << kLineColors[i % kLineColors.size()] << "' title " << gnuplot_quote(line.label);
     items.push_back(item.str());
   }
@@ -282,14 +275,14 @@ void write_force_time_plot(const ForceTimePlot& plot, const std::filesystem::pat
   ScratchDir data;
   std::ostringstream gp;
   gp << preamble(plot.title, plot.x_label, plot.y_label);
-  gp << "set xrange [" << number(r.x_min) << ":" << number(r.x_max) << "]\n";
+  gp << "set xrange [" << exact_number(r.x_min) << ":" << exact_number(r.x_max) << "]\n";
   // forces are non-negative: anchor the axis at zero so magnitudes compare by eye
   gp << (r.y_min >= 0.0 ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
   gp << "set offsets 0, 0, graph 0.05, 0\n";
   // spans behind the curves; a span of zero width still shows as a thin line
   for (std::size_t i = 0; i < plot.spans.size(); ++i) {
-    gp << "set object " << (i + 1) << " rect from " << number(plot.spans[i].x_begin) << ", graph 0 to "
-       << number(plot.spans[i].x_end) << ", graph 1 behind fc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'\n";
+    gp << "set object " << (i + 1) << " rect from " << exact_number(plot.spans[i].x_begin) << ", graph 0 to "
+       << exact_number(plot.spans[i].x_end) << ", graph 1 behind fc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'\n";
   }
   const std::vector<std::string> items = force_time_items(plot, r, data);
   if (items.empty()) {
@@ -326,10 +319,10 @@ std::string bar_chart_axes(const BarChart& chart, double bar_width) {
   const std::size_t n_groups = chart.groups.size();
   std::ostringstream gp;
   gp << preamble(chart.title, "", chart.y_label);
-  gp << "set xrange [-0.5:" << number(static_cast<double>(n_groups) - 0.5) << "]\n"
+  gp << "set xrange [-0.5:" << exact_number(static_cast<double>(n_groups) - 0.5) << "]\n"
      << "set yrange [0:*]\n"
      << "set offsets 0, 0, graph 0.1, 0\n"
-     << "set boxwidth " << number(bar_width) << " absolute\n"
+     << "set boxwidth " << exact_number(bar_width) << " absolute\n"
      << "set style fill solid 0.9 border lc rgb '#333333'\n"
      << "set grid noxtics\n"
      << "set xtics scale 0 (";
@@ -354,14 +347,14 @@ void add_bar_series(const BarChart& chart, std::size_t s, double bar_width, cons
     const double x = static_cast<double>(g) + offset * bar_width;
     const double value = series.values[g];
     const double sd = series.sd.empty() ? NAN : series.sd[g];
-    bar_rows += number(x) + " " + number(value) + "\n";
+    bar_rows += exact_number(x) + " " + exact_number(value) + "\n";
     if (std::isfinite(value) && std::isfinite(sd)) {
-      error_rows += number(x) + " " + number(value) + " " + number(sd) + "\n";
+      error_rows += exact_number(x) + " " + exact_number(value) + " " + exact_number(sd) + "\n";
     }
     if (std::isfinite(value)) {
       char text[32];
       std::snprintf(text, sizeof(text), "%.0f", value);
-      label_rows += number(x) + " " + number(value + (std::isfinite(sd) ? sd : 0.0)) + " " + text + "\n";
+      label_rows += exact_number(x) + " " + exact_number(value + (std::isfinite(sd) ? sd : 0.0)) + " " + text + "\n";
     }
   }
   const std::string tag = std::to_string(s) + ".dat";
@@ -371,7 +364,7 @@ void add_bar_series(const BarChart& chart, std::size_t s, double bar_width, cons
   if (!error_rows.empty()) {
     // drawn as vectors: gnuplot's yerrorbars leave a white gap around the (hidden) point
     const std::string file = data_file(data.path(), "errors" + tag, error_rows);
-    const std::string cap = number(0.5 * kErrorCapFraction * bar_width);
+    const std::string cap = exact_number(0.5 * kErrorCapFraction * bar_width);
     bar_items->push_back(file + " using 1:($2-$3):(0):(2*$3) with vectors nohead lc rgb '#000000' lw 1.5 notitle");
     for (const char* end : {"($2-$3)", "($2+$3)"}) {
       bar_items->push_back(file + " using ($1-" + cap + "):" + end + ":(2*" + cap +
@@ -451,9 +444,9 @@ void heat_map_cells(const HeatMap& map, std::string* cells, std::string* fade) {
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const std::size_t k = j * nx + i;
-      *cells += number(map.x[i]) + " " + number(map.y[j]) + " " + number(map.values[k]) + "\n";
+      *cells += exact_number(map.x[i]) + " " + exact_number(map.y[j]) + " " + exact_number(map.values[k]) + "\n";
       if (!map.dimmed.empty()) {
-        *fade += number(map.x[i]) + " " + number(map.y[j]) + " 255 255 255 " + (map.dimmed[k] ? "170" : "0") + "\n";
+        *fade += exact_number(map.x[i]) + " " + exact_number(map.y[j]) + " 255 255 255 " + (map.dimmed[k] ? "170" : "0") + "\n";
       }
     }
     *cells += "\n";
@@ -476,9 +469,9 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
   std::ostringstream gp;
   gp << preamble(map.title, map.x_label, map.y_label);
   gp << "set grid noytics\n"
-     << "set xrange [" << number(map.x.front() - 0.5 * dx) << ":" << number(map.x.back() + 0.5 * dx) << "]\n"
-     << "set yrange [" << number(map.y.front() - 0.5 * dy) << ":" << number(map.y.back() + 0.5 * dy) << "]\n"
-     << "set cbrange [" << number(lo) << ":" << number(hi) << "]\n"
+     << "set xrange [" << exact_number(map.x.front() - 0.5 * dx) << ":" << exact_number(map.x.back() + 0.5 * dx) << "]\n"
+     << "set yrange [" << exact_number(map.y.front() - 0.5 * dy) << ":" << exact_number(map.y.back() + 0.5 * dy) << "]\n"
+     << "set cbrange [" << exact_number(lo) << ":" << exact_number(hi) << "]\n"
      << "set cblabel " << gnuplot_quote(map.value_label) << "\n"
      // a perceptually ordered, colour-blind-safe sequential palette (viridis-like)
      << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
@@ -486,7 +479,7 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
   std::vector<std::string> contour_files;
   for (std::size_t c = 0; c < map.contour_levels.size(); ++c) {
     const std::filesystem::path table = data.path() / ("contour" + std::to_string(c) + ".dat");
-    gp << "set contour base\nunset surface\nset cntrparam levels discrete " << number(map.contour_levels[c]) << "\n"
+    gp << "set contour base\nunset surface\nset cntrparam levels discrete " << exact_number(map.contour_levels[c]) << "\n"
        << "set table " << gnuplot_quote(table.string()) << "\n"
        << "splot " << cells_file << " using 1:2:3 with lines notitle\n"
        << "unset table\nunset contour\nset surface\n";
@@ -502,7 +495,7 @@ void write_heat_map(const HeatMap& map, const std::filesystem::path& output_stem
   for (std::size_t m = 0; m < map.markers.size(); ++m) {
     const PlotMarker& mk = map.markers[m];
     const std::string file =
-        data_file(data.path(), "marker" + std::to_string(m) + ".dat", number(mk.x) + " " + number(mk.y) + "\n");
+        data_file(data.path(), "marker" + std::to_string(m) + ".dat", exact_number(mk.x) + " " + exact_number(mk.y) + "\n");
     // open symbols in colours that read on both ends of the palette
     items.push_back(file + " using 1:2 with points pt " + std::to_string(m % 2 ? 6 : 4) + " ps 2.5 lw 3 lc rgb '" +
                     (m % 2 ? "#D55E00" : "#FF00FF") + "' title " + gnuplot_quote(mk.label));
@@ -534,12 +527,12 @@ void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path&
   }
   const double pad = x_max > x_min ? 0.05 * (x_max - x_min) : 0.5;
   const std::string y_lo = "-0.7";
-  const std::string y_hi = number(static_cast<double>(n) - 0.3);
+  const std::string y_hi = exact_number(static_cast<double>(n) - 0.3);
   ScratchDir data;
   std::ostringstream gp;
   gp << preamble(chart.title, chart.x_label, "");
   // bar i at y = n - 1 - i: the first bar on top
-  gp << "set xrange [" << number(x_min - pad) << ":" << number(x_max + pad) << "]\n"
+  gp << "set xrange [" << exact_number(x_min - pad) << ":" << exact_number(x_max + pad) << "]\n"
      << "set yrange [" << y_lo << ":" << y_hi << "]\n"
      << "set grid noytics xtics\n"
      << "set style fill solid 0.85 border lc rgb '#333333'\n"
@@ -555,8 +548,8 @@ void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path&
   for (std::size_t i = 0; i < n; ++i) {
     const double y = static_cast<double>(n - 1 - i);
     auto row = [&](double end) {
-      return number(0.5 * (chart.nominal + end)) + " " + number(y) + " " + number(std::min(chart.nominal, end)) + " " +
-             number(std::max(chart.nominal, end)) + " " + number(y - kHalfHeight) + " " + number(y + kHalfHeight) + "\n";
+      return exact_number(0.5 * (chart.nominal + end)) + " " + exact_number(y) + " " + exact_number(std::min(chart.nominal, end)) + " " +
+             exact_number(std::max(chart.nominal, end)) + " " + exact_number(y - kHalfHeight) + " " + exact_number(y + kHalfHeight) + "\n";
     };
     low_rows += row(chart.bars[i].at_low);
     high_rows += row(chart.bars[i].at_high);
@@ -569,12 +562,12 @@ void write_tornado_chart(const TornadoChart& chart, const std::filesystem::path&
                   kSeriesColors[1] + "' fs transparent solid 0.6 title " + gnuplot_quote(chart.high_label));
   for (std::size_t i = 0; i < chart.lines.size(); ++i) {
     const PlotLine& line = chart.lines[i];
-    const std::string rows = number(line.y) + " " + y_lo + "\n" + number(line.y) + " " + y_hi + "\n";
+    const std::string rows = exact_number(line.y) + " " + y_lo + "\n" + exact_number(line.y) + " " + y_hi + "\n";
     items.push_back(data_file(data.path(), "vline" + std::to_string(i) + ".dat", rows) + " using 1:2 with lines lw 2 dt " +
                     std::to_string(2 + i % 4) + " lc rgb '" + kLineColors[i % kLineColors.size()] + "' title " +
                     gnuplot_quote(line.label));
   }
-  const std::string nominal_rows = number(chart.nominal) + " " + y_lo + "\n" + number(chart.nominal) + " " + y_hi + "\n";
+  const std::string nominal_rows = exact_number(chart.nominal) + " " + y_lo + "\n" + exact_number(chart.nominal) + " " + y_hi + "\n";
   items.push_back(data_file(data.path(), "nominal.dat", nominal_rows) +
                   " using 1:2 with lines lw 1.5 lc rgb '#444444' title 'nominal'");
   gp << plot_command(items);

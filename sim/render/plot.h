@@ -2,8 +2,11 @@
 #define MRMS_SIM_RENDER_PLOT_H_
 
 // Report figures drawn by gnuplot (run as a child process on a generated script and data
-// files): force-time curves with reference bands and lines, and grouped bar charts.
-// Every figure is written as PNG (pngcairo) and SVG.
+// files), five kinds: force-time curves with reference bands, lines and spans; grouped bar
+// charts; heat maps (latitude-longitude direction maps); line or scatter plots over a common
+// x axis; tornado charts (one-at-a-time sensitivities). Every figure is written as PNG
+// (pngcairo) and SVG. Numbers go to gnuplot as exact_number writes them (NaN as "nan":
+// gnuplot skips it as an invalid point).
 
 #include <filesystem>
 #include <string>

@@ -11,6 +11,7 @@
 #include "sim/collide/replay.h"
 #include "sim/safety/regions.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/parallel_for.h"
 #include "src/common/result_table.h"
 #include "src/metrics/collision_force.h"
@@ -24,17 +25,6 @@ using namespace collide;  // the rig, replay and Table I this runs
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// "%.*f" as printf writes it (NaN as "nan"), for the console's numbers
-std::string printed(double x, int digits) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
-}
-std::string fixed(double x, int digits) {
-  if (std::isnan(x)) return "n/a";
-  return printed(x, digits);
-}
 
 }  // namespace
 
@@ -136,77 +126,77 @@ ResultTable<RegionCheck> check_table(const StrikeCase& c) {
        .value = number_of(&K::region_mass_kg),
        .heading = "m_H",
        .unit = "kg",
-       .markdown = [](const K& k) { return fixed(k.region_mass_kg, 1); }},
+       .markdown = [](const K& k) { return fixed(k.region_mass_kg, 1, NonFinite::kNotAvailable); }},
       {.key = "region_stiffness_N_per_m",
        .value = number_of(&K::region_k_N_per_m),
        .heading = "k_H",
        .unit = "N/mm",
-       .markdown = [](const K& k) { return fixed(1e-3 * k.region_k_N_per_m, 0); }},
+       .markdown = [](const K& k) { return fixed(1e-3 * k.region_k_N_per_m, 0, NonFinite::kNotAvailable); }},
       {.key = "mrm_kg", .value = number_of(&K::mrm_kg)},
       {.key = "reflected_mass_kg",
        .value = number_of(&K::m_u_kg),
        .heading = "m_u",
        .unit = "kg",
-       .markdown = [](const K& k) { return fixed(k.m_u_kg, 3); },
+       .markdown = [](const K& k) { return fixed(k.m_u_kg, 3, NonFinite::kNotAvailable); },
        .label = "m_u[kg]",
        .width = 8,
-       .text = [](const K& k) { return printed(k.m_u_kg, 3); }},
-      {.heading = "MRM", .unit = "kg", .markdown = [](const K& k) { return fixed(k.mrm_kg, 3); }},
+       .text = [](const K& k) { return fixed(k.m_u_kg, 3); }},
+      {.heading = "MRM", .unit = "kg", .markdown = [](const K& k) { return fixed(k.mrm_kg, 3, NonFinite::kNotAvailable); }},
       {.key = "peak_force_N",
        .value = number_of(&K::peak_force_N),
        .heading = "sim peak",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.peak_force_N, 1); },
+       .markdown = [](const K& k) { return fixed(k.peak_force_N, 1, NonFinite::kNotAvailable); },
        .label = "peak[N]",
        .width = 8,
-       .text = [](const K& k) { return printed(k.peak_force_N, 1); }},
+       .text = [](const K& k) { return fixed(k.peak_force_N, 1); }},
       {.key = "end_force_N", .value = number_of(&K::end_force_N)},
       {.key = "eq16_force_mu_N",
        .value = number_of(&K::eq16_mu_N),
        .heading = "eq. (16) m_u",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.eq16_mu_N, 1); },
+       .markdown = [](const K& k) { return fixed(k.eq16_mu_N, 1, NonFinite::kNotAvailable); },
        .label = "eq16m_u[N]",
        .width = 9,
-       .text = [](const K& k) { return printed(k.eq16_mu_N, 1); }},
+       .text = [](const K& k) { return fixed(k.eq16_mu_N, 1); }},
       {.key = "eq16_force_mrm_N",
        .value = number_of(&K::eq16_mrm_N),
        .heading = "eq. (16) MRM",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.eq16_mrm_N, 1); },
+       .markdown = [](const K& k) { return fixed(k.eq16_mrm_N, 1, NonFinite::kNotAvailable); },
        .label = "eq16MRM[N]",
        .width = 9,
-       .text = [](const K& k) { return printed(k.eq16_mrm_N, 1); }},
+       .text = [](const K& k) { return fixed(k.eq16_mrm_N, 1); }},
       {.heading = clamped ? "end force" : "",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.end_force_N, 1); },
+       .markdown = [](const K& k) { return fixed(k.end_force_N, 1, NonFinite::kNotAvailable); },
        .label = clamped ? "end[N]" : "",
        .width = 9,
-       .text = [clamped](const K& k) { return clamped ? fixed(k.end_force_N, 1) : ""; }},
+       .text = [clamped](const K& k) { return clamped ? fixed(k.end_force_N, 1, NonFinite::kNotAvailable) : ""; }},
       {.key = "limit_transient_N", .value = [](const K& k) { return Cell::number_or_empty(k.limit_transient_N); }},
       {.key = "limit_quasistatic_N",
        .value = number_of(&K::limit_quasistatic_N),
        .heading = clamped ? "quasi-static limit" : "",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.limit_quasistatic_N, 0); }},
+       .markdown = [](const K& k) { return fixed(k.limit_quasistatic_N, 0, NonFinite::kNotAvailable); }},
       {.heading = "transient limit",
        .unit = "N",
-       .markdown = [](const K& k) { return k.transient_permitted ? fixed(k.limit_transient_N, 0) : "not permitted"; },
+       .markdown = [](const K& k) { return k.transient_permitted ? fixed(k.limit_transient_N, 0, NonFinite::kNotAvailable) : "not permitted"; },
        .label = "limit[N]",
        .width = 11,
        .text =
            [clamped](const K& k) {
-             const std::string limit = k.transient_permitted ? fixed(k.limit_transient_N, 0) : "none";
-             return clamped ? limit + "/" + fixed(k.limit_quasistatic_N, 0) : limit;
+             const std::string limit = k.transient_permitted ? fixed(k.limit_transient_N, 0, NonFinite::kNotAvailable) : "none";
+             return clamped ? limit + "/" + fixed(k.limit_quasistatic_N, 0, NonFinite::kNotAvailable) : limit;
            }},
       {.key = "margin_N",
        .value = [](const K& k) { return Cell::number_or_empty(k.margin_N); },
        .heading = "margin",
        .unit = "N",
-       .markdown = [](const K& k) { return fixed(k.margin_N, 1); },
+       .markdown = [](const K& k) { return fixed(k.margin_N, 1, NonFinite::kNotAvailable); },
        .label = "margin[N]",
        .width = 10,
-       .text = [](const K& k) { return fixed(k.margin_N, 1); }},
+       .text = [](const K& k) { return fixed(k.margin_N, 1, NonFinite::kNotAvailable); }},
       {.key = "pass", .value = [](const K& k) { return Cell::flag(k.pass); }},
       {.key = "verdict",
        .value = [](const K& k) { return Cell::text(k.verdict); },
@@ -236,14 +226,14 @@ std::string check_csv(const std::vector<RegionCheck>& rows, const StrikeCase& c)
 
 std::string check_md(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
   std::ostringstream s;
-  s << "# ISO/TS 15066 strike check\n\nPosture " << c.posture << ", " << fixed(c.v_mps, 3) << " m/s, "
+  s << "# ISO/TS 15066 strike check\n\nPosture " << c.posture << ", " << fixed(c.v_mps, 3, NonFinite::kNotAvailable) << " m/s, "
     << target_text(c.clamped) << ". Limits: ISO/TS 15066:2016 Annex A (transient = 2 x quasi-static).\n\n"
     << check_table(c).markdown(rows);
   return s.str();
 }
 
 std::string check_text(const std::vector<RegionCheck>& rows, const StrikeCase& c) {
-  return "posture " + c.posture + ", v = " + fixed(c.v_mps, 3) + " m/s, " + target_text(c.clamped) + "\n" +
+  return "posture " + c.posture + ", v = " + fixed(c.v_mps, 3, NonFinite::kNotAvailable) + " m/s, " + target_text(c.clamped) + "\n" +
          check_table(c).text(rows);
 }
 }  // namespace mrms::safety

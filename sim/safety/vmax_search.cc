@@ -8,6 +8,7 @@
 
 #include "sim/safety/regions.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 #include "src/common/parallel_for.h"
 #include "src/common/result_table.h"
 
@@ -18,17 +19,6 @@ using namespace collide;  // the rig, replay and Table I this runs
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// "%.*f" as printf writes it (NaN as "nan"), for the console's numbers
-std::string printed(double x, int digits) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
-}
-std::string fixed(double x, int digits) {
-  if (std::isnan(x)) return "n/a";
-  return printed(x, digits);
-}
 
 }  // namespace
 
@@ -59,7 +49,7 @@ VmaxResult find_vmax(const ExperimentConfig& cfg, const Robot& robot, const Stri
       *peak = k.peak_force_N;
       return k.pass ? 1 : 0;
     } catch (const InputError& e) {
-      v.notes.push_back("no approach at " + fixed(s, 3) + " m/s (" + e.what() + "): searched below it");
+      v.notes.push_back("no approach at " + fixed(s, 3, NonFinite::kNotAvailable) + " m/s (" + e.what() + "): searched below it");
       top = s;
       return -1;
     }
@@ -93,7 +83,7 @@ VmaxResult find_vmax(const ExperimentConfig& cfg, const Robot& robot, const Stri
   }
   v.v_sim_mps = lo;
   v.peak_at_vmax_N = peak_lo;
-  if (v.capped) v.notes.push_back("safe up to the top of the search (" + fixed(lo, 3) + " m/s)");
+  if (v.capped) v.notes.push_back("safe up to the top of the search (" + fixed(lo, 3, NonFinite::kNotAvailable) + " m/s)");
   return v;
 }
 
@@ -116,9 +106,9 @@ namespace {
 ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
   using V = VmaxResult;
   const auto v_sim = [](const V& v) {
-    return std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3) + (v.capped ? "+" : "");
+    return std::isnan(v.v_sim_mps) ? std::string("not permitted") : fixed(v.v_sim_mps, 3, NonFinite::kNotAvailable) + (v.capped ? "+" : "");
   };
-  const auto ratio = [](const V& v) { return fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3); };
+  const auto ratio = [](const V& v) { return fixed(v.v_sim_mps / v.v_eq16_mu_mps, 3, NonFinite::kNotAvailable); };
   return ResultTable<V>({
       {.key = "posture", .value = [p = c.posture](const V&) { return Cell::text(p); }, .in = CellIn::kCsv},
       {.key = "clamped", .value = [](const V& v) { return Cell::flag(v.clamped); }, .in = CellIn::kCsv},
@@ -137,16 +127,16 @@ ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
        .value = number_of(&V::m_u_kg),
        .heading = "m_u",
        .unit = "kg",
-       .markdown = [](const V& v) { return fixed(v.m_u_kg, 3); },
+       .markdown = [](const V& v) { return fixed(v.m_u_kg, 3, NonFinite::kNotAvailable); },
        .label = "m_u[kg]",
        .width = 8,
-       .text = [](const V& v) { return printed(v.m_u_kg, 3); }},
+       .text = [](const V& v) { return fixed(v.m_u_kg, 3); }},
       {.heading = "MRM",
        .unit = "kg",
-       .markdown = [](const V& v) { return fixed(v.mrm_kg, 3); },
+       .markdown = [](const V& v) { return fixed(v.mrm_kg, 3, NonFinite::kNotAvailable); },
        .label = "MRM[kg]",
        .width = 8,
-       .text = [](const V& v) { return printed(v.mrm_kg, 3); }},
+       .text = [](const V& v) { return fixed(v.mrm_kg, 3); }},
       {.key = "v_max_sim_mps",
        .value = [](const V& v) { return Cell::number_or_empty(v.v_sim_mps); },
        .heading = "v_max sim",
@@ -159,18 +149,18 @@ ResultTable<VmaxResult> vmax_table(const StrikeCase& c) {
        .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mu_mps); },
        .heading = "v_max eq. (16) m_u",
        .unit = "m/s",
-       .markdown = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); },
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3, NonFinite::kNotAvailable); },
        .label = "v_eq16_m_u[m/s]",
        .width = 14,
-       .text = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3); }},
+       .text = [](const V& v) { return fixed(v.v_eq16_mu_mps, 3, NonFinite::kNotAvailable); }},
       {.key = "v_max_eq16_mrm_mps",
        .value = [](const V& v) { return Cell::number_or_empty(v.v_eq16_mrm_mps); },
        .heading = "v_max eq. (16) MRM",
        .unit = "m/s",
-       .markdown = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); },
+       .markdown = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3, NonFinite::kNotAvailable); },
        .label = "v_eq16_MRM[m/s]",
        .width = 14,
-       .text = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3); }},
+       .text = [](const V& v) { return fixed(v.v_eq16_mrm_mps, 3, NonFinite::kNotAvailable); }},
       {.heading = "sim / eq. (16) m_u",
        .markdown = ratio,
        .label = "sim/eq16",

@@ -14,6 +14,7 @@
 #include "src/common/errors.h"
 #include "src/common/parallel_for.h"
 #include "src/common/splitmix.h"
+#include "src/metrics/brent.h"
 
 namespace mrms::studies {
 
@@ -148,9 +149,23 @@ std::vector<std::vector<double>> start_points(const ExperimentConfig& cfg, const
   return starts;
 }
 
-// one Nelder-Mead search from a start; returns the best objective it found
+// one search from a start: Brent's minimiser in one dimension (brent.h; NLopt has no
+// bounded 1-D method), Nelder-Mead (NLopt) in more; returns the best objective it found
 double search_from(StartState& st, std::vector<double> u, const FitOptions& o, const std::string& set_name) {
   const size_t k = u.size();
+  if (k == 1) {
+    // Brent never evaluates the interval's ends: a start on an end moves just inside
+    const double x0 = std::clamp(u[0], 0.5 * kAtBoundUnit, 1.0 - 0.5 * kAtBoundUnit);
+    try {
+      brent_minimise([&](double x) { return objective_at(st, {x}); }, 0.0, 1.0, x0, o.xtol_unit, o.max_evals_per_start);
+      // it converged next to an end (the objective falls towards it): the end itself, if better
+      if (st.best_u[0] < kAtBoundUnit) objective_at(st, {0.0});
+      if (st.best_u[0] > 1.0 - kAtBoundUnit) objective_at(st, {1.0});
+    } catch (const std::exception& e) {
+      throw InputError("fit of " + set_name + ": a model run failed: " + e.what());
+    }
+    return st.best_f;
+  }
   nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, static_cast<unsigned>(k));
   MRMS_CHECK(opt != nullptr, "nlopt_create");
   st.opt = opt;

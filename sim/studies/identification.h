@@ -3,12 +3,13 @@
 // (sim/studies/unknowns.h) on named Table I rows and judges the fit on the rows it was not
 // fitted on.
 //
-// Objective: sum over the fit rows of log(F_sim_300Hz / F_paper)^2, as calibrate.h. The
-// free parameters are searched in their unit cube (log-scaled ranges in log space), bounded
-// to the documented ranges, by a seeded multi-start Nelder-Mead (NLopt LN_NELDERMEAD): the
-// 300 Hz peak is not smooth in the parameters (the peak moves against fixed sample times),
-// so a derivative-free simplex from several starts rather than one model-based local
-// search. Start 0 is the file's value, the others uniform in the cube (splitmix64 from the
+// Objective: sum over the fit rows of log(F_sim_300Hz / F_paper)^2. The free parameters
+// are searched in their unit cube (log-scaled ranges in log space), bounded to the
+// documented ranges, from several seeded starts: the 300 Hz peak is not smooth in the
+// parameters (the peak moves against fixed sample times), so derivative-free searches from
+// several starts rather than one model-based local search - Brent's minimiser (brent.h) for
+// one parameter, Nelder-Mead (NLopt LN_NELDERMEAD) for more. `collide calibrate`'s cover fit
+// (calibrate.h) is this fitter too. Start 0 is the file's value, the others uniform in the cube (splitmix64 from the
 // seed); starts run in parallel threads.
 //
 // The fit asks the model only for its fit rows; the held-out rows are evaluated once, with

@@ -189,10 +189,10 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   return 0;
 }
 
-int run_calibrate_command(const CalibrateArgs& a) {
-  const ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
-  const Robot robot(collide_robot_options(cfg, a.robot));
-  print_robot_warnings("collide", robot);
+int run_calibrate_command(const CalibrateArgs& a, const studies::FitOptions& fit_options) {
+  ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
+  cfg.robot = collide_robot_options(cfg, a.robot);  // the fit's replays build their robot from it
+  print_robot_warnings("collide", Robot(cfg.robot));
   std::vector<RowSpec> fit;
   for (const auto& f : a.fit) fit.push_back(parse_row(cfg, f));
   if (fit.empty()) fit.push_back(default_fit_row(cfg));
@@ -201,9 +201,10 @@ int run_calibrate_command(const CalibrateArgs& a) {
                  fit.size());
   const fs::path out(a.output.out);
   if (!a.output.out.empty()) refuse_existing_outputs(out, {"calibration.json", "fitted_cover.yaml"}, a.output.force);
-  const CalibrationResult c = calibrate(cfg, robot, fit);
-  std::printf("fitted (%d replays):", c.evaluations);
-  for (size_t i = 0; i < c.free.size(); ++i) std::printf(" %s = %.6g", c.free[i].c_str(), c.values[i]);
+  const CalibrationResult c = calibrate(cfg, fit, fit_options);
+  std::printf("fitted (%d evaluations):", c.evaluations);
+  for (size_t i = 0; i < c.free.size(); ++i)
+    std::printf(" %s = %.6g%s", c.free[i].c_str(), c.values[i], c.at_bound[i] ? " (AT BOUND)" : "");
   std::printf("\n\n== rows fitted on (not a validation) ==\n%s", table1_text(c.fit_table).c_str());
   if (!c.held_out_rows.empty()) std::printf("\n== held-out rows (the validation) ==\n%s", table1_text(c.held_out_table).c_str());
   std::printf("\nfitted cover section (paste into rig: of an experiment file):\n%s", fitted_cover_yaml(c).c_str());
@@ -211,6 +212,8 @@ int run_calibrate_command(const CalibrateArgs& a) {
   nlohmann::json j;
   j["free"] = c.free;
   j["values"] = c.values;
+  j["at_bound"] = c.at_bound;
+  j["evaluations"] = c.evaluations;
   j["fit_rows"] = nlohmann::json::parse(table1_json(c.fit_table, c.fitted))["rows"];
   j["held_out_rows"] =
       c.held_out_rows.empty() ? nlohmann::json::array() : nlohmann::json::parse(table1_json(c.held_out_table, c.fitted))["rows"];

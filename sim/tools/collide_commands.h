@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/studies/identification.h"
 #include "sim/tools/tool_common.h"
 #include "sim/tools/tool_main.h"
 
@@ -43,6 +44,8 @@ struct CalibrateArgs {
   std::vector<std::string> fit;   // rows, e.g. I:q_min (default: default_fit_row, I:q_min)
   RobotArgs robot;
 };
-int run_calibrate_command(const CalibrateArgs& a);
+// The cover fit with the identification's fitter and its options (--starts, --max-evals,
+// --seed, --threads of the calibrate subcommand).
+int run_calibrate_command(const CalibrateArgs& a, const studies::FitOptions& fit_options);
 
 }  // namespace mrms::tools

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     if (calibrate->parsed() && identify.active())
       return mrms::tools::run_identify_command(identify, cal.experiment, cal.output.out, cal.output.force, cal.fit, argc,
                                                  argv);
-    return calibrate->parsed() ? run_calibrate_command(cal) : run_compare_command(cmp, argc, argv);
+    return calibrate->parsed() ? run_calibrate_command(cal, mrms::tools::identify_fit_options(identify))
+                              : run_compare_command(cmp, argc, argv);
   });
 }

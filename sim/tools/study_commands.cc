@@ -172,15 +172,6 @@ std::vector<std::vector<RowSpec>> fit_row_sets(const ExperimentConfig& cfg, cons
   return row_sets;
 }
 
-FitOptions identify_fit_options(const IdentifyArgs& a) {
-  FitOptions o;
-  o.starts = a.starts;
-  o.max_evals_per_start = a.max_evals;
-  o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
-  o.threads = a.threads;
-  if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
-  return o;
-}
 
 // --synthetic name=value,...: the names and values, each name documented
 void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>& synthetic, std::vector<std::string>* names,
@@ -195,6 +186,16 @@ void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>
 }
 
 }  // namespace
+
+FitOptions identify_fit_options(const IdentifyArgs& a) {
+  FitOptions o;
+  o.starts = a.starts;
+  o.max_evals_per_start = a.max_evals;
+  o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
+  o.threads = a.threads;
+  if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  return o;
+}
 
 int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
                          const std::vector<std::string>& fit, int argc, char** argv) {

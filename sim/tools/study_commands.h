@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/studies/identification.h"
+
 namespace mrms::tools {
 
 struct SensitivityArgs {
@@ -31,6 +33,9 @@ struct IdentifyArgs {
 };
 // Adds the registry route's options to the calibrate subcommand.
 void add_identify_options(CLI::App* calibrate, IdentifyArgs* a);
+// The fit options of --starts, --max-evals, --seed and --threads (InputError when bad);
+// the cover fit of `collide calibrate` without the registry flags uses them too.
+studies::FitOptions identify_fit_options(const IdentifyArgs& a);
 // experiment/out/force/fit as the calibrate subcommand parsed them.
 int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out, bool force,
                          const std::vector<std::string>& fit, int argc, char** argv);

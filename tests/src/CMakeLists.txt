@@ -11,6 +11,7 @@ mrms_add_test(common_tests
   common/errors_test.cc
   common/build_info_test.cc
   common/parallel_for_test.cc
+  common/number_format_test.cc
   common/data_path_test.cc
   ${PROJECT_SOURCE_DIR}/tests/support/mujoco_test_guard_test.cc
   LIBS mrms_common nlohmann_json::nlohmann_json)

@@ -19,7 +19,7 @@ namespace {
 using mrms::testing::shipped_config;
 using mrms::testing::shipped_robot;
 
-TEST(collide_BodyRegionRig, RegionSitsAtTheStrikingPointWithItsSlideAlongTheStrike) {
+TEST(BodyRegionRigTest, RegionSitsAtTheStrikingPointWithItsSlideAlongTheStrike) {
   ExperimentConfig c = shipped_config();
   c.target.kind = TargetKind::kBodyRegion;
   c.target.region = "upper_arm";
@@ -49,7 +49,7 @@ TEST(collide_BodyRegionRig, RegionSitsAtTheStrikingPointWithItsSlideAlongTheStri
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(jacp[k * m->nv + slide], rig.u_W[k], 1e-12);
 }
 
-TEST(collide_BodyRegionRig, ClampedRegionHasNoSlideAndAnInfiniteMass) {
+TEST(BodyRegionRigTest, ClampedRegionHasNoSlideAndAnInfiniteMass) {
   ExperimentConfig c = shipped_config();
   c.target.kind = TargetKind::kBodyRegionClamped;
   c.target.region = "chest";

@@ -73,7 +73,7 @@ Strike strike(const BodyRegion& region, bool clamped, double m_r, double v, doub
 constexpr double kDt = 1e-4;
 constexpr double kTol = 0.01;
 
-TEST(collide_BodyRegion, FreeRegionStruckByFreeMassReproducesEq16) {
+TEST(BodyRegionTest, FreeRegionStruckByFreeMassReproducesEq16) {
   for (const char* key : {"hand", "lower_arm", "chest", "abdomen", "thigh"}) {
     const BodyRegion& r = iso15066_body_region(key);
     for (double m_r : {1.0, 4.0}) {
@@ -87,7 +87,7 @@ TEST(collide_BodyRegion, FreeRegionStruckByFreeMassReproducesEq16) {
   }
 }
 
-TEST(collide_BodyRegion, ClampedRegionPeakIsTheFreeMassOnTheSpring) {
+TEST(BodyRegionTest, ClampedRegionPeakIsTheFreeMassOnTheSpring) {
   for (const char* key : {"hand", "chest", "skull"}) {
     const BodyRegion& r = iso15066_body_region(key);
     const double m_r = 2.0, v = 0.25;
@@ -100,7 +100,7 @@ TEST(collide_BodyRegion, ClampedRegionPeakIsTheFreeMassOnTheSpring) {
   }
 }
 
-TEST(collide_BodyRegion, FreeStrikeConservesMomentumAndEnergyLikeAnElasticCollision) {
+TEST(BodyRegionTest, FreeStrikeConservesMomentumAndEnergyLikeAnElasticCollision) {
   const BodyRegion& r = iso15066_body_region("upper_arm");
   const double m_r = 2.0, v = 0.3;
   const Strike s = strike(r, false, m_r, v, kDt);
@@ -112,7 +112,7 @@ TEST(collide_BodyRegion, FreeStrikeConservesMomentumAndEnergyLikeAnElasticCollis
   EXPECT_NEAR(s.v_region_after, 2 * m_r / (m_r + r.m_kg) * v, 0.01 * v);
 }
 
-TEST(collide_BodyRegion, LawIsTheRegionSpringWhateverStrikes) {
+TEST(BodyRegionTest, LawIsTheRegionSpringWhateverStrikes) {
   // the force at each penetration is k_H delta, for a light and a heavy striker alike (the
   // posture-independence the cover law was tested for)
   const BodyRegion& r = iso15066_body_region("neck");
@@ -123,7 +123,7 @@ TEST(collide_BodyRegion, LawIsTheRegionSpringWhateverStrikes) {
   }
 }
 
-TEST(collide_BodyRegion, FreeRegionOnATiltedSlideStaysAtRest) {
+TEST(BodyRegionTest, FreeRegionOnATiltedSlideStaysAtRest) {
   const BodyRegion& r = iso15066_body_region("chest");
   const Eigen::Vector3d u = Eigen::Vector3d(1, 0, -1).normalized();
   const std::string xml = "<mujoco><option timestep=\"0.001\" gravity=\"0 0 -9.81\"/><worldbody>" +
@@ -138,7 +138,7 @@ TEST(collide_BodyRegion, FreeRegionOnATiltedSlideStaysAtRest) {
   EXPECT_NEAR(m->body_mass[1], r.m_kg, 1e-12);
 }
 
-TEST(collide_BodyRegion, TargetSectionIsReadStrictly) {
+TEST(BodyRegionTest, TargetSectionIsReadStrictly) {
   const std::string base = mrms::testing::shipped_experiment_text();
   const ExperimentConfig c = parse_experiment(base + "\ntarget: {kind: body_region_clamped, region: hand}\n", "t.yaml");
   EXPECT_EQ(c.target.kind, TargetKind::kBodyRegionClamped);

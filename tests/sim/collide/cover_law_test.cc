@@ -10,7 +10,7 @@
 namespace mrms::collide {
 namespace {
 
-TEST(ShoreToModulusTest, PublishedRelationsAt75ShoreA) {
+TEST(CoverLawTest, PublishedRelationsAt75ShoreA) {
   // the published formulas evaluated at 75 ShA by hand, quoted to 2-3 digits:
   // tolerance = half a unit of the last quoted digit
   EXPECT_NEAR(shore_a_to_modulus_Pa(75, HardnessRelation::kGent) / 1e6, 7.05, 0.005);

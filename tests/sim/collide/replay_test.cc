@@ -302,7 +302,7 @@ void count_warning(const char*) { ++g_unstable_warnings; }
 // A run that MuJoCo resets after NaN or huge accelerations is flagged, and the studies'
 // peak model treats it as having no peak: its numbers are meaningless. A controller 1e5
 // times too stiff for the timestep (explicit torques, unclamped) makes one.
-TEST(collide_Replay, AnUnstableSimulationIsFlaggedAndHasNoPeak) {
+TEST(ReplayTest, AnUnstableSimulationIsFlaggedAndHasNoPeak) {
   ExperimentConfig c = shipped_config();
   for (double& k : c.controller.stiffness_Nm_per_rad) k *= 1e5;
   c.controller.clamp_torque = false;

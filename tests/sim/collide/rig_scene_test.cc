@@ -29,7 +29,7 @@ int count_bodies(const std::vector<MjcfElement>& elements) {
   return n;
 }
 
-TEST(collide_RigScene, PendulumAndBodyRegionRigsShareTheSceneParts) {
+TEST(RigSceneTest, PendulumAndBodyRegionRigsShareTheSceneParts) {
   ExperimentConfig region_cfg = shipped_config();
   region_cfg.target.kind = TargetKind::kBodyRegion;
   region_cfg.target.region = "chest";
@@ -77,7 +77,7 @@ TEST(collide_RigScene, PendulumAndBodyRegionRigsShareTheSceneParts) {
   EXPECT_EQ(mj_name2id(b, mjOBJ_GEOM, "floor"), -1);
 }
 
-TEST(collide_RigScene, WorldbodyHoldsLightRobotFloorTargetRotorsInThisOrder) {
+TEST(RigSceneTest, WorldbodyHoldsLightRobotFloorTargetRotorsInThisOrder) {
   RigSceneParts p;
   p.model_name = "t";
   p.timestep_s = 2.5e-5;
@@ -101,7 +101,7 @@ TEST(collide_RigScene, WorldbodyHoldsLightRobotFloorTargetRotorsInThisOrder) {
   EXPECT_EQ(bare.children[3].children.size(), 4u);  // no floor geom
 }
 
-TEST(collide_RigScene, ElasticJointsAddOneRotorEachWithItsInertia) {
+TEST(RigSceneTest, ElasticJointsAddOneRotorEachWithItsInertia) {
   ExperimentConfig c = shipped_config();
   EXPECT_TRUE(elastic_rotor_bodies(c, 7).empty());  // the shipped joints are rigid
   c.physics.elasticity.enabled = true;
@@ -116,7 +116,7 @@ TEST(collide_RigScene, ElasticJointsAddOneRotorEachWithItsInertia) {
   }
 }
 
-TEST(collide_RigScene, StruckSurfaceIsTheFrontMostSpheresFrontPoint) {
+TEST(RigSceneTest, StruckSurfaceIsTheFrontMostSpheresFrontPoint) {
   // link frame = world, striking point at the origin, moving along +x
   StrikeFrame sf;
   sf.u_W = Eigen::Vector3d::UnitX();
@@ -128,7 +128,7 @@ TEST(collide_RigScene, StruckSurfaceIsTheFrontMostSpheresFrontPoint) {
   EXPECT_NEAR((struck_surface_point_W(c, sf) - Eigen::Vector3d(0.022, 0, 0)).norm(), 0.0, 1e-15);
 }
 
-TEST(collide_RigScene, MjcfRobotGivesTheRigOfItsUrdf) {
+TEST(RigSceneTest, MjcfRobotGivesTheRigOfItsUrdf) {
   // the shipped Panda exported as MJCF: its scene form carries the bodies as text only
   const std::filesystem::path dir = mrms::testing::fresh_temp_dir("rig_scene_mjcf_robot");
   std::filesystem::create_directories(dir);

@@ -11,6 +11,11 @@ if(MRMS_WITH_RENDERING)
 endif()
 mrms_add_test(render_tests ${mrms_render_test_sources} LIBS mrms_render mrms_mujoco nlohmann_json::nlohmann_json)
 
+# the renderer of a build without OSMesa (-DMRMS_WITH_RENDERING=OFF swaps this one file in):
+# compiled here on its own, so that every build tests what that configuration does
+mrms_add_test(render_disabled_tests offscreen_context_disabled_test.cc
+  ${PROJECT_SOURCE_DIR}/sim/render/offscreen_context_disabled.cc LIBS mrms_common)
+
 if(MRMS_WITH_RENDERING)
   # throughput check, not a test: renders and encodes a 640x480 clip and prints frames/s
   add_executable(render_bench ${PROJECT_SOURCE_DIR}/tests/benchmarks/render_benchmark.cc)

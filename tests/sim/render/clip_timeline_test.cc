@@ -95,7 +95,7 @@ TEST(ClipTimelineTest, RejectsBadInputNamingTheField) {
   EXPECT_THROW(make_clip_timeline(0.0, 1.0, ContactWindow{0.5, 0.5}, options), std::invalid_argument);
 }
 
-TEST(LoggedSampleLookupTest, BracketsInterpolatesAndClamps) {
+TEST(ClipTimelineTest, BracketsInterpolatesAndClamps) {
   const std::vector<double> t_log = {0.0, 0.001, 0.002, 0.004};
   const std::vector<double> t_frames = {-1.0, 0.0, 0.0005, 0.00175, 0.003, 0.004, 5.0};
   const std::vector<LoggedSampleLookup> lookups = lookup_logged_samples(t_log, t_frames);
@@ -122,7 +122,7 @@ TEST(LoggedSampleLookupTest, BracketsInterpolatesAndClamps) {
   EXPECT_EQ(lookups[6].weight_after, 0.0);
 }
 
-TEST(LoggedSampleLookupTest, RejectsEmptyOrUnsortedLogs) {
+TEST(ClipTimelineTest, RejectsEmptyOrUnsortedLogs) {
   const std::vector<double> t_frames = {0.0};
   EXPECT_THROW(lookup_logged_samples({}, t_frames), std::invalid_argument);
   const std::vector<double> unsorted = {0.0, 0.2, 0.1};

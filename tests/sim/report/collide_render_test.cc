@@ -280,7 +280,7 @@ TEST(CollideRenderTest, ClipsStillsPlotsAndReportOfScenarioI) {
   if (!std::getenv("MRMS_KEEP_TEST_OUTPUT")) fs::remove_all(out);
 }
 
-TEST(CollideRenderToolsTest, MissingEncoderFailsBeforeSimulationWritingNothing) {
+TEST(CollideRenderTest, MissingEncoderFailsBeforeSimulationWritingNothing) {
   const fs::path empty = fresh_dir("empty_path");
   fs::create_directories(empty);
   const fs::path d = fresh_dir("no_tools");
@@ -301,7 +301,7 @@ TEST(CollideRenderToolsTest, MissingEncoderFailsBeforeSimulationWritingNothing) 
   fs::remove_all(empty);
 }
 
-TEST(CollideRenderToolsTest, BadClipOptionsExit2) {
+TEST(CollideRenderTest, BadClipOptionsExit2) {
   const fs::path d = fresh_dir("bad_opts");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--clip-size", "641x480"}, {"--clip-size", "big"}, {"--fps", "0"},

@@ -38,7 +38,7 @@ ExplanationEvidence evidence_short_of_the_paper() {
   return e;
 }
 
-TEST(report_Explanation, ConclusionFollowsTheEvidence) {
+TEST(ExplainReportTest, ConclusionFollowsTheEvidence) {
   // the map alone, short of the paper: no claim about unknowns that were not varied
   ExplanationEvidence e = evidence_short_of_the_paper();
   std::string c = joined(explanation_conclusion(e));
@@ -76,7 +76,7 @@ TEST(report_Explanation, ConclusionFollowsTheEvidence) {
   EXPECT_EQ(c.find("What would have to be true"), std::string::npos) << c;
 }
 
-TEST(report_Explanation, LevelsParseStrictly) {
+TEST(ExplainReportTest, LevelsParseStrictly) {
   EXPECT_EQ(parse_explain_level("none"), ExplainLevel::kNone);
   EXPECT_EQ(parse_explain_level("fast"), ExplainLevel::kFast);
   EXPECT_EQ(parse_explain_level("full"), ExplainLevel::kFull);
@@ -102,7 +102,7 @@ std::set<std::string> files_below(const fs::path& dir) {
   return s;
 }
 
-TEST(report_Explanation, FastLevelWritesWhatItAnnouncesAndReportsTheMapsMaximum) {
+TEST(ExplainReportTest, FastLevelWritesWhatItAnnouncesAndReportsTheMapsMaximum) {
   const Robot robot(shipped().robot);
   ExplainOptions o;
   o.level = ExplainLevel::kFast;
@@ -155,7 +155,7 @@ TEST(report_Explanation, FastLevelWritesWhatItAnnouncesAndReportsTheMapsMaximum)
   fs::remove_all(out);
 }
 
-TEST(report_Explanation, NoneWritesNothing) {
+TEST(ExplainReportTest, NoneWritesNothing) {
   ExplainOptions o;
   o.level = ExplainLevel::kNone;
   const Robot robot(shipped().robot);
@@ -167,7 +167,7 @@ TEST(report_Explanation, NoneWritesNothing) {
 }
 
 // An experiment without a ratio (one posture per scenario) is told to run the table alone
-TEST(report_Explanation, AnExperimentWithoutARatioIsPointedToExplainNone) {
+TEST(ExplainReportTest, AnExperimentWithoutARatioIsPointedToExplainNone) {
   collide::ExperimentConfig single = shipped();
   std::vector<collide::PaperRow> rows;
   for (const auto& p : single.paper)
@@ -188,7 +188,7 @@ TEST(report_Explanation, AnExperimentWithoutARatioIsPointedToExplainNone) {
   EXPECT_NO_THROW(check_explain_inputs(single, o));
 }
 
-TEST(report_Explanation, BadOptionsAreRefusedBeforeAnyRun) {
+TEST(ExplainReportTest, BadOptionsAreRefusedBeforeAnyRun) {
   ExplainOptions o;
   o.level = ExplainLevel::kFull;
   o.threads = 0;
@@ -211,7 +211,7 @@ TEST(report_Explanation, BadOptionsAreRefusedBeforeAnyRun) {
 // Every part on a small study: 2 x 3 simulated directions, two unknowns, one candidate set
 // of one parameter, a tiny optimiser budget. What is checked is the structure and the
 // honesty of the judgement, not the physics (the studies have their own tests).
-TEST(report_Explanation, FullLevelRunsEveryPartAndJudgesOnHeldOutRows) {
+TEST(ExplainReportTest, FullLevelRunsEveryPartAndJudgesOnHeldOutRows) {
   collide::ExperimentConfig cfg = shipped();
   cfg.unknowns.candidates = {{"pendulum", {"pendulum.sensor_mass_kg"}}};
   const Robot robot(cfg.robot);

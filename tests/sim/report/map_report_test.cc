@@ -40,7 +40,7 @@ DirectionMapConfig small_map() {
   return mc;
 }
 
-TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
+TEST(MapReportTest, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   const DirectionMapConfig mc = small_map();
   const studies::RatioRows rr = studies::ratio_rows(shipped());
   const std::string header = "{\"run\":\"test\"}";

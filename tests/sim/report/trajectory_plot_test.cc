@@ -28,7 +28,7 @@ RegionTrack track(const char* key, std::vector<double> limit, std::vector<char> 
   return r;
 }
 
-TEST(TrajectoryPlot, StrictestLimitOfThePermittedRegionsAndSpansOfAnyViolation) {
+TEST(TrajectoryPlotTest, StrictestLimitOfThePermittedRegionsAndSpansOfAnyViolation) {
   TrajectoryCheck c = five_samples();
   c.regions.push_back(track("chest", {1.0, 1.0, 1.0, 1.0, 1.0}, {0, 0, 1, 0, 1}));
   c.regions.push_back(track("hand", {2.0, 0.5, 2.0, 2.0, 2.0}, {0, 1, 0, 0, 0}));
@@ -52,7 +52,7 @@ TEST(TrajectoryPlot, StrictestLimitOfThePermittedRegionsAndSpansOfAnyViolation) 
   EXPECT_EQ(p.y_label, "speed [m/s]");
 }
 
-TEST(TrajectoryPlot, OneRegionIsNamedAndNoViolationShadesNothing) {
+TEST(TrajectoryPlotTest, OneRegionIsNamedAndNoViolationShadesNothing) {
   TrajectoryCheck c = five_samples();
   c.regions.push_back(track("chest", {2.0, 2.0, 2.0, 2.0, 2.0}, {0, 0, 0, 0, 0}));
   const ForceTimePlot p = trajectory_speed_plot(c, "flange");
@@ -62,7 +62,7 @@ TEST(TrajectoryPlot, OneRegionIsNamedAndNoViolationShadesNothing) {
   EXPECT_EQ(p.title.find("skull"), std::string::npos) << p.title;
 }
 
-TEST(TrajectoryPlot, OnlyRegionsWithoutTransientContactDrawNoLimit) {
+TEST(TrajectoryPlotTest, OnlyRegionsWithoutTransientContactDrawNoLimit) {
   TrajectoryCheck c = five_samples();
   c.regions.push_back(track("face", {0.0, 0.0, 0.0, 0.0, 0.0}, {1, 1, 1, 1, 1}));
   const ForceTimePlot p = trajectory_speed_plot(c, "tcp");

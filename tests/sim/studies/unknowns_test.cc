@@ -137,7 +137,7 @@ namespace mrms::studies {
 using namespace collide;
 namespace {
 
-TEST(collide_Unknowns, RobotPhysicsEntriesSetTheirOptions) {
+TEST(UnknownsTest, RobotPhysicsEntriesSetTheirOptions) {
   const ExperimentConfig base = parse_experiment(shipped_text(), "table1.yaml");
   // the shipped prior has every robot_physics option off
   for (const char* n : {"robot_physics.joint_elasticity", "robot_physics.control_loop_1khz", "robot_physics.torque_rate_limit",
@@ -168,7 +168,7 @@ TEST(collide_Unknowns, RobotPhysicsEntriesSetTheirOptions) {
   EXPECT_EQ(d.physics.control_loop.torque_rate_limit_Nm_per_s, 0.0);
 }
 
-TEST(collide_Unknowns, CandidateSetsAreReadInFileOrderAndStrictly) {
+TEST(UnknownsTest, CandidateSetsAreReadInFileOrderAndStrictly) {
   const ExperimentConfig c = parse_experiment(shipped_text(), "table1.yaml");
   ASSERT_FALSE(c.unknowns.candidates.empty());
   EXPECT_EQ(c.unknowns.candidates.front().first, "direction");

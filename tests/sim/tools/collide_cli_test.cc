@@ -159,7 +159,7 @@ TEST(CollideCliTest, ExperimentValuesOutOfRangeExit2NamingTheKey) {
 
 // The study commands and the report's explanation refuse bad values before any run and
 // leave the output folder as it was.
-TEST(collide_Cli, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
+TEST(CollideCliTest, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
   const fs::path out = watched_folder("hostile_study_cli");
   mrms::testing::expect_hostile_cases(
       "collide",
@@ -196,7 +196,7 @@ TEST(collide_Cli, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
 
 // The report's section "Why the replay differs from Table I": on by default (the fast
 // level), absent with --explain none; the Table I files are the same either way.
-TEST(collide_Cli, ReportExplainsTheRatiosUnlessAskedNotTo) {
+TEST(CollideCliTest, ReportExplainsTheRatiosUnlessAskedNotTo) {
   const fs::path a = fresh_dir("explain_default"), b = fresh_dir("explain_none");
   ASSERT_EQ(run("--scenario I --no-plots --quiet --out " + a.string()).status, 0);
   ASSERT_EQ(run("--scenario I --no-plots --quiet --explain none --out " + b.string()).status, 0);

@@ -15,7 +15,7 @@ using mrms::testing::ToolRun;
 ToolRun run(const std::string& args) { return mrms::testing::run_tool("collide", args); }
 fs::path fresh_dir(const std::string& name) { return mrms::testing::fresh_temp_dir("collide_safety_test_" + name); }
 
-TEST(collide_SafetyCommands, CheckWritesItsTablesAndTheVerdictFollowsTheLimit) {
+TEST(SafetyCommandsTest, CheckWritesItsTablesAndTheVerdictFollowsTheLimit) {
   const fs::path d = fresh_dir("check");
   const ToolRun r = run("check --region hand --posture q_min --velocity 0.3 --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -34,7 +34,7 @@ TEST(collide_SafetyCommands, CheckWritesItsTablesAndTheVerdictFollowsTheLimit) {
   EXPECT_NE(again.err.find("exists; use --force"), std::string::npos) << again.err;
 }
 
-TEST(collide_SafetyCommands, BadInputExits2NamingTheFlagAndWritesNothing) {
+TEST(SafetyCommandsTest, BadInputExits2NamingTheFlagAndWritesNothing) {
   const fs::path d = fresh_dir("bad");
   struct Case {
     std::string args, message;
@@ -65,7 +65,7 @@ TEST(collide_SafetyCommands, BadInputExits2NamingTheFlagAndWritesNothing) {
   }
 }
 
-TEST(collide_SafetyCommands, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
+TEST(SafetyCommandsTest, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
   const fs::path d = fresh_dir("vmax");
   const ToolRun r = run("vmax --region chest --posture q_max --no-plots --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -91,7 +91,7 @@ TEST(collide_SafetyCommands, VmaxOfOneRegionBracketsTheSimulatedVerdict) {
 // A region where no transient contact is permitted has no safe speed: the tables say so and
 // the bar chart, which would have nothing to draw, is left out with a note (gnuplot failed
 // on the all-empty chart before)
-TEST(collide_SafetyCommands, VmaxWithNoSafeSpeedWritesItsTablesAndNoChart) {
+TEST(SafetyCommandsTest, VmaxWithNoSafeSpeedWritesItsTablesAndNoChart) {
   const fs::path d = fresh_dir("vmax_skull");
   const ToolRun r = run("vmax --region skull --posture q_min --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -109,7 +109,7 @@ namespace {
 // as force-limited motors) strikes the hand and the thighs (where the torques clamp at the
 // limits) with the URDF route's peaks, to the rounding of the two routes' dynamics
 // (1e-13 relative seen; 1e-9).
-TEST(collide_SafetyCommands, MjcfRobotStrikesLikeItsUrdf) {
+TEST(SafetyCommandsTest, MjcfRobotStrikesLikeItsUrdf) {
   const fs::path d = fresh_dir("mjcf");
   fs::create_directories(d);
   ASSERT_EQ(mrms::testing::run_tool("mrm", "--save-mjcf " + (d / "panda.xml").string()).status, 0);

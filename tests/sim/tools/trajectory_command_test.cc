@@ -30,7 +30,7 @@ std::string csv(double duration_s, int n) {
   return s.str();
 }
 
-TEST(MrmTrajectoryCli, WritesPerSampleResultsThatAgreeWithTheSummary) {
+TEST(TrajectoryCommandTest, WritesPerSampleResultsThatAgreeWithTheSummary) {
   const fs::path d = mrms::testing::fresh_temp_dir("mrm_traj_ok");
   fs::create_directories(d);
   std::ofstream(d / "t.csv") << csv(0.12, 301);
@@ -62,7 +62,7 @@ TEST(MrmTrajectoryCli, WritesPerSampleResultsThatAgreeWithTheSummary) {
   EXPECT_EQ(j["pass"].get<bool>(), false);
 }
 
-TEST(MrmTrajectoryCli, BadInputExits2AndWritesNothing) {
+TEST(TrajectoryCommandTest, BadInputExits2AndWritesNothing) {
   const fs::path d = mrms::testing::fresh_temp_dir("mrm_traj_bad");
   fs::create_directories(d);
   std::ofstream(d / "ok.csv") << csv(1.0, 11);
@@ -100,7 +100,7 @@ namespace {
 
 // The shipped Panda exported with --save-mjcf and read back with --robot: the MJCF route
 // gives the URDF route's metrics (the 17-digit JSON numbers agree to 1e-12).
-TEST(MrmTrajectoryCli, SavedMjcfGivesTheUrdfRoutesMetrics) {
+TEST(TrajectoryCommandTest, SavedMjcfGivesTheUrdfRoutesMetrics) {
   const fs::path d = mrms::testing::fresh_temp_dir("mrm_save_mjcf");
   fs::create_directories(d);
   ASSERT_EQ(run("--save-mjcf " + (d / "panda.xml").string()).status, 0);

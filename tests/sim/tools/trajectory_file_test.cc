@@ -31,7 +31,7 @@ std::string error_of(const std::string& text, bool yaml = false) {
 
 const char* kHeader = "time,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6,panda_joint7\n";
 
-TEST(TrajectoryFile, CsvColumnsAreMappedByJointName) {
+TEST(TrajectoryFileTest, CsvColumnsAreMappedByJointName) {
   // columns in reverse order, CRLF line ends, a blank line
   const std::string text =
       "t_s,panda_joint7,panda_joint6,panda_joint5,panda_joint4,panda_joint3,panda_joint2,panda_joint1\r\n"
@@ -45,7 +45,7 @@ TEST(TrajectoryFile, CsvColumnsAreMappedByJointName) {
   }
 }
 
-TEST(TrajectoryFile, YamlIsTheSameAsCsv) {
+TEST(TrajectoryFileTest, YamlIsTheSameAsCsv) {
   const JointTrajectory c = parse_trajectory_csv(std::string(kHeader) + "0,1,2,3,4,5,6,7\n1,1,2,3,4,5,6,8\n", "t.csv", panda());
   const JointTrajectory y = parse_trajectory_yaml(
       "joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]\n"
@@ -55,7 +55,7 @@ TEST(TrajectoryFile, YamlIsTheSameAsCsv) {
   EXPECT_EQ(c.q, y.q);
 }
 
-TEST(TrajectoryFile, MalformedFilesNameWhatIsWrong) {
+TEST(TrajectoryFileTest, MalformedFilesNameWhatIsWrong) {
   EXPECT_EQ(error_of(""), "t.csv: empty; expected a header TIME,JOINT,... and samples");
   EXPECT_NE(error_of("time,panda_joint1,elbow\n").find("t.csv: line 1: unknown joint 'elbow'; expected the robot's joints: panda_joint1"),
             std::string::npos);

@@ -118,8 +118,9 @@ TEST(ParallelForTest, HooksRunOnTheWorkersOwnThreadsOncePerWorker) {
     EXPECT_EQ(begins[static_cast<size_t>(w)], 1);
     EXPECT_EQ(ends[static_cast<size_t>(w)], 1);
     EXPECT_EQ(begin_thread[static_cast<size_t>(w)], end_thread[static_cast<size_t>(w)]);
-    if (job_thread[static_cast<size_t>(w)] != std::thread::id())
+    if (job_thread[static_cast<size_t>(w)] != std::thread::id()) {
       EXPECT_EQ(job_thread[static_cast<size_t>(w)], begin_thread[static_cast<size_t>(w)]);
+    }
   }
   EXPECT_EQ(begin_thread[0], std::this_thread::get_id());
   ASSERT_EQ(progress.size(), 30u);

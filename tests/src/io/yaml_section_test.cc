@@ -26,7 +26,7 @@ std::string error_of(const std::string& text, const std::function<void(Section&)
   return "";
 }
 
-TEST(io_YamlSection, IntegerAcceptsWholeNumbersOnly) {
+TEST(YamlSectionTest, IntegerAcceptsWholeNumbersOnly) {
   int got = 0;
   EXPECT_EQ(error_of("n: 3\n", [&](Section& s) { got = s.integer("n"); }), "");
   EXPECT_EQ(got, 3);
@@ -37,7 +37,7 @@ TEST(io_YamlSection, IntegerAcceptsWholeNumbersOnly) {
   EXPECT_EQ(error_of("n: three\n", [](Section& s) { s.integer("n"); }), "doc.yaml: top.n: expected a number, got 'three'");
 }
 
-TEST(io_YamlSection, FinishListsTheKeysReadAndTheOptionalOnesAskedAbout) {
+TEST(YamlSectionTest, FinishListsTheKeysReadAndTheOptionalOnesAskedAbout) {
   // an optional key that is absent still counts as valid: the typo's message names it
   const auto f = [](Section& s) {
     if (s.has("grid_points")) s.integer("grid_points");
@@ -49,7 +49,7 @@ TEST(io_YamlSection, FinishListsTheKeysReadAndTheOptionalOnesAskedAbout) {
   EXPECT_EQ(error_of("side_m: 1\ngrid_points: 3\n", f), "");
 }
 
-TEST(io_YamlSection, MissingKeyListsTheKeysNotReadYet) {
+TEST(YamlSectionTest, MissingKeyListsTheKeysNotReadYet) {
   EXPECT_EQ(error_of("sied_m: 1\n", [](Section& s) { s.number("side_m"); }),
             "doc.yaml: top.side_m: missing (required); not yet read here: top.sied_m");
 }

@@ -73,7 +73,7 @@ const char* kPlanarArm = R"(<?xml version="1.0"?>
 </mujoco>
 )";
 
-TEST(MjcfRobot, SmallArmMatchesItsHandComputedDynamics) {
+TEST(MjcfRobotTest, SmallArmMatchesItsHandComputedDynamics) {
   const Robot r = load(kPlanarArm);
   ASSERT_EQ(r.dof(), 2);
   EXPECT_EQ(r.joints()[0].name, "j1");
@@ -114,7 +114,7 @@ void expect_same(double a, double b, const std::string& what, double mass_ratio 
   EXPECT_NEAR(a, b, (1e-12 + 1e-15 * mass_ratio) * std::max(1.0, std::abs(b))) << what;
 }
 
-TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
+TEST(MjcfRobotTest, ExportedPandaGivesTheUrdfRoutesMetrics) {
   for (bool hand : {true, false}) {
     RobotOptions uo;
     uo.hand = hand;
@@ -158,7 +158,7 @@ TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
   }
 }
 
-TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
+TEST(MjcfRobotTest, HostileFilesAreRejectedNamingWhatIsWrong) {
   const std::string arm =
       "<worldbody><body name=\"a\"><joint name=\"j\" axis=\"0 0 1\"/>"
       "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>";
@@ -210,7 +210,7 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
   }
 }
 
-TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
+TEST(MjcfRobotTest, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
   // link a's mass comes from its geoms (no <inertial>): without the mesh it would be the
   // capsule's alone, a lighter link and a smaller reflected mass than the file describes
   const std::string mesh_mass =
@@ -240,7 +240,7 @@ TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
 
 // fusestatic is forced off in every <compiler>: a later one cannot fuse a body a point names
 // away (the massless 'tip' would be fused into 'a')
-TEST(MjcfRobot, EveryCompilerKeepsStaticBodies) {
+TEST(MjcfRobotTest, EveryCompilerKeepsStaticBodies) {
   const std::string arm =
       "<compiler angle=\"radian\"/><compiler fusestatic=\"true\"/><worldbody><body name=\"a\">"
       "<joint name=\"j\" type=\"hinge\"/><inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>"
@@ -250,7 +250,7 @@ TEST(MjcfRobot, EveryCompilerKeepsStaticBodies) {
   EXPECT_NO_THROW(robot.point("tip"));
 }
 
-TEST(MjcfRobot, MjcfIsRecognisedByItsRootElement) {
+TEST(MjcfRobotTest, MjcfIsRecognisedByItsRootElement) {
   EXPECT_TRUE(looks_like_mjcf("<mujoco/>"));
   EXPECT_TRUE(looks_like_mjcf("<?xml version=\"1.0\"?>\n<!-- c -->\n<mujoco model=\"x\">"));
   EXPECT_FALSE(looks_like_mjcf("<?xml version=\"1.0\"?><robot name=\"r\">"));

@@ -38,7 +38,7 @@ JointTrajectory smooth_motion(int n, double duration_s) {
   return t;
 }
 
-TEST(TrajectoryCheck, FiniteDifferencesAreExactForQuadraticsOnUnevenSteps) {
+TEST(TrajectoryCheckTest, FiniteDifferencesAreExactForQuadraticsOnUnevenSteps) {
   JointTrajectory t;
   const std::vector<double> times = {0.0, 0.1, 0.25, 0.3, 0.7, 1.0};
   t.q.resize(2, times.size());
@@ -56,7 +56,7 @@ TEST(TrajectoryCheck, FiniteDifferencesAreExactForQuadraticsOnUnevenSteps) {
   }
 }
 
-TEST(TrajectoryCheck, SpeedAndMassesAgreeWithIndependentRoutes) {
+TEST(TrajectoryCheckTest, SpeedAndMassesAgreeWithIndependentRoutes) {
   const JointTrajectory t = smooth_motion(2001, 2.0);
   const PointOfInterest tcp = panda().point("tcp");
   const TrajectoryCheck c = check_trajectory(panda(), tcp, t, {&iso15066_body_region("chest")});
@@ -84,7 +84,7 @@ TEST(TrajectoryCheck, SpeedAndMassesAgreeWithIndependentRoutes) {
   }
 }
 
-TEST(TrajectoryCheck, ViolationsAreTheSamplesFasterThanTheLimit) {
+TEST(TrajectoryCheckTest, ViolationsAreTheSamplesFasterThanTheLimit) {
   // the same path at two durations (peak TCP speed ~pi/2 x mean): in 0.15 s the TCP moves at
   // several m/s mid-motion, above the hand's ~1.5 m/s limit, in 20 s at a few cm/s
   const PointOfInterest tcp = panda().point("tcp");
@@ -110,7 +110,7 @@ TEST(TrajectoryCheck, ViolationsAreTheSamplesFasterThanTheLimit) {
   EXPECT_EQ(fast.regions[1].violations, moving);
 }
 
-TEST(TrajectoryCheck, BadInputIsRejectedNamingTheSample) {
+TEST(TrajectoryCheckTest, BadInputIsRejectedNamingTheSample) {
   const PointOfInterest tcp = panda().point("tcp");
   JointTrajectory one = smooth_motion(2, 1.0);
   one.t_s.resize(1);
