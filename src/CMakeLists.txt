@@ -76,6 +76,8 @@ add_library(mrms_robot STATIC
   robot/self_motion.cc
   robot/trajectory_check.cc
   robot/mjcf_robot.cc
+  robot/mjcf_dialect.cc
+  robot/xml_document.cc
 )
 target_include_directories(mrms_robot PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -1,6 +1,10 @@
 #include "src/metrics/mass_properties.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "src/common/errors.h"
+#include "src/metrics/symmetric_eigen3.h"
 
 namespace mrms {
 
@@ -21,6 +25,19 @@ MassPart combine_mass_parts(const std::vector<MassPart>& parts) {
     t.inertia_B += p.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   return t;
+}
+
+Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia) {
+  Eigen::Vector3d m;
+  Eigen::Matrix3d V;
+  symmetric_eigen_3x3(0.5 * (inertia + inertia.transpose()), &m, &V);
+  std::sort(m.data(), m.data() + 3);
+  return m;
+}
+
+bool is_body_inertia(const Eigen::Vector3d& m, double tolerance) {
+  const double tol = tolerance * std::abs(m.sum());
+  return m.allFinite() && m[0] >= -tol && m[0] + m[1] >= m[2] - tol;
 }
 
 }  // namespace mrms

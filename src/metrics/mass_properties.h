@@ -19,4 +19,13 @@ struct MassPart {
 // round trip through the sums). Expects at least one part of positive total mass.
 MassPart combine_mass_parts(const std::vector<MassPart>& parts);
 
+// Principal moments of a symmetric inertia tensor, ascending [kg m^2].
+Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia);
+
+// True when ascending principal moments m are those of a body: m1 >= 0 and the triangle
+// inequality m1 + m2 >= m3, each to `tolerance` of their sum (rounded data sits on the
+// boundary of a thin rod or a flat plate). Both robot routes (URDF and MJCF) check every
+// inertia they are given with it.
+bool is_body_inertia(const Eigen::Vector3d& m_ascending, double tolerance);
+
 }  // namespace mrms

@@ -1,10 +1,7 @@
 #include "src/robot/mjcf_robot.h"
 
-#include <tinyxml2.h>
-
-#include <charconv>
+#include <Eigen/Geometry>
 #include <cmath>
-#include <locale>
 #include <map>
 #include <set>
 #include <sstream>
@@ -13,18 +10,13 @@
 #include "src/common/errors.h"
 #include "src/common/number_format.h"
 #include "src/common/utf8.h"
-#include "src/common/xml_escape.h"
+#include "src/robot/mjcf_dialect.h"
 #include "src/robot/mujoco_adapter.h"
 
 namespace mrms {
 namespace {
 
-// Bodies an MJCF robot may have: serial arms have ~10, a two-arm scene a few dozen; the
-// bound keeps a hostile file from compiling a huge model (MuJoCo's compile is ~linear).
-constexpr int kMaxMjcfBodies = 1000;
-// Largest effort limit read from an actuator [Nm] or [N]: above the largest industrial
-// drives' ~1e5 Nm; beyond it a value is a unit error.
-constexpr double kMaxEffortLimit = 1e7;
+std::string num(double x) { return exact_number(x); }
 
 // Compiled values, space-separated, each exactly (number_format.h)
 template <class T, std::size_t N>
@@ -32,7 +24,7 @@ std::string nums(const std::array<T, N>& x) {
   std::string s;
   for (std::size_t i = 0; i < N; ++i) {
     if (i) s += ' ';
-    s += exact_number(static_cast<double>(x[i]));
+    s += num(static_cast<double>(x[i]));
   }
   return s;
 }
@@ -42,69 +34,33 @@ std::string msg_num(double x) {
   return s.str();
 }
 
-// The top-level sections that describe the arm; everything else is dropped
-const std::set<std::string> kKept = {"compiler", "default", "worldbody"};
-// dropped sections worth a warning (they change what the file means beyond the arm's
-// kinematics and inertia, or name files)
-const std::set<std::string> kWarned = {"asset", "actuator", "sensor", "tendon", "equality", "contact", "keyframe"};
-
-// Whether MuJoCo derives body b's mass and inertia from its geoms: always with
-// inertiafromgeom="true", and with the default "auto" when the body has no <inertial>.
-bool inertia_from_geoms(const tinyxml2::XMLElement& body, const std::string& inertiafromgeom) {
-  if (inertiafromgeom == "true") return true;
-  if (inertiafromgeom == "false") return false;
-  return body.FirstChildElement("inertial") == nullptr;
-}
-
-// Removes file and asset references below e; geoms that need an asset (mesh, height field)
-// are deleted in the world body and keep no asset attribute in defaults. A dropped geom that
-// carries mass (its body's inertia comes from its geoms) is refused: dropping it would make
-// the link lighter than the file says, and the reflected mass smaller than it is.
-void strip_assets(tinyxml2::XMLElement* e, bool in_default, const std::string& inertiafromgeom,
-                  std::vector<std::string>* warnings, int* dropped_geoms) {
-  for (tinyxml2::XMLElement* c = e->FirstChildElement(); c;) {
-    tinyxml2::XMLElement* next = c->NextSiblingElement();
-    const std::string name = c->Name();
-    if (name == "include") throw InputError("MJCF: <include> at line " + std::to_string(c->GetLineNum()) +
-                                            " is not accepted (a robot file is read alone, no other files)");
-    const bool child_default = in_default || name == "default";
-    if (name == "geom") {
-      const char* type = c->Attribute("type");
-      const bool asset_type = type && (std::string(type) == "mesh" || std::string(type) == "hfield" || std::string(type) == "sdf");
-      if (!in_default && (c->Attribute("mesh") || c->Attribute("hfield") || asset_type)) {
-        if (std::string(e->Name()) == "body" && inertia_from_geoms(*e, inertiafromgeom))
-          throw InputError("MJCF body '" + std::string(e->Attribute("name") ? e->Attribute("name") : "") + "' (line " +
-                           std::to_string(c->GetLineNum()) +
-                           "): its mass and inertia come from a mesh or height-field geom, which is not read (no "
-                           "files are read); expected an <inertial> element in the body (and inertiafromgeom not "
-                           "\"true\")");
-        e->DeleteChild(c);
-        ++*dropped_geoms;
-        c = next;
-        continue;
-      }
-    }
-    for (const char* attr : {"material", "mesh", "hfield", "texture", "file"}) c->DeleteAttribute(attr);
-    strip_assets(c, child_default, inertiafromgeom, warnings, dropped_geoms);
-    c = next;
-  }
-}
-
 // The compiled tree (mujoco_adapter.h: MuJoCo's values as plain data) checked as an arm
-std::string body_label(const CompiledBody& body, int b) {
-  return "MJCF body " + (body.name.empty() ? "#" + std::to_string(b) : "'" + body.name + "'");
+// (appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&)
+std::string element_label(const char* kind, const std::string& name, std::size_t index) {
+  std::string s = kind;
+  if (name.empty()) {
+    s += " #";
+    s += std::to_string(index);
+  } else {
+    s += " '";
+    s += name;
+    s += "'";
+  }
+  return s;
 }
+std::string body_label(const CompiledBody& body, int b) { return element_label("MJCF body", body.name, static_cast<std::size_t>(b)); }
 
 void check_model(const CompiledTree& t) {
   const int nbody = static_cast<int>(t.bodies.size());
-  if (nbody - 1 > kMaxMjcfBodies)
-    throw InputError("MJCF: " + std::to_string(nbody - 1) + " bodies; expected at most " + std::to_string(kMaxMjcfBodies));
+  MRMS_CHECK(nbody - 1 <= kMaxMjcfBodies, "the body count is checked before compiling (mjcf_dialect.h)");
   if (t.joints.empty()) throw InputError("MJCF: no joint; expected an arm with hinge or slide joints");
+  std::set<std::string> body_names;
   for (int b = 1; b < nbody; ++b) {
     const CompiledBody& body = t.bodies[b];
     const std::string what = body_label(body, b);
     if (body.name.empty()) throw InputError(what + " has no name; expected every body named (points and flanges name bodies)");
     check_utf8(body.name, what + " name");
+    body_names.insert(body.name);
     const Eigen::Map<const Eigen::Vector3d> p(body.pos.data());
     if (!p.allFinite() || p.norm() > kMaxLength_m)
       throw InputError(what + ": pos is not within " + msg_num(kMaxLength_m) + " m of its parent");
@@ -120,8 +76,7 @@ void check_model(const CompiledTree& t) {
   }
   for (std::size_t j = 0; j < t.joints.size(); ++j) {
     const CompiledJoint& joint = t.joints[j];
-    const std::string what = "MJCF joint " + (joint.name.empty() ? "#" + std::to_string(j) : "'" + joint.name + "'") +
-                             " (body '" + t.bodies[joint.body].name + "')";
+    const std::string what = element_label("MJCF joint", joint.name, j) + " (body '" + t.bodies[joint.body].name + "')";
     if (joint.type == CompiledJoint::Type::kOther)
       throw InputError(what + ": a free or ball joint; expected hinge or slide joints only (a fixed-base arm)");
     if (joint.name.empty()) throw InputError(what + " has no name; expected every joint named (trajectories name joints)");
@@ -130,45 +85,18 @@ void check_model(const CompiledTree& t) {
       throw InputError(what + ": range " + msg_num(joint.range[0]) + " " + msg_num(joint.range[1]) + "; expected lower < upper");
     for (int k = 0; k < 2; ++k)
       if (!std::isfinite(joint.range[k])) throw InputError(what + ": range is not finite");
-    if (!std::isfinite(joint.armature) || joint.armature > kMaxArmature)
+    if (!(joint.armature >= 0.0 && joint.armature <= kMaxArmature))
       throw InputError(what + ": armature is not finite in [0, " + msg_num(kMaxArmature) + "]");
+    if (!std::isfinite(joint.qpos0) || std::abs(joint.qpos0) > kMaxJointValue)
+      throw InputError(what + ": ref is not within +-" + msg_num(kMaxJointValue));
   }
-}
-
-// Effort limits by joint name from the actuators of the original text: force-limited motor
-// and general actuators acting on a joint (others transmit through tendons or sites)
-std::map<std::string, double> actuator_effort_limits(const tinyxml2::XMLElement* root) {
-  std::map<std::string, double> out;
-  auto numbers = [](const char* text, const std::string& what) {
-    std::vector<double> v;
-    std::istringstream in(text ? text : "");
-    in.imbue(std::locale::classic());
-    for (std::string t; in >> t;) {
-      double x = 0.0;
-      const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
-      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(x))
-        throw InputError("MJCF " + what + ": expected numbers, got '" + t + "'");
-      v.push_back(x);
-    }
-    return v;
-  };
-  for (const tinyxml2::XMLElement* a = root->FirstChildElement("actuator"); a; a = a->NextSiblingElement("actuator")) {
-    for (const tinyxml2::XMLElement* e = a->FirstChildElement(); e; e = e->NextSiblingElement()) {
-      const std::string kind = e->Name();
-      const char* joint = e->Attribute("joint");
-      const char* limited = e->Attribute("forcelimited");
-      if ((kind != "motor" && kind != "general") || !joint || !limited || std::string(limited) != "true") continue;
-      const std::string what = "actuator on joint '" + std::string(joint) + "' (line " + std::to_string(e->GetLineNum()) + ")";
-      const auto range = numbers(e->Attribute("forcerange"), what + " forcerange");
-      const auto gear = numbers(e->Attribute("gear"), what + " gear");
-      if (range.size() != 2) throw InputError("MJCF " + what + ": forcerange expects 2 numbers");
-      const double g = gear.empty() ? 1.0 : std::abs(gear[0]);
-      const double limit = g * std::max(std::abs(range[0]), std::abs(range[1]));
-      if (!(limit <= kMaxEffortLimit)) throw InputError("MJCF " + what + ": effort limit above " + msg_num(kMaxEffortLimit));
-      out[joint] = std::max(out[joint], limit);
-    }
+  for (const CompiledSite& s : t.sites) {
+    if (s.name.empty()) continue;  // unnamed sites name no point
+    check_utf8(s.name, "MJCF site name");
+    if (body_names.count(s.name))
+      throw InputError("MJCF site '" + s.name + "' has the name of a body; points name bodies and sites, so expected "
+                       "different names");
   }
-  return out;
 }
 
 const char* geom_type_name(CompiledGeom::Type t) {
@@ -183,64 +111,143 @@ const char* geom_type_name(CompiledGeom::Type t) {
   return nullptr;  // planes belong to the world, meshes were dropped
 }
 
+Eigen::Quaterniond quat_of(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+Eigen::Vector3d vec_of(const std::array<double, 3>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+// The body tree written back from the compiled model, as elements (mjcf_element.h): the one
+// MJCF writer of the suite. Locked joints become part of their body's pose: MuJoCo places a
+// body at its pos/quat, then applies its joints in order, each about (hinge) or along
+// (slide) its axis through its anchor, by qpos - qpos0; so a locked prefix of a body's joints
+// composes into the pose, and the body frame - where its inertia, geoms, sites and children
+// are - is what it was at the locked values.
 class Writer {
  public:
   Writer(const CompiledTree& t, const std::vector<bool>& dropped, const MjcfOptions& o,
-         const std::map<std::string, double>& effort)
-      : t_(t), dropped_(dropped), o_(o), effort_(effort) {}
+         const std::map<std::string, double>& effort, RobotMjcf* out)
+      : t_(t), dropped_(dropped), o_(o), effort_(effort), out_(out) {
+    for (const JointLock& l : o.locked_joints) locked_[l.joint] = l.value;
+  }
 
-  void body(int b, int indent, RobotMjcf* out) {
+  MjcfElement body(int b) {
     const CompiledBody& body = t_.bodies[b];
-    const std::string ind(2 * indent, ' ');
-    s_ << ind << "<body name=\"" << xml_escape(body.name) << "\" pos=\"" << nums(body.pos) << "\" quat=\""
-       << nums(body.quat) << "\">\n";
-    if (body.mass > 0.0) {
-      s_ << ind << "  <inertial pos=\"" << nums(body.ipos) << "\" quat=\"" << nums(body.iquat) << "\" mass=\""
-         << exact_number(body.mass) << "\" diaginertia=\"" << nums(body.inertia) << "\"/>\n";
-    }
+    Eigen::Vector3d p = vec_of(body.pos);
+    Eigen::Quaterniond q = quat_of(body.quat);
+    bool free_seen = false;
+    std::vector<MjcfElement> joints;
     for (const int j : body.joints) {
       const CompiledJoint& joint = t_.joints[j];
-      JointInfo info;
-      info.name = joint.name;
-      info.prismatic = joint.type == CompiledJoint::Type::kSlide;
-      info.limited = joint.limited;
-      info.lower = joint.range[0];
-      info.upper = joint.range[1];
-      if (const auto it = effort_.find(info.name); it != effort_.end()) info.effort_limit = it->second;
-      out->joints.push_back(info);
-      s_ << ind << "  <joint name=\"" << xml_escape(info.name) << "\" type=\"" << (info.prismatic ? "slide" : "hinge")
-         << "\" pos=\"" << nums(joint.pos) << "\" axis=\"" << nums(joint.axis) << "\" limited=\""
-         << (info.limited ? "true" : "false") << "\"";
-      if (info.limited) s_ << " range=\"" << exact_number(info.lower) << " " << exact_number(info.upper) << "\"";
-      s_ << " armature=\"" << exact_number(joint.armature + o_.armature) << "\" damping=\"0\"/>\n";
+      if (const auto it = locked_.find(joint.name); it != locked_.end()) {
+        if (free_seen)
+          throw InputError("MJCF body '" + body.name + "': joint '" + joint.name + "' is locked but follows a joint "
+                           "that is not; MuJoCo applies a body's joints in order, so lock the joints before it too");
+        const double d = it->second - joint.qpos0;
+        const Eigen::Vector3d axis = vec_of(joint.axis);
+        if (joint.type == CompiledJoint::Type::kSlide) {
+          p += q * (axis * d);
+        } else {  // a rotation about the axis through the anchor
+          const Eigen::Vector3d anchor = vec_of(joint.pos);
+          const Eigen::Quaterniond r(Eigen::AngleAxisd(d, axis.normalized()));
+          p += q * (anchor - r * anchor);
+          q = q * r;
+        }
+        continue;
+      }
+      free_seen = true;
+      joints.push_back(joint_element(joint));
     }
+    q.normalize();
+    MjcfElement e{"body", {{"name", body.name}}, {}};
+    e.set("pos", num(p.x()) + " " + num(p.y()) + " " + num(p.z()))
+        .set("quat", num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z()));
+    // every body that carries anything keeps it: a mass, or an inertia (of a welded body,
+    // which MuJoCo compiles with zero mass)
+    const bool inertia = body.inertia[0] != 0.0 || body.inertia[1] != 0.0 || body.inertia[2] != 0.0;
+    if (body.mass > 0.0 || inertia) {
+      e.children.push_back(MjcfElement{"inertial", {}, {}}
+                               .set("pos", nums(body.ipos))
+                               .set("quat", nums(body.iquat))
+                               .set("mass", num(body.mass))
+                               .set("diaginertia", nums(body.inertia)));
+    }
+    for (MjcfElement& j : joints) e.children.push_back(std::move(j));
     if (o_.form == MjcfForm::kScene) {
       for (const CompiledGeom& g : body.geoms) {
         const char* type = geom_type_name(g.type);
         if (!type) continue;
-        s_ << ind << "  <geom type=\"" << type << "\" size=\"" << nums(g.size) << "\" pos=\"" << nums(g.pos)
-           << "\" quat=\"" << nums(g.quat) << "\" contype=\"" << o_.contype << "\" conaffinity=\"" << o_.conaffinity
-           << "\" rgba=\"" << nums(g.rgba) << "\"/>\n";
+        e.children.push_back(MjcfElement{"geom", {}, {}}
+                                 .set("type", type)
+                                 .set("size", nums(g.size))
+                                 .set("pos", nums(g.pos))
+                                 .set("quat", nums(g.quat))
+                                 .set("contype", std::to_string(o_.contype))
+                                 .set("conaffinity", std::to_string(o_.conaffinity))
+                                 .set("rgba", nums(g.rgba)));
       }
     }
-    out->body_names.push_back(body.name);
+    out_->body_names.push_back(body.name);
     LinkFrame f;
     f.link = f.body = body.name;
-    out->links.push_back(f);
-    out->total_mass_kg += body.mass;
-    for (std::size_t c = b + 1; c < t_.bodies.size(); ++c)
-      if (t_.bodies[c].parent == b && !dropped_[c]) this->body(static_cast<int>(c), indent + 1, out);
-    s_ << ind << "</body>\n";
+    out_->links.push_back(f);
+    for (const CompiledSite& s : t_.sites) {  // sites are points in their body
+      if (s.body != b || s.name.empty()) continue;
+      LinkFrame sf;
+      sf.link = s.name;
+      sf.body = body.name;
+      sf.p_BL = vec_of(s.pos);
+      sf.q_BL = quat_of(s.quat).normalized();
+      out_->links.push_back(sf);
+    }
+    out_->total_mass_kg += body.mass;
+    for (std::size_t c = static_cast<std::size_t>(b) + 1; c < t_.bodies.size(); ++c)
+      if (t_.bodies[c].parent == b && !dropped_[c]) e.children.push_back(this->body(static_cast<int>(c)));
+    return e;
   }
-  std::string text() const { return s_.str(); }
 
  private:
+  MjcfElement joint_element(const CompiledJoint& joint) {
+    JointInfo info;
+    info.name = joint.name;
+    info.prismatic = joint.type == CompiledJoint::Type::kSlide;
+    info.limited = joint.limited;
+    info.lower = joint.range[0];
+    info.upper = joint.range[1];
+    info.armature_file = joint.armature;
+    info.armature_added = o_.armature;
+    if (const auto it = effort_.find(info.name); it != effort_.end()) info.effort_limit = it->second;
+    out_->joints.push_back(info);
+    MjcfElement e{"joint", {{"name", info.name}, {"type", info.prismatic ? "slide" : "hinge"}}, {}};
+    e.set("pos", nums(joint.pos)).set("axis", nums(joint.axis)).set("limited", info.limited ? "true" : "false");
+    if (info.limited) e.set("range", num(info.lower) + " " + num(info.upper));
+    // the file's zero: qpos = ref puts the body where the file draws it
+    if (joint.qpos0 != 0.0) e.set("ref", num(joint.qpos0));
+    e.set("armature", num(joint.armature + o_.armature)).set("damping", "0");
+    return e;
+  }
+
   const CompiledTree& t_;
   const std::vector<bool>& dropped_;
   const MjcfOptions& o_;
   const std::map<std::string, double>& effort_;
-  std::ostringstream s_;
+  RobotMjcf* out_;
+  std::map<std::string, double> locked_;
 };
+
+// The warning that names joints the file couples (its equality constraints are dropped), so
+// that a user knows which to lock
+std::string coupling_warning(const ReducedMjcf& reduced, const RobotMjcf& robot) {
+  std::set<std::string> free;
+  for (const JointInfo& j : robot.joints) free.insert(j.name);
+  std::string list;
+  for (const MjcfCoupling& c : reduced.couplings) {
+    std::string joints;
+    for (const std::string& j : c.joints)
+      if (free.count(j)) joints += (joints.empty() ? "" : ", ") + j;
+    if (!joints.empty()) list += (list.empty() ? "" : "; ") + c.what + ": " + joints;
+  }
+  if (list.empty()) return "";
+  return "MJCF: joints coupled by the file's equality constraints move independently in the metrics (the constraints are "
+         "dropped): " + list + "; lock them to hold them rigid (--lock JOINT=VALUE,...; Python lock={...})";
+}
 
 }  // namespace
 
@@ -264,68 +271,35 @@ bool looks_like_mjcf(const std::string& text) {
 
 RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options) {
   if (!options.name_prefix.empty()) throw InputError("MJCF robots take no name prefix");
-  if (!std::isfinite(options.armature) || options.armature < 0.0 || options.armature > kMaxArmature)
-    throw InputError("armature: expected a value in [0, " + msg_num(kMaxArmature) + "], got " + msg_num(options.armature));
-  tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLError e = doc.Parse(text.data(), text.size());
-  if (e == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
-    throw InputError("MJCF: XML elements nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) + " levels (line " +
-                     std::to_string(doc.ErrorLineNum()) + ")");
-  if (e != tinyxml2::XML_SUCCESS)
-    throw InputError(std::string("MJCF: not well-formed XML (") + tinyxml2::XMLDocument::ErrorIDToName(e) + " at line " +
-                     std::to_string(doc.ErrorLineNum()) + ")");
-  tinyxml2::XMLElement* root = doc.RootElement();
-  if (!root || std::string(root->Name()) != "mujoco") throw InputError("MJCF: expected the root element <mujoco>");
+  check_armature(options.armature, "armature");
+  const ReducedMjcf reduced = reduce_mjcf(text);
   RobotMjcf out;
   out.form = options.form;
-  const std::map<std::string, double> effort = actuator_effort_limits(root);
-  out.robot_name = root->Attribute("model") ? root->Attribute("model") : "mjcf_robot";
+  out.robot_name = reduced.model_name;
   check_utf8(out.robot_name, "MJCF model name");
-  for (tinyxml2::XMLElement* c = root->FirstChildElement(); c;) {
-    tinyxml2::XMLElement* next = c->NextSiblingElement();
-    const std::string name = c->Name();
-    if (name == "include") throw InputError("MJCF: <include> at line " + std::to_string(c->GetLineNum()) +
-                                            " is not accepted (a robot file is read alone, no other files)");
-    if (!kKept.count(name)) {
-      if (kWarned.count(name)) out.warnings.push_back("MJCF: <" + name + "> dropped (the metrics use kinematics and inertia only)");
-      root->DeleteChild(c);
-    }
-    c = next;
-  }
-  int dropped_geoms = 0;
-  // MuJoCo takes any number of <compiler> elements, in order, each setting the attributes it
-  // has: the last inertiafromgeom given is the one that counts
-  const char* ifg = nullptr;
-  for (const tinyxml2::XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler"))
-    if (const char* a = c->Attribute("inertiafromgeom")) ifg = a;
-  strip_assets(root, false, ifg ? ifg : "auto", &out.warnings, &dropped_geoms);
-  if (dropped_geoms > 0)
-    out.warnings.push_back("MJCF: " + std::to_string(dropped_geoms) + " mesh/height-field geoms dropped (no files are read)");
-  // every body stays a body (points may name any), whatever any of the file's compilers says
-  if (!root->FirstChildElement("compiler")) root->InsertNewChildElement("compiler");
-  for (tinyxml2::XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) {
-    c->SetAttribute("fusestatic", "false");
-    for (const char* attr : {"meshdir", "texturedir", "assetdir"}) c->DeleteAttribute(attr);
-  }
-  tinyxml2::XMLPrinter printer;
-  doc.Print(&printer);
+  out.warnings = reduced.warnings;
   CompiledTree t;
   try {
-    t = compile_tree(printer.CStr());
+    t = compile_tree(reduced.text);
   } catch (const InputError& err) {
-    throw InputError(std::string("MJCF (assets, meshes and actuators removed): ") + err.what());
+    // the reduced text keeps the file's lines: MuJoCo's "line N" is the user's line N
+    throw InputError(std::string("MJCF (as reduced for MuJoCo 2.2.2, lines as in the file): ") + err.what());
   }
   check_model(t);
   const int nbody = static_cast<int>(t.bodies.size());
-  // depth and dropped subtrees
-  std::vector<bool> dropped(nbody, false);
-  std::vector<int> depth(nbody, 0);
-  for (int b = 1; b < nbody; ++b) {
-    depth[b] = depth[t.bodies[b].parent] + 1;
-    if (depth[b] > kMaxChainDepth)
-      throw InputError("MJCF body '" + t.bodies[b].name + "' is " + std::to_string(depth[b]) +
-                       " bodies deep; expected at most " + std::to_string(kMaxChainDepth));
+  // all movable joints before locking, for the locks' check
+  std::vector<JointInfo> all;
+  for (const CompiledJoint& j : t.joints) {
+    JointInfo info;
+    info.name = j.name;
+    info.prismatic = j.type == CompiledJoint::Type::kSlide;
+    info.limited = j.limited;
+    info.lower = j.range[0];
+    info.upper = j.range[1];
+    all.push_back(info);
   }
+  check_joint_locks(options.locked_joints, all);
+  std::vector<bool> dropped(static_cast<std::size_t>(nbody), false);
   for (const std::string& d : options.drop_links) {
     int b = 1;
     while (b < nbody && t.bodies[b].name != d) ++b;
@@ -334,24 +308,31 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   }
   for (int b = 1; b < nbody; ++b)
     if (dropped[t.bodies[b].parent]) dropped[b] = true;  // parents come first in MuJoCo's order
-  Writer w(t, dropped, options, effort);
+  for (const JointLock& l : options.locked_joints)
+    for (const CompiledJoint& j : t.joints)
+      if (j.name == l.joint && dropped[j.body])
+        throw InputError("MJCF: locked joint '" + l.joint + "' is in a dropped subtree");
+  Writer w(t, dropped, options, reduced.effort_limits, &out);
   for (int b = 1; b < nbody; ++b)
-    if (t.bodies[b].parent == 0 && !dropped[b]) w.body(b, 2, &out);
-  out.worldbody_xml = w.text();
+    if (t.bodies[b].parent == 0 && !dropped[b]) out.bodies.push_back(w.body(b));
+  out.worldbody_xml = write_mjcf(out.bodies, 2);
+  if (const std::string c = coupling_warning(reduced, out); !c.empty()) out.warnings.push_back(c);
   return out;
 }
 
 std::string export_robot_mjcf(const RobotMjcf& robot) {
   std::string doc = standalone_mjcf(robot);
-  std::string motors;
+  std::vector<MjcfElement> motors;
   for (const JointInfo& j : robot.joints)
     if (j.effort_limit > 0.0)
-      motors += "    <motor joint=\"" + xml_escape(j.name) + "\" forcelimited=\"true\" forcerange=\"" + exact_number(-j.effort_limit) + " " +
-                exact_number(j.effort_limit) + "\"/>\n";
+      motors.push_back(MjcfElement{"motor", {}, {}}
+                           .set("joint", j.name)
+                           .set("forcelimited", "true")
+                           .set("forcerange", num(-j.effort_limit) + " " + num(j.effort_limit)));
   if (motors.empty()) return doc;
   const auto end = doc.rfind("</mujoco>");
   MRMS_CHECK(end != std::string::npos, "standalone_mjcf ends with </mujoco>");
-  return doc.substr(0, end) + "  <actuator>\n" + motors + "  </actuator>\n</mujoco>\n";
+  return doc.substr(0, end) + write_mjcf(MjcfElement{"actuator", {}, std::move(motors)}, 1) + "</mujoco>\n";
 }
 
 }  // namespace mrms

@@ -83,6 +83,15 @@ CompiledTree compile_tree(const std::string& mjcf_text) {
     c.pos = copy_of<3>(m->jnt_pos + 3 * j);
     c.axis = copy_of<3>(m->jnt_axis + 3 * j);
     c.armature = m->dof_armature[m->jnt_dofadr[j]];
+    c.qpos0 = m->qpos0[m->jnt_qposadr[j]];
+  }
+  t.sites.resize(m->nsite);
+  for (int s = 0; s < m->nsite; ++s) {
+    CompiledSite& c = t.sites[s];
+    c.name = name_of(m, mjOBJ_SITE, s);
+    c.body = m->site_bodyid[s];
+    c.pos = copy_of<3>(m->site_pos + 3 * s);
+    c.quat = copy_of<4>(m->site_quat + 4 * s);
   }
   t.bodies.resize(m->nbody);
   for (int b = 0; b < m->nbody; ++b) {

@@ -94,6 +94,13 @@ struct CompiledJoint {
   std::array<double, 2> range{};
   std::array<double, 3> pos{}, axis{};
   double armature{0.0};  // of the joint's (first) dof
+  double qpos0{0.0};     // the joint value of the model's pose (MJCF ref) [rad] or [m]
+};
+struct CompiledSite {
+  std::string name;  // empty when unnamed
+  int body{0};
+  std::array<double, 3> pos{};   // in the body frame
+  std::array<double, 4> quat{};
 };
 struct CompiledBody {
   std::string name;  // empty when unnamed
@@ -107,6 +114,7 @@ struct CompiledBody {
 struct CompiledTree {
   std::vector<CompiledBody> bodies;  // [0] is the world body
   std::vector<CompiledJoint> joints;
+  std::vector<CompiledSite> sites;
 };
 
 // Compiles MJCF text (as load_model_from_xml: InputError with MuJoCo's message when it is

@@ -23,12 +23,12 @@ std::string read_urdf_file(const std::string& path) { return read_text_file(path
 void check_options(const RobotOptions& o) {
   check_utf8(o.urdf_path, "robot URDF path");
   check_utf8(o.flange_link, "flange link");
-  check_utf8(o.hand_link, "hand link");
-  if (!std::isfinite(o.armature_kgm2) || o.armature_kgm2 < 0.0 || o.armature_kgm2 > kMaxArmature) {
-    std::ostringstream s;
-    s << "armature_kgm2: expected a value in [0, " << kMaxArmature << "] kg m^2, got " << o.armature_kgm2;
-    throw InputError(s.str());
+  for (const std::string& d : o.drop_subtrees) {
+    check_utf8(d, "dropped subtree");
+    if (d.empty()) throw InputError("dropped subtree: expected a link or body name, got an empty one");
   }
+  for (const JointLock& l : o.locked_joints) check_utf8(l.joint, "locked joint");
+  check_armature(o.armature_kgm2, "armature_kgm2");
   if (!o.tcp_offset_F.allFinite() || o.tcp_offset_F.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
     std::ostringstream s;
     s << "TCP offset: expected three finite numbers within +-" << kMaxPointOffset_m << " m, got "
@@ -41,15 +41,51 @@ void check_options(const RobotOptions& o) {
 
 std::string default_panda_urdf_path() { return data_file("models/panda/panda.urdf").string(); }
 
+std::vector<JointLock> parse_joint_locks(std::string_view text, const std::string& what) {
+  std::vector<JointLock> out;
+  if (text.empty()) return out;
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string_view item = text.substr(at, comma - at);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+      throw InputError(what + ": expected JOINT=VALUE[,JOINT=VALUE...], got '" + std::string(item) + "'");
+    out.push_back({std::string(item.substr(0, eq)),
+                   parse_number(item.substr(eq + 1), what + " value of " + std::string(item.substr(0, eq)))});
+    at = comma + 1;
+  }
+  return out;
+}
+
+namespace {
+// the shipped Panda: the default file, or a path to the same file
+bool is_shipped_panda(const std::string& given) {
+  if (given.empty()) return true;
+  std::error_code ec;
+  return std::filesystem::equivalent(given, default_panda_urdf_path(), ec) && !ec;
+}
+}  // namespace
+
 Robot::Robot(const RobotOptions& options) : options_(options) {
+  shipped_panda_ = is_shipped_panda(options_.urdf_path);
   if (options_.urdf_path.empty()) options_.urdf_path = default_panda_urdf_path();
   check_options(options_);
   MjcfOptions mo;
   mo.armature = options_.armature_kgm2;
-  if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
+  mo.locked_joints = options_.locked_joints;
+  if (!options_.hand) {
+    if (!shipped_panda_)
+      throw InputError("hand = false (--no-hand) drops the Franka Hand of the shipped Panda (the subtree of panda_hand); "
+                       "robot '" + options_.urdf_path + "' is another robot: name the body to drop (--drop-subtree BODY)");
+    dropped_.push_back("panda_hand");
+  }
+  for (const std::string& d : options_.drop_subtrees)
+    if (std::find(dropped_.begin(), dropped_.end(), d) == dropped_.end()) dropped_.push_back(d);
+  mo.drop_links = dropped_;
   const std::string urdf = read_urdf_file(options_.urdf_path);
   // an MJCF file (root <mujoco>) takes the MJCF route (mjcf_robot.h), anything else is URDF
   const bool mjcf = looks_like_mjcf(urdf);
+  mjcf_file_ = mjcf;
   if (options_.format == RobotFileFormat::kMjcf && !mjcf)
     throw RobotFormatError("'" + options_.urdf_path + "' is not an MJCF file (its root element is not <mujoco>)");
   if (options_.format == RobotFileFormat::kUrdf && mjcf)
@@ -65,7 +101,9 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   model_ = load_model_from_xml(mjcf_text_);
   const ModelSizes sizes = model_sizes(model_.get());
   if (sizes.nq != sizes.nv) throw InputError("robot has joints with nq != nv; expected 1-DoF joints only");
-  if (sizes.nv == 0) throw InputError("robot URDF '" + options_.urdf_path + "' has no movable joint");
+  if (sizes.nv == 0)
+    throw InputError(std::string(mjcf ? "robot MJCF '" : "robot URDF '") + options_.urdf_path + "' has no movable joint" +
+                     (options_.locked_joints.empty() ? "" : " left after locking"));
   dof_ = sizes.nv;
   MRMS_CHECK(dynamics_.joints.size() == mjcf_.joints.size(), "both forms must have the same joints");
   has_flange_ = link_frame(options_.flange_link) != nullptr;

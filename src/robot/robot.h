@@ -28,10 +28,6 @@ namespace mrms {
 // point on the robot lies within a few metres of the link it is fixed in; 10 m keeps the
 // lever arms in the metrics (J ~ offset, Lambda_v^-1 ~ offset^2) far from overflow.
 inline constexpr double kMaxPointOffset_m = 10.0;
-// Joint values [rad] or [m], also where the limits are not enforced (continuous joints,
-// --allow-outside-limits): 100 rad is 16 turns, beyond which an angle means nothing new,
-// and 100 m of a prismatic joint is beyond any robot.
-inline constexpr double kMaxJointValue = 100.0;
 
 // Robot model options; the defaults describe the shipped Panda as in Gaz et al. 2019 and
 // franka_description (see models/panda/README.md). Robot checks them (InputError naming the
@@ -52,12 +48,22 @@ class RobotFormatError : public InputError {
 struct RobotOptions {
   std::string urdf_path;                  // empty: the shipped models/panda/panda.urdf
   RobotFileFormat format{RobotFileFormat::kAny};
-  bool hand{true};                        // false drops the subtree rooted at hand_link
-  std::string hand_link{"panda_hand"};
-  double armature_kgm2{0.0};              // rotor inertia per joint, [0, kMaxArmature]; 0 as Gaz et al. (Menagerie: 0.1)
+  // false: without the Franka Hand, the shipped Panda's shorthand for drop_subtrees =
+  // {"panda_hand"}; refused on any other robot (name the body in drop_subtrees there)
+  bool hand{true};
+  std::vector<std::string> drop_subtrees;  // links (URDF) or bodies (MJCF) whose whole subtree is removed
+  std::vector<JointLock> locked_joints;    // joints held rigid at a value (urdf_to_mjcf.h); --q gives the others
+  // Rotor inertia ADDED to every joint's own, [0, kMaxArmature] kg m^2 (kg on a slide): a
+  // URDF's joints have none, an MJCF file's joints have their armature attribute (Menagerie:
+  // 0.1 on most), which is used as it is. 0 as Gaz et al.
+  double armature_kgm2{0.0};
   std::string flange_link{"panda_link8"}; // frame F of the "flange" and "tcp" points
   Eigen::Vector3d tcp_offset_F{0.0, 0.0, 0.1034};  // TCP in F [m], |x|,|y|,|z| <= kMaxPointOffset_m (franka_description hand_tcp)
 };
+
+// Parses "JOINT=VALUE[,JOINT=VALUE...]" (values [rad] or [m]). Throws InputError naming
+// `what` (e.g. "--lock") for an empty name, a missing '=' or a value that is not a number.
+std::vector<JointLock> parse_joint_locks(std::string_view text, const std::string& what);
 
 // Largest URDF file read [bytes]: URDFs are kilobytes (the Panda's: 9 kB; meshes are
 // separate files); the bound keeps a device or a wrong file from being read without end.
@@ -88,6 +94,12 @@ class Robot {
   explicit Robot(const RobotOptions& options);
 
   const RobotOptions& options() const { return options_; }
+  // "urdf" or "mjcf": the kind of the robot file
+  const char* file_kind() const { return mjcf_file_ ? "mjcf" : "urdf"; }
+  // True for the shipped models/panda/panda.urdf (the default path, or a path to that file)
+  bool shipped_panda() const { return shipped_panda_; }
+  // The subtrees removed (drop_subtrees, and panda_hand for hand = false), in order
+  const std::vector<std::string>& dropped_subtrees() const { return dropped_; }
   const RobotMjcf& mjcf() const { return mjcf_; }       // scene form: body tree for scenes
   // Standalone document of the metrics model: the dynamics form (welded links merged, no
   // geoms; its body ids, those of PointOfInterest::body_id, are NOT those of a scene built
@@ -119,6 +131,9 @@ class Robot {
   MjModelPtr model_;  // compiled from mjcf_text_
   int dof_{0};
   bool has_flange_{false};
+  bool mjcf_file_{false};
+  bool shipped_panda_{false};
+  std::vector<std::string> dropped_;
 
   friend class RobotKinematics;  // evaluates model_
 

@@ -19,6 +19,7 @@
 #include "src/common/utf8.h"
 #include "src/common/xml_escape.h"
 #include "src/metrics/symmetric_eigen3.h"
+#include "src/robot/xml_document.h"
 
 namespace mrms {
 namespace {
@@ -37,19 +38,11 @@ void set_pose(MjcfElement* e, const urdf::Pose& p) {
 // ---- reading: well-formed XML, urdfdom's log captured ----
 
 // urdfdom parses with tinyxml (1), which recurses once per nested element and so runs out
-// of stack on hostile nesting; tinyxml2 (what MuJoCo reads MJCF with) stops at 100 levels.
-// A first pass with it also gives XML errors with their line.
+// of stack on hostile nesting: the text is checked first (xml_document.h), which also gives
+// XML errors with their line.
 void check_xml(const std::string& text) {
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLError e = doc.Parse(text.data(), text.size());
-  if (e == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
-    throw InputError("URDF: XML elements nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
-                     " levels (line " + std::to_string(doc.ErrorLineNum()) + "); a URDF needs about 6");
-  }
-  if (e != tinyxml2::XML_SUCCESS) {
-    throw InputError(std::string("not a valid URDF robot description: not well-formed XML (") +
-                     tinyxml2::XMLDocument::ErrorIDToName(e) + " at line " + std::to_string(doc.ErrorLineNum()) + ")");
-  }
+  parse_xml_document(text, "not a valid URDF robot description", &doc);
 }
 
 // What urdfdom logged during one parse.
@@ -181,12 +174,8 @@ void check_inertial(const urdf::Link& link) {
   // six values: symmetric by construction; what is left is its principal moments
   Eigen::Matrix3d I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  Eigen::Vector3d m;
-  Eigen::Matrix3d V;
-  symmetric_eigen_3x3(I, &m, &V);
-  std::sort(m.data(), m.data() + 3);
-  const double tol = kInertiaTolerance * std::abs(m.sum());
-  if (m[0] < -tol || m[0] + m[1] < m[2] - tol) {
+  const Eigen::Vector3d m = principal_moments(I);
+  if (!is_body_inertia(m, kInertiaTolerance)) {
     throw InputError(what + " <inertia>: not the inertia of a body: principal moments " + msg_vec3(m[0], m[1], m[2]) +
                      " kg m^2 must be >= 0 and satisfy the triangle inequality I1 + I2 >= I3 (to " +
                      msg_num(kInertiaTolerance) + " of their sum)");
@@ -328,6 +317,28 @@ Eigen::Vector3d unit_axis(const urdf::Joint& j) {
 
 
 
+// The pose of a joint's child link in its parent link at the joint's locked value, or at the
+// joint origin as written when it is not locked (a URDF joint turns about, or slides along,
+// its axis in the joint frame, which is the child link's frame).
+struct JointFrame {
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+};
+JointFrame joint_frame(const urdf::Joint& j, const std::map<std::string, double>& locked) {
+  const urdf::Pose& o = j.parent_to_joint_origin_transform;
+  JointFrame f{Eigen::Vector3d(o.position.x, o.position.y, o.position.z),
+               Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z)};
+  const auto it = locked.find(j.name);
+  if (it == locked.end()) return f;
+  const Eigen::Vector3d axis = unit_axis(j);
+  if (j.type == urdf::Joint::PRISMATIC) {
+    f.p += f.q * (axis * it->second);
+  } else {
+    f.q = f.q * Eigen::Quaterniond(Eigen::AngleAxisd(it->second, axis));
+  }
+  return f;
+}
+
 // One MJCF body: a link (scene form) or a moving link with the links welded to it
 // (dynamics form).
 struct BodyNode {
@@ -342,14 +353,19 @@ struct BodyNode {
 
 class Writer {
  public:
-  Writer(const MjcfOptions& options, RobotMjcf* out) : opt_(options), out_(out) {}
+  Writer(const MjcfOptions& options, RobotMjcf* out) : opt_(options), out_(out) {
+    for (const JointLock& l : options.locked_joints) locked_[l.joint] = l.value;
+  }
+
+  // A joint that moves its child: not fixed, not locked
+  bool moves(const urdf::Joint* j) const { return j && j->type != urdf::Joint::FIXED && !locked_.count(j->name); }
 
   // Walks the link tree; `host` is the node carrying `link` (-1: the world) and (p, q) the
   // pose of the link frame in the host's frame.
   void walk(const urdf::Link& link, int host, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
     const bool scene = opt_.form == MjcfForm::kScene;
     const urdf::Joint* pj = link.parent_joint.get();
-    const bool moving = pj && pj->type != urdf::Joint::FIXED;
+    const bool moving = moves(pj);
     int node = host;
     Eigen::Vector3d p_HL = p;
     Eigen::Quaterniond q_HL = q;
@@ -360,10 +376,10 @@ class Writer {
       n.name = opt_.name_prefix + link.name;
       if (pj) {
         n.joint = pj;
-        if (scene) {  // the URDF joint origin as written
-          const urdf::Pose& o = pj->parent_to_joint_origin_transform;
-          n.pos = Eigen::Vector3d(o.position.x, o.position.y, o.position.z);
-          n.quat = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z);
+        if (scene) {  // the URDF joint origin as written (at its value, if locked)
+          const JointFrame f = joint_frame(*pj, locked_);
+          n.pos = f.p;
+          n.quat = f.q;
         } else {
           n.pos = p;
           n.quat = q;
@@ -384,9 +400,9 @@ class Writer {
     for (const auto& child : link.child_links) {
       if (dropped_.count(child->name)) continue;
       // pose of the child's joint frame in this node's frame
-      const urdf::Pose& o = child->parent_joint->parent_to_joint_origin_transform;
-      const Eigen::Quaterniond q_o(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z);
-      const Eigen::Vector3d p_o(o.position.x, o.position.y, o.position.z);
+      const JointFrame f = joint_frame(*child->parent_joint, locked_);
+      const Eigen::Quaterniond& q_o = f.q;
+      const Eigen::Vector3d& p_o = f.p;
       walk(*child, node, p_HL + q_HL * p_o, q_HL * q_o);
     }
   }
@@ -434,7 +450,7 @@ class Writer {
   }
 
   void joint(const urdf::Joint& j, MjcfElement* b) {
-    if (j.type == urdf::Joint::FIXED) return;  // check_joint: otherwise revolute, continuous or prismatic
+    if (!moves(&j)) return;  // check_joint: otherwise revolute, continuous or prismatic
     JointInfo info;
     info.name = opt_.name_prefix + j.name;
     info.prismatic = j.type == urdf::Joint::PRISMATIC;
@@ -453,6 +469,7 @@ class Writer {
     } else {
       e.set("limited", "false");
     }
+    info.armature_added = opt_.armature;  // a URDF joint has no rotor inertia of its own
     e.set("armature", num(opt_.armature)).set("damping", "0").set("frictionloss", "0");
     b->children.push_back(e);
     out_->joints.push_back(info);
@@ -533,6 +550,7 @@ class Writer {
   const MjcfOptions& opt_;
   RobotMjcf* out_;
   std::vector<BodyNode> nodes_;
+  std::map<std::string, double> locked_;
 };
 
 void collect_subtree(const urdf::Link& link, std::set<std::string>* names) {
@@ -542,11 +560,34 @@ void collect_subtree(const urdf::Link& link, std::set<std::string>* names) {
 
 }  // namespace
 
-RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options) {
-  if (!std::isfinite(options.armature) || !(options.armature >= 0.0) || options.armature > kMaxArmature) {
-    throw InputError("armature: expected a value in [0, " + msg_num(kMaxArmature) + "] kg m^2, got " +
-                     msg_num(options.armature));
+void check_armature(double armature, const std::string& what) {
+  if (!std::isfinite(armature) || !(armature >= 0.0) || armature > kMaxArmature)
+    throw InputError(what + ": expected a rotor inertia in [0, " + msg_num(kMaxArmature) + "] kg m^2, got " +
+                     msg_num(armature));
+}
+
+void check_joint_locks(const std::vector<JointLock>& locks, const std::vector<JointInfo>& joints) {
+  std::set<std::string> seen;
+  for (const JointLock& l : locks) {
+    const std::string what = "locked joint '" + l.joint + "'";
+    const auto j = std::find_if(joints.begin(), joints.end(), [&](const JointInfo& i) { return i.name == l.joint; });
+    if (j == joints.end()) {
+      std::string names;
+      for (const JointInfo& i : joints) names += (names.empty() ? "" : ", ") + i.name;
+      throw InputError(what + ": no movable joint of that name; expected one of: " + names);
+    }
+    if (!seen.insert(l.joint).second) throw InputError(what + " is locked twice");
+    const char* unit = j->prismatic ? " m" : " rad";
+    if (!std::isfinite(l.value) || std::abs(l.value) > kMaxJointValue)
+      throw InputError(what + " = " + msg_num(l.value) + ": expected a finite value within +-" + msg_num(kMaxJointValue) + unit);
+    if (j->limited && (l.value < j->lower || l.value > j->upper))
+      throw InputError(what + " = " + msg_num(l.value) + ": outside its limits [" + msg_num(j->lower) + ", " +
+                       msg_num(j->upper) + "]" + unit);
   }
+}
+
+RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options) {
+  check_armature(options.armature, "armature");
   check_xml(urdf_text);
   UrdfdomLog log;
   ModelReleaser held{parse_urdf(urdf_text, &log)};
@@ -563,6 +604,24 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   RobotMjcf out;
   out.robot_name = model->getName();
   out.warnings = log.warnings;
+  // the locks, against every movable joint of the file
+  std::vector<JointInfo> movable;
+  for (const auto& [name, joint] : model->joints_) {
+    if (joint->type == urdf::Joint::FIXED) continue;  // check_joint: revolute, continuous or prismatic
+    JointInfo info;
+    info.name = name;
+    info.prismatic = joint->type == urdf::Joint::PRISMATIC;
+    info.limited = joint->type != urdf::Joint::CONTINUOUS;
+    if (joint->limits) {
+      info.lower = joint->limits->lower;
+      info.upper = joint->limits->upper;
+    }
+    movable.push_back(info);
+  }
+  check_joint_locks(options.locked_joints, movable);
+  std::set<std::string> locked;
+  for (const JointLock& l : options.locked_joints) locked.insert(l.joint);
+  auto moves = [&](const urdf::Joint& j) { return j.type != urdf::Joint::FIXED && !locked.count(j.name); };
   Writer w(options, &out);
   for (const auto& name : options.drop_links) {
     const auto link = model->getLink(name);
@@ -576,13 +635,13 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   for (const auto& [name, link] : model->links_) {
     if (gone.count(name)) continue;
     const auto& pj = link->parent_joint;
-    if (pj && pj->type != urdf::Joint::FIXED && !link->inertial) {
+    if (pj && moves(*pj) && !link->inertial) {
       bool child_mass = false;  // a massless link moved by a joint is fine if welded children carry mass
       std::vector<urdf::LinkSharedPtr> stack = link->child_links;
       while (!stack.empty()) {
         auto l = stack.back();
         stack.pop_back();
-        if (gone.count(l->name) || l->parent_joint->type != urdf::Joint::FIXED) continue;
+        if (gone.count(l->name) || moves(*l->parent_joint)) continue;
         if (l->inertial) child_mass = true;
         stack.insert(stack.end(), l->child_links.begin(), l->child_links.end());
       }
@@ -592,6 +651,19 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
       }
     }
   }
+  for (const JointLock& l : options.locked_joints)
+    if (gone.count(model->getJoint(l.joint)->child_link_name))
+      throw InputError("URDF: locked joint '" + l.joint + "' is in a dropped subtree");
+  // joints the file couples (<mimic>) move independently in the metrics: name them
+  std::string mimics;
+  for (const auto& [name, joint] : model->joints_) {
+    if (!joint->mimic || !moves(*joint) || gone.count(joint->child_link_name)) continue;
+    mimics += (mimics.empty() ? "" : "; ") + name + " mimics " + joint->mimic->joint_name + " (" +
+              msg_num(joint->mimic->multiplier) + " x + " + msg_num(joint->mimic->offset) + ")";
+  }
+  if (!mimics.empty())
+    out.warnings.push_back("URDF: joints coupled by <mimic> move independently in the metrics: " + mimics +
+                           "; lock them to hold them rigid (--lock JOINT=VALUE,...; Python lock={...})");
   out.form = options.form;
   // recursive walks: check_tree bounds their depth by kMaxChainDepth
   w.walk(*model->getRoot(), -1, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());

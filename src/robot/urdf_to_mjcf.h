@@ -30,11 +30,23 @@ namespace mrms {
 
 enum class MjcfForm { kScene, kDynamics };
 
+// A joint held rigid at a value (Pinocchio's buildReducedModel): the joint is removed and
+// the link it moved welded to its parent at that value [rad] or [m].
+struct JointLock {
+  std::string joint;
+  double value{0.0};
+};
+
 struct MjcfOptions {
   // Links whose whole subtree is dropped (e.g. "panda_hand" for a robot without hand).
   std::vector<std::string> drop_links;
-  // Rotor inertia added to every movable joint (MuJoCo joint armature) [kg m^2] or [kg].
+  // Rotor inertia added to every movable joint's own (an MJCF file's armature; a URDF has
+  // none) [kg m^2] or [kg].
   double armature{0.0};
+  // Joints locked at a value: each must be a movable joint of the file (hinge, slide;
+  // revolute, continuous, prismatic), named once, its value inside the joint's limits (a
+  // joint without limits: within +-kMaxJointValue).
+  std::vector<JointLock> locked_joints;
   // Collision bits of robot geoms: contype 2, conaffinity 1 collides with scene geoms of
   // contype 1, conaffinity 2 (e.g. the pendulum) but never with the robot itself.
   int contype{2};
@@ -52,6 +64,10 @@ struct JointInfo {
   double lower{0.0}, upper{0.0};  // [rad] or [m]
   double velocity_limit{0.0};     // [rad/s] or [m/s], 0 if not given
   double effort_limit{0.0};       // [Nm] or [N], 0 if not given
+  // Rotor inertia on the joint's diagonal of M [kg m^2] or [kg]: the file's own (an MJCF
+  // joint's armature; a URDF has none) plus the armature option's.
+  double armature_file{0.0};
+  double armature_added{0.0};
 };
 
 // Where a URDF link's frame L sits: in the frame of the MJCF body that carries it.
@@ -122,6 +138,18 @@ inline constexpr double kInertiaTolerance = 1e-5;
 // inertias are J_rotor N^2, ~0.1-1 kg m^2 on a cobot and up to a few hundred on the
 // largest industrial drives (J_rotor ~1e-2 kg m^2, N ~ 200); 1000 bounds them all.
 inline constexpr double kMaxArmature = 1e3;
+// Joint values [rad] or [m], also where the limits are not enforced (continuous joints,
+// --allow-outside-limits): 100 rad is 16 turns, beyond which an angle means nothing new,
+// and 100 m of a prismatic joint is beyond any robot.
+inline constexpr double kMaxJointValue = 100.0;
+
+// Checks an armature value (the robot option, an experiment's, a flag's): finite in [0,
+// kMaxArmature]. Throws InputError "WHAT: expected a rotor inertia in [0, 1000] kg m^2, got X".
+void check_armature(double armature, const std::string& what);
+
+// Checks locks against the movable joints of the file (all of them, before locking):
+// InputError naming the joint for an unknown, repeated or out-of-range one.
+void check_joint_locks(const std::vector<JointLock>& locks, const std::vector<JointInfo>& joints);
 
 // A complete MJCF document holding just the robot (fixed base, no gravity compensation),
 // with the compiler settings the body tree needs.

@@ -29,10 +29,9 @@ fs::path write_temp(const std::string& name, const std::string& text) {
   return d / name;
 }
 
-Robot load(const std::string& text, bool hand = true, const std::string& flange = "tip") {
+Robot load(const std::string& text, const std::string& flange = "tip") {
   RobotOptions o;
   o.urdf_path = write_temp("arm.xml", text).string();
-  o.hand = hand;
   o.flange_link = flange;
   return Robot(o);
 }
@@ -123,7 +122,7 @@ TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
     const Robot full{RobotOptions{}};
     RobotOptions mo;
     mo.urdf_path = write_temp("panda.xml", export_robot_mjcf(full.mjcf())).string();
-    mo.hand = hand;
+    if (!hand) mo.drop_subtrees = {"panda_hand"};
     const Robot mjcf(mo);
     ASSERT_EQ(mjcf.dof(), 7);
     EXPECT_NEAR(mjcf.total_mass_kg(), urdf.total_mass_kg(), 1e-12);
@@ -163,7 +162,7 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
       "<worldbody><body name=\"a\"><joint name=\"j\" axis=\"0 0 1\"/>"
       "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>";
   EXPECT_EQ(error_of(arm), "");
-  EXPECT_NE(error_of("<include file=\"/etc/passwd\"/>" + arm).find("<include> at line 1 is not accepted"), std::string::npos);
+  EXPECT_NE(error_of("<include file=\"/etc/passwd\"/>" + arm).find("line 1: <include>: refused: it reads another file"), std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"><freejoint name=\"f\"/><inertial pos=\"0 0 0\" mass=\"1\" "
                      "diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>")
                 .find("MJCF joint 'f' (body 'a'): a free or ball joint"),
@@ -177,7 +176,7 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
                 .find("has no name; expected every joint named"),
             std::string::npos);
   EXPECT_NE(error_of("<actuator><motor joint=\"j\" forcelimited=\"true\" forcerange=\"-1 x\"/></actuator>" + arm)
-                .find("MJCF actuator on joint 'j' (line 1) forcerange: expected numbers, got 'x'"),
+                .find("line 1: <motor> forcerange=\"-1 x\": expected numbers"),
             std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"></worldbody>").find("MJCF: not well-formed XML"), std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"/></worldbody>").find("no joint"), std::string::npos);
@@ -190,7 +189,7 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
             std::string::npos);
   EXPECT_NE(error_of("<worldbody><body name=\"a\"><joint name=\"j\"/><inertial pos=\"0 0 0\" mass=\"1e7\" "
                      "diaginertia=\"0.1 0.1 0.1\"/></body></worldbody>")
-                .find("MJCF body 'a': mass 1e+07 kg"),
+                .find("line 1: <inertial> mass=\"1e7\": expected a finite value in (0, 100000] kg"),
             std::string::npos);
   std::string deep = "<worldbody>";
   for (int i = 0; i < 120; ++i) deep += "<body name=\"b" + std::to_string(i) + "\">";
@@ -200,8 +199,7 @@ TEST(MjcfRobot, HostileFilesAreRejectedNamingWhatIsWrong) {
     RobotOptions o;
     o.urdf_path = write_temp("arm.xml", "<mujoco>" + arm + "</mujoco>").string();
     o.flange_link = "a";
-    o.hand_link = "nothere";
-    o.hand = false;
+    o.drop_subtrees = {"nothere"};
     Robot r(o);
     ADD_FAILURE() << "dropping a body that does not exist was accepted";
   } catch (const InputError& e) {
@@ -218,7 +216,8 @@ TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
       "<joint name=\"j\" type=\"hinge\"/><geom type=\"capsule\" fromto=\"0 0 0 0.3 0 0\" size=\"0.02\"/>"
       "<geom type=\"mesh\" mesh=\"m\"/><body name=\"tip\" pos=\"0.3 0 0\"/></body></worldbody>";
   const std::string e = error_of(mesh_mass);
-  EXPECT_NE(e.find("MJCF body 'a' (line 1): its mass and inertia come from a mesh"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 1: <geom> mesh=\"m\": body 'a' is moved by a joint and its mass and inertia come from its geoms"),
+            std::string::npos) << e;
   EXPECT_NE(e.find("expected an <inertial> element"), std::string::npos) << e;
   // with an <inertial> the mesh carries no mass (inertiafromgeom "auto"): dropped, accepted
   std::string with_inertial = mesh_mass;
@@ -227,14 +226,14 @@ TEST(MjcfRobot, AMeshThatCarriesALinksMassIsRefusedNotDropped) {
   EXPECT_EQ(error_of(with_inertial), "");
   // inertiafromgeom="true" makes the geoms count even then
   const std::string forced = error_of("<compiler inertiafromgeom=\"true\"/>" + with_inertial);
-  EXPECT_NE(forced.find("its mass and inertia come from a mesh"), std::string::npos) << forced;
+  EXPECT_NE(forced.find("its mass and inertia come from its geoms"), std::string::npos) << forced;
   EXPECT_EQ(error_of("<compiler inertiafromgeom=\"false\"/>" + with_inertial), "");
   // MuJoCo reads every <compiler>, in order, each setting only its own attributes (checked on
   // 2.2.2: a later inertiafromgeom="true" makes a stated link mass come from its geoms)
   const std::string later = error_of("<compiler inertiafromgeom=\"false\"/><compiler inertiafromgeom=\"true\"/>" + with_inertial);
-  EXPECT_NE(later.find("its mass and inertia come from a mesh"), std::string::npos) << later;
+  EXPECT_NE(later.find("its mass and inertia come from its geoms"), std::string::npos) << later;
   const std::string kept = error_of("<compiler inertiafromgeom=\"true\"/><compiler angle=\"radian\"/>" + with_inertial);
-  EXPECT_NE(kept.find("its mass and inertia come from a mesh"), std::string::npos) << kept;
+  EXPECT_NE(kept.find("its mass and inertia come from its geoms"), std::string::npos) << kept;
   EXPECT_EQ(error_of("<compiler inertiafromgeom=\"true\"/><compiler inertiafromgeom=\"false\"/>" + with_inertial), "");
 }
 
