@@ -1,8 +1,11 @@
 #include "src/robot/mjcf_dialect.h"
 
+#include <tinyxml2.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include "src/metrics/mass_properties.h"
 #include "src/metrics/symmetric_eigen3.h"
 #include "src/robot/mjcf_element.h"
+#include "src/robot/xml_document.h"
 #include "src/robot/urdf_to_mjcf.h"
 
 namespace mrms {
@@ -308,7 +312,6 @@ class Reducer {
  public:
   ReducedMjcf run(MjcfElement root) {
     out_.model_name = root.get("model") ? *root.get("model") : "mjcf_robot";
-    count_bodies(root);
     // settings every later step depends on: the compilers, in order (the last value given counts)
     const MjcfElement* top_default = nullptr;
     for (const MjcfElement& c : root.children) {
@@ -386,24 +389,6 @@ class Reducer {
 
  private:
   // ---- reading ----
-  void count_bodies(const MjcfElement& root) {
-    int bodies = 0;
-    std::function<void(const MjcfElement&, int)> walk = [&](const MjcfElement& e, int depth) {
-      for (const MjcfElement& c : e.children) {
-        if (c.tag != "body") continue;
-        if (++bodies > kMaxMjcfBodies)
-          refuse(c, "", "more than " + std::to_string(kMaxMjcfBodies) + " bodies; expected a robot arm (at most " +
-                            std::to_string(kMaxMjcfBodies) + ")");
-        if (depth + 1 > kMaxChainDepth)
-          refuse(c, "", "bodies nested " + std::to_string(depth + 1) + " deep; expected at most " +
-                            std::to_string(kMaxChainDepth));
-        walk(c, depth + 1);
-      }
-    };
-    for (const MjcfElement& c : root.children)
-      if (c.tag == "worldbody") walk(c, 0);
-  }
-
   void read_tree(const MjcfElement& e, const std::string& childclass, const std::string& body,
                  const DefaultClasses& classes) {
     for (const MjcfElement& c : e.children) {
@@ -693,12 +678,82 @@ const MjcfRuleEntry* mjcf_rule(std::string_view context, std::string_view elemen
   return nullptr;
 }
 
+namespace {
+
+// The body count and nesting, on the parsed document before anything else is made of it: a
+// hostile file is refused in the time of its XML parse (tinyxml2 is linear).
+void count_bodies(const tinyxml2::XMLElement& root) {
+  int bodies = 0;
+  struct Item {
+    const tinyxml2::XMLElement* e;
+    int depth;
+  };
+  std::vector<Item> stack;
+  for (const auto* w = root.FirstChildElement("worldbody"); w; w = w->NextSiblingElement("worldbody")) stack.push_back({w, 0});
+  while (!stack.empty()) {
+    const Item it = stack.back();
+    stack.pop_back();
+    for (const auto* c = it.e->FirstChildElement("body"); c; c = c->NextSiblingElement("body")) {
+      const std::string at = "line " + std::to_string(c->GetLineNum()) + ": <body>: ";
+      if (++bodies > kMaxMjcfBodies)
+        throw InputError(at + "more than " + std::to_string(kMaxMjcfBodies) + " bodies; expected a robot arm (at most " +
+                         std::to_string(kMaxMjcfBodies) + ")");
+      if (it.depth + 1 > kMaxChainDepth)
+        throw InputError(at + "bodies nested " + std::to_string(it.depth + 1) + " deep; expected at most " +
+                         std::to_string(kMaxChainDepth));
+      stack.push_back({c, it.depth + 1});
+    }
+  }
+}
+
+// The same bound on the text, before it is parsed: tinyxml2 takes ~0.5 s for a 12 MB file of
+// 100,000 bodies on a busy machine, a scan of the start tags ~10 ms. Comments, CDATA,
+// declarations and processing instructions are skipped, as the parser skips them.
+void count_body_tags(const std::string& text) {
+  int bodies = 0, line = 1;
+  std::size_t i = 0;
+  auto skip_to = [&](const char* end) {
+    const std::size_t at = text.find(end, i);
+    const std::size_t stop = at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i), text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    i = stop;
+  };
+  while (i < text.size()) {
+    const std::size_t lt = text.find('<', i);
+    if (lt == std::string::npos) break;
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i), text.begin() + static_cast<std::ptrdiff_t>(lt), '\n'));
+    i = lt;
+    if (text.compare(i, 4, "<!--") == 0) {
+      skip_to("-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      skip_to("]]>");
+    } else if (text.compare(i, 2, "<?") == 0) {
+      skip_to("?>");
+    } else if (text.compare(i, 2, "<!") == 0) {
+      skip_to(">");
+    } else {
+      if (text.compare(i, 5, "<body") == 0 && i + 5 < text.size() &&
+          (std::isspace(static_cast<unsigned char>(text[i + 5])) || text[i + 5] == '>' || text[i + 5] == '/') &&
+          ++bodies > kMaxMjcfBodies)
+        throw InputError("line " + std::to_string(line) + ": <body>: more than " + std::to_string(kMaxMjcfBodies) +
+                         " bodies; expected a robot arm (at most " + std::to_string(kMaxMjcfBodies) + ")");
+      ++i;
+    }
+  }
+}
+
+}  // namespace
+
 ReducedMjcf reduce_mjcf(const std::string& text) {
-  MjcfElement root = parse_mjcf_document(text, "MJCF");
-  if (root.tag != "mujoco") throw InputError("MJCF: expected the root element <mujoco>, got <" + root.tag + ">");
+  count_body_tags(text);
+  tinyxml2::XMLDocument doc;
+  parse_xml_document(text, "MJCF", &doc);
+  const tinyxml2::XMLElement* xml_root = doc.RootElement();
+  if (!xml_root || std::string(xml_root->Name()) != "mujoco")
+    throw InputError(std::string("MJCF: expected the root element <mujoco>, got <") + (xml_root ? xml_root->Name() : "") + ">");
+  count_bodies(*xml_root);
   Reducer r;
-  ReducedMjcf out = r.run(std::move(root));
-  return out;
+  return r.run(mjcf_element_of(*xml_root));
 }
 
 }  // namespace mrms

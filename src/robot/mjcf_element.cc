@@ -117,6 +117,8 @@ MjcfElement parse_mjcf_document(const std::string& text, const std::string& what
   return from_xml(*root);
 }
 
+MjcfElement mjcf_element_of(const tinyxml2::XMLElement& element) { return from_xml(element); }
+
 std::string write_mjcf(const MjcfElement& element, int depth) {
   std::string out;
   write(element, depth, &out);

@@ -7,6 +7,10 @@
 #include <utility>
 #include <vector>
 
+namespace tinyxml2 {
+class XMLElement;
+}
+
 namespace mrms {
 
 struct MjcfElement {
@@ -41,6 +45,8 @@ std::vector<MjcfElement> parse_mjcf_elements(const std::string& text, const std:
 // The root element of an XML document (well-formed and nesting bounded: xml_document.h),
 // attributes unescaped, each element with its line. Throws InputError naming `what`.
 MjcfElement parse_mjcf_document(const std::string& text, const std::string& what);
+// The same for an element of a document already parsed.
+MjcfElement mjcf_element_of(const tinyxml2::XMLElement& element);
 
 // The elements as MJCF text: one element per line, indented by two spaces per level
 // starting at `depth`, attribute values escaped (xml_escape.h), elements without children

@@ -61,8 +61,14 @@ namespace {
 // the shipped Panda: the default file, or a path to the same file
 bool is_shipped_panda(const std::string& given) {
   if (given.empty()) return true;
+  std::string shipped;
+  try {
+    shipped = default_panda_urdf_path();
+  } catch (const InputError&) {
+    return false;  // no data folder: a file given explicitly is read without one
+  }
   std::error_code ec;
-  return std::filesystem::equivalent(given, default_panda_urdf_path(), ec) && !ec;
+  return std::filesystem::equivalent(given, shipped, ec) && !ec;
 }
 }  // namespace
 
