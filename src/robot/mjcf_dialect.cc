@@ -96,9 +96,10 @@ std::vector<MjcfRuleEntry> make_rules() {
       add(ctx, "texture", "", R::kDrop, "later", "defaults of elements that are dropped");
     }
     // <joint>
-    for (const char* a : {"class", "type", "pos", "axis", "limited", "range", "ref", "armature"})
+    // (an element in a default has no name or class of its own)
+    for (const char* a : {"type", "pos", "axis", "limited", "range", "ref", "armature"})
       add(ctx, "joint", a, R::kKeep, "2.2.2");
-    if (body) add(ctx, "joint", "name", R::kKeep, "2.2.2");
+    if (body) for (const char* a : {"name", "class"}) add(ctx, "joint", a, R::kKeep, "2.2.2");
     for (const char* a : {"group", "springdamper", "solreflimit", "solimplimit", "solreffriction", "solimpfriction",
                           "stiffness", "margin", "damping", "frictionloss", "user"})
       add(ctx, "joint", a, R::kDrop, "2.2.2", kNotMetrics);
@@ -108,11 +109,13 @@ std::vector<MjcfRuleEntry> make_rules() {
       add(ctx, "joint", a, R::kRead, "3.0.0", "read as the joint's effort limit (2.3.7 called it actuatorforcerange)");
     add(ctx, "joint", "actuatorgravcomp", R::kDrop, "3.1.4", "gravity compensation: a force, not an inertia");
     // <geom>
-    for (const char* a : {"class", "type", "size", "fromto", "pos", "quat", "axisangle", "xyaxes", "zaxis", "euler",
-                          "mass", "density", "group", "rgba"})
+    for (const char* a : {"type", "size", "fromto", "pos", "quat", "axisangle", "xyaxes", "zaxis", "euler", "mass",
+                          "density", "group", "rgba"})
       add(ctx, "geom", a, R::kKeep, "2.2.2");
-    for (const char* a : {"name", "contype", "conaffinity", "condim", "priority", "material", "friction", "solmix",
-                          "solref", "solimp", "margin", "gap", "fluidshape", "fluidcoef", "user", "fitscale"})
+    if (body) add(ctx, "geom", "class", R::kKeep, "2.2.2");
+    if (body) add(ctx, "geom", "name", R::kDrop, "2.2.2", kNotMetrics);
+    for (const char* a : {"contype", "conaffinity", "condim", "priority", "material", "friction", "solmix", "solref",
+                          "solimp", "margin", "gap", "fluidshape", "fluidcoef", "user", "fitscale"})
       add(ctx, "geom", a, R::kDrop, "2.2.2", kNotMetrics);
     for (const char* a : {"mesh", "hfield"})
       add(ctx, "geom", a, R::kDrop, "2.2.2", "the geom needs a file; dropped with it (refused where it carries a moving link's mass)");
@@ -120,9 +123,9 @@ std::vector<MjcfRuleEntry> make_rules() {
         "\"true\" is refused where the geom carries a link's mass (2.2.2: meshes only; every geom type since 3.2.3)");
     add(ctx, "geom", "surfacevel", R::kDrop, "later", kNotMetrics);
     // <site>
-    for (const char* a : {"class", "type", "size", "fromto", "pos", "quat", "axisangle", "xyaxes", "zaxis", "euler"})
+    for (const char* a : {"type", "size", "fromto", "pos", "quat", "axisangle", "xyaxes", "zaxis", "euler"})
       add(ctx, "site", a, R::kKeep, "2.2.2");
-    if (body) add(ctx, "site", "name", R::kKeep, "2.2.2");
+    if (body) for (const char* a : {"name", "class"}) add(ctx, "site", a, R::kKeep, "2.2.2");
     for (const char* a : {"group", "material", "rgba", "user"}) add(ctx, "site", a, R::kDrop, "2.2.2", kNotMetrics);
     add(ctx, "site", "mesh", R::kDrop, "3.13.0", kNotMetrics);
   }

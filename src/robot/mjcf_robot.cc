@@ -316,6 +316,7 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   for (int b = 1; b < nbody; ++b)
     if (t.bodies[b].parent == 0 && !dropped[b]) out.bodies.push_back(w.body(b));
   out.worldbody_xml = write_mjcf(out.bodies, 2);
+  if (out.joints.empty()) throw InputError("MJCF: no movable joint left after locking");
   if (const std::string c = coupling_warning(reduced, out); !c.empty()) out.warnings.push_back(c);
   return out;
 }

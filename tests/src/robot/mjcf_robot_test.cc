@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "src/common/errors.h"
+#include "src/robot/mjcf_dialect.h"
+#include "src/robot/mujoco_adapter.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/robot.h"
 #include "tests/support/tool_run.h"
@@ -247,6 +250,116 @@ TEST(MjcfRobot, EveryCompilerKeepsStaticBodies) {
   const Robot robot = load("<mujoco>" + arm + "</mujoco>");
   EXPECT_NO_THROW(robot.point("tcp"));  // the TCP is in the flange link, load's 'tip'
   EXPECT_NO_THROW(robot.point("tip"));
+}
+
+// An arm whose joints have anchors off the body origin, a non-zero ref and a slide: MuJoCo
+// turns a hinge about its anchor by q - ref
+const char* kJointsOffOrigin = R"(<mujoco model="off_origin">
+  <compiler angle="radian" autolimits="true"/>
+  <worldbody>
+    <body name="a" pos="0.1 0 0.2" quat="0.9 0.1 0.2 0.3">
+      <joint name="h1" axis="0 1 1" pos="0.05 -0.02 0.1" ref="0.4" range="-2 2"/>
+      <inertial pos="0.2 0.01 0" mass="1.5" diaginertia="0.01 0.02 0.025"/>
+      <body name="b" pos="0.4 0 0" euler="0.3 0.2 0.1">
+        <joint name="s" type="slide" axis="1 0.5 0" pos="0.3 0 0" ref="0.01" range="-0.1 0.2"/>
+        <joint name="h2" axis="0 0 1" pos="0 0.03 0"/>
+        <inertial pos="0.1 0 0.02" mass="0.8" diaginertia="0.004 0.005 0.006"/>
+        <site name="tip" pos="0.3 0.02 0" quat="0 1 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+)";
+
+// positions of bodies as MuJoCo itself places them, from the file as reduced (not rewritten)
+Eigen::Vector3d mujoco_position(const std::string& text, const std::string& body, const Eigen::VectorXd& q,
+                                const Eigen::Vector3d& p_B = Eigen::Vector3d::Zero()) {
+  const MjModelPtr m = load_model_from_xml(reduce_mjcf(text).text);
+  const MjDataPtr d = make_data(m.get());
+  set_posture_and_factor_inertia(m.get(), d.get(), q);
+  return point_W(d.get(), body_id(m.get(), body), p_B);
+}
+
+TEST(MjcfRobot, TheFilesJointZeroIsHonoured) {
+  // a hostile ref used to be dropped: the rewrite put the bodies elsewhere than MuJoCo does
+  const Robot r = load(kJointsOffOrigin, "b");
+  RobotKinematics kin(r);
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.4, 0.01, 0.0), Eigen::Vector3d(-1.1, 0.15, 2.0)}) {
+    kin.set_posture(q);
+    for (const char* body : {"a", "b"}) {
+      const Eigen::Vector3d ours = kin.point_position_W(r.point(std::string(body) + ":0.1,0.2,0.3"));
+      EXPECT_LE((ours - mujoco_position(kJointsOffOrigin, body, q, Eigen::Vector3d(0.1, 0.2, 0.3))).norm(), 1e-14) << body;
+    }
+    // a site is a point: its frame in its body
+    const Eigen::Isometry3d T = kin.body_pose_W(r.point("b").body_id);
+    EXPECT_LE((kin.point_position_W(r.point("tip:0,0,0.1")) - T * Eigen::Vector3d(0.3, 0.02, -0.1)).norm(), 1e-14);
+  }
+}
+
+// The arm with joints locked, written by hand: h1 at 0.9 folded into a's pose (about its
+// anchor, by 0.9 - ref), s at 0.12 into b's (along its axis, by 0.12 - ref)
+std::string locked_by_hand() {
+  const Eigen::Quaterniond qa = Eigen::Quaterniond(0.9, 0.1, 0.2, 0.3).normalized();
+  const Eigen::Vector3d anchor(0.05, -0.02, 0.1);
+  const Eigen::AngleAxisd rot(0.9 - 0.4, Eigen::Vector3d(0, 1, 1).normalized());
+  const Eigen::Vector3d pa = Eigen::Vector3d(0.1, 0, 0.2) + qa * (anchor - rot * anchor);
+  const Eigen::Quaterniond qa2 = qa * Eigen::Quaterniond(rot);
+  // b's frame from euler "0.3 0.2 0.1" (eulerseq xyz: rotating axes); the slide axis is in it
+  const Eigen::Matrix3d Rb = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  const Eigen::Vector3d pb = Eigen::Vector3d(0.4, 0, 0) + Rb * Eigen::Vector3d(1, 0.5, 0).normalized() * (0.12 - 0.01);
+  std::ostringstream s;
+  s.precision(17);
+  s << "<mujoco><compiler angle=\"radian\" autolimits=\"true\"/><worldbody><body name=\"a\" pos=\"" << pa.x() << " "
+    << pa.y() << " " << pa.z() << "\" quat=\"" << qa2.w() << " " << qa2.x() << " " << qa2.y() << " " << qa2.z()
+    << "\"><inertial pos=\"0.2 0.01 0\" mass=\"1.5\" diaginertia=\"0.01 0.02 0.025\"/><body name=\"b\" pos=\"" << pb.x()
+    << " " << pb.y() << " " << pb.z() << "\" euler=\"0.3 0.2 0.1\"><joint name=\"h2\" axis=\"0 0 1\" pos=\"0 0.03 0\"/>"
+    << "<inertial pos=\"0.1 0 0.02\" mass=\"0.8\" diaginertia=\"0.004 0.005 0.006\"/></body></body></worldbody></mujoco>";
+  return s.str();
+}
+
+TEST(MjcfRobot, ALockedJointIsTheJointRemovedAtItsValue) {
+  RobotOptions o;
+  o.urdf_path = write_temp("off_origin.xml", kJointsOffOrigin).string();
+  o.flange_link = "b";
+  o.locked_joints = {{"h1", 0.9}, {"s", 0.12}};
+  const Robot locked(o);
+  const Robot by_hand = load(locked_by_hand(), "b");
+  ASSERT_EQ(locked.dof(), 1);
+  EXPECT_EQ(locked.joints()[0].name, "h2");
+  RobotKinematics ka(locked), kb(by_hand);
+  for (double q : {-2.0, 0.3, 1.7}) {
+    const Eigen::VectorXd v = Eigen::VectorXd::Constant(1, q);
+    ka.set_posture(v);
+    kb.set_posture(v);
+    EXPECT_NEAR(ka.mass_matrix()(0, 0), kb.mass_matrix()(0, 0), 1e-15);
+    Matrix3Xd Ja, Jb;
+    ka.point_jacobian(locked.point("b:0.1,0,0"), &Ja, nullptr);
+    kb.point_jacobian(by_hand.point("b:0.1,0,0"), &Jb, nullptr);
+    EXPECT_LE((Ja - Jb).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LE((ka.point_position_W(locked.point("b")) - kb.point_position_W(by_hand.point("b"))).norm(), 1e-14);
+  }
+  // and it is MuJoCo's own placement of the unlocked file at those values
+  const Eigen::Vector3d full(0.9, 0.12, 0.5);
+  ka.set_posture(Eigen::VectorXd::Constant(1, 0.5));
+  EXPECT_LE((ka.point_position_W(locked.point("b:0.1,0.2,0.3")) -
+             mujoco_position(kJointsOffOrigin, "b", full, Eigen::Vector3d(0.1, 0.2, 0.3))).norm(), 1e-14);
+  // a lock after a free joint of the same body cannot be folded into the body's pose
+  o.urdf_path = write_temp("off_origin.xml", kJointsOffOrigin).string();  // (write_temp starts a fresh folder)
+  o.locked_joints = {{"h2", 0.0}};
+  try {
+    Robot r(o);
+    ADD_FAILURE() << "a lock after a free joint was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'h2' is locked but follows a joint that is not"), std::string::npos) << e.what();
+  }
+  o.locked_joints = {{"s", 0.3}};
+  try {
+    Robot r(o);
+    ADD_FAILURE() << "a lock outside the range was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("locked joint 's' = 0.3: outside its limits [-0.1, 0.2] m"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MjcfRobot, MjcfIsRecognisedByItsRootElement) {

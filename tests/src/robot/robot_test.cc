@@ -433,6 +433,118 @@ TEST(RobotTest, ExtremeAcceptedOptionsGiveFiniteMetrics) {
 
 // A caller that names the file's kind gets the other kind refused (RobotFormatError) from
 // the one read Robot makes; kAny takes either, by the root element.
+// ---- locked joints (Pinocchio's buildReducedModel): the same robot as the file with the
+// joint made fixed at that value, written by hand ----
+
+std::string write_temp_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path d = testing::fresh_created_temp_dir("robot_lock_test");
+  std::ofstream(d / name) << text;
+  return (d / name).string();
+}
+
+TEST(RobotTest, ALockedUrdfJointIsTheJointMadeFixedAtItsValue) {
+  // panda_joint4 at -1.9 rad: its origin (rpy pi/2 0 0, xyz 0.0825 0 0) turned by -1.9 about
+  // its z axis, written as a fixed joint with the composed rpy
+  const double v = -1.9;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0);  // URDF rpy: R = Rz(y) Ry(p) Rx(r)
+  std::string urdf = read_file(default_panda_urdf_path());
+  const auto at = urdf.find("<joint name=\"panda_joint4\" type=\"revolute\">");
+  ASSERT_NE(at, std::string::npos);
+  const auto end = urdf.find("</joint>", at) + 8;
+  const auto child = urdf.find("<child", at);
+  std::ostringstream fixed;
+  fixed.precision(17);
+  fixed << "<joint name=\"panda_joint4\" type=\"fixed\"><origin xyz=\"0.0825 0 0\" rpy=\"" << ypr[2] << " " << ypr[1]
+        << " " << ypr[0] << "\"/><parent link=\"panda_link3\"/>" << urdf.substr(child, urdf.find("/>", child) + 2 - child)
+        << "</joint>";
+  urdf.replace(at, end - at, fixed.str());
+  RobotOptions removed;
+  removed.urdf_path = write_temp_file("panda_j4_fixed.urdf", urdf);
+  RobotOptions locked;
+  locked.locked_joints = {{"panda_joint4", v}};
+  const Robot a(locked), b(removed);
+  ASSERT_EQ(a.dof(), 6);
+  ASSERT_EQ(b.dof(), 6);
+  EXPECT_EQ(a.joints()[3].name, "panda_joint5");
+  RobotKinematics ka(a), kb(b);
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 5; ++k) {
+    Eigen::VectorXd q(6);
+    for (int j = 0; j < 6; ++j) q[j] = std::uniform_real_distribution<double>(a.joints()[j].lower, a.joints()[j].upper)(rng);
+    for (const char* point : {"tcp", "panda_link6:0.05,0,0.02"}) {
+      const PostureMetrics ma = posture_metrics(ka, q, a.point(point)), mb = posture_metrics(kb, q, b.point(point));
+      EXPECT_NEAR(ma.mrm_kg, mb.mrm_kg, 1e-12 * mb.mrm_kg) << point;
+      EXPECT_LE((ma.p_W - mb.p_W).norm(), 1e-14) << point;
+    }
+    EXPECT_LE((ka.mass_matrix() - kb.mass_matrix()).cwiseAbs().maxCoeff(), 1e-13);
+  }
+}
+
+TEST(RobotTest, LocksAreCheckedAgainstTheJointsOfTheFile) {
+  auto message = [](const std::vector<JointLock>& locks) {
+    RobotOptions o;
+    o.locked_joints = locks;
+    try {
+      Robot r(o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(message({{"panda_joint9", 0}}).find("locked joint 'panda_joint9': no movable joint of that name; expected one of: "
+                                                "panda_joint1"), std::string::npos);
+  EXPECT_NE(message({{"panda_hand_joint", 0}}).find("no movable joint of that name"), std::string::npos);  // a fixed joint
+  EXPECT_NE(message({{"panda_joint1", 0}, {"panda_joint1", 0.1}}).find("locked joint 'panda_joint1' is locked twice"),
+            std::string::npos);
+  EXPECT_NE(message({{"panda_joint4", 0.0}}).find("locked joint 'panda_joint4' = 0: outside its limits [-3.0718, -0.0698] rad"),
+            std::string::npos);
+  EXPECT_NE(message({{"panda_joint1", std::nan("")}}).find("expected a finite value"), std::string::npos);
+  std::vector<JointLock> all;
+  for (int j = 1; j <= 7; ++j) all.push_back({"panda_joint" + std::to_string(j), j == 4 ? -1.0 : (j == 6 ? 1.0 : 0.0)});
+  EXPECT_NE(message(all).find("has no movable joint left after locking"), std::string::npos) << message(all);
+  // the text form of the tools
+  const auto locks = parse_joint_locks("a=0.02,b=-1e-3", "--lock");
+  ASSERT_EQ(locks.size(), 2u);
+  EXPECT_EQ(locks[1].joint, "b");
+  EXPECT_EQ(locks[1].value, -1e-3);
+  EXPECT_TRUE(parse_joint_locks("", "--lock").empty());
+  for (const char* bad : {"a", "=1", "a=", "a=1,", "a=x", "a=1,,b=2"}) {
+    try {
+      parse_joint_locks(bad, "--lock");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--lock"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RobotTest, NoHandIsTheShippedPandasShorthandAndRefusedElsewhere) {
+  RobotOptions o;
+  o.hand = false;
+  EXPECT_EQ(Robot(o).dropped_subtrees(), std::vector<std::string>{"panda_hand"});
+  o.urdf_path = robot_test_data("planar_arm.urdf");
+  o.flange_link = "link2";
+  try {
+    Robot r(o);
+    ADD_FAILURE() << "hand = false accepted on another robot";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is another robot: name the body to drop (--drop-subtree BODY)"), std::string::npos)
+        << e.what();
+  }
+  o.hand = true;
+  o.drop_subtrees = {"link2"};
+  const Robot r(o);
+  EXPECT_EQ(r.dof(), 1);
+  EXPECT_STREQ(r.file_kind(), "urdf");
+  EXPECT_FALSE(r.shipped_panda());
+  // the shipped Panda by its path is the shipped Panda
+  RobotOptions by_path;
+  by_path.urdf_path = default_panda_urdf_path();
+  EXPECT_TRUE(Robot(by_path).shipped_panda());
+}
+
 TEST(RobotTest, ANamedFileKindRefusesTheOtherKind) {
   const Robot urdf_robot(RobotOptions{});
   const std::string xml = write_file("format_panda.xml", urdf_robot.mjcf_text());
