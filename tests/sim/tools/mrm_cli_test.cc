@@ -252,6 +252,49 @@ TEST(MrmCliTest, DirectionOfAnyFiniteSizeIsNormalised) {
 
 namespace {
 
+// MJCF files each wrong in one way (tests/data/robots/hostile): refused before MuJoCo compiles
+// them, naming the file, the line of the file and the attribute; what MuJoCo itself refuses,
+// on the file's line too. None of them may give exit 0 with a smaller mass.
+TEST(MrmCliTest, HostileMjcfFilesExit2NamingFileLineAndAttribute) {
+  const std::filesystem::path out = mrms::testing::fresh_temp_dir("mrm_cli_hostile_mjcf");
+  std::filesystem::create_directories(out);
+  const std::filesystem::path big = mrms::testing::fresh_created_temp_dir("mrm_cli_hostile_mjcf_big") / "bodies_100000.xml";
+  {
+    std::ofstream f(big);
+    f << "<mujoco><worldbody>\n";
+    for (int i = 0; i < 100000; ++i)
+      f << "<body name=\"b" << i << "\"><joint name=\"j" << i << "\"/><inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/></body>\n";
+    f << "</worldbody></mujoco>\n";
+  }
+  const std::string q = " --point tip --q 0.3,0.2 --json";
+  // the file they are variants of is accepted
+  const ToolRun base = run("--robot " + mrms::testing::test_data("robots/two_link_arm.xml").string() + q);
+  EXPECT_EQ(base.status, 0) << base.err;
+  auto file = [](const std::string& name) { return "--robot {data}/robots/hostile/" + name; };
+  mrms::testing::expect_hostile_cases(
+      "mrm",
+      {
+          {file("negative_welded_mass.xml") + q, 2,
+           "negative_welded_mass.xml': line 15: <inertial> mass=\"-0.73\": expected a finite value in (0, 100000] kg"},
+          {file("zero_mass_with_inertia.xml") + q, 2,
+           "zero_mass_with_inertia.xml': line 15: <inertial> mass=\"0\": a body without mass has no inertia either"},
+          {file("negative_armature.xml") + q, 2, "negative_armature.xml': line 12: <joint name=\"j2\"> armature=\"-0.005\""},
+          {file("negative_default_armature.xml") + q, 2, "negative_default_armature.xml': line 5: <joint> armature=\"-5\""},
+          {file("triangle_inequality.xml") + q, 2, "triangle_inequality.xml': line 15: <inertial> diaginertia="},
+          {file("fullinertia_not_positive_definite.xml") + q, 2,
+           "fullinertia_not_positive_definite.xml': line 13: <inertial> fullinertia="},
+          {file("unknown_attribute.xml") + q, 2, "unknown_attribute.xml': line 12: <joint name=\"j2\"> springrefs=\"1\": not an attribute"},
+          {file("frame_element.xml") + q, 2, "frame_element.xml': line 16: <frame>: refused"},
+          {file("nan_ref.xml") + q, 2, "nan_ref.xml': line 12: <joint name=\"j2\"> ref=\"nan\""},
+          {file("include.xml") + q, 2, "include.xml': line 4: <include>: refused"},
+          {file("mujoco_error_on_line_12.xml") + q, 2, "attribute 'range' has too much data\nElement 'joint', line 12"},
+          {"--robot " + big.string() + " --point b0 --q 0 --json", 2, "line 1002: <body>: more than 1000 bodies"},
+      },
+      out);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove_all(big.parent_path());
+}
+
 TEST(MrmCliTest, HostilePosturesFilesAndArgumentsExit2) {
   const std::filesystem::path out = mrms::testing::fresh_temp_dir("mrm_cli_hostile");
   std::filesystem::create_directories(out / "empty_dir");
