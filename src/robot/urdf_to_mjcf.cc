@@ -619,10 +619,8 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
     movable.push_back(info);
   }
   check_joint_locks(options.locked_joints, movable);
-  std::set<std::string> locked;
-  for (const JointLock& l : options.locked_joints) locked.insert(l.joint);
-  auto moves = [&](const urdf::Joint& j) { return j.type != urdf::Joint::FIXED && !locked.count(j.name); };
   Writer w(options, &out);
+  auto moves = [&](const urdf::Joint& j) { return w.moves(&j); };
   for (const auto& name : options.drop_links) {
     const auto link = model->getLink(name);
     if (!link) throw InputError("URDF has no link named '" + name + "' to drop");

@@ -112,8 +112,11 @@ struct RobotMjcf {
 //     silently unlimited joint); effort and velocity limits >= 0; axes finite, non-zero;
 //     revolute, continuous, prismatic or fixed only;
 //   - primitive geometry sizes finite, > 0 and within kMaxLength_m.
-// Also throws InputError for a drop_links entry naming no link or the root, and for an
-// armature outside [0, kMaxArmature].
+// Also throws InputError for a drop_links entry naming no link or the root, an armature
+// outside [0, kMaxArmature], and locks check_joint_locks refuses (or in a dropped subtree).
+// A locked joint becomes a fixed one at its value (its link welded to the parent, merged
+// into the moving body that carries it in the dynamics form). Joints coupled by <mimic>
+// move independently in the metrics: they are named in a warning.
 RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options);
 
 // Bounds of the URDF check above. Beyond them a value is a typo or a unit error (not a
