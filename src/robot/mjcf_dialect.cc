@@ -275,7 +275,9 @@ class DefaultClasses {
     std::string parent;
   };
   void add(const MjcfElement& d, const std::string& name, const std::string& parent) {
-    classes_[name] = {&d, parent};
+    // MuJoCo refuses a repeated class too; here it would make a class its own parent
+    if (!classes_.emplace(name, Class{&d, parent}).second)
+      refuse(d, "class", "a default class of this name is defined twice; expected unique class names");
     for (const MjcfElement& c : d.children)
       if (c.tag == "default" && c.get("class")) add(c, *c.get("class"), name);
   }
@@ -472,10 +474,11 @@ class Reducer {
           return "";
         };
         const std::string b1 = body("body1", "site1"), b2 = body("body2", "site2");
-        std::set<std::string> up1;
-        for (std::string b = b1; !b.empty(); b = parent_.count(b) ? parent_.at(b) : "") {
+        std::set<std::string> up1;  // (bounded: bodies of the same name could make a cycle)
+        std::string b = b1;
+        for (int guard = 0; !b.empty() && guard <= kMaxMjcfBodies; ++guard) {
           up1.insert(b);
-          if (up1.size() > static_cast<size_t>(kMaxMjcfBodies)) break;
+          b = parent_.count(b) ? parent_.at(b) : "";
         }
         std::string common = b2;
         for (int guard = 0; !common.empty() && !up1.count(common) && guard <= kMaxMjcfBodies; ++guard)

@@ -218,6 +218,9 @@ TEST(MjcfDialectTest, WhatCouldChangeTheNumbersAndCannotBeHonouredIsRefusedNamin
       {"a negative density", "size=\"0.03\"", "size=\"0.03\" density=\"-1000\"", "<geom> density=\"-1000\""},
       {"a NaN ref", "<joint name=\"j2\"", "<joint name=\"j2\" ref=\"nan\"", "ref=\"nan\": expected a finite number"},
       {"a negative boundmass", "meshdir=\"assets\"", "boundmass=\"-1\"", "line 2: <compiler> boundmass=\"-1\""},
+      // what would make the reading itself loop: a class nested in itself
+      {"a repeated default class", "<site size", "<default class=\"arm\"/><site size",
+       "line 10: <default> class=\"arm\": a default class of this name is defined twice"},
   };
   for (const Case& c : cases) {
     const std::string e = error_of(with(kArm, c.from, c.to));
@@ -269,6 +272,9 @@ TEST(MjcfDialectTest, JointsCoupledByEqualityConstraintsAreNamed) {
   const RobotMjcf robot = mjcf_to_robot_mjcf(coupled, {});
   EXPECT_NE(robot.warnings.back().find("<joint joint1=\"j1\" joint2=\"j2\"> (line 31): j1, j2"), std::string::npos)
       << robot.warnings.back();
+  // bodies of the same name around a closed chain (MuJoCo refuses them; reading them ends)
+  const std::string twins = with(with(coupled, "<body name=\"l2\"", "<body name=\"l1\""), "body1=\"l2\"", "body1=\"l1\"");
+  EXPECT_NE(error_of(twins).find("MuJoCo rejected the model"), std::string::npos) << error_of(twins);
   // locked joints are not named
   MjcfOptions o;
   o.locked_joints = {{"j1", 0.0}, {"j2", 0.0}};
