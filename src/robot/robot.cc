@@ -103,6 +103,24 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   } catch (const InputError& e) {
     throw InputError(std::string(mjcf ? "robot MJCF '" : "robot URDF '") + options_.urdf_path + "': " + e.what());
   }
+  // the armature option adds to the file's own: say so where the file has one, so that a
+  // file's value passed again (Menagerie's 0.1) is seen counted twice
+  if (options_.armature_kgm2 > 0.0) {
+    int with_own = 0;
+    double largest = 0.0;
+    for (const JointInfo& j : mjcf_.joints)
+      if (j.armature_file > 0.0) {
+        ++with_own;
+        largest = std::max(largest, j.armature_file);
+      }
+    if (with_own > 0) {
+      std::ostringstream w;
+      w << "armature: " << options_.armature_kgm2 << " kg m^2 is added to the file's own armature (up to " << largest
+        << " on " << with_own << " of " << mjcf_.joints.size()
+        << " joints): those joints carry both; leave the option out to use the file's";
+      mjcf_.warnings.push_back(w.str());
+    }
+  }
   mjcf_text_ = standalone_mjcf(dynamics_);
   model_ = load_model_from_xml(mjcf_text_);
   const ModelSizes sizes = model_sizes(model_.get());

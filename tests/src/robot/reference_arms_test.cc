@@ -100,6 +100,25 @@ TEST(ReferenceArmsTest, EveryArmInTodaysStyleLoadsAndAgreesWithTheReference) {
   }
 }
 
+// The armature option adds to the file's own (one documented meaning): Menagerie's 0.1
+// passed again is counted twice, and the warning says so
+TEST(ReferenceArmsTest, TheArmatureOptionAddsToTheFilesOwnAndSaysSo) {
+  const ArmData a = arm("ur5e");
+  RobotOptions o;
+  o.urdf_path = write("ur5e.xml", testing::arm_mjcf(a, MjcfStyle::kToday));
+  o.armature_kgm2 = 0.1;
+  const Robot robot(o);
+  EXPECT_NE(robot.mjcf().warnings.back().find("armature: 0.1 kg m^2 is added to the file's own armature (up to 0.1 on 6 of 6 joints)"),
+            std::string::npos) << robot.mjcf().warnings.back();
+  RobotKinematics kin(robot);
+  const Eigen::VectorXd q = postures(robot, 1, 3)[0];
+  kin.set_posture(q);
+  const testing::ReferenceState ref = testing::reference_state(a, q, a.points[0]);
+  EXPECT_LE((kin.mass_matrix() - ref.M - 0.1 * Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_EQ(robot.joints()[0].armature_file, 0.1);
+  EXPECT_EQ(robot.joints()[0].armature_added, 0.1);
+}
+
 TEST(ReferenceArmsTest, EveryArmInTheOlderStyleAgreesWithTheReference) {
   for (const char* name : kArms) {
     const ArmData a = arm(name);
