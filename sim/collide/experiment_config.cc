@@ -27,7 +27,6 @@ constexpr double kMaxAngleRad = 4.0 * M_PI;    // two turns: beyond any revolute
 constexpr double kMinVelocityMps = 1e-3;        // 1 mm/s
 constexpr double kMaxVelocityMps = 2.0;         // above the Panda's 1.7 m/s Cartesian limit
 constexpr double kMaxForceN = 1e4;
-constexpr double kMaxArmatureKgm2 = 10.0;
 constexpr double kMaxToolM = 1.0;               // the Panda's reach is 0.855 m
 constexpr double kMinMassKg = 1e-3;
 constexpr double kMaxRigMassKg = 50.0;
@@ -112,7 +111,8 @@ void read_paper_rows(Section& top, ExperimentConfig& c) {
 void read_robot(Section& top, ExperimentConfig& c) {
   Section s = top.sub("robot");
   c.robot.hand = s.boolean("hand");
-  c.robot.armature_kgm2 = s.in_range("armature_kgm2", 0.0, kMaxArmatureKgm2, "kg m^2");
+  // the one armature range of the suite (urdf_to_mjcf.h)
+  c.robot.armature_kgm2 = s.in_range("armature_kgm2", 0.0, kMaxArmature, "kg m^2");
   const auto t = s.numbers("tcp_offset_m", 3);
   for (int i = 0; i < 3; ++i) s.check("tcp_offset_m[" + std::to_string(i) + "]", t[i], -kMaxToolM, kMaxToolM, "m");
   c.robot.tcp_offset_F = Eigen::Vector3d(t[0], t[1], t[2]);

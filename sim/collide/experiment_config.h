@@ -13,8 +13,8 @@
 //   scenarios.*.velocity_mps    [1e-3, 2] m/s: the Panda's Cartesian limit is 1.7 m/s (FCI docs);
 //                               below 1 mm/s the approach is a quasi-static press
 //   paper[].force_N, sd_N       force in [1e-3, 1e4] N, sd in [0, force]
-//   robot.armature_kgm2         [0, 10] kg m^2 (Menagerie's 0.1; rotor inertias reflected
-//                               through the Panda's gears are below 1)
+//   robot.armature_kgm2         [0, 1000] kg m^2, the suite's one armature range (kMaxArmature,
+//                               urdf_to_mjcf.h): added to every joint's own (an MJCF robot's)
 //   robot.tcp_offset_m          each |x| <= 1 m (a tool longer than the arm's 0.855 m reach
 //                               is not a hand)
 //   strike.direction            each |x| <= 1e6 and norm > 1e-6 (it is normalised)

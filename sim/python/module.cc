@@ -17,6 +17,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -82,8 +83,18 @@ void check_readable_file(const std::string& path, const std::string& what) {
 
 // The library's messages name the tools' flag; Python callers pass the keyword instead.
 std::string python_spelling(std::string message) {
-  const std::string flag = "--allow-outside-limits";
-  if (const auto at = message.find(flag); at != std::string::npos) message.replace(at, flag.size(), "allow_outside_limits=True");
+  static const std::pair<const char*, const char*> kSpellings[] = {
+      {"--allow-outside-limits", "allow_outside_limits=True"},
+      {"(--lock JOINT=VALUE,...; Python lock={...})", "(lock={JOINT: VALUE, ...})"},
+      {"hand = false (--no-hand)", "hand=False"},
+      {"(--drop-subtree BODY)", "(drop_subtree=[BODY])"},
+      {"(--flange LINK)", "(flange=LINK)"},
+      {"--tcp-offset x,y,z", "tcp_offset=(x, y, z)"},
+      {"(--lock)", "(lock=)"},
+  };
+  for (const auto& [flag, keyword] : kSpellings)
+    for (auto at = message.find(flag); at != std::string::npos; at = message.find(flag, at + std::strlen(keyword)))
+      message.replace(at, std::strlen(flag), keyword);
   return message;
 }
 
@@ -447,24 +458,52 @@ enum class RobotFormat { kUrdf, kMjcf };
 
 // A robot from a file that must be of the given format: the C++ tools pick the route by the
 // root element, Python names it, so a file of the other kind is refused with a pointer.
-std::unique_ptr<PyRobot> make_robot(const std::string& path, RobotFormat format, bool hand, double armature,
-                                    const std::optional<std::string>& flange,
-                                    const std::optional<Eigen::Vector3d>& tcp_offset) {
+// The options both constructors share (Robot's own names; the tools' flags of the same meaning
+// in sim/tools/tool_common.h)
+struct PyRobotArgs {
+  bool hand{true};
+  double armature{0.0};
+  std::optional<std::string> flange;
+  std::optional<Eigen::Vector3d> tcp_offset;
+  std::optional<std::map<std::string, double>> lock;
+  std::optional<std::vector<std::string>> drop_subtree;
+};
+
+std::unique_ptr<PyRobot> make_robot(const std::string& path, RobotFormat format, const PyRobotArgs& a) {
   const bool want_mjcf = format == RobotFormat::kMjcf;
   check_readable_file(path, want_mjcf ? "MJCF file" : "URDF file");
   RobotOptions o;
   o.urdf_path = path;
   o.format = want_mjcf ? RobotFileFormat::kMjcf : RobotFileFormat::kUrdf;  // the file is read once, by Robot
-  o.hand = hand;
-  o.armature_kgm2 = armature;
-  if (flange) o.flange_link = *flange;
-  if (tcp_offset) o.tcp_offset_F = *tcp_offset;
+  o.hand = a.hand;
+  o.armature_kgm2 = a.armature;
+  if (a.flange) o.flange_link = *a.flange;
+  if (a.tcp_offset) o.tcp_offset_F = *a.tcp_offset;
+  if (a.lock)
+    for (const auto& [joint, value] : *a.lock) o.locked_joints.push_back({joint, value});
+  if (a.drop_subtree) o.drop_subtrees = *a.drop_subtree;
   try {
     return std::make_unique<PyRobot>(o);
   } catch (const RobotFormatError& e) {
     throw InputError(std::string(e.what()) + (want_mjcf ? "; load a URDF with Robot.from_urdf" : "; load it with Robot.from_mjcf"));
+  } catch (const InputError& e) {
+    throw InputError(python_spelling(e.what()));
   }
 }
+
+constexpr const char* kRobotOptionsDoc =
+    "hand: False drops the Franka Hand of the shipped Panda (the subtree of panda_hand); refused on\n"
+    "    another robot: name the body in drop_subtree.\n"
+    "drop_subtree: links (URDF) or bodies (MJCF) whose subtrees are removed, a list of names.\n"
+    "lock: {joint: value} joints held rigid at a value [rad or m] (the model reduced as Pinocchio's\n"
+    "    buildReducedModel does); q then gives the other joints, in order (joint_names).\n"
+    "armature: rotor inertia ADDED to every joint's own [kg m^2], 0..1000 (default 0). A URDF's joints\n"
+    "    have none; an MJCF file's keep their own (Menagerie: 0.1 on most): do not pass it again.\n"
+    "    Robot.armature lists the effective value per joint.\n"
+    "flange: flange link, body or site (frame F of the points 'flange' and 'tcp'); None: the shipped\n"
+    "    Panda's panda_link8; another robot has none: name it for 'flange' and 'tcp'.\n"
+    "tcp_offset: TCP in the flange frame (x, y, z) [m]; None: the shipped Panda's (0, 0, 0.1034);\n"
+    "    another robot has none: give it for 'tcp' (or name a site or link as the point).\n\n";
 
 void bind_robot(py::module_& m) {
   py::class_<PyRobot>(m, "Robot",
@@ -473,41 +512,41 @@ void bind_robot(py::module_& m) {
       .def_static(
           "from_urdf",
           [](const py::object& path, bool hand, double armature, const std::optional<std::string>& flange,
-             const std::optional<Eigen::Vector3d>& tcp_offset) {
+             const std::optional<Eigen::Vector3d>& tcp_offset, const std::optional<std::map<std::string, double>>& lock,
+             const std::optional<std::vector<std::string>>& drop_subtree) {
             const std::string p = path.is_none() ? default_panda_urdf_path() : fspath(path);
-            return make_robot(p, RobotFormat::kUrdf, hand, armature, flange, tcp_offset);
+            return make_robot(p, RobotFormat::kUrdf, {hand, armature, flange, tcp_offset, lock, drop_subtree});
           },
           py::arg("path") = py::none(), py::arg("hand") = true, py::arg("armature") = 0.0,
-          py::arg("flange") = py::none(), py::arg("tcp_offset") = py::none(),
-          "Loads a robot from a URDF file (what `mrm --robot FILE.urdf` reads).\n\n"
-          "path: URDF file (str or path-like); None: the shipped Panda (models/panda/panda.urdf).\n"
-          "hand: keep the Franka Hand (the subtree of link panda_hand); False drops it.\n"
-          "armature: rotor inertia added to every joint [kg m^2], 0..1000 (default 0).\n"
-          "flange: flange link (frame F of the points 'flange' and 'tcp'); None: panda_link8.\n"
-          "tcp_offset: TCP in the flange frame (x, y, z) [m]; None: (0, 0, 0.1034).\n\n"
-          "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
-          "(an MJCF file, root <mujoco>, is refused: use Robot.from_mjcf).")
+          py::arg("flange") = py::none(), py::arg("tcp_offset") = py::none(), py::arg("lock") = py::none(),
+          py::arg("drop_subtree") = py::none(),
+          (std::string("Loads a robot from a URDF file (what `mrm --robot FILE.urdf` reads).\n\n"
+                       "path: URDF file (str or path-like); None: the shipped Panda (models/panda/panda.urdf).\n") +
+           kRobotOptionsDoc +
+           "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
+           "(an MJCF file, root <mujoco>, is refused: use Robot.from_mjcf).")
+              .c_str())
       .def_static(
           "from_mjcf",
           [](const py::object& path, bool hand, double armature, const std::optional<std::string>& flange,
-             const std::optional<Eigen::Vector3d>& tcp_offset) {
-            return make_robot(fspath(path), RobotFormat::kMjcf, hand, armature, flange, tcp_offset);
+             const std::optional<Eigen::Vector3d>& tcp_offset, const std::optional<std::map<std::string, double>>& lock,
+             const std::optional<std::vector<std::string>>& drop_subtree) {
+            return make_robot(fspath(path), RobotFormat::kMjcf, {hand, armature, flange, tcp_offset, lock, drop_subtree});
           },
           py::arg("path"), py::arg("hand") = true, py::arg("armature") = 0.0, py::arg("flange") = py::none(),
-          py::arg("tcp_offset") = py::none(),
-          "Loads a robot from an MJCF file (what `mrm --robot FILE.xml` reads; `mrm --save-mjcf`\n"
-          "writes the shipped Panda in this form). The file is compiled by MuJoCo; bodies are the\n"
-          "links, its hinge and slide joints the joints; <include> is refused, assets, meshes,\n"
-          "actuators other than the joints' motors, sensors and contacts are dropped with a warning.\n"
-          "Effort limits are read from force-limited motors on the joints.\n\n"
-          "path: MJCF file (str or path-like), root element <mujoco>.\n"
-          "hand: keep the body panda_hand and its subtree; False drops it (ValueError if the file\n"
-          "    has no such body).\n"
-          "armature: rotor inertia added to every joint's own armature [kg m^2], 0..1000.\n"
-          "flange: flange body (frame F of 'flange' and 'tcp'); None: panda_link8.\n"
-          "tcp_offset: TCP in the flange frame (x, y, z) [m]; None: (0, 0, 0.1034).\n\n"
-          "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
-          "(a file whose root is not <mujoco> is refused: use Robot.from_urdf).")
+          py::arg("tcp_offset") = py::none(), py::arg("lock") = py::none(), py::arg("drop_subtree") = py::none(),
+          (std::string("Loads a robot from an MJCF file (what `mrm --robot FILE.xml` reads, e.g. a MuJoCo\n"
+                       "Menagerie arm as published; `mrm --save-mjcf` writes the shipped Panda in this form).\n"
+                       "The file is reduced to what MuJoCo 2.2.2 compiles for the metrics (what cannot change\n"
+                       "them dropped and listed in one warning; what could and cannot be honoured refused,\n"
+                       "naming line and attribute; no files are read) and compiled by MuJoCo; bodies and sites\n"
+                       "are the links, its hinge and slide joints the joints. Effort limits are read from the\n"
+                       "actuators on the joints and the joints' actuatorfrcrange.\n\n"
+                       "path: MJCF file (str or path-like), root element <mujoco>.\n") +
+           kRobotOptionsDoc +
+           "Raises OSError if the file cannot be read, ValueError for a bad model or option\n"
+           "(a file whose root is not <mujoco> is refused: use Robot.from_urdf).")
+              .c_str())
       .def_property_readonly(
           "dof", [](const PyRobot& r) { return r.robot().dof(); }, "Number of joints (degrees of freedom).")
       .def_property_readonly(
@@ -533,6 +572,32 @@ void bind_robot(py::module_& m) {
           "Joint limits, shape (dof, 2): [lower, upper] per joint [rad or m]; +-inf for unlimited joints.")
       .def_property_readonly(
           "total_mass_kg", [](const PyRobot& r) { return r.robot().total_mass_kg(); }, "Mass of all kept links [kg].")
+      .def_property_readonly(
+          "file_kind", [](const PyRobot& r) { return std::string(r.robot().file_kind()); }, "'urdf' or 'mjcf'.")
+      .def_property_readonly(
+          "locked_joints",
+          [](const PyRobot& r) {
+            std::map<std::string, double> locked;
+            for (const JointLock& l : r.robot().options().locked_joints) locked[l.joint] = l.value;
+            return locked;
+          },
+          "The joints held rigid, {joint: value} [rad or m].")
+      .def_property_readonly(
+          "dropped_subtrees", [](const PyRobot& r) { return r.robot().dropped_subtrees(); },
+          "The links or bodies whose subtrees were removed.")
+      .def_property_readonly(
+          "armature",
+          [](const PyRobot& r) {
+            const auto& joints = r.robot().joints();
+            py::array_t<double> a(static_cast<py::ssize_t>(joints.size()));
+            for (std::size_t i = 0; i < joints.size(); ++i) a.mutable_data()[i] = joints[i].armature_file + joints[i].armature_added;
+            return a;
+          },
+          "Effective armature per joint, shape (dof,) [kg m^2, or kg on a slide]: the file's own plus the\n"
+          "armature option's.")
+      .def_property_readonly(
+          "warnings", [](const PyRobot& r) { return r.robot().mjcf().warnings; },
+          "What the loader dropped or noted (the one list of what was dropped, autolimits, couplings).")
       .def(
           "metrics",
           [](PyRobot& self, const DoubleArray& q_in, const std::string& point, bool allow) {

@@ -100,8 +100,9 @@ std::vector<UnknownParam> make_registry() {
     UnknownParam p;
     p.name = "strike.tcp_offset_z_m";
     p.config_path = "robot.tcp_offset_m[2]";
-    p.get = [](const ExperimentConfig& c) { return c.robot.tcp_offset_F.z(); };
-    p.set = [](ExperimentConfig& c, double x) { c.robot.tcp_offset_F.z() = x; };
+    // (an experiment states its TCP: robot.tcp_offset_m is a required key)
+    p.get = [](const ExperimentConfig& c) { return c.robot.tcp_offset_F.value().z(); };
+    p.set = [](ExperimentConfig& c, double x) { c.robot.tcp_offset_F.value().z() = x; };
     r.push_back(p);
   }
   r.push_back(MRMS_UNKNOWN_FIELD("strike.impactor_radius_m", strike.impactor_radius_m));

@@ -187,8 +187,7 @@ void print_optimiser_result(const OptimiserResult& r, const std::string& mode, d
 // ---- correlation with the collide rig ---------------------------------------------------
 
 void check_correlate_args(const CorrelateArgs& a, const RobotArgs& robot_args) {
-  if (!robot_args.urdf.empty() || robot_args.no_hand || !robot_args.armature.empty() || !robot_args.tcp_offset.empty() ||
-      !robot_args.flange.empty()) {
+  if (robot_args.any()) {
     throw InputError("correlate uses the robot of the experiment file (its 'robot' section); drop the robot options");
   }
   if (a.output.out.empty()) throw InputError("--out is required");

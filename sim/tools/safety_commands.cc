@@ -85,11 +85,28 @@ Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_spee
 
 }  // namespace
 
+namespace {
+// Whether two robot file options name the same file (empty: the shipped Panda)
+bool same_robot_file(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const std::string pa = a.empty() ? default_panda_urdf_path() : a, pb = b.empty() ? default_panda_urdf_path() : b;
+  std::error_code ec;
+  return fs::equivalent(pa, pb, ec) && !ec;
+}
+}  // namespace
+
 RobotOptions collide_robot_options(const ExperimentConfig& cfg, const tools::RobotArgs& a) {
   const RobotOptions given = tools::robot_options(a);  // validates every flag
   RobotOptions o = cfg.robot;
-  if (!a.urdf.empty()) o.urdf_path = given.urdf_path;
+  if (!a.urdf.empty() && !same_robot_file(a.urdf, cfg.robot.urdf_path)) {
+    // another robot than the experiment's: the experiment's hand, armature, flange and TCP
+    // describe its robot (the shipped Panda's), so none of them reaches this one
+    o = RobotOptions{};
+    o.urdf_path = given.urdf_path;
+  }
   if (a.no_hand) o.hand = false;
+  o.drop_subtrees.insert(o.drop_subtrees.end(), given.drop_subtrees.begin(), given.drop_subtrees.end());
+  o.locked_joints.insert(o.locked_joints.end(), given.locked_joints.begin(), given.locked_joints.end());
   if (!a.armature.empty()) o.armature_kgm2 = given.armature_kgm2;
   if (!a.flange.empty()) o.flange_link = given.flange_link;
   if (!a.tcp_offset.empty()) o.tcp_offset_F = given.tcp_offset_F;

@@ -19,10 +19,17 @@ namespace mrms::tools {
 
 struct RobotArgs {
   std::string urdf;         // --robot
-  bool no_hand{false};      // --no-hand
-  std::string armature;     // --armature (kg m^2)
+  bool no_hand{false};      // --no-hand (the shipped Panda's shorthand for --drop-subtree panda_hand)
+  std::vector<std::string> drop_subtree;  // --drop-subtree BODY[,BODY...] (repeatable)
+  std::string lock;         // --lock JOINT=VALUE[,JOINT=VALUE...] (rad or m)
+  std::string armature;     // --armature (kg m^2), added to every joint's own
   std::string tcp_offset;   // --tcp-offset x,y,z (m, flange frame)
   std::string flange;       // --flange LINK
+  // True when any option is given (commands that take the experiment's robot refuse them)
+  bool any() const {
+    return !urdf.empty() || no_hand || !drop_subtree.empty() || !lock.empty() || !armature.empty() || !tcp_offset.empty() ||
+           !flange.empty();
+  }
 };
 
 void add_robot_options(CLI::App& app, RobotArgs* args);
@@ -35,7 +42,9 @@ RobotOptions robot_options(const RobotArgs& args);
 // user learns what was left out.
 void print_robot_warnings(const std::string& tool, const Robot& robot);
 
-// Description of the robot model options, for result files.
+// The robot of a result file: the file and its kind, whether it is the shipped Panda, what was
+// dropped and locked, the flange and TCP (null where the robot has none), and per joint its
+// effective armature with its source (the file's own, the option's, both or none).
 nlohmann::json robot_json(const Robot& robot);
 
 // experiments/table1.yaml of the data folder (src/common/data_path.h).

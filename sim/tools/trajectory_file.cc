@@ -48,6 +48,10 @@ std::vector<int> joint_columns(const std::vector<std::string>& names, const Robo
   for (size_t j = 0; j < names.size(); ++j) {
     check_utf8(names[j], where + ": joint name");
     const auto it = index.find(names[j]);
+    for (const JointLock& l : robot.options().locked_joints)
+      if (it == index.end() && l.joint == names[j])
+        throw InputError(where + ": joint '" + names[j] + "' is locked (--lock); expected the robot's other joints: " + valid +
+                         " (drop its column, or do not lock it)");
     if (it == index.end())
       throw InputError(where + ": unknown joint '" + names[j] + "'; expected the robot's joints: " + valid);
     if (seen[it->second]) throw InputError(where + ": joint '" + names[j] + "' appears twice");

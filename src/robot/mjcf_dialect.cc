@@ -344,13 +344,7 @@ class Reducer {
     // the reduction
     std::vector<MjcfElement> kept;
     for (MjcfElement& c : root.children) {
-      const MjcfRuleEntry* rule = mjcf_rule("mujoco", c.tag, "");
-      if (!rule) refuse(c, "", "not an MJCF section this suite reads (MuJoCo 2.2.2's, or one known not to matter)");
-      if (rule->rule == R::kRefuse) refuse(c, "", "refused: " + std::string(rule->why));
-      if (rule->rule == R::kDrop) {
-        note("<" + c.tag + ">", rule);
-        continue;
-      }
+      if (dropped_element(c, "mujoco", "an MJCF section", "<" + c.tag + ">")) continue;
       if (c.tag == "compiler") reduce_compiler(&c);
       if (c.tag == "default") reduce_default(&c);
       if (c.tag == "worldbody") reduce_body_children(&c, /*moved=*/false, /*in_body=*/false);
@@ -506,6 +500,17 @@ class Reducer {
     dropped_.push_back({label, 1});
   }
 
+  // The rule of element c in `context` (`what` it would be, for the message): InputError for
+  // an unknown or refused one; true (and noted as `label`) when it is dropped.
+  bool dropped_element(const MjcfElement& c, const char* context, const std::string& what, const std::string& label) {
+    const MjcfRuleEntry* rule = mjcf_rule(context, c.tag, "");
+    if (!rule) refuse(c, "", "not " + what + " this suite reads (MuJoCo 2.2.2's, or one known not to matter)");
+    if (rule->rule == R::kRefuse) refuse(c, "", "refused: " + std::string(rule->why));
+    if (rule->rule != R::kDrop) return false;
+    note(label, rule);
+    return true;
+  }
+
   // Keeps, drops or refuses each attribute of e by the rules of `context`.
   void reduce_attributes(MjcfElement* e, const std::string& context) {
     std::vector<std::pair<std::string, std::string>> kept;
@@ -532,11 +537,7 @@ class Reducer {
     check_range(*c, "boundmass", 0.0, kMaxLinkMass_kg, "a mass [kg]");
     check_range(*c, "boundinertia", 0.0, kMaxLinkMass_kg * kMaxLength_m * kMaxLength_m, "an inertia [kg m^2]");
     if (c->get("coordinate")) c->erase("coordinate");  // "local", the only value
-    for (const MjcfElement& child : c->children) {
-      const MjcfRuleEntry* rule = mjcf_rule("compiler", child.tag, "");
-      if (!rule) refuse(child, "", "not an element of <compiler> this suite reads");
-      note("compiler <" + child.tag + ">", rule);
-    }
+    for (const MjcfElement& child : c->children) dropped_element(child, "compiler", "an element of <compiler>", "compiler <" + child.tag + ">");
     c->children.clear();
     reduce_attributes(c, "compiler");
   }
@@ -579,12 +580,7 @@ class Reducer {
   void reduce_default(MjcfElement* d) {
     std::vector<MjcfElement> kept;
     for (MjcfElement& c : d->children) {
-      const MjcfRuleEntry* rule = mjcf_rule("default", c.tag, "");
-      if (!rule) refuse(c, "", "not an element of <default> this suite reads (MuJoCo 2.2.2's, or one known not to matter)");
-      if (rule->rule == R::kDrop) {
-        note("default <" + c.tag + ">", rule);
-        continue;
-      }
+      if (dropped_element(c, "default", "an element of <default>", "default <" + c.tag + ">")) continue;
       check_values(c);
       if (c.tag == "default") {
         reduce_default(&c);
@@ -614,13 +610,7 @@ class Reducer {
     const bool mass_from_geoms = in_body && moved && inertia_from_geoms(*body);
     std::vector<MjcfElement> kept;
     for (MjcfElement& c : body->children) {
-      const MjcfRuleEntry* rule = mjcf_rule("body", c.tag, "");
-      if (!rule) refuse(c, "", "not an element of a body this suite reads (MuJoCo 2.2.2's, or one known not to matter)");
-      if (rule->rule == R::kRefuse) refuse(c, "", "refused: " + std::string(rule->why));
-      if (rule->rule == R::kDrop) {
-        note("<" + c.tag + ">", rule);
-        continue;
-      }
+      if (dropped_element(c, "body", "an element of a body", "<" + c.tag + ">")) continue;
       check_values(c);
       if (c.tag == "geom") {
         const std::string* type = c.get("type");

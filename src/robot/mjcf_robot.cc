@@ -111,6 +111,17 @@ const char* geom_type_name(CompiledGeom::Type t) {
   return nullptr;  // planes belong to the world, meshes were dropped
 }
 
+// A compiled joint as the robot's joint description (the armature and effort are the caller's)
+JointInfo joint_info(const CompiledJoint& joint) {
+  JointInfo info;
+  info.name = joint.name;
+  info.prismatic = joint.type == CompiledJoint::Type::kSlide;
+  info.limited = joint.limited;
+  info.lower = joint.range[0];
+  info.upper = joint.range[1];
+  return info;
+}
+
 Eigen::Quaterniond quat_of(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
 Eigen::Vector3d vec_of(const std::array<double, 3>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
@@ -205,12 +216,7 @@ class Writer {
 
  private:
   MjcfElement joint_element(const CompiledJoint& joint) {
-    JointInfo info;
-    info.name = joint.name;
-    info.prismatic = joint.type == CompiledJoint::Type::kSlide;
-    info.limited = joint.limited;
-    info.lower = joint.range[0];
-    info.upper = joint.range[1];
+    JointInfo info = joint_info(joint);
     info.armature_file = joint.armature;
     info.armature_added = o_.armature;
     if (const auto it = effort_.find(info.name); it != effort_.end()) info.effort_limit = it->second;
@@ -289,15 +295,7 @@ RobotMjcf mjcf_to_robot_mjcf(const std::string& text, const MjcfOptions& options
   const int nbody = static_cast<int>(t.bodies.size());
   // all movable joints before locking, for the locks' check
   std::vector<JointInfo> all;
-  for (const CompiledJoint& j : t.joints) {
-    JointInfo info;
-    info.name = j.name;
-    info.prismatic = j.type == CompiledJoint::Type::kSlide;
-    info.limited = j.limited;
-    info.lower = j.range[0];
-    info.upper = j.range[1];
-    all.push_back(info);
-  }
+  for (const CompiledJoint& j : t.joints) all.push_back(joint_info(j));
   check_joint_locks(options.locked_joints, all);
   std::vector<bool> dropped(static_cast<std::size_t>(nbody), false);
   for (const std::string& d : options.drop_links) {

@@ -29,10 +29,10 @@ void check_options(const RobotOptions& o) {
   }
   for (const JointLock& l : o.locked_joints) check_utf8(l.joint, "locked joint");
   check_armature(o.armature_kgm2, "armature_kgm2");
-  if (!o.tcp_offset_F.allFinite() || o.tcp_offset_F.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
+  if (o.tcp_offset_F && (!o.tcp_offset_F->allFinite() || o.tcp_offset_F->cwiseAbs().maxCoeff() > kMaxPointOffset_m)) {
     std::ostringstream s;
     s << "TCP offset: expected three finite numbers within +-" << kMaxPointOffset_m << " m, got "
-      << o.tcp_offset_F.transpose();
+      << o.tcp_offset_F->transpose();
     throw InputError(s.str());
   }
 }
@@ -130,7 +130,11 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
                      (options_.locked_joints.empty() ? "" : " left after locking"));
   dof_ = sizes.nv;
   MRMS_CHECK(dynamics_.joints.size() == mjcf_.joints.size(), "both forms must have the same joints");
-  has_flange_ = link_frame(options_.flange_link) != nullptr;
+  // no Panda default on another robot: its flange and TCP are the shipped Panda's only
+  flange_link_ = !options_.flange_link.empty() ? options_.flange_link : (shipped_panda_ ? "panda_link8" : "");
+  tcp_offset_F_ = options_.tcp_offset_F;
+  if (!tcp_offset_F_ && shipped_panda_) tcp_offset_F_ = Eigen::Vector3d(0.0, 0.0, 0.1034);
+  has_flange_ = !flange_link_.empty() && link_frame(flange_link_) != nullptr;
 }
 
 const LinkFrame* Robot::link_frame(const std::string& link) const {
@@ -150,12 +154,23 @@ PointOfInterest Robot::point(std::string_view spec) const {
   PointOfInterest poi;
   poi.label = std::string(spec);
   if (spec == "tcp" || spec == "flange") {
+    if (flange_link_.empty()) {
+      throw InputError("point '" + poi.label + "' needs the robot's flange: '" + options_.urdf_path +
+                       "' is not the shipped Panda, whose panda_link8 is not assumed on another robot; name it "
+                       "(--flange LINK), or name the point: one of " + link_list());
+    }
     if (!has_flange_) {
-      throw InputError("point '" + poi.label + "' needs the flange link '" + options_.flange_link +
+      throw InputError("point '" + poi.label + "' needs the flange link '" + flange_link_ +
                        "', which this robot does not have (set the flange link, or name a link: " + link_list() + ")");
     }
-    poi.link = options_.flange_link;
-    if (spec == "tcp") poi.p_L = options_.tcp_offset_F;
+    if (spec == "tcp" && !tcp_offset_F_) {
+      throw InputError("point 'tcp' needs the TCP offset: '" + options_.urdf_path +
+                       "' is not the shipped Panda, whose 0,0,0.1034 m (its Franka Hand's TCP) is not assumed on "
+                       "another robot; give it (--tcp-offset x,y,z in the flange frame, m), or name the point: a "
+                       "site or link, one of " + link_list());
+    }
+    poi.link = flange_link_;
+    if (spec == "tcp") poi.p_L = *tcp_offset_F_;
   } else {
     const auto colon = spec.find(':');
     poi.link = std::string(spec.substr(0, colon));

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,8 +58,13 @@ struct RobotOptions {
   // URDF's joints have none, an MJCF file's joints have their armature attribute (Menagerie:
   // 0.1 on most), which is used as it is. 0 as Gaz et al.
   double armature_kgm2{0.0};
-  std::string flange_link{"panda_link8"}; // frame F of the "flange" and "tcp" points
-  Eigen::Vector3d tcp_offset_F{0.0, 0.0, 0.1034};  // TCP in F [m], |x|,|y|,|z| <= kMaxPointOffset_m (franka_description hand_tcp)
+  // Frame F of the "flange" and "tcp" points, a link or body (or an MJCF site). Empty: the
+  // robot's own, which only the shipped Panda has (panda_link8); another robot names it.
+  std::string flange_link;
+  // TCP in F [m], |x|,|y|,|z| <= kMaxPointOffset_m. Unset: the robot's own, which only the
+  // shipped Panda has (0, 0, 0.1034: its Franka Hand's TCP, franka_description hand_tcp);
+  // on another robot the point "tcp" needs it (or name a site or link as the point).
+  std::optional<Eigen::Vector3d> tcp_offset_F;
 };
 
 // Parses "JOINT=VALUE[,JOINT=VALUE...]" (values [rad] or [m]). Throws InputError naming
@@ -100,6 +106,10 @@ class Robot {
   bool shipped_panda() const { return shipped_panda_; }
   // The subtrees removed (drop_subtrees, and panda_hand for hand = false), in order
   const std::vector<std::string>& dropped_subtrees() const { return dropped_; }
+  // The flange frame (options' flange_link, else the shipped Panda's panda_link8; empty:
+  // none) and the TCP offset in it (options', else the shipped Panda's; unset: none).
+  const std::string& flange_link() const { return flange_link_; }
+  const std::optional<Eigen::Vector3d>& tcp_offset_F() const { return tcp_offset_F_; }
   const RobotMjcf& mjcf() const { return mjcf_; }       // scene form: body tree for scenes
   // Standalone document of the metrics model: the dynamics form (welded links merged, no
   // geoms; its body ids, those of PointOfInterest::body_id, are NOT those of a scene built
@@ -110,8 +120,10 @@ class Robot {
   int dof() const { return dof_; }
   const std::vector<JointInfo>& joints() const { return mjcf_.joints; }
 
-  // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link; offset in the link frame,
-  // m, each within kMaxPointOffset_m). Throws InputError naming the valid choices.
+  // Resolves "tcp", "flange", "LINK" or "LINK:x,y,z" (a URDF link, an MJCF body or site;
+  // offset in its frame, m, each within kMaxPointOffset_m). Throws InputError naming the
+  // valid choices; "flange" and "tcp" on a robot that is not the shipped Panda need the
+  // flange named, "tcp" the TCP offset too (no Panda default reaches another robot).
   PointOfInterest point(std::string_view spec) const;
 
   // Checks a posture: n finite values within +-kMaxJointValue, inside the joint limits
@@ -133,6 +145,8 @@ class Robot {
   bool has_flange_{false};
   bool mjcf_file_{false};
   bool shipped_panda_{false};
+  std::string flange_link_;
+  std::optional<Eigen::Vector3d> tcp_offset_F_;
   std::vector<std::string> dropped_;
 
   friend class RobotKinematics;  // evaluates model_

@@ -65,7 +65,11 @@ PandaSelfMotion::PandaSelfMotion(const Robot& robot, const SelfMotionOptions& op
     lower_[i] = j.limited ? j.lower : -std::numbers::pi;
     upper_[i] = j.limited ? j.upper : std::numbers::pi;
   }
-  tcp_offset_F_ = robot.options().tcp_offset_F;
+  if (!robot.tcp_offset_F())
+    throw InputError("self-motion enumeration: robot '" + robot.options().urdf_path +
+                     "' has no TCP offset of its own (only the shipped Panda has); give it (--tcp-offset x,y,z in the "
+                     "flange frame, m; the Franka Hand's is 0,0,0.1034) and the flange (--flange LINK)");
+  tcp_offset_F_ = *robot.tcp_offset_F();
   // the closed form is the Panda's: check the robot against it at a few postures
   RobotKinematics kin(robot);
   const PointOfInterest flange = robot.point("flange");

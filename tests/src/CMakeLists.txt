@@ -40,6 +40,8 @@ set(mrms_robot_test_sources
   robot/mrm_gradient_test.cc
   robot/trajectory_check_test.cc
   robot/mjcf_robot_test.cc
+  robot/mjcf_dialect_test.cc
+  robot/reference_arms_test.cc
   robot/self_motion_test.cc)
 set(mrms_robot_test_libs mrms_robot)
 # Independent dynamics route: orocos-KDL fed from the same URDF by kdl_parser.

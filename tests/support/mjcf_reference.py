@@ -11,7 +11,9 @@ from geoms on a moving body, free and ball joints, <frame>, <replicate>, <includ
     python3 mjcf_reference.py FILE.xml --point BODY_OR_SITE[:x,y,z] --q v1,v2,... [--lock j=v,...]
         prints one JSON object: mrm_kg, principal_masses_kg, position_m, mass_matrix, jacobian_v
 
-The suite's tests compare `mrm --json` with it (tests/src/robot/reference_models_test.py).
+tests/sim/python/metrics_test.py compares Robot.from_mjcf with it (the Panda as `mrm --save-mjcf`
+writes it, with and without a locked joint); it was also the check of the suite on the seven
+MuJoCo Menagerie arms as published, which are not in the repository.
 """
 
 import argparse

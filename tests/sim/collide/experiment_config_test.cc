@@ -177,7 +177,7 @@ TEST(ExperimentConfigTest, RangesAreClosedAtTheirDocumentedBounds) {
       {"perturb.modulus_rel", "0.5", "0.51"},
       {"rig.cover.damping_s_per_m", "10", "10.5"},
       {"approach.after_contact_s", "1.0", "1.1"},
-      {"robot.armature_kgm2", "10", "11"},
+      {"robot.armature_kgm2", "1000", "1000.5"},
       {"paper[0].sd_N", "121.84", "121.85"},  // at most the row's force
   };
   for (const auto& c : cases) {

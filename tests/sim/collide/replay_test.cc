@@ -255,7 +255,7 @@ TEST(ReplayTest, OneStrikingSphereEqualToTheImpactorIsTodaysCase) {
   // the impactor: front point at the TCP (flange + 0.1034 along z), moving along flange z
   ImpactorPrimitive p;
   p.name = "tip";
-  p.centre_L = c.robot.tcp_offset_F - r * Eigen::Vector3d::UnitZ();
+  p.centre_L = c.robot.tcp_offset_F.value() - r * Eigen::Vector3d::UnitZ();
   p.radius_m = r;
   c.strike.primitives = {p};
   const ReplayResult a = run_replay(shipped_config(), shipped_robot(), shipped_config().postures.at("q_max"), 0.3, quiet());

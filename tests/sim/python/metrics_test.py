@@ -9,6 +9,7 @@ code path."""
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 import xml.etree.ElementTree as ET
@@ -19,6 +20,8 @@ import mrms
 from tool_output import mrm_json, q_arg, random_postures, tool
 
 SOURCE_DIR = os.path.join(os.path.dirname(__file__), "../../..")
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tests/support"))
+import mjcf_reference  # noqa: E402  (the independent numpy route, tests/support)
 
 
 def finite_or_inf(x):
@@ -113,7 +116,10 @@ class MjcfRobot(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.xml = os.path.join(cls.tmp.name, "panda.xml")
         subprocess.run([tool("mrm"), "--save-mjcf", cls.xml], check=True, capture_output=True)
-        cls.robot = mrms.Robot.from_mjcf(cls.xml)
+        # the exported Panda is another file than the shipped one: its flange and TCP are named
+        cls.panda = dict(flange="panda_link8", tcp_offset=(0.0, 0.0, 0.1034))
+        cls.panda_flags = ("--flange", "panda_link8", "--tcp-offset", "0,0,0.1034")
+        cls.robot = mrms.Robot.from_mjcf(cls.xml, **cls.panda)
         cls.urdf_robot = mrms.Robot.from_urdf()
         cls.postures = mrms.postures()
 
@@ -127,7 +133,21 @@ class MjcfRobot(unittest.TestCase):
                 with self.subTest(posture=name, point=point):
                     m = self.robot.metrics(self.postures[name], point=point)
                     MetricsAgainstMrmTool.assert_same_as_tool(
-                        self, m, mrm_json("--robot", self.xml, "--posture", name, "--point", point))
+                        self, m, mrm_json("--robot", self.xml, *self.panda_flags, "--posture", name, "--point", point))
+
+    def test_same_numbers_as_the_numpy_reference_reading_the_file(self):
+        # tests/support/mjcf_reference.py: M(q) and the Jacobian from the MJCF text by numpy,
+        # no MuJoCo and no code of the suite; with and without panda_joint7 locked
+        for lock in ({}, {"panda_joint7": 0.4}):
+            robot = mrms.Robot.from_mjcf(self.xml, lock=lock, **self.panda) if lock else self.robot
+            for q in random_postures(robot, 3, seed=21):
+                for point in ("panda_link8:0,0,0.1034", "panda_link4:0.05,0.02,-0.03"):
+                    with self.subTest(lock=lock, q=list(q), point=point):
+                        m = robot.metrics(q, point=point)
+                        e = mjcf_reference.metrics(self.xml, point, list(q), lock)
+                        np.testing.assert_allclose(m.principal_masses_kg, e["principal_masses_kg"], rtol=1e-10)
+                        self.assertAlmostEqual(m.mrm_kg, e["mrm_kg"], delta=1e-10 * e["mrm_kg"])
+                        np.testing.assert_allclose(m.position_m, e["position_m"], rtol=0, atol=1e-13)
 
     def test_same_physics_as_the_urdf_route(self):
         self.assertEqual(self.robot.dof, 7)
@@ -142,7 +162,7 @@ class MjcfRobot(unittest.TestCase):
 
     def test_robot_options_apply(self):
         q = self.postures["q_max"]
-        a = mrms.Robot.from_mjcf(self.xml, hand=False, armature=0.1).metrics(q)
+        a = mrms.Robot.from_mjcf(self.xml, drop_subtree=["panda_hand"], armature=0.1, **self.panda).metrics(q)
         b = mrms.Robot.from_urdf(hand=False, armature=0.1).metrics(q)
         self.assertAlmostEqual(a.mrm_kg, b.mrm_kg, delta=1e-10 * b.mrm_kg)
         self.assertNotAlmostEqual(a.mrm_kg, self.robot.metrics(q).mrm_kg, delta=1e-3)
@@ -195,6 +215,40 @@ class RobotDescription(unittest.TestCase):
                   mrms.iso15066.regions, mrms.postures, mrms.Robot.self_motion):
             with self.subTest(f=f.__name__):
                 self.assertRegex(f.__doc__, r"\[(kg|rad|m/s|N|m)[^\]]*\]|\[s\]|rad")
+
+
+class RobotOptionsOfAnotherRobot(unittest.TestCase):
+    """lock=, drop_subtree=, the per-joint armature and no Panda default, against `mrm --json`
+    on the same MJCF file (tests/data/robots/two_link_arm.xml)."""
+
+    ARM = os.path.join(SOURCE_DIR, "tests/data/robots/two_link_arm.xml")
+
+    def test_a_locked_joint_is_held_and_q_gives_the_others(self):
+        robot = mrms.Robot.from_mjcf(self.ARM, lock={"j1": 0.5}, armature=0.05)
+        self.assertEqual(robot.dof, 1)
+        self.assertEqual(robot.joint_names, ["j2"])
+        self.assertEqual(robot.locked_joints, {"j1": 0.5})
+        self.assertEqual(robot.file_kind, "mjcf")
+        np.testing.assert_array_equal(robot.armature, [0.15])
+        self.assertTrue(any("added to the file's own armature" in w for w in robot.warnings))
+        m = robot.metrics(np.array([0.2]), point="tip")
+        j = mrm_json("--robot", self.ARM, "--lock", "j1=0.5", "--armature", "0.05", "--point", "tip", "--q=0.2")
+        MetricsAgainstMrmTool.assert_same_as_tool(self, m, j)
+        full = mrms.Robot.from_mjcf(self.ARM).metrics(np.array([0.5, 0.2]), point="tip")
+        np.testing.assert_allclose(m.position_m, full.position_m, atol=1e-15)
+
+    def test_no_panda_default_reaches_another_robot(self):
+        robot = mrms.Robot.from_mjcf(self.ARM)
+        with self.assertRaisesRegex(ValueError, r"is not the shipped Panda.*\(flange=LINK\)"):
+            robot.metrics(np.array([0.3, 0.2]), point="tcp")
+        with self.assertRaisesRegex(ValueError, r"needs the TCP offset.*tcp_offset=\(x, y, z\)"):
+            mrms.Robot.from_mjcf(self.ARM, flange="l2").metrics(np.array([0.3, 0.2]), point="tcp")
+        with self.assertRaisesRegex(ValueError, r"hand=False drops the Franka Hand.*\(drop_subtree=\[BODY\]\)"):
+            mrms.Robot.from_mjcf(self.ARM, hand=False)
+        dropped = mrms.Robot.from_mjcf(self.ARM, drop_subtree=["hand"])
+        self.assertEqual(dropped.dropped_subtrees, ["hand"])
+        with self.assertRaisesRegex(ValueError, "locked joint 'j9'"):
+            mrms.Robot.from_mjcf(self.ARM, lock={"j9": 0.0})
 
 
 if __name__ == "__main__":

@@ -54,6 +54,93 @@ TEST(MrmCliTest, NegativeFirstAngleAndNamedPosture) {
   EXPECT_GT(nlohmann::json::parse(region.out)["region"]["transient_speed_limit_mps"].get<double>(), 0.0);
 }
 
+// ---- robots other than the shipped Panda: locks, dropped subtrees, armature, no Panda default ----
+
+std::string arm_file() { return mrms::testing::test_data("robots/two_link_arm.xml").string(); }
+
+TEST(MrmCliTest, TheJsonNamesTheRobotFileWhatWasDroppedLockedAndEachJointsArmature) {
+  const ToolRun r = run("--robot " + arm_file() + " --lock j1=0.5 --point tip --q 0.2 --armature 0.05 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("armature: 0.05 kg m^2 is added to the file's own armature (up to 0.1 on 1 of 1 joints)"),
+            std::string::npos) << r.err;
+  const auto robot = nlohmann::json::parse(r.out)["robot"];
+  EXPECT_EQ(robot["file"], "two_link_arm.xml");
+  EXPECT_EQ(robot["file_kind"], "mjcf");
+  EXPECT_EQ(robot["shipped_panda"], false);
+  EXPECT_EQ(robot["locked_joints"], nlohmann::json::parse(R"([{"joint": "j1", "value": 0.5}])"));
+  EXPECT_TRUE(robot["flange_link"].is_null());
+  EXPECT_TRUE(robot["tcp_offset_m"].is_null());
+  EXPECT_EQ(robot["dof"], 1);
+  ASSERT_EQ(robot["joints"].size(), 1u);
+  EXPECT_EQ(robot["joints"][0]["name"], "j2");
+  EXPECT_DOUBLE_EQ(robot["joints"][0]["armature"].get<double>(), 0.15);
+  EXPECT_EQ(robot["joints"][0]["armature_file"], 0.1);
+  EXPECT_EQ(robot["joints"][0]["armature_option"], 0.05);
+  EXPECT_EQ(robot["joints"][0]["armature_source"], "file+option");
+  // the shipped Panda: its own flange and TCP, a URDF without armature
+  const auto panda = nlohmann::json::parse(run("--posture q_min --json --no-hand --point flange").out)["robot"];
+  EXPECT_EQ(panda["file_kind"], "urdf");
+  EXPECT_EQ(panda["shipped_panda"], true);
+  EXPECT_EQ(panda["dropped_subtrees"], nlohmann::json::parse(R"(["panda_hand"])"));
+  EXPECT_EQ(panda["flange_link"], "panda_link8");
+  EXPECT_EQ(panda["tcp_offset_m"], nlohmann::json::parse("[0.0, 0.0, 0.1034]"));
+  EXPECT_EQ(panda["joints"][0]["armature_source"], "none");
+}
+
+TEST(MrmCliTest, ALockedJointIsHeldAndQGivesTheOthers) {
+  // the arm with j1 locked at 0.5 is the arm at q = (0.5, q2)
+  const ToolRun locked = run("--robot " + arm_file() + " --lock j1=0.5 --point tip --q 0.2 --json");
+  const ToolRun full = run("--robot " + arm_file() + " --point tip --q 0.5,0.2 --json");
+  ASSERT_EQ(locked.status, 0) << locked.err;
+  ASSERT_EQ(full.status, 0) << full.err;
+  const auto a = nlohmann::json::parse(locked.out), b = nlohmann::json::parse(full.out);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a["point"]["position_m"][i].get<double>(), b["point"]["position_m"][i].get<double>(), 1e-15);
+  // (a planar arm: its tip cannot move along z, so both are singular postures)
+  EXPECT_EQ(a["status"], "singular");
+  EXPECT_EQ(b["status"], "singular");
+  mrms::testing::expect_hostile_cases(
+      "mrm",
+      {
+          {"--robot " + arm_file() + " --lock j1=0.5 --point tip --q 0.5,0.2 --json", 2, "posture: expected 1 joint values, got 2"},
+          {"--robot " + arm_file() + " --lock j9=0.5 --point tip --q 0.2 --json", 2,
+           "locked joint 'j9': no movable joint of that name; expected one of: j1, j2"},
+          {"--robot " + arm_file() + " --lock j1=3 --point tip --q 0.2 --json", 2, "locked joint 'j1' = 3: outside its limits [-2, 2] rad"},
+          {"--robot " + arm_file() + " --lock j1 --point tip --q 0.2 --json", 2, "--lock: expected JOINT=VALUE[,JOINT=VALUE...], got 'j1'"},
+          {"--robot " + arm_file() + " --lock j1=x --point tip --q 0.2 --json", 2, "--lock value of j1: expected a number"},
+          {"--robot " + arm_file() + " --lock j1=0,j2=0 --point tip --json --q 0", 2, "no movable joint left after locking"},
+      },
+      mrms::testing::fresh_created_temp_dir("mrm_cli_lock"));
+}
+
+TEST(MrmCliTest, NoPandaDefaultReachesAnotherRobot) {
+  const std::string arm = "--robot " + arm_file() + " --q 0.3,0.2 --json";
+  mrms::testing::expect_hostile_cases(
+      "mrm",
+      {
+          {arm + " --point tcp", 2, "point 'tcp' needs the robot's flange: '" + arm_file() + "' is not the shipped Panda"},
+          {arm + " --point flange", 2, "whose panda_link8 is not assumed on another robot; name it (--flange LINK)"},
+          {arm + " --point tcp --flange l2", 2, "point 'tcp' needs the TCP offset: '" + arm_file() + "' is not the shipped Panda"},
+          {arm + " --point tip --no-hand", 2,
+           "hand = false (--no-hand) drops the Franka Hand of the shipped Panda (the subtree of panda_hand); robot '" + arm_file() +
+               "' is another robot: name the body to drop (--drop-subtree BODY)"},
+          {arm + " --point tip --drop-subtree nothere", 2, "MJCF: no body named 'nothere' to drop"},
+          {arm + " --point tip --drop-subtree hand", 2, "unknown point 'tip'"},  // the site went with its body
+      },
+      mrms::testing::fresh_created_temp_dir("mrm_cli_defaults"));
+  // named, they work: a site as the point, or the flange and TCP given
+  const ToolRun site = run(arm + " --point tip");
+  const ToolRun tcp = run(arm + " --point tcp --flange l2 --tcp-offset 0.4,0,0");  // the site: 0.3 + 0.1 along x of l2
+  ASSERT_EQ(site.status, 0) << site.err;
+  ASSERT_EQ(tcp.status, 0) << tcp.err;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(nlohmann::json::parse(site.out)["point"]["position_m"][i].get<double>(),
+                nlohmann::json::parse(tcp.out)["point"]["position_m"][i].get<double>(), 1e-15);
+  EXPECT_EQ(nlohmann::json::parse(site.out)["principal_masses_kg"], nlohmann::json::parse(tcp.out)["principal_masses_kg"]);
+  const ToolRun dropped = run(arm + " --point l2:0.3,0,0 --drop-subtree hand");
+  ASSERT_EQ(dropped.status, 0) << dropped.err;
+  EXPECT_EQ(nlohmann::json::parse(dropped.out)["robot"]["dropped_subtrees"], nlohmann::json::parse(R"(["hand"])"));
+}
+
 TEST(MrmCliTest, BadInputExitsWithStatus2AndAMessage) {
   struct Case {
     std::string args, expect_in_message;

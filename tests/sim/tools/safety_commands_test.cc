@@ -116,7 +116,9 @@ TEST(collide_SafetyCommands, MjcfRobotStrikesLikeItsUrdf) {
   for (const char* region : {"hand", "thigh"}) {
     const std::string o = std::string(" --out ") + (d / region).string();
     const ToolRun u = run(std::string("check --region ") + region + " --posture q_min" + o + "_u");
-    const ToolRun m = run(std::string("check --region ") + region + " --posture q_min --robot " + (d / "panda.xml").string() + o + "_m");
+    // another file than the experiment's robot: its flange and TCP are named
+    const ToolRun m = run(std::string("check --region ") + region + " --posture q_min --robot " + (d / "panda.xml").string() +
+                          " --flange panda_link8 --tcp-offset 0,0,0.1034" + o + "_m");
     ASSERT_EQ(u.status, 0) << u.err;
     ASSERT_EQ(m.status, 0) << m.err;
     const auto peak = [&](const std::string& suffix) {

@@ -105,7 +105,8 @@ TEST(MrmTrajectoryCli, SavedMjcfGivesTheUrdfRoutesMetrics) {
   fs::create_directories(d);
   ASSERT_EQ(run("--save-mjcf " + (d / "panda.xml").string()).status, 0);
   const std::string q = " --posture q_max --point tcp --direction 1,0,0 --json";
-  const ToolRun u = run(q), m = run("--robot " + (d / "panda.xml").string() + q);
+  // (another file than the shipped Panda: its flange and TCP are named)
+  const ToolRun u = run(q), m = run("--robot " + (d / "panda.xml").string() + " --flange panda_link8 --tcp-offset 0,0,0.1034" + q);
   ASSERT_EQ(u.status, 0) << u.err;
   ASSERT_EQ(m.status, 0) << m.err;
   const auto ju = nlohmann::json::parse(u.out), jm = nlohmann::json::parse(m.out);
@@ -116,6 +117,48 @@ TEST(MrmTrajectoryCli, SavedMjcfGivesTheUrdfRoutesMetrics) {
                 1e-12 * ju["principal_masses_kg"][i].get<double>());
   // refuses to overwrite without --force
   EXPECT_EQ(run("--save-mjcf " + (d / "panda.xml").string()).status, 2);
+}
+
+// A trajectory of a robot with locked joints names the other joints; a column of a locked
+// joint is refused, saying it is locked. The locked Panda's joint 7 held at -2.27 (q_min's
+// value): the same check as the full trajectory.
+TEST(MrmTrajectoryCli, ATrajectoryOfALockedRobotNamesItsOtherJoints) {
+  const fs::path d = mrms::testing::fresh_temp_dir("mrm_trajectory_lock");
+  fs::create_directories(d);
+  std::string full = csv(0.8, 200), six;
+  {
+    std::istringstream in(full);
+    for (std::string line; std::getline(in, line);) six += line.substr(0, line.rfind(',')) + "\n";  // drop panda_joint7
+  }
+  std::ofstream(d / "full.csv") << full;
+  std::ofstream(d / "six.csv") << six;
+  const ToolRun a = run("--trajectory " + (d / "full.csv").string() + " --region hand --no-plots --quiet --out " + (d / "a").string());
+  const ToolRun b = run("--trajectory " + (d / "six.csv").string() + " --lock panda_joint7=-2.27 --region hand --no-plots --quiet --out " +
+                        (d / "b").string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ja = nlohmann::json::parse(mrms::testing::read_file(d / "a" / "trajectory.json"));
+  const auto jb = nlohmann::json::parse(mrms::testing::read_file(d / "b" / "trajectory.json"));
+  EXPECT_EQ(ja["regions"][0]["violations"], jb["regions"][0]["violations"]);
+  // per sample, the same numbers to round-off (the locked model merges link 7 into link 6)
+  std::istringstream ra(mrms::testing::read_file(d / "a" / "trajectory.csv")), rb(mrms::testing::read_file(d / "b" / "trajectory.csv"));
+  std::string la, lb;
+  std::getline(ra, la);
+  std::getline(rb, lb);
+  EXPECT_EQ(la, lb);
+  int rows = 0;
+  while (std::getline(ra, la) && std::getline(rb, lb)) {
+    std::stringstream sa(la), sb(lb);
+    for (std::string x, y; std::getline(sa, x, ',') && std::getline(sb, y, ',');)
+      EXPECT_NEAR(std::stod(x), std::stod(y), 1e-10 * std::max(1.0, std::abs(std::stod(x)))) << la << "\n" << lb;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 200);
+  const ToolRun bad = run("--trajectory " + (d / "full.csv").string() + " --lock panda_joint7=-2.27 --region hand --no-plots --out " +
+                          (d / "c").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("joint 'panda_joint7' is locked (--lock); expected the robot's other joints"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(d / "c"));
 }
 
 }  // namespace

@@ -126,6 +126,9 @@ TEST(MjcfRobot, ExportedPandaGivesTheUrdfRoutesMetrics) {
     RobotOptions mo;
     mo.urdf_path = write_temp("panda.xml", export_robot_mjcf(full.mjcf())).string();
     if (!hand) mo.drop_subtrees = {"panda_hand"};
+    // the exported Panda is another file than the shipped one: its flange and TCP are named
+    mo.flange_link = "panda_link8";
+    mo.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);
     const Robot mjcf(mo);
     ASSERT_EQ(mjcf.dof(), 7);
     EXPECT_NEAR(mjcf.total_mass_kg(), urdf.total_mass_kg(), 1e-12);
