@@ -251,7 +251,7 @@ TEST(MjcfRobot, EveryCompilerKeepsStaticBodies) {
       "<joint name=\"j\" type=\"hinge\"/><inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>"
       "<body name=\"tip\" pos=\"0.3 0 0\"/></body></worldbody>";
   const Robot robot = load("<mujoco>" + arm + "</mujoco>");
-  EXPECT_NO_THROW(robot.point("tcp"));  // the TCP is in the flange link, load's 'tip'
+  EXPECT_NO_THROW(robot.point("flange"));  // the flange link, load's 'tip'
   EXPECT_NO_THROW(robot.point("tip"));
 }
 

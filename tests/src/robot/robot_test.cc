@@ -192,6 +192,7 @@ TEST(RobotTest, PostureMetricsMatchDenseRoutesForAnyDofCount) {
     RobotOptions o;
     o.urdf_path = c.urdf;
     o.flange_link = c.flange;
+    if (c.point == "tcp") o.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);  // a copy of the Panda names its TCP
     const Robot robot(o);
     ASSERT_EQ(robot.dof(), c.dof);
     RobotKinematics kin(robot);
@@ -319,6 +320,8 @@ TEST(RobotTest, BrokenMassOnAnyPandaLinkIsAnErrorNamingFileLinkAndMass) {
   // the copy itself, unedited but for the written-back mass, is the shipped robot
   RobotOptions o;
   o.urdf_path = write_file("panda_copy.urdf", panda_with_mass("panda_link2", "0.646926"));
+  o.flange_link = "panda_link8";  // a copy is another file: its flange and TCP are named
+  o.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);
   const Robot copy(o), shipped(RobotOptions{});
   RobotKinematics kc(copy), ks(shipped);
   EXPECT_EQ(posture_metrics(kc, kQmin, copy.point("tcp")).mrm_kg, posture_metrics(ks, kQmin, shipped.point("tcp")).mrm_kg);
@@ -462,6 +465,8 @@ TEST(RobotTest, ALockedUrdfJointIsTheJointMadeFixedAtItsValue) {
   urdf.replace(at, end - at, fixed.str());
   RobotOptions removed;
   removed.urdf_path = write_temp_file("panda_j4_fixed.urdf", urdf);
+  removed.flange_link = "panda_link8";  // another file than the shipped Panda: its flange and TCP are named
+  removed.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);
   RobotOptions locked;
   locked.locked_joints = {{"panda_joint4", v}};
   const Robot a(locked), b(removed);
