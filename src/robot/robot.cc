@@ -23,16 +23,16 @@ std::string read_urdf_file(const std::string& path) { return read_text_file(path
 void check_options(const RobotOptions& o) {
   check_utf8(o.urdf_path, "robot URDF path");
   check_utf8(o.flange_link, "flange link");
-  check_utf8(o.hand_link, "hand link");
-  if (!std::isfinite(o.armature_kgm2) || o.armature_kgm2 < 0.0 || o.armature_kgm2 > kMaxArmature) {
-    std::ostringstream s;
-    s << "armature_kgm2: expected a value in [0, " << kMaxArmature << "] kg m^2, got " << o.armature_kgm2;
-    throw InputError(s.str());
+  for (const std::string& d : o.drop_subtrees) {
+    check_utf8(d, "dropped subtree");
+    if (d.empty()) throw InputError("dropped subtree: expected a link or body name, got an empty one");
   }
-  if (!o.tcp_offset_F.allFinite() || o.tcp_offset_F.cwiseAbs().maxCoeff() > kMaxPointOffset_m) {
+  for (const JointLock& l : o.locked_joints) check_utf8(l.joint, "locked joint");
+  check_armature(o.armature_kgm2, "armature_kgm2");
+  if (o.tcp_offset_F && (!o.tcp_offset_F->allFinite() || o.tcp_offset_F->cwiseAbs().maxCoeff() > kMaxPointOffset_m)) {
     std::ostringstream s;
     s << "TCP offset: expected three finite numbers within +-" << kMaxPointOffset_m << " m, got "
-      << o.tcp_offset_F.transpose();
+      << o.tcp_offset_F->transpose();
     throw InputError(s.str());
   }
 }
@@ -41,15 +41,57 @@ void check_options(const RobotOptions& o) {
 
 std::string default_panda_urdf_path() { return data_file("models/panda/panda.urdf").string(); }
 
+std::vector<JointLock> parse_joint_locks(std::string_view text, const std::string& what) {
+  std::vector<JointLock> out;
+  if (text.empty()) return out;
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string_view item = text.substr(at, comma - at);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+      throw InputError(what + ": expected JOINT=VALUE[,JOINT=VALUE...], got '" + std::string(item) + "'");
+    out.push_back({std::string(item.substr(0, eq)),
+                   parse_number(item.substr(eq + 1), what + " value of " + std::string(item.substr(0, eq)))});
+    at = comma + 1;
+  }
+  return out;
+}
+
+namespace {
+// the shipped Panda: the default file, or a path to the same file
+bool is_shipped_panda(const std::string& given) {
+  if (given.empty()) return true;
+  std::string shipped;
+  try {
+    shipped = default_panda_urdf_path();
+  } catch (const InputError&) {
+    return false;  // no data folder: a file given explicitly is read without one
+  }
+  std::error_code ec;
+  return std::filesystem::equivalent(given, shipped, ec) && !ec;
+}
+}  // namespace
+
 Robot::Robot(const RobotOptions& options) : options_(options) {
+  shipped_panda_ = is_shipped_panda(options_.urdf_path);
   if (options_.urdf_path.empty()) options_.urdf_path = default_panda_urdf_path();
   check_options(options_);
   MjcfOptions mo;
   mo.armature = options_.armature_kgm2;
-  if (!options_.hand) mo.drop_links.push_back(options_.hand_link);
+  mo.locked_joints = options_.locked_joints;
+  if (!options_.hand) {
+    if (!shipped_panda_)
+      throw InputError("hand = false (--no-hand) drops the Franka Hand of the shipped Panda (the subtree of panda_hand); "
+                       "robot '" + options_.urdf_path + "' is another robot: name the body to drop (--drop-subtree BODY)");
+    dropped_.push_back("panda_hand");
+  }
+  for (const std::string& d : options_.drop_subtrees)
+    if (std::find(dropped_.begin(), dropped_.end(), d) == dropped_.end()) dropped_.push_back(d);
+  mo.drop_links = dropped_;
   const std::string urdf = read_urdf_file(options_.urdf_path);
   // an MJCF file (root <mujoco>) takes the MJCF route (mjcf_robot.h), anything else is URDF
   const bool mjcf = looks_like_mjcf(urdf);
+  mjcf_file_ = mjcf;
   if (options_.format == RobotFileFormat::kMjcf && !mjcf)
     throw RobotFormatError("'" + options_.urdf_path + "' is not an MJCF file (its root element is not <mujoco>)");
   if (options_.format == RobotFileFormat::kUrdf && mjcf)
@@ -61,14 +103,38 @@ Robot::Robot(const RobotOptions& options) : options_(options) {
   } catch (const InputError& e) {
     throw InputError(std::string(mjcf ? "robot MJCF '" : "robot URDF '") + options_.urdf_path + "': " + e.what());
   }
+  // the armature option adds to the file's own: say so where the file has one, so that a
+  // file's value passed again (Menagerie's 0.1) is seen counted twice
+  if (options_.armature_kgm2 > 0.0) {
+    int with_own = 0;
+    double largest = 0.0;
+    for (const JointInfo& j : mjcf_.joints)
+      if (j.armature_file > 0.0) {
+        ++with_own;
+        largest = std::max(largest, j.armature_file);
+      }
+    if (with_own > 0) {
+      std::ostringstream w;
+      w << "armature: " << options_.armature_kgm2 << " kg m^2 is added to the file's own armature (up to " << largest
+        << " on " << with_own << " of " << mjcf_.joints.size()
+        << " joints): those joints carry both; leave the option out to use the file's";
+      mjcf_.warnings.push_back(w.str());
+    }
+  }
   mjcf_text_ = standalone_mjcf(dynamics_);
   model_ = load_model_from_xml(mjcf_text_);
   const ModelSizes sizes = model_sizes(model_.get());
   if (sizes.nq != sizes.nv) throw InputError("robot has joints with nq != nv; expected 1-DoF joints only");
-  if (sizes.nv == 0) throw InputError("robot URDF '" + options_.urdf_path + "' has no movable joint");
+  if (sizes.nv == 0)
+    throw InputError(std::string(mjcf ? "robot MJCF '" : "robot URDF '") + options_.urdf_path + "' has no movable joint" +
+                     (options_.locked_joints.empty() ? "" : " left after locking"));
   dof_ = sizes.nv;
   MRMS_CHECK(dynamics_.joints.size() == mjcf_.joints.size(), "both forms must have the same joints");
-  has_flange_ = link_frame(options_.flange_link) != nullptr;
+  // no Panda default on another robot: its flange and TCP are the shipped Panda's only
+  flange_link_ = !options_.flange_link.empty() ? options_.flange_link : (shipped_panda_ ? "panda_link8" : "");
+  tcp_offset_F_ = options_.tcp_offset_F;
+  if (!tcp_offset_F_ && shipped_panda_) tcp_offset_F_ = Eigen::Vector3d(0.0, 0.0, 0.1034);
+  has_flange_ = !flange_link_.empty() && link_frame(flange_link_) != nullptr;
 }
 
 const LinkFrame* Robot::link_frame(const std::string& link) const {
@@ -88,12 +154,23 @@ PointOfInterest Robot::point(std::string_view spec) const {
   PointOfInterest poi;
   poi.label = std::string(spec);
   if (spec == "tcp" || spec == "flange") {
+    if (flange_link_.empty()) {
+      throw InputError("point '" + poi.label + "' needs the robot's flange: '" + options_.urdf_path +
+                       "' is not the shipped Panda, whose panda_link8 is not assumed on another robot; name it "
+                       "(--flange LINK), or name the point: one of " + link_list());
+    }
     if (!has_flange_) {
-      throw InputError("point '" + poi.label + "' needs the flange link '" + options_.flange_link +
+      throw InputError("point '" + poi.label + "' needs the flange link '" + flange_link_ +
                        "', which this robot does not have (set the flange link, or name a link: " + link_list() + ")");
     }
-    poi.link = options_.flange_link;
-    if (spec == "tcp") poi.p_L = options_.tcp_offset_F;
+    if (spec == "tcp" && !tcp_offset_F_) {
+      throw InputError("point 'tcp' needs the TCP offset: '" + options_.urdf_path +
+                       "' is not the shipped Panda, whose 0,0,0.1034 m (its Franka Hand's TCP) is not assumed on "
+                       "another robot; give it (--tcp-offset x,y,z in the flange frame, m), or name the point: a "
+                       "site or link, one of " + link_list());
+    }
+    poi.link = flange_link_;
+    if (spec == "tcp") poi.p_L = *tcp_offset_F_;
   } else {
     const auto colon = spec.find(':');
     poi.link = std::string(spec.substr(0, colon));
