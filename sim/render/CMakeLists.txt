@@ -8,6 +8,7 @@ add_library(mrms_render STATIC
   free_camera.cc
   frame_renderer.cc
   image.cc
+  line_plot.cc
   plot.cc
   png_writer.cc
   subprocess.cc

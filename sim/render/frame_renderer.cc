@@ -1,6 +1,7 @@
 #include "sim/render/frame_renderer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
@@ -91,21 +92,87 @@ Image FrameRenderer::render(mjData* d, const FreeCamera& camera,
 
 void FrameRenderer::render_into(mjData* d, const FreeCamera& camera,
                                 std::span<const TextOverlay> overlays, Image& image) {
+  single_view_.resize(1);
+  SceneView& view = single_view_.front();
+  view.rect = {0, 0, context_.width_px(), context_.height_px()};
+  view.camera = camera;
+  view.overlays.assign(overlays.begin(), overlays.end());
+  render_composite_into(d, single_view_, {}, image);
+}
+
+void FrameRenderer::set_model(const mjModel* m) {
+  if (m == m_) {
+    return;
+  }
+  context_.set_model(m);
+  mjv_freeScene(&scene_);
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(m, &scene_, style_.max_geoms);
+  scene_.flags[mjRND_SHADOW] = style_.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = style_.reflections ? 1 : 0;
+  if (style_.light_background) {
+    scene_.flags[mjRND_SKYBOX] = 0;
+    scene_.flags[mjRND_HAZE] = 0;
+  }
+  m_ = m;
+}
+
+mjrRect FrameRenderer::to_viewport(const PixelRect& rect, const std::string& what) const {
+  const int width = context_.width_px();
+  const int height = context_.height_px();
+  if (rect.width_px <= 0 || rect.height_px <= 0 || rect.left_px < 0 || rect.top_px < 0 ||
+      rect.left_px + rect.width_px > width || rect.top_px + rect.height_px > height) {
+    throw std::invalid_argument(what + ": expected a non-empty rect inside the " + std::to_string(width) + "x" +
+                                std::to_string(height) + " frame, got " + std::to_string(rect.width_px) + "x" +
+                                std::to_string(rect.height_px) + " at (" + std::to_string(rect.left_px) + ", " +
+                                std::to_string(rect.top_px) + ")");
+  }
+  // OpenGL counts rows from the bottom
+  return {rect.left_px, height - rect.top_px - rect.height_px, rect.width_px, rect.height_px};
+}
+
+void FrameRenderer::render_composite_into(mjData* d, std::span<const SceneView> views,
+                                          std::span<const PlotPanel> plots, Image& image) {
   if (d == nullptr) {
     throw std::invalid_argument("FrameRenderer::render: expected mjData, got nullptr");
   }
-  if (!(camera.fovy_deg > 0.0 && camera.fovy_deg < 180.0)) {
-    throw std::invalid_argument("FreeCamera.fovy_deg: expected a value in (0, 180), got " +
-                                std::to_string(camera.fovy_deg));
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const double fovy_deg = views[i].camera.fovy_deg;
+    if (!(fovy_deg > 0.0 && fovy_deg < 180.0)) {
+      throw std::invalid_argument("FreeCamera.fovy_deg: expected a value in (0, 180), got " +
+                                  std::to_string(fovy_deg));
+    }
+    to_viewport(views[i].rect, "SceneView " + std::to_string(i) + " rect");
+  }
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    to_viewport(plots[i].rect, "PlotPanel " + std::to_string(i) + " rect");
+    if (plots[i].plot == nullptr) {
+      throw std::invalid_argument("PlotPanel " + std::to_string(i) + ": expected a plot, got nullptr");
+    }
+    check_line_plot(*plots[i].plot);
   }
   context_.make_current();
 
-  mjvCamera mjv_camera = to_mjv_camera(camera);
+  // parts of the frame no view or panel covers keep the background's top colour
+  const mjrRect frame{0, 0, context_.width_px(), context_.height_px()};
+  const std::array<float, 3>& fill = style_.background_top_rgb;
+  mjr_rectangle(frame, fill[0], fill[1], fill[2], 1.0f);
+  for (const SceneView& view : views) {
+    draw_view(d, view);
+  }
+  for (const PlotPanel& panel : plots) {
+    draw_plot(panel);
+  }
+  read_frame(image);
+}
+
+void FrameRenderer::draw_view(mjData* d, const SceneView& view) {
+  mjvCamera mjv_camera = to_mjv_camera(view.camera);
   mjv_updateScene(m_, d, &option_, nullptr, &mjv_camera, mjCAT_ALL, &scene_);
 
   // mjvCamera has no field of view in MuJoCo 2.2 (the free camera uses the model's
   // vis.global.fovy), so set the symmetric vertical frustum at the near plane ourselves
-  const double half_fovy_rad = 0.5 * camera.fovy_deg * std::numbers::pi / 180.0;
+  const double half_fovy_rad = 0.5 * view.camera.fovy_deg * std::numbers::pi / 180.0;
   for (mjvGLCamera& gl_camera : scene_.camera) {
     gl_camera.frustum_top = gl_camera.frustum_near * static_cast<float>(std::tan(half_fovy_rad));
     gl_camera.frustum_bottom = -gl_camera.frustum_top;
@@ -115,17 +182,76 @@ void FrameRenderer::render_into(mjData* d, const FreeCamera& camera,
     apply_headlight();
   }
 
-  const mjrRect viewport{0, 0, context_.width_px(), context_.height_px()};
+  const mjrRect viewport = to_viewport(view.rect, "SceneView rect");
   mjr_render(viewport, &scene_, context_.mjr_context());
   if (style_.light_background) {
-    context_.paint_background(style_.background_top_rgb, style_.background_bottom_rgb);
+    context_.paint_background(viewport, style_.background_top_rgb, style_.background_bottom_rgb);
   }
-  draw_overlays(overlays);
-  mjr_readPixels(rgb_bottom_first_.data(), nullptr, viewport, context_.mjr_context());
+  draw_overlays(viewport, view.overlays);
+}
 
-  // OpenGL rows run bottom-up; images are stored top-row-first
+void FrameRenderer::draw_plot(const PlotPanel& panel) {
+  const LinePlot& plot = *panel.plot;
+  if (!figure_) {
+    figure_ = std::make_unique<mjvFigure>();
+  }
+  mjvFigure& f = *figure_;
+  mjv_defaultFigure(&f);
+  // the report's palette: white pane, light grid, dark text (MuJoCo's default is dark)
+  const std::array<float, 3>& paper = style_.background_top_rgb;
+  for (int i = 0; i < 3; ++i) {
+    f.figurergba[i] = paper[i];
+    f.panergba[i] = paper[i];
+    f.legendrgba[i] = paper[i];
+    f.textrgb[i] = 0.1f;
+    f.gridrgb[i] = 0.8f;
+  }
+  f.figurergba[3] = 1.0f;
+  f.panergba[3] = 1.0f;
+  f.legendrgba[3] = 0.85f;
+  f.linewidth = 2.5f;
+  f.gridwidth = 1.0f;
+  f.flg_legend = 1;
+  f.flg_ticklabel[0] = 1;
+  f.flg_ticklabel[1] = 1;
+  f.flg_extend = 0;
+  f.flg_selection = 0;
+  f.gridsize[0] = plot.x_ticks;
+  f.gridsize[1] = plot.y_ticks;
+  f.range[0][0] = static_cast<float>(plot.x_range[0]);
+  f.range[0][1] = static_cast<float>(plot.x_range[1]);
+  f.range[1][0] = static_cast<float>(plot.y_range[0]);
+  f.range[1][1] = static_cast<float>(plot.y_range[1]);
+  // lengths were checked by check_line_plot, so the copies below are terminated
+  std::snprintf(f.title, sizeof(f.title), "%s", plot.title.c_str());
+  std::snprintf(f.xlabel, sizeof(f.xlabel), "%s", plot.x_label.c_str());
+  std::snprintf(f.xformat, sizeof(f.xformat), "%s", plot.x_format.c_str());
+  std::snprintf(f.yformat, sizeof(f.yformat), "%s", plot.y_format.c_str());
+  for (std::size_t l = 0; l < kMaxPlotLines; ++l) {
+    f.linepnt[l] = 0;
+  }
+  for (std::size_t l = 0; l < plot.lines.size(); ++l) {
+    const PlotLine& line = plot.lines[l];
+    std::snprintf(f.linename[l], sizeof(f.linename[l]), "%s", line.name.c_str());
+    for (int i = 0; i < 3; ++i) {
+      f.linergb[l][i] = line.rgb[i];
+    }
+    f.linepnt[l] = static_cast<int>(line.xy.size());
+    for (std::size_t k = 0; k < line.xy.size(); ++k) {
+      f.linedata[l][2 * k] = static_cast<float>(line.xy[k][0]);
+      f.linedata[l][2 * k + 1] = static_cast<float>(line.xy[k][1]);
+    }
+  }
+  mjr_figure(to_viewport(panel.rect, "PlotPanel rect"), &f, context_.mjr_context());
+}
+
+void FrameRenderer::read_frame(Image& image) {
   const int width = context_.width_px();
   const int height = context_.height_px();
+  const mjrRect frame{0, 0, width, height};
+  mjr_readPixels(rgb_bottom_first_.data(), nullptr, frame, context_.mjr_context());
+
+  // OpenGL rows run bottom-up; images are stored top-row-first
   const std::size_t row_bytes = 3u * static_cast<std::size_t>(width);
   image.width = width;
   image.height = height;
@@ -167,8 +293,7 @@ void FrameRenderer::apply_headlight() {
   light.castshadow = 0;
 }
 
-void FrameRenderer::draw_overlays(std::span<const TextOverlay> overlays) {
-  const mjrRect viewport{0, 0, context_.width_px(), context_.height_px()};
+void FrameRenderer::draw_overlays(const mjrRect& viewport, std::span<const TextOverlay> overlays) {
   for (const TextOverlay& overlay : overlays) {
     overlay_labels_.clear();
     overlay_values_.clear();

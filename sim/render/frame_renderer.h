@@ -1,12 +1,14 @@
 #ifndef MRMS_SIM_RENDER_FRAME_RENDERER_H_
 #define MRMS_SIM_RENDER_FRAME_RENDERER_H_
 
-// Rendering one simulation state (mjModel + mjData) seen from a free camera into an RGB
-// image, styled for printed reports: light background, even lighting, text overlays.
+// Rendering one simulation state (mjModel + mjData) seen from one or several free cameras
+// into an RGB image, styled for printed reports: light background, even lighting, text
+// overlays, and line plots (MuJoCo's mjr_figure) in panels of the same frame.
 
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -14,6 +16,7 @@
 
 #include "sim/render/free_camera.h"
 #include "sim/render/image.h"
+#include "sim/render/line_plot.h"
 #include "sim/render/offscreen_context.h"
 
 namespace mrms::render {
@@ -33,6 +36,30 @@ struct TextOverlay {
   std::vector<std::pair<std::string, std::string>> rows;  // e.g. {"time", "12.0 ms"}
   OverlayCorner corner{OverlayCorner::kTopLeft};
   OverlayFont font{OverlayFont::kNormal};
+};
+
+// A rectangle of the frame in pixels, top-left origin (as Image rows): columns
+// [left_px, left_px + width_px), rows [top_px, top_px + height_px).
+struct PixelRect {
+  int left_px{0};
+  int top_px{0};
+  int width_px{0};
+  int height_px{0};
+};
+
+// One camera's view of the state, drawn into rect of the frame with its own overlays (their
+// corners are the rect's). The camera's aspect is the rect's: frame it with
+// FramingOptions::aspect = width / height of the rect.
+struct SceneView {
+  PixelRect rect;
+  FreeCamera camera;
+  std::vector<TextOverlay> overlays;
+};
+
+// A line plot drawn into rect of the frame.
+struct PlotPanel {
+  PixelRect rect;
+  const LinePlot* plot{nullptr};
 };
 
 // Look of the rendered frames. The defaults aim at a printed report: MuJoCo's default
@@ -73,6 +100,17 @@ class FrameRenderer {
   void render_into(mjData* d, const FreeCamera& camera, std::span<const TextOverlay> overlays,
                    Image& image);
 
+  // A composite frame: every view of the state in d, then every plot panel, read back once.
+  // Pixels covered by no view or panel are the background gradient's top colour. Throws
+  // std::invalid_argument for a rect outside the frame or empty, a plot beyond MuJoCo's
+  // figure limits (line_plot.h), or a bad camera, naming the item.
+  void render_composite_into(mjData* d, std::span<const SceneView> views,
+                             std::span<const PlotPanel> plots, Image& image);
+
+  // Renders states of m from now on (same frame size; m must outlive the renderer), keeping
+  // the OpenGL context and so its compiled shaders (OffscreenContext::set_model).
+  void set_model(const mjModel* m);
+
   // MuJoCo visualisation options (which groups, contact points/forces, frames to show).
   mjvOption& visual_options() { return option_; }
 
@@ -81,7 +119,11 @@ class FrameRenderer {
 
  private:
   void apply_headlight();
-  void draw_overlays(std::span<const TextOverlay> overlays);
+  void draw_view(mjData* d, const SceneView& view);
+  void draw_overlays(const mjrRect& viewport, std::span<const TextOverlay> overlays);
+  void draw_plot(const PlotPanel& panel);
+  mjrRect to_viewport(const PixelRect& rect, const std::string& what) const;
+  void read_frame(Image& image);
 
   const mjModel* m_;
   RenderStyle style_;
@@ -91,6 +133,8 @@ class FrameRenderer {
   std::vector<unsigned char> rgb_bottom_first_;  // what mjr_readPixels returns
   std::string overlay_labels_;                   // reused text buffers
   std::string overlay_values_;
+  std::unique_ptr<mjvFigure> figure_;            // ~800 kB: made once, filled per plot
+  std::vector<SceneView> single_view_;           // render_into's one full-frame view
 };
 
 }  // namespace mrms::render

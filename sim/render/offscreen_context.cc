@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -68,16 +69,14 @@ struct OffscreenContext::GlFunctions {
   }
 };
 
-OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px, int font_scale)
-    : m_(m), width_px_(width_px), height_px_(height_px) {
+namespace {
+
+// Checked before MuJoCo sees the model, because its own complaint would come through
+// mju_error (exit).
+void check_fits_offscreen_buffer(const mjModel* m, int width_px, int height_px) {
   if (m == nullptr) {
     throw std::invalid_argument("OffscreenContext: expected a model, got nullptr");
   }
-  if (width_px <= 0 || height_px <= 0) {
-    throw std::invalid_argument("OffscreenContext: expected a positive frame size, got " +
-                                std::to_string(width_px) + "x" + std::to_string(height_px));
-  }
-  // checked here because MuJoCo's own complaint would come through mju_error (exit)
   if (width_px > m->vis.global.offwidth || height_px > m->vis.global.offheight) {
     throw std::invalid_argument(
         "OffscreenContext: requested frame " + std::to_string(width_px) + "x" +
@@ -86,6 +85,25 @@ OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px
         " px; set <visual><global offwidth=\"" + std::to_string(width_px) + "\" offheight=\"" +
         std::to_string(height_px) + "\"/></visual> (or larger) in the MJCF");
   }
+}
+
+// mjr_makeContext reloads MuJoCo's process-wide table of GL entry points (its GL loader);
+// contexts made on several threads at once would write that table concurrently. The
+// entries are the same for every OSMesa context, so rendering itself needs no lock.
+std::mutex& mjr_context_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px, int font_scale)
+    : m_(nullptr), width_px_(width_px), height_px_(height_px), font_scale_(font_scale) {
+  if (width_px <= 0 || height_px <= 0) {
+    throw std::invalid_argument("OffscreenContext: expected a positive frame size, got " +
+                                std::to_string(width_px) + "x" + std::to_string(height_px));
+  }
+  check_fits_offscreen_buffer(m, width_px, height_px);
 
   osmesa_ = OSMesaCreateContextExt(OSMESA_RGBA, kOsmesaDepthBits, kOsmesaStencilBits,
                                    kOsmesaAccumBits, nullptr);
@@ -106,15 +124,39 @@ OffscreenContext::OffscreenContext(const mjModel* m, int width_px, int height_px
     throw;
   }
 
-  // MuJoCo loads its GL entry points through OSMesaGetProcAddress once a context is current
   mjr_defaultContext(&mjr_context_);
-  mjr_makeContext(m, &mjr_context_, font_scale);
+  try {
+    make_mjr_context(m);
+  } catch (const std::runtime_error&) {
+    OSMesaDestroyContext(osmesa_);
+    throw;
+  }
+}
+
+void OffscreenContext::make_mjr_context(const mjModel* m) {
+  // MuJoCo loads its GL entry points through OSMesaGetProcAddress once a context is current
+  {
+    const std::lock_guard<std::mutex> lock(mjr_context_mutex());
+    mjr_makeContext(m, &mjr_context_, font_scale_);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &mjr_context_);
   if (mjr_context_.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&mjr_context_);
-    OSMesaDestroyContext(osmesa_);
     throw std::runtime_error("OffscreenContext: MuJoCo's offscreen framebuffer is not available");
   }
+  m_ = m;
+}
+
+void OffscreenContext::set_model(const mjModel* m) {
+  if (m == m_) {
+    return;
+  }
+  check_fits_offscreen_buffer(m, width_px_, height_px_);
+  make_current();
+  mjr_freeContext(&mjr_context_);
+  mjr_defaultContext(&mjr_context_);
+  m_ = nullptr;
+  make_mjr_context(m);
 }
 
 OffscreenContext::~OffscreenContext() {
@@ -139,6 +181,11 @@ namespace mrms::render {
 
 void OffscreenContext::paint_background(const std::array<float, 3>& top_rgb,
                                         const std::array<float, 3>& bottom_rgb) {
+  paint_background(mjrRect{0, 0, width_px_, height_px_}, top_rgb, bottom_rgb);
+}
+
+void OffscreenContext::paint_background(const mjrRect& viewport, const std::array<float, 3>& top_rgb,
+                                        const std::array<float, 3>& bottom_rgb) {
   make_current();
   // mjr_render clears to black and offers no clear colour, so draw a full-viewport quad on
   // the far plane with depth test LEQUAL: it lands exactly on the samples nothing was drawn
@@ -151,7 +198,7 @@ void OffscreenContext::paint_background(const std::array<float, 3>& top_rgb,
   gl.MatrixMode(GL_MODELVIEW);
   gl.PushMatrix();
   gl.LoadIdentity();
-  gl.Viewport(0, 0, width_px_, height_px_);
+  gl.Viewport(viewport.left, viewport.bottom, viewport.width, viewport.height);
   for (const GLenum capability : {GL_LIGHTING, GL_TEXTURE_2D, GL_BLEND, GL_FOG, GL_CULL_FACE,
                                   GL_STENCIL_TEST, GL_SCISSOR_TEST}) {
     gl.Disable(capability);

@@ -2,7 +2,8 @@
 #define MRMS_SIM_RENDER_OFFSCREEN_CONTEXT_H_
 
 // A software OpenGL context (Mesa OSMesa: no display, no GPU) together with MuJoCo's
-// renderer state (mjrContext) for one model, drawing into MuJoCo's offscreen framebuffer.
+// renderer state (mjrContext) for one model at a time, drawing into MuJoCo's offscreen
+// framebuffer.
 
 #include <mujoco/mujoco.h>
 
@@ -31,6 +32,11 @@ bool offscreen_rendering_built();
 //
 // MuJoCo reports GL failures inside mjr_makeContext through mju_error, which exits the
 // process unless the application installed mju_user_error.
+//
+// Cost: a new OSMesa context compiles its shaders (llvmpipe's JIT) on first use, about
+// 0.3 s of CPU for a MuJoCo scene, while a new mjrContext in an existing context takes a
+// tenth of that. Renderers that draw several models in turn (the clips of one run) keep
+// one context and call set_model.
 class OffscreenContext {
  public:
   // Creates a context for frames of width_px x height_px for model m (m must outlive it).
@@ -44,6 +50,10 @@ class OffscreenContext {
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
+  // Replaces the model: frees the mjrContext and makes one for m (m must outlive it), in the
+  // same OpenGL context. Same checks as the constructor; a no-op if m is the current model.
+  void set_model(const mjModel* m);
+
   // Makes this context current on the calling thread and selects the offscreen buffer.
   void make_current();
 
@@ -55,15 +65,21 @@ class OffscreenContext {
   // vertical gradient from bottom_rgb to top_rgb ([0, 1] each). Call after mjr_render and
   // before mjr_readPixels; it works on the multisampled buffer, so edges blend correctly.
   void paint_background(const std::array<float, 3>& top_rgb, const std::array<float, 3>& bottom_rgb);
+  // The same inside viewport only (OpenGL pixels: origin bottom left).
+  void paint_background(const mjrRect& viewport, const std::array<float, 3>& top_rgb,
+                        const std::array<float, 3>& bottom_rgb);
 
   const mjModel* model() const { return m_; }
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
 
  private:
+  void make_mjr_context(const mjModel* m);
+
   const mjModel* m_;
   int width_px_;
   int height_px_;
+  int font_scale_;
   osmesa_context* osmesa_{nullptr};
   std::vector<unsigned char> window_rgba_;  // OSMesa's default framebuffer (unused by us)
   mjrContext mjr_context_;

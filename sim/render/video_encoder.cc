@@ -83,6 +83,10 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, const VideoOptio
   if (options.crf < 0 || options.crf > 51) {
     throw std::invalid_argument("VideoOptions.crf: expected 0..51, got " + std::to_string(options.crf));
   }
+  if (options.encoder_threads < 1 || options.encoder_threads > 64) {
+    throw std::invalid_argument("VideoOptions.encoder_threads: expected 1..64, got " +
+                                std::to_string(options.encoder_threads));
+  }
   if (output.empty() || !output.has_filename()) {
     throw std::invalid_argument("VideoEncoder: expected an output file path, got '" +
                                 output.string() + "'");
@@ -96,6 +100,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, const VideoOptio
       "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", format_rate(options.fps), "-i", "-",
       // output: H.264 in yuv420p for players, index at the front for streaming
       "-an", "-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
+      "-threads", std::to_string(options.encoder_threads),
       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
       // -y only on our own reserved temporary file
       "-y", partial_->partial().string()};

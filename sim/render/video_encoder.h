@@ -20,6 +20,10 @@ struct VideoOptions {
   double fps{30.0};               // output frame rate [frames/s]
   int crf{20};                    // x264 constant rate factor: 0 lossless .. 51 worst
   std::string preset{"veryfast"};  // x264 speed/size trade-off
+  // x264's threads. Its output depends on the thread count, so a fixed count keeps a clip's
+  // bytes the same on every machine and whatever else runs; clips are made side by side
+  // (one encoder each), so one thread per encoder loses little.
+  int encoder_threads{1};
   std::string ffmpeg{"ffmpeg"};    // program name (searched on PATH) or path
 };
 

@@ -1,8 +1,10 @@
-// Throughput of the render layer: renders N frames of the render test scene at 640x480
-// (restoring a state and calling mj_forward per frame, as the collide tool does) and
-// encodes them to H.264 MP4, then prints frames per second. Not a test: no assertions.
+// Throughput of the render layer: renders N frames of the render test scene (restoring a
+// state and calling mj_forward per frame, as the collide tool does) and encodes them to
+// H.264 MP4, then prints frames per second and where the time went. Not a test: no
+// assertions. --layout single: one 640x480 view; composite (default): the layout of
+// collide's clips, 1280x480 with a wide view, a close-up and a live line plot.
 //
-// usage: render_bench [--frames N] [--output clip.mp4] [--still still.png]
+// usage: render_bench [--frames N] [--layout single|composite] [--output clip.mp4] [--still still.png]
 // Exit status and --version as every tool (sim/tools/tool_main.h).
 
 #include <CLI/CLI.hpp>
@@ -28,6 +30,7 @@ namespace {
 
 struct BenchOptions {
   int frames{300};
+  bool composite{true};
   std::filesystem::path output;  // empty: a temporary file, removed afterwards
   std::filesystem::path still;   // empty: no still
 };
@@ -42,13 +45,17 @@ int run(const BenchOptions& options);
 int main(int argc, char** argv) {
   mrms::tools::ToolMain tool("render_bench", "render_bench: render and encode a test scene, print frames per second");
   CLI::App& app = tool.app();
-  std::string frames{"300"}, output, still;
+  std::string frames{"300"}, output, still, layout{"composite"};
   app.add_option("--frames", frames, "frames to render (default 300)");
+  app.add_option("--layout", layout, "single (one 640x480 view) or composite (1280x480: two views and a plot)");
   app.add_option("--output", output, "keep the clip at this path (default: a temporary file)");
-  app.add_option("--still", still, "also write the first frame as PNG");
+  app.add_option("--still", still, "also write the last frame as PNG");
   return tool.run(argc, argv, [&] {
     BenchOptions options;
     options.frames = static_cast<int>(mrms::parse_integer(frames, "--frames", 1, kMaxFrames));
+    if (layout != "single" && layout != "composite")
+      throw mrms::InputError("--layout: expected single or composite, got '" + layout + "'");
+    options.composite = layout == "composite";
     options.output = output;
     options.still = still;
     // refuse a missing folder before rendering anything
@@ -65,6 +72,8 @@ namespace {
 
 int run(const BenchOptions& options) {
   using mrms::render::FrameRenderer;
+  using mrms::render::PixelRect;
+  using mrms::render::SceneView;
   using mrms::render::TextOverlay;
   using mrms::render::VideoEncoder;
   using Clock = std::chrono::steady_clock;
@@ -72,21 +81,42 @@ int run(const BenchOptions& options) {
   const mrms::render::ToolStatus encoder = VideoEncoder::check_encoder_available();
   if (!encoder.available) throw mrms::ExternalToolError(encoder.message);
 
-  constexpr int kWidth = 640;
-  constexpr int kHeight = 480;
+  // the clip layout of sim/report/replay_clip.cc: wide view left, close-up and plot right
+  const int width = options.composite ? 1280 : 640;
+  const int height = 480;
   constexpr double kFps = 30.0;
-  const auto m = mrms::render::testing::load_test_scene();
+  auto m = mrms::render::testing::load_test_scene();
+  m->vis.global.offwidth = width;
+  m->vis.global.offheight = height;
   const mrms::render::testing::DataPtr d(mj_makeData(m.get()));
-  FrameRenderer renderer(m.get(), kWidth, kHeight);
+  mrms::render::RenderStyle style;
+  style.font_scale = options.composite ? mjFONTSCALE_100 : mjFONTSCALE_150;
+  FrameRenderer renderer(m.get(), width, height, style);
+  std::vector<SceneView> views(options.composite ? 2 : 1);
+  views[0].rect = PixelRect{0, 0, 640, 480};
   const mrms::render::Vec3 points[] = {mrms::render::testing::kRobotBoxCenter_W_m,
                                        mrms::render::testing::kBobCenter_W_m,
                                        mrms::render::testing::kMarkerCenter_W_m};
   mrms::render::FramingOptions framing;
   framing.azimuth_deg = 110.0;
   framing.elevation_deg = -15.0;
-  framing.aspect = static_cast<double>(kWidth) / kHeight;
+  framing.aspect = 640.0 / 480.0;
   framing.padding_m = 0.3;
-  const mrms::render::FreeCamera camera = mrms::render::frame_points(points, framing);
+  views[0].camera = mrms::render::frame_points(points, framing);
+  mrms::render::LinePlot plot;
+  std::vector<mrms::render::PlotPanel> panels;
+  if (options.composite) {
+    views[1].rect = PixelRect{640, 0, 640, 256};
+    framing.aspect = 640.0 / 256.0;
+    framing.padding_m = 0.05;
+    const mrms::render::Vec3 close[] = {mrms::render::testing::kMarkerCenter_W_m};
+    views[1].camera = mrms::render::frame_points(close, framing);
+    plot.title = "pendulum angle [deg] over t [s]";
+    plot.x_range = {0.0, options.frames / kFps};
+    plot.y_range = {-40.0, 40.0};
+    plot.lines.push_back({"angle [deg]", {0.8f, 0.1f, 0.1f}, {}});
+    panels.push_back({PixelRect{640, 256, 640, 224}, &plot});
+  }
 
   const bool temporary = options.output.empty();
   const std::filesystem::path output =
@@ -94,14 +124,13 @@ int run(const BenchOptions& options) {
       temporary ? std::filesystem::temp_directory_path() / ("mrms-render-bench-" + std::to_string(::getpid()) + ".mp4")
                 : options.output;
   mrms::render::VideoOptions video;
-  video.width_px = kWidth;
-  video.height_px = kHeight;
+  video.width_px = width;
+  video.height_px = height;
   video.fps = kFps;
 
   mrms::render::Image frame;
-  std::vector<TextOverlay> overlays(1);
-  overlays[0].corner = mrms::render::OverlayCorner::kTopLeft;
   double render_s = 0.0;
+  double encode_s = 0.0;
   const Clock::time_point start = Clock::now();
   {
     VideoEncoder clip(output, video);
@@ -115,22 +144,35 @@ int run(const BenchOptions& options) {
       char angle_text[32];
       std::snprintf(time_text, sizeof(time_text), "%.3f s", t_s);
       std::snprintf(angle_text, sizeof(angle_text), "%.1f deg", d->qpos[1] * 180.0 / M_PI);
-      overlays[0].rows = {{"time", time_text}, {"speed", "real time"}, {"pendulum", angle_text}};
+      for (SceneView& view : views) {
+        view.overlays.resize(1);
+        view.overlays[0].corner = mrms::render::OverlayCorner::kTopLeft;
+        view.overlays[0].rows = {{"time", time_text}, {"speed", "real time"}, {"pendulum", angle_text}};
+      }
+      if (options.composite) {
+        plot.lines[0].xy.push_back({t_s, d->qpos[1] * 180.0 / M_PI});
+        plot.lines[0].xy = mrms::render::decimate_keeping_extremes(plot.lines[0].xy, mrms::render::kMaxPlotLinePoints);
+      }
 
       const Clock::time_point render_start = Clock::now();
-      renderer.render_into(d.get(), camera, overlays, frame);
-      render_s += std::chrono::duration<double>(Clock::now() - render_start).count();
-      if (i == 0 && !options.still.empty()) {
+      renderer.render_composite_into(d.get(), views, panels, frame);
+      const Clock::time_point encode_start = Clock::now();
+      render_s += std::chrono::duration<double>(encode_start - render_start).count();
+      if (i == options.frames - 1 && !options.still.empty()) {
         mrms::render::write_png(frame, options.still);
       }
       clip.write_frame(frame);
+      encode_s += std::chrono::duration<double>(Clock::now() - encode_start).count();
     }
+    const Clock::time_point finish_start = Clock::now();
     clip.finish();
+    encode_s += std::chrono::duration<double>(Clock::now() - finish_start).count();
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("%d frames %dx%d: render %.2f s (%.1f frames/s), render+encode %.2f s (%.1f frames/s)\n",
-              options.frames, kWidth, kHeight, render_s, options.frames / render_s, total_s,
-              options.frames / total_s);
+  std::printf("%d frames %dx%d (%s): render %.2f s (%.1f frames/s), writing to ffmpeg and its finish %.2f s, "
+              "render+encode %.2f s (%.1f frames/s)\n",
+              options.frames, width, height, options.composite ? "composite" : "single", render_s,
+              options.frames / render_s, encode_s, total_s, options.frames / total_s);
   if (temporary) {
     std::filesystem::remove(output);
   } else {

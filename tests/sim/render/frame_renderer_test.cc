@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "sim/render/free_camera.h"
 #include "tests/sim/render/test_support.h"
@@ -232,6 +234,146 @@ TEST_F(FrameRendererTest, TwoRenderersOnOneThreadDoNotInterfere) {
   const Image after = small.render(d_.get(), camera_);
   EXPECT_EQ(after.width, 320);
   EXPECT_EQ(before.rgb, after.rgb);
+}
+
+
+// The pixels of image inside rect, as an image of their own.
+Image crop(const Image& image, const PixelRect& rect) {
+  Image out;
+  out.width = rect.width_px;
+  out.height = rect.height_px;
+  for (int y = rect.top_px; y < rect.top_px + rect.height_px; ++y) {
+    const auto row = image.rgb.begin() + 3 * (static_cast<std::ptrdiff_t>(y) * image.width + rect.left_px);
+    out.rgb.insert(out.rgb.end(), row, row + 3 * rect.width_px);
+  }
+  return out;
+}
+
+TEST_F(FrameRendererTest, CompositeViewsShowTheSceneInTheirOwnRects) {
+  FrameRenderer renderer(m_.get(), kWidth, kHeight);
+  // two half-width views: the same camera left, one framed on the green marker right
+  std::vector<SceneView> views(2);
+  views[0].rect = {0, 0, kWidth / 2, kHeight};
+  views[0].camera = camera_;
+  views[1].rect = {kWidth / 2, 0, kWidth / 2, kHeight};
+  FramingOptions framing;
+  framing.azimuth_deg = 90.0;
+  framing.aspect = 0.5 * kWidth / kHeight;
+  framing.padding_m = 2.0 * testing::kMarkerRadius_m;
+  const Vec3 marker[] = {testing::kMarkerCenter_W_m};
+  views[1].camera = frame_points(marker, framing);
+  Image image;
+  renderer.render_composite_into(d_.get(), views, {}, image);
+  ASSERT_EQ(image.width, kWidth);
+
+  const Image left = crop(image, views[0].rect);
+  const Image right = crop(image, views[1].rect);
+  // left: each object where the camera projects it into a rect of that size
+  for (const auto& [name, is_member, center_W_m] :
+       {std::tuple<const char*, std::function<bool(const std::uint8_t*)>, Vec3>{"red", is_red,
+                                                                                  testing::kRobotBoxCenter_W_m},
+        {"green", is_green, testing::kMarkerCenter_W_m}}) {
+    SCOPED_TRACE(name);
+    const Blob blob = find_blob(left, is_member);
+    const auto expected_px = project_to_pixel(camera_, center_W_m, kWidth / 2, kHeight);
+    ASSERT_TRUE(expected_px.has_value());
+    EXPECT_GT(blob.count, 50);
+    EXPECT_NEAR(blob.x_px, (*expected_px)[0], 12.0);
+    EXPECT_NEAR(blob.y_px, (*expected_px)[1], 12.0);
+  }
+  // right: the framed ball (the marker's radius doubled by the padding) spans the narrow
+  // side less the margins, (1 - 0.15) of the half-width, so the marker's disc has a radius of
+  // half that: pi (0.5 0.85 w / 2)^2 = 14,500 px for w = 320; shading may lose a few
+  const Blob close = find_blob(right, is_green);
+  const double disc_radius_px = 0.5 * (1.0 - framing.margin_fraction) * 0.5 * right.width;
+  EXPECT_GT(close.count, 0.9 * M_PI * disc_radius_px * disc_radius_px);
+  EXPECT_LT(close.count, 1.1 * M_PI * disc_radius_px * disc_radius_px);
+  EXPECT_NEAR(close.x_px, 0.5 * right.width, 0.1 * right.width);
+  EXPECT_NEAR(close.y_px, 0.5 * right.height, 0.1 * right.height);
+  // and the close-up's marker is bigger than the wide view's by the framing's zoom
+  EXPECT_GT(close.count, 10 * find_blob(left, is_green).count);
+}
+
+TEST_F(FrameRendererTest, PlotPanelDrawsItsLinesInsideItsRectOnly) {
+  FrameRenderer renderer(m_.get(), kWidth, kHeight);
+  LinePlot plot;
+  plot.title = "force [N]";
+  plot.x_range = {0.0, 10.0};
+  plot.y_range = {0.0, 100.0};
+  // a red horizontal line at 50 across the whole range
+  plot.lines.push_back({"flat", {0.9f, 0.05f, 0.05f}, {{0.0, 50.0}, {10.0, 50.0}}});
+  const PlotPanel panel{{0, kHeight / 2, kWidth, kHeight / 2}, &plot};
+  Image image;
+  renderer.render_composite_into(d_.get(), {}, {&panel, 1}, image);
+
+  int red_outside = 0, not_white_outside = 0;
+  int red_count = 0, red_min_y = kHeight, red_max_y = 0, red_min_x = kWidth, red_max_x = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::uint8_t* p = &image.rgb[3u * (static_cast<std::size_t>(y) * kWidth + x)];
+      const bool inside = y >= kHeight / 2;
+      if (!inside) {
+        red_outside += is_red(p);
+        not_white_outside += (p[0] != 255 || p[1] != 255 || p[2] != 255);
+        continue;
+      }
+      // the legend's name is drawn in the line's colour too: count the line's rows only
+      if (is_red(p) && x < kWidth / 2) {
+        ++red_count;
+        red_min_y = std::min(red_min_y, y);
+        red_max_y = std::max(red_max_y, y);
+        red_min_x = std::min(red_min_x, x);
+        red_max_x = std::max(red_max_x, x);
+      }
+    }
+  }
+  // no view: everything above the panel is the background's top colour (white)
+  EXPECT_EQ(red_outside, 0);
+  EXPECT_EQ(not_white_outside, 0);
+  // a thin horizontal band (line width 2.5 px) across the left half of the panel
+  EXPECT_GT(red_count, kWidth / 4);
+  EXPECT_LE(red_max_y - red_min_y, 6);
+  EXPECT_GT(red_max_x - red_min_x, kWidth / 3);
+  // at the pane's middle: between a quarter and three quarters of the panel's height
+  EXPECT_GT(red_min_y, kHeight / 2 + kHeight / 8);
+  EXPECT_LT(red_max_y, kHeight - kHeight / 8);
+}
+
+TEST_F(FrameRendererTest, CompositeRejectsRectsOutsideTheFrame) {
+  FrameRenderer renderer(m_.get(), kWidth, kHeight);
+  std::vector<SceneView> views(1);
+  views[0].camera = camera_;
+  views[0].rect = {kWidth / 2, 0, kWidth, kHeight};
+  Image image;
+  try {
+    renderer.render_composite_into(d_.get(), views, {}, image);
+    FAIL() << "a rect beyond the frame was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("SceneView 0 rect"), std::string::npos) << e.what();
+  }
+  LinePlot plot;
+  const PlotPanel empty{{0, 0, 0, 10}, &plot};
+  EXPECT_THROW(renderer.render_composite_into(d_.get(), {}, {&empty, 1}, image), std::invalid_argument);
+}
+
+TEST_F(FrameRendererTest, SetModelRendersAsAFreshRendererWould) {
+  // a second model: the bob recoloured green-blue, so the two models' frames differ
+  ModelPtr other(mj_copyModel(nullptr, m_.get()));
+  const int bob = mj_name2id(other.get(), mjOBJ_GEOM, "bob");
+  ASSERT_GE(bob, 0);
+  other->geom_rgba[4 * bob + 1] = 0.8f;
+  DataPtr other_d(mj_makeData(other.get()));
+  mj_forward(other.get(), other_d.get());
+
+  FrameRenderer reused(m_.get(), kWidth, kHeight);
+  const Image first = reused.render(d_.get(), camera_);
+  reused.set_model(other.get());
+  const Image switched = reused.render(other_d.get(), camera_);
+  FrameRenderer fresh(other.get(), kWidth, kHeight);
+  EXPECT_EQ(switched.rgb, fresh.render(other_d.get(), camera_).rgb);
+  EXPECT_NE(switched.rgb, first.rgb);
+  reused.set_model(m_.get());
+  EXPECT_EQ(reused.render(d_.get(), camera_).rgb, first.rgb);
 }
 
 }  // namespace
