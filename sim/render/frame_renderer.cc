@@ -1,5 +1,6 @@
 #include "sim/render/frame_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -169,6 +170,16 @@ void FrameRenderer::render_composite_into(mjData* d, std::span<const SceneView> 
 void FrameRenderer::draw_view(mjData* d, const SceneView& view) {
   mjvCamera mjv_camera = to_mjv_camera(view.camera);
   mjv_updateScene(m_, d, &option_, nullptr, &mjv_camera, mjCAT_ALL, &scene_);
+  if (!view.translucent_geom_groups.empty()) {
+    for (int i = 0; i < scene_.ngeom; ++i) {
+      mjvGeom& g = scene_.geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= m_->ngeom) continue;
+      const int group = m_->geom_group[g.objid];
+      for (const int translucent : view.translucent_geom_groups) {
+        if (group == translucent) g.rgba[3] = std::min(g.rgba[3], view.translucent_alpha);
+      }
+    }
+  }
 
   // mjvCamera has no field of view in MuJoCo 2.2 (the free camera uses the model's
   // vis.global.fovy), so set the symmetric vertical frustum at the near plane ourselves

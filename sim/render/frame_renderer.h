@@ -54,6 +54,10 @@ struct SceneView {
   PixelRect rect;
   FreeCamera camera;
   std::vector<TextOverlay> overlays;
+  // geoms of these groups are drawn with this alpha (a close-up sees through what would
+  // hide the contact); empty: all opaque as the model says
+  std::vector<int> translucent_geom_groups;
+  float translucent_alpha{0.3f};
 };
 
 // A line plot drawn into rect of the frame.
