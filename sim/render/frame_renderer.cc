@@ -242,7 +242,7 @@ void FrameRenderer::draw_plot(const PlotPanel& panel) {
     f.linepnt[l] = 0;
   }
   for (std::size_t l = 0; l < plot.lines.size(); ++l) {
-    const PlotLine& line = plot.lines[l];
+    const LinePlotLine& line = plot.lines[l];
     std::snprintf(f.linename[l], sizeof(f.linename[l]), "%s", line.name.c_str());
     for (int i = 0; i < 3; ++i) {
       f.linergb[l][i] = line.rgb[i];

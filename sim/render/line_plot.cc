@@ -57,7 +57,7 @@ void check_line_plot(const LinePlot& plot) {
                                 std::to_string(plot.lines.size()));
   }
   for (std::size_t i = 0; i < plot.lines.size(); ++i) {
-    const PlotLine& line = plot.lines[i];
+    const LinePlotLine& line = plot.lines[i];
     const std::string field = "LinePlot.lines[" + std::to_string(i) + "] '" + line.name + "'";
     check_text(line.name, kLineNameBytes, "lines[" + std::to_string(i) + "].name");
     if (line.xy.size() > kMaxPlotLinePoints) {

@@ -20,7 +20,7 @@ inline constexpr std::size_t kMaxPlotLinePoints = 1000;
 
 using PlotPoint = std::array<double, 2>;  // (x, y) in data units
 
-struct PlotLine {
+struct LinePlotLine {
   std::string name;                    // legend entry (at most 99 bytes)
   std::array<float, 3> rgb{0.0f, 0.0f, 0.0f};  // [0, 1]
   std::vector<PlotPoint> xy;           // drawn as a polyline in this order
@@ -35,7 +35,7 @@ struct LinePlot {
   int y_ticks{5};
   std::string x_format{"%.0f"};  // printf formats of the tick labels (at most 19 bytes)
   std::string y_format{"%.0f"};
-  std::vector<PlotLine> lines;     // drawn in order, legend in order
+  std::vector<LinePlotLine> lines;     // drawn in order, legend in order
 };
 
 // Throws std::invalid_argument naming the field for empty or inverted ranges, non-finite

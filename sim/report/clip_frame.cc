@@ -184,8 +184,8 @@ void ForceTrace::plot_at(double t_s, render::LinePlot& plot) const {
   plot.y_format = axes_.y_format;
   plot.lines.resize(n);
   for (std::size_t i = 0; i + 2 < n; ++i) plot.lines[i] = axes_.lines[i];
-  render::PlotLine& cover = plot.lines[n - 2];
-  render::PlotLine& sensor = plot.lines[n - 1];
+  render::LinePlotLine& cover = plot.lines[n - 2];
+  render::LinePlotLine& sensor = plot.lines[n - 1];
   cover.name = axes_.lines[n - 2].name;
   cover.rgb = axes_.lines[n - 2].rgb;
   sensor.name = axes_.lines[n - 1].name;
