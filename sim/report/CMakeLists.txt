@@ -1,6 +1,7 @@
 # report: what collide writes besides its numbers - clips and stills of a replay (via
 # sim/render), force and Table I plots (gnuplot), report.md / report.html.
 add_library(mrms_report STATIC
+  clip_frame.cc
   replay_clip.cc
   replay_plots.cc
   report_writer.cc

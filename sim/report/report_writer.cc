@@ -1,5 +1,6 @@
 #include "sim/report/report_writer.h"
 
+#include <cstdio>
 #include <sstream>
 
 #include "sim/render/subprocess.h"
@@ -11,11 +12,18 @@ namespace {
 // The report as a list of blocks, rendered to Markdown or HTML from the same list, so the
 // two files cannot drift apart.
 struct Block {
-  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode, kSubheading } kind;
+  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode, kSubheading, kVideo } kind;
   std::string text;                                       // heading, paragraph, code; image alt
   std::vector<std::vector<std::string>> rows;             // table (first row: header)
-  std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path
+  std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path; video: clip, poster
 };
+
+// A video block's rows: one row of width, height, frame count and frame rate as encoded.
+std::vector<std::vector<std::string>> video_facts(const ReportRun& r) {
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%.12g", r.clip_fps);
+  return {{std::to_string(r.clip_width_px), std::to_string(r.clip_height_px), std::to_string(r.clip_frames), fps}};
+}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -96,7 +104,10 @@ std::vector<Block> build(const ReportInputs& in) {
     for (const auto& [k, v] : r.facts) facts.push_back({k, v});
     b.push_back({K::kTable, "", facts, {}});
     for (const auto& w : r.warnings) b.push_back({K::kParagraph, "Warning: " + w, {}, {}});
-    if (!r.still_png.empty())
+    // a clip plays in the page, its still as the poster; Markdown has no video: the still
+    if (!r.clip_mp4.empty() && !r.still_png.empty())
+      b.push_back({K::kVideo, r.row_name + " at the peak force", video_facts(r), {{r.clip_mp4, r.still_png}}});
+    else if (!r.still_png.empty())
       b.push_back({K::kImage, r.row_name + " at the peak force", {}, {{"", r.still_png}}});
     if (!r.plot_png.empty()) b.push_back({K::kImage, r.row_name + " force over time", {}, {{"", r.plot_png}}});
     std::vector<std::pair<std::string, std::string>> links;
@@ -141,6 +152,7 @@ std::string report_markdown(const ReportInputs& in) {
       case Block::Kind::kParagraph: s << b.text << "\n"; break;
       case Block::Kind::kCode: s << "```\n" << b.text << "\n```\n"; break;
       case Block::Kind::kImage: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
+      case Block::Kind::kVideo: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
       case Block::Kind::kLinks:
         for (const auto& r : b.refs) s << "- [" << r.first << "](" << r.second << ")\n";
         break;
@@ -170,6 +182,7 @@ std::string report_html(const ReportInputs& in) {
     << "th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; }\n"
     << "th { background: #eee; }\n"
     << "img { max-width: 100%; border: 1px solid #ddd; margin: 0.5em 0; }\n"
+    << "video { max-width: 100%; height: auto; border: 1px solid #ddd; margin: 0.5em 0; }\n"
     << "pre { background: #f4f4f4; padding: 0.5em; overflow-x: auto; }\n"
     << "</style>\n</head>\n<body>\n<h1>" << html_escape(in.title) << "</h1>\n";
   for (const Block& b : build(in)) {
@@ -182,6 +195,16 @@ std::string report_html(const ReportInputs& in) {
         s << "<p><img src=\"" << html_escape(b.refs.front().second) << "\" alt=\"" << html_escape(b.text)
           << "\"></p>\n";
         break;
+      case Block::Kind::kVideo: {
+        const std::vector<std::string>& v = b.rows.front();  // video_facts
+        s << "<p><video controls muted playsinline preload=\"metadata\" poster=\"" << html_escape(b.refs.front().second)
+          << "\" width=\"" << v[0] << "\" height=\"" << v[1] << "\" data-frames=\"" << v[2] << "\" data-fps=\""
+          << v[3] << "\">"
+          << "<source src=\"" << html_escape(b.refs.front().first) << "\" type=\"video/mp4\">"
+          << "<a href=\"" << html_escape(b.refs.front().first) << "\">" << html_escape(b.text) << " (MP4)</a>"
+          << "</video></p>\n";
+        break;
+      }
       case Block::Kind::kLinks:
         s << "<ul>\n";
         for (const auto& r : b.refs)
@@ -208,6 +231,7 @@ std::vector<std::string> report_links(const ReportInputs& in) {
   for (const Block& b : build(in)) {
     if (b.kind == Block::Kind::kImage || b.kind == Block::Kind::kLinks)
       for (const auto& r : b.refs) out.push_back(r.second);
+    if (b.kind == Block::Kind::kVideo) out.push_back(b.refs.front().second);  // the still (the clip is linked too)
   }
   return out;
 }

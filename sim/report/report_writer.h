@@ -1,6 +1,7 @@
 #pragma once
 // The run folder's report: report.md (and report.html with the same content, images
-// embedded by relative path) bundling the Table I comparison, the rows the cover was fitted
+// embedded by relative path; each clip in a <video> with its still as the poster, where
+// report.md shows the still and links the clip) bundling the Table I comparison, the rows the cover was fitted
 // on, the plots, one still per run, links to the clips and data files, the run's parameters,
 // the suite version and the command line. Pure text generation: no clock, no file access,
 // so the same inputs give the same bytes.
@@ -15,6 +16,9 @@ namespace mrms::report {
 struct ReportRun {
   std::string row_name;  // "I:q_min"
   std::string plot_png, plot_svg, still_png, clip_mp4;
+  // the clip as encoded, for the page's <video> (its size and length before it loads)
+  int clip_width_px{0}, clip_height_px{0}, clip_frames{0};
+  double clip_fps{0.0};
   std::vector<std::pair<std::string, std::string>> facts;  // e.g. {"peak force (cover)", "153.2 N"}
   std::vector<std::string> warnings;
 };

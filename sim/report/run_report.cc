@@ -1,5 +1,6 @@
 #include "sim/report/run_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -80,7 +81,7 @@ std::vector<std::pair<std::string, std::string>> parameters(const collide::Exper
     p.push_back({"clips", std::to_string(o.clip.width_px) + "x" + std::to_string(o.clip.height_px) + ", " +
                               g(o.clip.fps) + " fps, " + g(o.clip.slow_motion_factor) + "x slow motion from " +
                               g(1e3 * o.clip.contact_margin_s) + " ms before to " + g(1e3 * o.clip.contact_margin_s) +
-                              " ms after contact"});
+                              " ms after contact; wide view, close-up of the contact, force trace"});
   return p;
 }
 
@@ -177,9 +178,36 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
   in.parameters = parameters(cfg, rows, table, desc, o);
 
   if (o.plots) fs::create_directories(out / "plots");
+  // the rigs the replays ran on (repetition 0's configuration), for the clips
+  std::vector<collide::Rig> rigs;
+  std::vector<ClipJob> jobs;
+  if (o.clips) {
+    rigs.reserve(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      double v_scale = 1.0;
+      const collide::ExperimentConfig c =
+          desc.run_options.perturb ? collide::perturbed_config(cfg, desc.run_options.seed, 0, &v_scale) : cfg;
+      rigs.push_back(collide::build_rig(c, robot, cfg.postures.at(rows[i].configuration)));
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      ClipJob j;
+      j.rig = &rigs[i];
+      j.run = &runs[i];
+      j.caption.scenario = "scenario " + rows[i].scenario;
+      j.caption.posture = rows[i].configuration;
+      j.caption.speed = g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
+      const collide::TableRow& t = table.rows[i];
+      if (std::isfinite(t.paper_force_N) && t.paper_force_N > 0.0) j.paper = PaperForce{t.paper_force_N, t.paper_sd_N};
+      j.mp4 = out / clip_path(rows[i]);
+      j.still_png = out / still_path(rows[i]);
+      jobs.push_back(j);
+    }
+  }
+  std::vector<ClipStats> clip_stats;
   if (o.clips) {
     fs::create_directories(out / "clips");
     fs::create_directories(out / "stills");
+    clip_stats = render_replay_clips(jobs, o.clip, o.clip_threads);
   }
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const RowSpec& row = rows[i];
@@ -193,19 +221,13 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
       rr.plot_svg = force_plot_stem(row) + ".svg";
     }
     if (o.clips) {
-      // the rig the replay ran on: repetition 0's configuration
-      double v_scale = 1.0;
-      const collide::ExperimentConfig c =
-          desc.run_options.perturb ? collide::perturbed_config(cfg, desc.run_options.seed, 0, &v_scale) : cfg;
-      const collide::Rig rig = collide::build_rig(c, robot, cfg.postures.at(row.configuration));
-      ClipCaption caption;
-      caption.scenario = "scenario " + row.scenario;
-      caption.posture = row.configuration;
-      caption.speed = g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
-      const ClipStats s = render_replay_clip(rig, runs[i], caption, out / clip_path(row), out / still_path(row), o.clip);
-      timings.push_back({row.name(), s.frames, s.wall_s});
+      timings.push_back({row.name(), clip_stats[i].frames, clip_stats[i].wall_s});
       rr.clip_mp4 = clip_path(row);
       rr.still_png = still_path(row);
+      rr.clip_width_px = o.clip.width_px;
+      rr.clip_height_px = o.clip.height_px;
+      rr.clip_frames = clip_stats[i].frames;
+      rr.clip_fps = o.clip.fps;
     }
     in.runs.push_back(rr);
   }

@@ -24,6 +24,7 @@ struct ReportOptions {
   bool plots{true};   // cheap: drawn on every run unless --no-plots or gnuplot is missing
   bool clips{false};  // --render
   ClipOptions clip;
+  int clip_threads{2};  // clips made side by side (--threads), one OSMesa context each
   bool plots_required{false};  // --render: a missing gnuplot is an error, not a note
   ExplainOptions explain;      // the section "Why the replay differs from Table I" (--explain)
 };

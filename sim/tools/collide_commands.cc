@@ -132,6 +132,7 @@ int run_compare_command(const CompareArgs& a, int argc, char** argv) {
   for (const auto& f : report::report_output_files(rows, ro)) planned.push_back(f);
   ro.explain.level = report::parse_explain_level(a.explain);
   ro.explain.threads = a.threads;
+  ro.clip_threads = a.threads;
   ro.explain.seed = seed;
   ro.explain.progress = !a.quiet && isatty(2);
   report::check_explain_inputs(cfg, ro.explain);

@@ -27,11 +27,11 @@ struct CompareArgs {
   std::string posture{"q_min"};
   // what is drawn besides the result files
   bool render{false}, no_plots{false}, quiet{false};
-  std::string clip_size{"640x480"};
+  std::string clip_size{"1280x480"};
   double fps{30.0}, slow_motion{20.0};
   // the report's section on why the replay differs from Table I (sim/report/explain_report.h)
   std::string explain{"fast"};  // none, fast or full
-  int threads{2};               // of --explain full
+  int threads{2};               // of --explain full and of the clips
   RobotArgs robot;              // --robot, --no-hand, --armature, --tcp-offset, --flange: override robot:
 };
 int run_compare_command(const CompareArgs& a, int argc, char** argv);

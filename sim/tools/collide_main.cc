@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--save-mjcf", cmp.save_mjcf, "write the rig's MJCF at --posture to FILE and exit");
   app.add_option("--posture", cmp.posture, "posture for --print-mjcf / --save-mjcf (default q_min)");
   app.add_flag("--render", cmp.render, "also render per run an MP4 clip and a peak-force still (needs ffmpeg, gnuplot)");
-  app.add_option("--clip-size", cmp.clip_size, "clip size WIDTHxHEIGHT, even, up to 1280x960 (default 640x480)");
+  app.add_option("--clip-size", cmp.clip_size, "clip frame WIDTHxHEIGHT, even, 320x240 to 3840x2160 (default 1280x480: wide view, close-up, force trace)");
   app.add_option("--fps", cmp.fps, "clip frame rate [frames/s] (default 30)");
   app.add_option("--slow-motion", cmp.slow_motion, "slow-motion factor around the contact (default 20)");
   app.add_flag("--no-plots", cmp.no_plots, "do not draw the plots (report.md without figures)");
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--explain", cmp.explain,
                  "report section on why the replay differs from Table I: none, fast (default: eq. (16) map at the TCP, "
                  "~1 s) or full (every map, sensitivity and candidate fits: minutes)");
-  app.add_option("--threads", cmp.threads, "threads of --explain full (default 2)")->check(integer_in(1, 256));
+  app.add_option("--threads", cmp.threads, "threads of --explain full and clips made side by side (default 2)")->check(integer_in(1, 256));
   add_robot_options(app, &cmp.robot);
 
   CalibrateArgs cal;

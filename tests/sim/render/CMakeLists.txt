@@ -2,6 +2,7 @@
 # gnuplot on PATH and render with OSMesa, so no display is required.
 
 mrms_add_test(clip_timeline_test clip_timeline_test.cc LIBS mrms_render mrms_mujoco)
+mrms_add_test(line_plot_test line_plot_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(free_camera_test free_camera_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(png_writer_test png_writer_test.cc LIBS mrms_render mrms_mujoco)
 mrms_add_test(plot_test plot_test.cc LIBS mrms_render mrms_mujoco)

@@ -25,7 +25,9 @@ TEST(LinePlotTest, DecimationKeepsEveryExtremeAndTheOrder) {
   for (std::size_t i = 0; i < d.size(); ++i) {
     max_y = std::max(max_y, d[i][1]);
     min_y = std::min(min_y, d[i][1]);
-    if (i > 0) EXPECT_GE(d[i][0], d[i - 1][0]) << i;
+    if (i > 0) {
+      EXPECT_GE(d[i][0], d[i - 1][0]) << i;
+    }
     // every kept point is a point of the input
     const auto it = std::find(xy.begin(), xy.end(), d[i]);
     EXPECT_NE(it, xy.end()) << i;

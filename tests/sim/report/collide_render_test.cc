@@ -18,6 +18,7 @@
 #include "sim/collide/table1.h"
 #include "sim/render/free_camera.h"
 #include "sim/render/subprocess.h"
+#include "sim/report/clip_frame.h"
 #include "sim/report/replay_clip.h"
 #include "sim/report/replay_plots.h"
 #include "tests/sim/render/png_check.h"
@@ -112,7 +113,7 @@ void RunsWithoutDisplay(const RenderRun& R) {
 }
 
 void ClipsDecodeWithTheTimelinesFrameCount(const RenderRun& R) {
-  const mrms::report::ClipOptions o;  // the tool's defaults: 640x480, 30 fps, 20x
+  const mrms::report::ClipOptions o;  // the tool's defaults: 1280x480, 30 fps, 20x
   for (const char* conf : {"q_min", "q_max"}) {
     const auto r = R.replay(conf);
     const std::size_t expected = mrms::report::replay_timeline(r, o).size();
@@ -126,7 +127,7 @@ void ClipsDecodeWithTheTimelinesFrameCount(const RenderRun& R) {
     const nlohmann::json v = nlohmann::json::parse(probe.stdout_text).at("streams").at(0);
     EXPECT_EQ(v.at("codec_name"), "h264");
     EXPECT_EQ(v.at("pix_fmt"), "yuv420p");
-    EXPECT_EQ(v.at("width"), 640);
+    EXPECT_EQ(v.at("width"), 1280);
     EXPECT_EQ(v.at("height"), 480);
     EXPECT_EQ(v.at("r_frame_rate"), "30/1");
     EXPECT_EQ(std::stoul(v.at("nb_read_frames").get<std::string>()), expected) << conf;
@@ -140,13 +141,17 @@ void StillsShowRobotAndPendulumWhereTheCameraProjectsThem(const RenderRun& R) {
   for (const char* conf : {"q_min", "q_max"}) {
     const auto r = R.replay(conf);
     const mrms::collide::Rig rig = mrms::collide::build_rig(R.cfg, R.robot, R.cfg.postures.at(conf));
-    const mrms::render::FreeCamera cam = mrms::report::replay_camera(rig, r, o);
+    // the wide view is the left half of the composite (clip_frame.h): 640x480 at the origin
+    const mrms::report::ClipLayout layout = mrms::report::clip_layout(o.width_px, o.height_px);
+    ASSERT_EQ(layout.wide.width_px, 640);
+    ASSERT_EQ(layout.wide.height_px, 480);
+    const mrms::render::FreeCamera cam = mrms::report::replay_camera(rig, r, 640.0 / 480.0);
     const fs::path still = R.out / ("stills/I_" + std::string(conf) + "_peak.png");
     const auto header = mrms::render::testing::read_png_header(still);
     ASSERT_TRUE(header.valid) << header.error;
-    ASSERT_EQ(header.width, 640u);
+    ASSERT_EQ(header.width, 1280u);
     ASSERT_EQ(header.height, 480u);
-    const Rgb img = decode_png(still, 640, 480);
+    const Rgb img = decode_png(still, 1280, 480);
     const auto project = [&](const Eigen::Vector3d& p_W) {
       const auto px = mrms::render::project_to_pixel(cam, {p_W.x(), p_W.y(), p_W.z()}, 640, 480);
       EXPECT_TRUE(px.has_value());
@@ -181,6 +186,44 @@ void StillsShowRobotAndPendulumWhereTheCameraProjectsThem(const RenderRun& R) {
   }
 }
 
+// The close-up (right half, upper part) shows the striking sphere (red) and the cover (blue)
+// where its camera projects them; the wide view's cover is a few pixels, the close-up's many.
+void CloseUpShowsTheContact(const RenderRun& R) {
+  const mrms::report::ClipOptions o;
+  const mrms::report::ClipLayout layout = mrms::report::clip_layout(o.width_px, o.height_px);
+  const auto r = R.replay("q_min");
+  const mrms::collide::Rig rig = mrms::collide::build_rig(R.cfg, R.robot, R.cfg.postures.at("q_min"));
+  const double aspect = static_cast<double>(layout.close_up.width_px) / layout.close_up.height_px;
+  const mrms::render::FreeCamera cam = mrms::report::close_up_camera(rig, r, aspect);
+  const Rgb img = decode_png(R.out / "stills/I_q_min_peak.png", o.width_px, o.height_px);
+  const auto in_close_up = [&](const Eigen::Vector3d& p_W) {
+    const auto px = mrms::render::project_to_pixel(cam, {p_W.x(), p_W.y(), p_W.z()}, layout.close_up.width_px,
+                                                   layout.close_up.height_px);
+    EXPECT_TRUE(px.has_value());
+    const std::array<double, 2> p = px.value_or(std::array<double, 2>{0, 0});
+    return std::array<double, 2>{p[0] + layout.close_up.left_px, p[1] + layout.close_up.top_px};
+  };
+  const double R_m = R.cfg.strike.impactor_radius_m;
+  const auto red = [](int r_, int g_, int b_) { return r_ > g_ + 50 && r_ > b_ + 50; };
+  // the sphere's centre, half a radius behind the surface it presses into
+  EXPECT_GT(fraction_near(img, in_close_up(r.p_contact_W - 1.5 * R_m * r.u_W), 6, red), 0.5) << "sphere";
+  // the cover, a few mm beyond the contact point along the strike, above the sphere's top
+  EXPECT_GT(fraction_near(img, in_close_up(r.p_contact_W + 0.004 * r.u_W + Eigen::Vector3d(0, 0, 1.3 * R_m)), 4, blue),
+            0.5)
+      << "cover";
+}
+
+// A second run with one thread: clips and stills are the same bytes as with two.
+void ClipBytesDoNotDependOnTheThreadCount(const RenderRun& R) {
+  const fs::path one = fresh_dir("one_thread");
+  const ProcessExit e = collide({}, {"--scenario", "I", "--render", "--threads", "1", "--quiet", "--explain", "none",
+                                     "--out", one.string()});
+  ASSERT_TRUE(e.succeeded()) << e.stderr_text;
+  for (const char* f : {"clips/I_q_min.mp4", "clips/I_q_max.mp4", "stills/I_q_min_peak.png", "stills/I_q_max_peak.png"})
+    EXPECT_TRUE(read(one / f) == read(R.out / f)) << f << " differs between --threads 1 and 2";
+  fs::remove_all(one);
+}
+
 void PlotsAreValidImages(const RenderRun& R) {
   for (const std::string stem : {"plots/force_I_q_min", "plots/force_I_q_max", "plots/table1_peak_forces"}) {
     const auto h = mrms::render::testing::read_png_header(R.out / (stem + ".png"));
@@ -202,11 +245,16 @@ void ReportLinksResolve(const RenderRun& R) {
   // table1 (6 results files per row pair + manifest), 2 plots + 2 SVG, 2 stills, 2 clips, bar chart + SVG
   EXPECT_GE(links, 20);
   const std::string html = read(R.out / "report.html");
-  const std::regex ref(R"re((?:src|href)="([^"]+)")re");
+  const std::regex ref(R"re((?:src|href|poster)="([^"]+)")re");
   int refs = 0;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs)
     EXPECT_TRUE(fs::exists(R.out / (*it)[1].str())) << (*it)[1].str();
-  EXPECT_EQ(refs, links);
+  // each clip is a <video> (poster: the still, <source>, a fallback link) where report.md has
+  // the still and the link: two references more per clip
+  int videos = 0;
+  for (std::size_t p = html.find("<video "); p != std::string::npos; p = html.find("<video ", p + 1)) ++videos;
+  EXPECT_EQ(videos, 2);
+  EXPECT_EQ(refs, links + 2 * videos);
   for (const char* s : {"clips/I_q_min.mp4", "stills/I_q_max_peak.png", "Cover fitted on", MRMS_VERSION,
                         "--scenario I --render", "| I | q_min |", "experiments/table1.yaml"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
@@ -245,7 +293,7 @@ void ExistingOutputRefusedBeforeSimulating(const RenderRun& R) {
 
 TEST(CollideRenderTest, ClipsStillsPlotsAndReportOfScenarioI) {
   const fs::path out = fresh_dir("I");
-  const ProcessExit run = collide({}, {"--scenario", "I", "--render", "--quiet", "--out", out.string()});
+  const ProcessExit run = collide({}, {"--scenario", "I", "--render", "--threads", "2", "--quiet", "--out", out.string()});
   ASSERT_TRUE(run.succeeded()) << run.describe() << ": " << run.stderr_text;
   const auto cfg = mrms::collide::load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
   const RenderRun R{out, run, cfg, mrms::Robot(cfg.robot)};
@@ -260,6 +308,14 @@ TEST(CollideRenderTest, ClipsStillsPlotsAndReportOfScenarioI) {
   {
     SCOPED_TRACE("StillsShowRobotAndPendulumWhereTheCameraProjectsThem");
     StillsShowRobotAndPendulumWhereTheCameraProjectsThem(R);
+  }
+  {
+    SCOPED_TRACE("CloseUpShowsTheContact");
+    CloseUpShowsTheContact(R);
+  }
+  {
+    SCOPED_TRACE("ClipBytesDoNotDependOnTheThreadCount");
+    ClipBytesDoNotDependOnTheThreadCount(R);
   }
   {
     SCOPED_TRACE("PlotsAreValidImages");
@@ -305,7 +361,7 @@ TEST(CollideRenderToolsTest, BadClipOptionsExit2) {
   const fs::path d = fresh_dir("bad_opts");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--clip-size", "641x480"}, {"--clip-size", "big"}, {"--fps", "0"},
-        {"--slow-motion", "0.5"}, {"--clip-size", "2000x1000"}}) {
+        {"--slow-motion", "0.5"}, {"--clip-size", "4000x1000"}, {"--clip-size", "200x100"}}) {
     std::vector<std::string> a = {"--scenario", "I", "--render", "--out", d.string()};
     a.insert(a.end(), args.begin(), args.end());
     const ProcessExit e = collide({}, a);

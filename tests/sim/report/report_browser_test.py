@@ -348,8 +348,9 @@ def main():
             tools.close()
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    print("report_browser_test: " + ("the report plays and every broken copy was refused" if not failures
-                                     else f"{len(failures)} problem(s)"))
+    verdict = ("the report plays" + (" and every broken copy was refused" if args.collide else "")
+               if not failures else f"{len(failures)} problem(s)")
+    print("report_browser_test: " + verdict)
     return 0 if not failures else 1
 
 

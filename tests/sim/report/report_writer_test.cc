@@ -21,6 +21,10 @@ ReportInputs sample() {
   r.plot_png = "plots/force_I_q_min.png";
   r.still_png = "stills/I_q_min_peak.png";
   r.clip_mp4 = "clips/I_q_min.mp4";
+  r.clip_width_px = 1280;
+  r.clip_height_px = 480;
+  r.clip_frames = 66;
+  r.clip_fps = 30.0;
   r.facts = {{"peak force", "150 N"}};
   in.runs = {r};
   in.parameters = {{"a|b", "x & y"}};
@@ -51,9 +55,23 @@ TEST(ReportWriterTest, HtmlEscapesTextAndEmbedsImagesByRelativePath) {
   EXPECT_NE(html.find("<td>121.84 +- 1.72</td>"), std::string::npos) << html;
   EXPECT_NE(html.find("Cover: hertz_layer &lt;E&gt;"), std::string::npos);
   EXPECT_NE(html.find("<td>x &amp; y</td>"), std::string::npos);
-  EXPECT_NE(html.find("<img src=\"stills/I_q_min_peak.png\""), std::string::npos);
+  // the clip plays in the page, its still as the poster, with the size and length encoded
+  EXPECT_NE(html.find("<video controls muted playsinline preload=\"metadata\" poster=\"stills/I_q_min_peak.png\" "
+                      "width=\"1280\" height=\"480\" data-frames=\"66\" data-fps=\"30\">"
+                      "<source src=\"clips/I_q_min.mp4\" type=\"video/mp4\">"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(html.find("<img src=\"stills/I_q_min_peak.png\""), std::string::npos);  // the poster, not an image
   EXPECT_NE(html.find("<a href=\"clips/I_q_min.mp4\">"), std::string::npos);
   EXPECT_EQ(html.find("<E>"), std::string::npos);
+}
+
+TEST(ReportWriterTest, AStillWithoutAClipStaysAnImage) {
+  mrms::report::ReportInputs in = sample();
+  in.runs[0].clip_mp4.clear();
+  const std::string html = mrms::report::report_html(in);
+  EXPECT_EQ(html.find("<video"), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"stills/I_q_min_peak.png\""), std::string::npos);
 }
 
 TEST(ReportWriterTest, LinksListEveryReferencedFile) {
