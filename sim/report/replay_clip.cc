@@ -6,14 +6,13 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
-#include <exception>
 #include <stdexcept>
-#include <thread>
 
 #include "sim/render/frame_renderer.h"
 #include "sim/render/png_writer.h"
 #include "sim/render/video_encoder.h"
 #include "src/common/errors.h"
+#include "src/common/parallel_for.h"
 
 namespace mrms::report {
 namespace {
@@ -223,36 +222,32 @@ std::vector<ClipStats> render_replay_clips(std::span<const ClipJob> jobs, const 
   check_clip_options(o);
   for (const ClipJob& j : jobs) MRMS_CHECK(j.rig != nullptr && j.run != nullptr, "ClipJob without rig or run");
   std::vector<ClipStats> stats(jobs.size());
-  // worker w makes jobs w, w + workers, ...: one renderer (OSMesa context) per worker, made
-  // for its first job's model and switched with set_model, so its shaders compile once
-  const int n = static_cast<int>(jobs.size());
-  const int workers = std::clamp(threads, 1, std::max(1, n));
-  const auto worker = [&](int w) {
-    // the models outlive the renderer that drew them (declared first, destroyed last)
+  // one renderer (OSMesa context) per worker, made for its first job's model and switched
+  // with set_model, so its shaders compile once; the models outlive the renderer that drew
+  // them. Which worker draws which clip does not change the bytes (the tests compare
+  // --threads 1 and 2).
+  struct Worker {
     std::vector<RenderModel> models;
     std::unique_ptr<render::FrameRenderer> renderer;
-    for (int i = w; i < n; i += workers) {
-      models.push_back(render_model(jobs[i].rig->model.get(), o));
-      if (!renderer)
-        renderer = std::make_unique<render::FrameRenderer>(models.back().get(), o.width_px, o.height_px, clip_style());
-      stats[i] = render_one(*renderer, models.back(), jobs[i], o);
-    }
   };
-  // TODO(split-done): src/common/parallel_for.h; until then the fixed partition by hand
-  std::vector<std::exception_ptr> errors(workers);
-  std::vector<std::thread> pool;
-  const auto guarded = [&](int w) {
-    try {
-      worker(w);
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
+  const int n = static_cast<int>(jobs.size());
+  std::vector<Worker> workers(static_cast<std::size_t>(parallel_workers(n, threads)));
+  ParallelHooks hooks;
+  // the context is current on its worker's thread: released there, renderer before models
+  hooks.worker_end = [&](int w) {
+    workers[w].renderer.reset();
+    workers[w].models.clear();
   };
-  for (int w = 1; w < workers; ++w) pool.emplace_back(guarded, w);
-  guarded(0);
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallel_for(
+      n, threads,
+      [&](int i, int w) {
+        Worker& k = workers[w];
+        k.models.push_back(render_model(jobs[i].rig->model.get(), o));
+        if (!k.renderer)
+          k.renderer = std::make_unique<render::FrameRenderer>(k.models.back().get(), o.width_px, o.height_px, clip_style());
+        stats[i] = render_one(*k.renderer, k.models.back(), jobs[i], o);
+      },
+      hooks);
   return stats;
 }
 

@@ -68,8 +68,9 @@ struct ClipStats {
   render::FreeCamera wide_camera, close_up_camera;
 };
 
-// Makes every job's clip and still, on up to `threads` workers (each with its own OSMesa
-// context, kept for all its clips); stats in job order. A clip's bytes do not depend on the
+// Makes every job's clip and still, on up to `threads` workers (parallel_for: each worker
+// takes the next clip when it is free, with its own OSMesa context kept for all its clips;
+// the first error is rethrown after every worker stopped); stats in job order. A clip's bytes do not depend on the
 // thread count or on which worker made it (tested). Throws ExternalToolError if ffmpeg fails.
 std::vector<ClipStats> render_replay_clips(std::span<const ClipJob> jobs, const ClipOptions& o, int threads);
 
