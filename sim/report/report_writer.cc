@@ -1,5 +1,6 @@
 #include "sim/report/report_writer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -174,6 +175,10 @@ std::string report_markdown(const ReportInputs& in) {
 }
 
 std::string report_html(const ReportInputs& in) {
+  const std::vector<Block> blocks = build(in);
+  // the video rule only on pages with clips: a report without clips stays as it was
+  const bool has_video =
+      std::any_of(blocks.begin(), blocks.end(), [](const Block& b) { return b.kind == Block::Kind::kVideo; });
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(in.title)
     << "</title>\n<style>\n"
@@ -182,10 +187,10 @@ std::string report_html(const ReportInputs& in) {
     << "th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; }\n"
     << "th { background: #eee; }\n"
     << "img { max-width: 100%; border: 1px solid #ddd; margin: 0.5em 0; }\n"
-    << "video { max-width: 100%; height: auto; border: 1px solid #ddd; margin: 0.5em 0; }\n"
+    << (has_video ? "video { max-width: 100%; height: auto; border: 1px solid #ddd; margin: 0.5em 0; }\n" : "")
     << "pre { background: #f4f4f4; padding: 0.5em; overflow-x: auto; }\n"
     << "</style>\n</head>\n<body>\n<h1>" << html_escape(in.title) << "</h1>\n";
-  for (const Block& b : build(in)) {
+  for (const Block& b : blocks) {
     switch (b.kind) {
       case Block::Kind::kHeading: s << "<h2>" << html_escape(b.text) << "</h2>\n"; break;
       case Block::Kind::kSubheading: s << "<h3>" << html_escape(b.text) << "</h3>\n"; break;
