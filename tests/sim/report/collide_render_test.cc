@@ -89,6 +89,23 @@ bool robot_grey(int r, int g, int b) {
   return std::abs(r - g) < 30 && b >= r - 10 && b - r < 50 && r + g + b < 3 * 200 && r + g + b > 3 * 50;
 }
 
+// The clip options of the test runs: the default frame size (the layout and the projections
+// the checks use) at a third of the default frame rate. The frame rate only spaces the
+// frames in time (clip_timeline.h); a third of the frames keeps the test cheap for CI.
+constexpr double kTestFps = 10.0;
+const std::vector<std::string> kCheapRender = {"--scenario", "I", "--render", "--fps", "10", "--explain", "none",
+                                               "--quiet"};
+mrms::report::ClipOptions test_clip_options() {
+  mrms::report::ClipOptions o;  // the tool's defaults: 1280x480, 20x slow motion
+  o.fps = kTestFps;
+  return o;
+}
+std::vector<std::string> cheap_render(std::vector<std::string> more) {
+  std::vector<std::string> a = kCheapRender;
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
 // One `collide --scenario I --render` run, checked by the helpers below. ctest runs every
 // test in its own process, so the checks share one test to render the clips once.
 struct RenderRun {
@@ -113,7 +130,7 @@ void RunsWithoutDisplay(const RenderRun& R) {
 }
 
 void ClipsDecodeWithTheTimelinesFrameCount(const RenderRun& R) {
-  const mrms::report::ClipOptions o;  // the tool's defaults: 1280x480, 30 fps, 20x
+  const mrms::report::ClipOptions o = test_clip_options();
   for (const char* conf : {"q_min", "q_max"}) {
     const auto r = R.replay(conf);
     const std::size_t expected = mrms::report::replay_timeline(r, o).size();
@@ -129,7 +146,7 @@ void ClipsDecodeWithTheTimelinesFrameCount(const RenderRun& R) {
     EXPECT_EQ(v.at("pix_fmt"), "yuv420p");
     EXPECT_EQ(v.at("width"), 1280);
     EXPECT_EQ(v.at("height"), 480);
-    EXPECT_EQ(v.at("r_frame_rate"), "30/1");
+    EXPECT_EQ(v.at("r_frame_rate"), "10/1");
     EXPECT_EQ(std::stoul(v.at("nb_read_frames").get<std::string>()), expected) << conf;
     // the container rounds to its time base, far below one frame
     EXPECT_NEAR(std::stod(v.at("duration").get<std::string>()), expected / o.fps, 0.5 / o.fps) << conf;
@@ -216,8 +233,7 @@ void CloseUpShowsTheContact(const RenderRun& R) {
 // A second run with one thread: clips and stills are the same bytes as with two.
 void ClipBytesDoNotDependOnTheThreadCount(const RenderRun& R) {
   const fs::path one = fresh_dir("one_thread");
-  const ProcessExit e = collide({}, {"--scenario", "I", "--render", "--threads", "1", "--quiet", "--explain", "none",
-                                     "--out", one.string()});
+  const ProcessExit e = collide({}, cheap_render({"--threads", "1", "--out", one.string()}));
   ASSERT_TRUE(e.succeeded()) << e.stderr_text;
   for (const char* f : {"clips/I_q_min.mp4", "clips/I_q_max.mp4", "stills/I_q_min_peak.png", "stills/I_q_max_peak.png"})
     EXPECT_TRUE(read(one / f) == read(R.out / f)) << f << " differs between --threads 1 and 2";
@@ -262,7 +278,7 @@ void ReportLinksResolve(const RenderRun& R) {
 
 void ResultsMatchARunWithoutRender(const RenderRun& R) {
   const fs::path plain = fresh_dir("plain");
-  const ProcessExit e = collide({}, {"--scenario", "I", "--quiet", "--out", plain.string()});
+  const ProcessExit e = collide({}, {"--scenario", "I", "--quiet", "--explain", "none", "--out", plain.string()});
   ASSERT_TRUE(e.succeeded()) << e.stderr_text;
   for (const char* f : {"table1.json", "table1.csv", "table1.md", "run_I_q_min_series.csv", "run_I_q_max_300hz.csv",
                         "run_I_q_max.json"})
@@ -293,7 +309,7 @@ void ExistingOutputRefusedBeforeSimulating(const RenderRun& R) {
 
 TEST(CollideRenderTest, ClipsStillsPlotsAndReportOfScenarioI) {
   const fs::path out = fresh_dir("I");
-  const ProcessExit run = collide({}, {"--scenario", "I", "--render", "--threads", "2", "--quiet", "--out", out.string()});
+  const ProcessExit run = collide({}, cheap_render({"--threads", "2", "--out", out.string()}));
   ASSERT_TRUE(run.succeeded()) << run.describe() << ": " << run.stderr_text;
   const auto cfg = mrms::collide::load_experiment(std::string(MRMS_SOURCE_DIR) + "/experiments/table1.yaml");
   const RenderRun R{out, run, cfg, mrms::Robot(cfg.robot)};

@@ -9,8 +9,9 @@ file's; its poster loaded. Every <img> loaded (naturalWidth > 0). A screenshot w
 first clip in view is not blank, nor is the clip's area in it.
 
     report_browser_test.py --results DIR           # check DIR/report.html
-    report_browser_test.py --collide BIN           # make DIR with BIN --scenario I --render,
-                                                   # check it, then check that broken copies fail
+    report_browser_test.py --collide BIN           # make DIR with BIN --scenario I --render
+                                                   # (small clips, SMALL_RUN), check it, then
+                                                   # check that broken copies fail
 
 With --collide the test also proves it can fail: copies of the folder with a clip removed,
 a clip of the wrong size, a clip cut short, a still removed and a blank page must each be
@@ -37,6 +38,10 @@ CHROMIUM_FLAGS = [
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--mute-audio", "--hide-scrollbars", "--remote-debugging-pipe",
 ]
+# the folder the self-test makes: scenario I with small clips at a low frame rate (~20 frames
+# of 640x240 each instead of 66 of 1280x480), no explanation section: seconds of CPU, and
+# the page has every kind of element a full run's has (clips, posters, plots)
+SMALL_RUN = ["--scenario", "I", "--render", "--clip-size", "640x240", "--fps", "10", "--explain", "none", "--quiet"]
 WINDOW = (1280, 900)         # CSS px of the page's viewport
 LOAD_TIMEOUT_S = 30.0        # page load and every video's metadata (seconds, wall clock)
 BLANK_STDDEV = 8.0           # grey-level standard deviation below which an image is "blank"
@@ -305,7 +310,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--results", type=Path, help="a results folder with report.html")
-    source.add_argument("--collide", help="collide binary: make a folder with --scenario I --render and self-test")
+    source.add_argument("--collide", help="collide binary: make a small folder with --scenario I --render and self-test")
     parser.add_argument("--screenshot", help="keep the screenshot of the good page here (PNG)")
     parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     args = parser.parse_args()
@@ -321,8 +326,7 @@ def main():
             folder = args.results
         else:
             folder = scratch / "run"
-            run = subprocess.run([args.collide, "--scenario", "I", "--render", "--quiet", "--out", str(folder)],
-                                 capture_output=True, text=True)
+            run = subprocess.run([args.collide, *SMALL_RUN, "--out", str(folder)], capture_output=True, text=True)
             if run.returncode != 0:
                 print(f"report_browser_test: collide failed ({run.returncode}): {run.stderr}")
                 return 1
