@@ -2,6 +2,7 @@
 # gnuplot on PATH and render with OSMesa, so no display is required.
 set(mrms_render_test_sources
   clip_timeline_test.cc
+  line_plot_test.cc
   free_camera_test.cc
   png_writer_test.cc
   plot_test.cc
