@@ -119,7 +119,11 @@ class PyRobot {
     if (auto it = points_.find(spec); it != points_.end()) return it->second;
     constexpr std::size_t kMaxCachedPoints = 64;
     if (points_.size() >= kMaxCachedPoints) points_.clear();
-    return points_.emplace(spec, robot_->point(spec)).first->second;
+    try {
+      return points_.emplace(spec, robot_->point(spec)).first->second;
+    } catch (const InputError& e) {
+      throw InputError(python_spelling(e.what()));
+    }
   }
 
   // q as a posture of this robot: 1-D, dof finite values, inside the limits unless allowed.

@@ -229,7 +229,7 @@ class RobotOptionsOfAnotherRobot(unittest.TestCase):
         self.assertEqual(robot.joint_names, ["j2"])
         self.assertEqual(robot.locked_joints, {"j1": 0.5})
         self.assertEqual(robot.file_kind, "mjcf")
-        np.testing.assert_array_equal(robot.armature, [0.15])
+        np.testing.assert_allclose(robot.armature, [0.1 + 0.05], rtol=0, atol=0)  # the file's 0.1 plus the option
         self.assertTrue(any("added to the file's own armature" in w for w in robot.warnings))
         m = robot.metrics(np.array([0.2]), point="tip")
         j = mrm_json("--robot", self.ARM, "--lock", "j1=0.5", "--armature", "0.05", "--point", "tip", "--q=0.2")

@@ -106,7 +106,7 @@ TEST(MrmCliTest, ALockedJointIsHeldAndQGivesTheOthers) {
            "locked joint 'j9': no movable joint of that name; expected one of: j1, j2"},
           {"--robot " + arm_file() + " --lock j1=3 --point tip --q 0.2 --json", 2, "locked joint 'j1' = 3: outside its limits [-2, 2] rad"},
           {"--robot " + arm_file() + " --lock j1 --point tip --q 0.2 --json", 2, "--lock: expected JOINT=VALUE[,JOINT=VALUE...], got 'j1'"},
-          {"--robot " + arm_file() + " --lock j1=x --point tip --q 0.2 --json", 2, "--lock value of j1: expected a number"},
+          {"--robot " + arm_file() + " --lock j1=x --point tip --q 0.2 --json", 2, "--lock value of j1: expected a finite number, got 'x'"},
           {"--robot " + arm_file() + " --lock j1=0,j2=0 --point tip --json --q 0", 2, "no movable joint left after locking"},
       },
       mrms::testing::fresh_created_temp_dir("mrm_cli_lock"));
@@ -218,7 +218,8 @@ std::string panda_edit(const std::string& from, const std::string& to) {
 TEST(MrmCliTest, SkippedMeshGeometryIsReportedOnStderr) {
   const std::string mesh = write_temp("panda_mesh.urdf", panda_edit("<geometry><cylinder radius=\"0.075\" length=\"0.14\"/></geometry>",
                                                                     "<geometry><mesh filename=\"link0.stl\"/></geometry>"));
-  const ToolRun with_mesh = run("--posture q_min --json --robot " + mesh);
+  // a copy of the Panda is another robot: its flange and TCP are named (no Panda default)
+  const ToolRun with_mesh = run("--posture q_min --json --flange panda_link8 --tcp-offset 0,0,0.1034 --robot " + mesh);
   ASSERT_EQ(with_mesh.status, 0) << with_mesh.err;
   EXPECT_NE(with_mesh.err.find("mrm: warning: link 'panda_link0': mesh geometry skipped"), std::string::npos) << with_mesh.err;
   const ToolRun shipped = run("--posture q_min --json");
@@ -252,7 +253,7 @@ TEST(MrmCliTest, HostileRobotInputExitsWith2NamingTheInput) {
   for (int i = 0; i < 100000; ++i) nesting += "<a>";
   const std::string nested = write_temp("nested.urdf", nesting);
   const std::vector<Case> cases = {
-      {q + " --armature 1e300", {"--armature", "[0, 1000] kg m^2", "1e300"}},
+      {q + " --armature 1e300", {"--armature", "[0, 1000] kg m^2", "got 1e+300"}},
       {q + " --armature 1000.001", {"--armature", "[0, 1000]"}},
       {q + " --tcp-offset 0,0,1e300", {"--tcp-offset", "+-10 m"}},
       {q + " --tcp-offset 0,-10.5,0", {"--tcp-offset", "+-10 m"}},

@@ -137,20 +137,26 @@ TEST(TrajectoryCommandTest, ATrajectoryOfALockedRobotNamesItsOtherJoints) {
                         (d / "b").string());
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
-  const auto ja = nlohmann::json::parse(mrms::testing::read_file(d / "a" / "trajectory.json"));
-  const auto jb = nlohmann::json::parse(mrms::testing::read_file(d / "b" / "trajectory.json"));
-  EXPECT_EQ(ja["regions"][0]["violations"], jb["regions"][0]["violations"]);
-  // per sample, the same numbers to round-off (the locked model merges link 7 into link 6)
+  // A locked joint takes a freedom away, so the reflected mass can only grow (M^-1 of the
+  // reduced chain is a Schur complement): b's MRM is at least a's at every sample. Each of
+  // b's samples is what mrm --lock --q says at that posture (the same reduced robot by the
+  // posture route; robot_tests compare the reduction with the joint made fixed by hand).
   std::istringstream ra(mrms::testing::read_file(d / "a" / "trajectory.csv")), rb(mrms::testing::read_file(d / "b" / "trajectory.csv"));
-  std::string la, lb;
+  std::istringstream rq(six);
+  std::string la, lb, lq;
   std::getline(ra, la);
   std::getline(rb, lb);
+  std::getline(rq, lq);
   EXPECT_EQ(la, lb);
   int rows = 0;
-  while (std::getline(ra, la) && std::getline(rb, lb)) {
-    std::stringstream sa(la), sb(lb);
-    for (std::string x, y; std::getline(sa, x, ',') && std::getline(sb, y, ',');)
-      EXPECT_NEAR(std::stod(x), std::stod(y), 1e-10 * std::max(1.0, std::abs(std::stod(x)))) << la << "\n" << lb;
+  while (std::getline(ra, la) && std::getline(rb, lb) && std::getline(rq, lq)) {
+    const double mrm_a = std::stod(la.substr(la.find(',') + 1)), mrm_b = std::stod(lb.substr(lb.find(',') + 1));
+    EXPECT_GE(mrm_b, mrm_a * (1.0 - 1e-12)) << la << "\n" << lb;
+    if (rows % 99 == 0) {
+      const ToolRun q = run("--lock panda_joint7=-2.27 --point tcp --json --q " + lq.substr(lq.find(',') + 1));
+      ASSERT_EQ(q.status, 0) << q.err;
+      EXPECT_NEAR(nlohmann::json::parse(q.out)["mrm_kg"].get<double>(), mrm_b, 1e-12 * mrm_b) << lq;
+    }
     ++rows;
   }
   EXPECT_EQ(rows, 200);
