@@ -112,7 +112,7 @@ endif()
 add_subdirectory(src)
 add_subdirectory(sim)
 # every library but mrms_common (standard library only) compiles with the library PCH
-foreach(t mrms_metrics mrms_mujoco mrms_robot mrms_render mrms_collide mrms_studies mrms_safety mrms_report
+foreach(t mrms_io mrms_metrics mrms_mujoco mrms_robot mrms_render mrms_collide mrms_studies mrms_safety mrms_report
           mrms_workspace mrms_tool_common)
   mrms_precompile_headers(${t})
 endforeach()

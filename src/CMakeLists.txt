@@ -18,6 +18,7 @@ add_library(mrms_common STATIC
   common/utf8.cc
   common/text_file.cc
   common/staged_output.cc
+  common/folder_lock.cc
   common/sharded_table.cc
   common/xml_escape.cc
   common/number_format.cc

@@ -1,26 +1,51 @@
 #pragma once
-// Output written completely or not at all, for every tool: a file or a folder is staged
-// under a hidden, clearly named partial path next to its target and renamed into place
-// only when complete. A failed run removes its partials (the destructors), so the output
-// folder is left as it was found.
+// Output written completely or not at all, for every tool.
 //
-// Partial names: ".<target name>.partial-<pid>-XXXXXX[suffix]". A run killed with SIGKILL
-// (or by a MuJoCo error, which cannot unwind) leaves at most such a hidden partial, never a
-// file under the target's name that looks complete. Stale partials are not removed by
-// later runs: on a folder shared by several hosts (sharded sweeps) a pid does not tell
-// whether their writer is still alive. They are safe to delete by hand when no run is
-// writing, and shell globs such as shard-*-of-16.csv do not match them.
+// A result folder (OutputFolder) is whole or absent: the tool writes everything into a
+// hidden staging folder next to the target and moves it into place at the very end, in
+// one rename for a new folder, and for --force over an old result by exchanging the two
+// folders atomically (renameat2 RENAME_EXCHANGE; where the file system lacks it: the old
+// folder renamed aside, the new one renamed in), only then deleting the old one. A kill at
+// any instant leaves the old folder or the new one complete under the target's name, plus
+// hidden leftovers at most. While it stages and commits, the writer holds a lock on the
+// target (folder_lock.h): a second writer of the same folder is refused naming the first.
 //
-// Failures of the file system throw OutputError naming the path; an output that exists and
-// may not be replaced (no --force) is an InputError naming it, raised before any work.
+// Single files (StagedFile, write_output_file, write_output_files: --save-mjcf, the
+// shards of a split run that many writers put into one folder) are staged under a hidden
+// partial name beside the target and renamed into place when complete.
+//
+// Hidden names: ".<target name>.partial-<pid>-XXXXXX[suffix]" (staged files and folders),
+// ".<target name>.old-<pid>-XXXXXX" (an old folder set aside where the exchange is not
+// supported), ".<target name>.lock". A failed run removes its partials (the destructors).
+// A killed run leaves them; the next writer of the same folder removes them under the lock
+// (every writer of it holds the lock, so they belong to dead runs). Partials of single
+// files are not removed by later runs: on a folder shared by several hosts (sharded
+// sweeps) a pid does not tell whether their writer is alive. They are safe to delete by
+// hand when no run is writing, and shell globs such as shard-*-of-16.csv do not match them.
+//
+// Failures of the file system throw OutputError naming the path and the reason ("disk
+// full" for ENOSPC); an output that exists and may not be replaced (no --force) is an
+// InputError naming it, raised before any work.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "src/common/folder_lock.h"
+
 namespace mrms {
+
+// The reason for a failed file operation with errno e, as a message says it: "disk full"
+// (ENOSPC), "disk quota exceeded" (EDQUOT), otherwise strerror's text.
+std::string io_error_reason(int e);
+
+// "" unless the file system holding path has no space left for this user; then
+// "; disk full: no space left on the device of 'path'" (for the messages of external
+// programs that failed to write there, which do not say why).
+std::string disk_full_note(const std::filesystem::path& path);
 
 // ".<name>.partial-<pid>-" for target: the prefix of every partial of this process.
 std::string partial_prefix(const std::filesystem::path& target);
@@ -56,41 +81,80 @@ class StagedFile {
   bool pending_{true};
 };
 
-// A folder staged as a whole: files are written into a partial folder next to target,
-// which replaces target on commit().
-class StagedFolder {
- public:
-  // Throws OutputError if the parent folder does not exist or is not writable.
-  explicit StagedFolder(const std::filesystem::path& target);
-  ~StagedFolder();
-  StagedFolder(const StagedFolder&) = delete;
-  StagedFolder& operator=(const StagedFolder&) = delete;
-
-  const std::filesystem::path& partial() const { return partial_; }
-  // Path of a file inside the partial folder.
-  std::filesystem::path file(const std::string& name) const { return partial_ / name; }
-  // Writes a text file into the partial folder. Throws OutputError.
-  void write(const std::string& name, const std::string& text) const;
-  // Replaces target (removed first if it exists) with the partial folder. Throws OutputError.
-  void commit();
-
- private:
-  std::filesystem::path target_, partial_;
-  bool pending_{true};
-};
+// Writes text to path (creating or truncating it) with the reasons of failure named:
+// OutputError "cannot write 'path': disk full". Not atomic by itself.
+void write_text(const std::filesystem::path& path, const std::string& text);
 
 // Writes text to path through a partial file and a rename. Throws OutputError.
 void write_text_file_atomically(const std::filesystem::path& path, const std::string& text);
 
+// A file of a result folder, as the folder's record lists it.
+struct FolderEntry {
+  std::string name;        // path relative to the folder, '/'-separated
+  std::uintmax_t bytes{0};
+};
+
+// A result folder written whole or not at all (see the top of this header).
+class OutputFolder {
+ public:
+  // The hook of the kill tests: with this environment variable set, the writer prints
+  // "commit step NAME" on stderr and stops itself (SIGSTOP) at each step of commit(), so a
+  // test sees the folder as a kill at that instant would leave it. Unset in normal use.
+  static constexpr const char* kStopAtCommitStepsEnv = "MRMS_TEST_STOP_AT_COMMIT_STEPS";
+
+  // Locks target, refuses to replace it unless force (InputError: "exists; use --force"),
+  // and even with force unless it is an empty folder or holds one of `markers` (files every
+  // result of the tool has), so that --force never deletes an unrelated folder. Then
+  // removes the hidden leftovers of killed writers of target and creates the staging
+  // folder: an unwritable place fails here, before any work. Missing parent folders are
+  // created (and removed again if nothing is committed). Throws InputError for a target
+  // that is not a folder name ('.', '..', '/', a symbolic link, a file) and OutputError
+  // for what the file system refuses (including "being written by PID ... on host ...").
+  OutputFolder(const std::filesystem::path& target, bool force, std::vector<std::string> markers);
+  // Without commit(): removes the staging folder and the parents this object created.
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  // The folder as given (messages name it).
+  const std::filesystem::path& target() const { return target_; }
+  // The staging folder: every file of the result goes below it until commit().
+  const std::filesystem::path& dir() const { return staging_; }
+  std::filesystem::path file(const std::string& relative) const { return staging_ / relative; }
+  // Writes a text file below the staging folder (subfolders created). Throws OutputError
+  // naming the file under the target's name.
+  void write(const std::string& relative, const std::string& text) const;
+  // Every regular file below the staging folder, sorted by name (the folder's record).
+  std::vector<FolderEntry> entries() const;
+
+  // Makes the result durable (fsync of every file and folder below the staging folder),
+  // moves it into place (see the top of this header), deletes the old result and releases
+  // the lock. Throws OutputError; the target then holds the old result (or nothing).
+  void commit();
+  bool committed() const { return committed_; }
+
+ private:
+  void stop_at(const char* step) const;
+  std::filesystem::path target_;   // as given
+  std::filesystem::path path_;     // target without a trailing '/'
+  std::filesystem::path staging_;
+  std::vector<std::string> markers_;
+  std::vector<std::filesystem::path> created_;  // parent folders this object made, outermost first
+  std::unique_ptr<FolderLock> lock_;
+  bool force_{false};
+  bool committed_{false};
+};
+
 // Refuses to replace existing outputs unless force: InputError naming the first file of
-// dir/names that exists ("... exists; use --force to overwrite or choose --out"). Tools call
-// it before the work starts, and write_output_files again when the files are written.
+// dir/names that exists ("... exists; use --force to overwrite or choose --out"). Writers
+// of single files into a shared folder call it before the work starts, and
+// write_output_files again when the files are written.
 void refuse_existing_outputs(const std::filesystem::path& dir, const std::vector<std::string>& names, bool force);
 
 // Refuses to replace the output folder target unless force, and even with force unless it
-// is empty or holds `marker` (a file every result of the tool has), so that --force never
-// deletes an unrelated folder. InputError naming the folder.
-void refuse_replacing_folder(const std::filesystem::path& target, bool force, const std::string& marker);
+// is empty or holds one of `markers`. InputError naming the folder. (OutputFolder checks
+// this itself; for checks before a long run that opens its folder later.)
+void refuse_replacing_folder(const std::filesystem::path& target, bool force, const std::vector<std::string>& markers);
 
 // The files of one run, staged together: write() puts each under its partial name in its
 // folder below root (folders created as needed, root included), commit() renames them all
@@ -117,8 +181,14 @@ class StagedFiles {
   bool committed_{false};
 };
 
-// All files or none into dir (created if missing): refuse_existing_outputs, then StagedFiles.
+// Files into a folder others may write into too (the shards of a split run; dir created if
+// missing), each renamed into place when all are complete: refuse_existing_outputs, then
+// StagedFiles. A result folder of its own is an OutputFolder.
 void write_output_files(const std::filesystem::path& dir,
                         const std::vector<std::pair<std::string, std::string>>& name_and_text, bool force);
+
+// One file (--save-mjcf FILE): refused if it exists unless force, staged and renamed into
+// place. Its folder must exist.
+void write_output_file(const std::filesystem::path& path, const std::string& text, bool force);
 
 }  // namespace mrms
