@@ -13,6 +13,7 @@
 #include "sim/render/plot.h"
 #include "src/common/build_info.h"
 #include "src/common/errors.h"
+#include "src/io/result_manifest.h"
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
 #include "src/common/staged_output.h"
@@ -453,7 +454,12 @@ DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const
   // the simulated map: merged parts or a full run, both through the same CSV text
   if (!merge.empty()) {
     std::vector<SimMapCsv> parts;
-    for (const auto& f : merge) parts.push_back(studies::read_sim_map_csv(f));
+    for (const auto& f : merge) {
+      parts.push_back(studies::read_sim_map_csv(f));
+      // a part (N > 1) is one file renamed into place whole; a complete map_sim.csv comes
+      // from its result folder, which must be complete
+      if (parts.back().shard_count == 1) io::check_result_file(f, "--merge input");
+    }
     maps.sim = studies::merge_sim_map_parts(parts);
     if (maps.sim.header_json != header_json)
       throw InputError("--merge: the parts come from another map config, experiment or robot than this run's");
@@ -476,24 +482,24 @@ DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const
   return maps;
 }
 
-void write_direction_map_folder(const fs::path& out, const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc,
+void write_direction_map_folder(const fs::path& dir, const collide::ExperimentConfig& cfg, const DirectionMapConfig& mc,
                                 const DirectionMaps& maps, bool plots, const std::string& command_line) {
   const SimMapCsv* sim = maps.have_sim ? &maps.sim : nullptr;
-  StagedFolder dir(out);
   std::vector<ReportFigure> figures;
   std::vector<std::string> files;
   for (const auto& m : maps.eq16) {
     const std::string name = "map_eq16_" + m.point.name + ".csv";
-    dir.write(name, studies::eq16_map_csv(m));
+    write_text(dir / name, studies::eq16_map_csv(m));
     files.push_back(name);
   }
   if (sim) {
-    dir.write("map_sim.csv", studies::sim_map_csv_text(*sim));
+    write_text(dir / "map_sim.csv", studies::sim_map_csv_text(*sim));
     files.push_back("map_sim.csv");
   }
-  if (plots) figures = draw_map_figures(dir.file(""), mc, maps.eq16, sim, maps.sim_dirs);
-  dir.write("summary.json", map_summary_json(cfg, mc, maps.eq16, sim, maps.sim_dirs));
+  if (plots) figures = draw_map_figures(dir, mc, maps.eq16, sim, maps.sim_dirs);
+  write_text(dir / "summary.json", map_summary_json(cfg, mc, maps.eq16, sim, maps.sim_dirs));
   files.push_back("summary.json");
+  files.push_back("manifest.json");  // the caller's commit writes it
   ReportInputs in;
   in.title = "Why the replay differs from Table I: direction and point map";
   in.suite_version = mrms::suite_version();
@@ -504,9 +510,8 @@ void write_direction_map_folder(const fs::path& out, const collide::ExperimentCo
   in.parameters = map_parameters(cfg, mc, maps.fine.size(), maps.sim_dirs.size());
   if (!plots) in.notes.push_back("maps not drawn (--no-plots)");
   if (!sim) in.notes.push_back("no simulated map (--no-sim): eq. (16) maps only");
-  dir.write("report.md", report_markdown(in));
-  dir.write("report.html", report_html(in));
-  dir.commit();
+  write_text(dir / "report.md", report_markdown(in));
+  write_text(dir / "report.html", report_html(in));
 }
 
 }  // namespace mrms::report

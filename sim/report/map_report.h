@@ -58,9 +58,10 @@ DirectionMaps compute_direction_maps(const collide::ExperimentConfig& cfg, const
                                      const std::string& header_json, const std::vector<std::string>& merge,
                                      bool simulate, const studies::SimMapOptions& so);
 
-// Writes the folder of the maps into out, all files or none (replacing out): the CSV files,
-// with plots the heat maps (gnuplot; ExternalToolError if it fails), summary.json and
-// report.md/.html (command_line: the tool's, for the report).
+// Writes the files of the maps into dir (the staged result folder, src/common/
+// staged_output.h's OutputFolder, which the caller commits): the CSV files, with plots the
+// heat maps (gnuplot; ExternalToolError if it fails), summary.json and report.md/.html
+// (command_line: the tool's, for the report).
 void write_direction_map_folder(const std::filesystem::path& out, const collide::ExperimentConfig& cfg,
                                 const studies::DirectionMapConfig& mc, const DirectionMaps& maps, bool plots,
                                 const std::string& command_line);

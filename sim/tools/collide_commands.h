@@ -43,6 +43,6 @@ struct CalibrateArgs {
   std::vector<std::string> fit;   // rows, e.g. I:q_min (default: default_fit_row, I:q_min)
   RobotArgs robot;
 };
-int run_calibrate_command(const CalibrateArgs& a);
+int run_calibrate_command(const CalibrateArgs& a, int argc, char** argv);
 
 }  // namespace mrms::tools

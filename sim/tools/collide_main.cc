@@ -62,15 +62,14 @@ int main(int argc, char** argv) {
   CLI::App* map = app.add_subcommand("map", "q_max/q_min force ratio over striking directions and points (report in --out)");
   add_experiment_option(map, &mapc.experiment);
   map->add_option("--map", mapc.map_config, "map file (default: experiments/direction_map.yaml)");
-  map->add_option("--out", mapc.out, "output folder (default results/map); with --shard the folder of the part");
+  add_output_options(map, &mapc.output, "output folder (default results/map); with --shard the folder of the part");
   map->add_option("--threads", mapc.threads, "threads of the simulated map (default: all cores)");
   map->add_option("--shard", mapc.shard, "simulate part K of N (1-based) into OUT/shard-K-of-N.csv; combine with --merge");
   map->add_option("--merge", mapc.merge, "shard-K-of-N.csv files (all N) to combine instead of simulating");
   map->add_flag("--no-sim", mapc.no_sim, "eq. (16) maps only");
   map->add_flag("--no-plots", mapc.no_plots, "do not draw the maps");
-  map->add_flag("--force", mapc.force, "overwrite existing output files");
   map->add_flag("--quiet", mapc.quiet, "print nothing on success");
-  for (int i = 0; i < argc; ++i) mapc.command_line += (i ? " " : "") + std::string(argv[i]);
+  mapc.command_line = command_line(argc, argv);
 
   mrms::tools::SensitivityArgs sensitivity;
   CLI::App* sens = mrms::tools::add_sensitivity_command(app, &sensitivity);
@@ -85,8 +84,7 @@ int main(int argc, char** argv) {
     if (map->parsed()) return mrms::tools::run_map_command(mapc);
     if (sens->parsed()) return mrms::tools::run_sensitivity_command(sensitivity, argc, argv);
     if (calibrate->parsed() && identify.active())
-      return mrms::tools::run_identify_command(identify, cal.experiment, cal.output.out, cal.output.force, cal.fit, argc,
-                                                 argv);
-    return calibrate->parsed() ? run_calibrate_command(cal) : run_compare_command(cmp, argc, argv);
+      return mrms::tools::run_identify_command(identify, cal.experiment, cal.output, cal.fit, argc, argv);
+    return calibrate->parsed() ? run_calibrate_command(cal, argc, argv) : run_compare_command(cmp, argc, argv);
   });
 }

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "sim/collide/experiment_config.h"
@@ -26,6 +27,7 @@
 #include "src/common/result_table.h"
 #include "src/common/sharded_table.h"
 #include "src/common/staged_output.h"
+#include "src/io/result_manifest.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 #include "src/robot/self_motion.h"
@@ -62,7 +64,7 @@ void require_gnuplot(const char* hint) {
 
 
 // Figs. 6 and 7 of the paper from the radial averages, into the staged folder.
-void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const StagedFolder& dir) {
+void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& bins, const OutputFolder& dir) {
   render::XyCurve f_min{"minimum over the null space", {}, {}}, f_mrm{"at the MRM minimiser", {}, {}},
       f_gim{"at the GIM minimiser", {}, {}}, f_max{"maximum over the null space", {}, {}}, m_max{"maximum MRM", {}, {}},
       m_min{"minimum MRM", {}, {}}, m_gim{"MRM at the GIM minimiser", {}, {}};
@@ -94,29 +96,21 @@ void write_cube_figures(const CubeConfig& config, const std::vector<RadialBin>& 
   write_figure({"MRM over the ISO 9283 cube", radius, "MRM [kg]", {m_min, m_gim, m_max}}, dir.file("fig7"));
 }
 
-// Writes the complete result folder from a complete sweep (single run or merged parts).
-void write_results(const fs::path& out, bool force, bool plots, const CubeCsv& csv) {
+// The files of a complete sweep (single run or merged parts) into the staged folder.
+void write_results(OutputFolder& dir, bool plots, const CubeCsv& csv) {
   const CubeConfig config = cube_config_from_json_line(csv.header.config_json);
   const std::vector<RadialBin> bins = radial_averages(csv.rows, config.radial_bin_m);
-  refuse_replacing_folder(out, force, "cube.csv");
-  StagedFolder dir(out);
   dir.write("cube.csv", cube_csv(csv.header, csv.rows));
   dir.write("minima.csv", minima_csv(config, csv.rows));
   dir.write("radial.csv", radial_csv(bins));
   dir.write("summary.json", summary_json(csv.header, csv.rows));
   if (plots && !bins.empty()) write_cube_figures(config, bins, dir);
-  dir.commit();
 }
 
-// Refuses existing output (or a missing parent folder) before the long run.
-void check_sweep_output(const SweepArgs& a, const SweepOptions& o, const fs::path& part) {
-  if (o.shard_count > 1) {
-    refuse_existing_outputs(part.parent_path(), {part.filename().string()}, a.output.force);
-  } else {
-    refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
-  }
-  const fs::path out_dir = o.shard_count > 1 ? fs::path(a.output.out) : fs::path(a.output.out).parent_path();
-  const fs::path must_exist = o.shard_count > 1 ? out_dir.parent_path() : out_dir;
+// Refuses an existing part (or a missing parent folder of the parts' folder) before the long run.
+void check_part_output(const SweepArgs& a, const fs::path& part) {
+  refuse_existing_outputs(part.parent_path(), {part.filename().string()}, a.output.force);
+  const fs::path must_exist = fs::path(a.output.out).parent_path();
   if (!must_exist.empty() && !fs::is_directory(must_exist)) {
     throw InputError("output folder '" + must_exist.string() + "' does not exist");
   }
@@ -134,7 +128,7 @@ bool posture_from_args(const PostureArgs& a, const Robot& robot, Vector7d* q) {
     const auto list = parse_number_list(a.q_text, "--q");
     v = Eigen::Map<const Eigen::VectorXd>(list.data(), static_cast<Eigen::Index>(list.size()));
   } else {
-    v = load_named_posture(a.postures_file.empty() ? default_experiment_path() : a.postures_file, a.posture);
+    v = load_named_posture(experiment_or_default(a.postures_file), a.posture);
   }
   robot.check_posture(v, false);
   *q = v;
@@ -195,7 +189,7 @@ void check_correlate_args(const CorrelateArgs& a, const RobotArgs& robot_args) {
   if (a.n < 3 || a.n > 1000) throw InputError("--n: expected a count in [3, 1000], got " + std::to_string(a.n));
   if (a.q7_samples < 2 || a.q7_samples > 100000)
     throw InputError("--q7-samples: expected a count in [2, 100000], got " + std::to_string(a.q7_samples));
-  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
+  refuse_replacing_folder(a.output.out, a.output.force, {"correlate.csv"});
   if (!a.no_plots) require_gnuplot("pass --no-plots");
 }
 
@@ -235,7 +229,7 @@ std::string correlate_summary_json(const CorrelateArgs& a, const std::string& ex
   return j.dump(2) + "\n";
 }
 
-void write_correlate_figures(const CorrelationResult& r, const StagedFolder& dir) {
+void write_correlate_figures(const CorrelationResult& r, const OutputFolder& dir) {
   render::XyCurve c_mrm{"MRM", {}, {}}, c_mu{"reflected mass along the contact normal", {}, {}}, c_gim{"GIM", {}, {}};
   for (const auto& smp : r.samples) {
     c_mrm.x.push_back(smp.mrm_kg);
@@ -254,7 +248,7 @@ void write_correlate_figures(const CorrelationResult& r, const StagedFolder& dir
 
 }  // namespace
 
-int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
+int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args, const std::string& command) {
   CubeConfig config = load_cube_config(a.config.empty() ? default_cube_config() : a.config);
   if (!a.grid.empty()) config.grid_points = static_cast<int>(parse_integer(a.grid, "--grid", 1, 1000));
   if (!a.q7_samples.empty()) config.q7_samples = static_cast<int>(parse_integer(a.q7_samples, "--q7-samples", 2, 100000));
@@ -276,7 +270,14 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   robot.point(config.point);  // validate before the long run
   const fs::path part =
       fs::path(a.output.out) / shard_file_name({o.shard, o.shard_count});
-  check_sweep_output(a, o, part);
+  // the folder of a single run is locked and its staging made before the long run (an
+  // unwritable place fails now); a part goes into a folder shared with the other shards
+  std::optional<OutputFolder> folder;
+  if (o.shard_count > 1) {
+    check_part_output(a, part);
+  } else {
+    folder.emplace(a.output.out, a.output.force, std::vector<std::string>{"cube.csv"});
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   SweepTiming timing;
@@ -299,18 +300,26 @@ int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args) {
   CubeCsv csv;
   csv.header = h;
   csv.rows = rows;
-  write_results(a.output.out, a.output.force, plots, csv);
+  write_results(*folder, plots, csv);
+  commit_results(*folder, "cube", command, seconds);
   std::printf("%s\n", a.output.out.c_str());
   return 0;
 }
 
-int run_merge_command(const MergeArgs& a) {
+int run_merge_command(const MergeArgs& a, const std::string& command) {
+  const auto t0 = std::chrono::steady_clock::now();
   if (a.output.out.empty()) throw InputError("--out is required");
   if (!a.no_plots) require_gnuplot("pass --no-plots");
-  refuse_replacing_folder(a.output.out, a.output.force, "cube.csv");
+  OutputFolder folder(a.output.out, a.output.force, {"cube.csv"});
   std::vector<CubeCsv> parts;
-  for (const auto& f : a.parts) parts.push_back(read_cube_csv(f));
-  write_results(a.output.out, a.output.force, !a.no_plots, merge_cube_parts(parts));
+  for (const auto& f : a.parts) {
+    parts.push_back(read_cube_csv(f));
+    // a part (shard K/N, N > 1) is one file, renamed into place whole; a complete sweep's
+    // cube.csv is read from its result folder, which must be complete
+    if (parts.back().shard_count == 1) io::check_result_file(f, "cube merge input");
+  }
+  write_results(folder, !a.no_plots, merge_cube_parts(parts));
+  commit_results(folder, "cube", command, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::printf("%s\n", a.output.out.c_str());
   return 0;
 }
@@ -397,9 +406,10 @@ int run_optimise_command(const OptimiseArgs& a, const RobotArgs& robot_args) {
   return 0;
 }
 
-int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args) {
+int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args, const std::string& command) {
+  const auto t0 = std::chrono::steady_clock::now();
   check_correlate_args(a, robot_args);
-  const std::string path = a.experiment.empty() ? default_experiment_path() : a.experiment;
+  const std::string path = experiment_or_default(a.experiment);
   const collide::ExperimentConfig cfg = studies::load_experiment(path);
   const auto task = cfg.postures.find(a.task);
   if (task == cfg.postures.end()) {
@@ -415,14 +425,12 @@ int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args) {
   o.postures = a.n;
   o.q7_samples = a.q7_samples;
   o.velocity_mps = scen->second;
+  OutputFolder dir(a.output.out, a.output.force, {"correlate.csv"});
   const CorrelationResult r = run_correlation_study(cfg, robot, task->second, o);
-
-  refuse_replacing_folder(a.output.out, a.output.force, "correlate.csv");
-  StagedFolder dir(a.output.out);
   dir.write("correlate.csv", correlate_csv(r));
   dir.write("summary.json", correlate_summary_json(a, path, o, r));
   if (!a.no_plots) write_correlate_figures(r, dir);
-  dir.commit();
+  commit_results(dir, "cube", command, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::printf("%zu postures; Spearman rho of the 300 Hz peak force with MRM %.3f, m_u %.3f, GIM %.3f\n", r.samples.size(),
               r.rho_mrm, r.rho_mu, r.rho_gim);
   std::printf("%s\n", a.output.out.c_str());

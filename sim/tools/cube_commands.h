@@ -20,14 +20,15 @@ struct SweepArgs {
   std::string grid, q7_samples, threads;  // empty: not given (parsed strictly)
   bool no_plots{false}, no_progress{false};
 };
-int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args);
+// command: the command line, for the manifest (command_line()).
+int run_sweep_command(const SweepArgs& a, const RobotArgs& robot_args, const std::string& command);
 
 struct MergeArgs {
   OutputArgs output;               // required
   std::vector<std::string> parts;  // shard-K-of-N.csv, all N
   bool no_plots{false};
 };
-int run_merge_command(const MergeArgs& a);
+int run_merge_command(const MergeArgs& a, const std::string& command);
 
 // The pose of a job: exactly one of --q, --posture (from --postures) or, where the job
 // takes a pose, --tcp with --tool-yaw.
@@ -59,6 +60,6 @@ struct CorrelateArgs {
   int n{20}, q7_samples{360};
   bool no_plots{false};
 };
-int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args);
+int run_correlate_command(const CorrelateArgs& a, const RobotArgs& robot_args, const std::string& command);
 
 }  // namespace mrms::tools

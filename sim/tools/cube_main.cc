@@ -65,11 +65,11 @@ int main(int argc, char** argv) {
   correlate->add_flag("--no-plots", co.no_plots, "skip the gnuplot figures");
 
   return tool.run(argc, argv, [&]() -> int {
-    if (sweep->parsed()) return run_sweep_command(sw, robot_args);
-    if (merge->parsed()) return run_merge_command(mg);
+    if (sweep->parsed()) return run_sweep_command(sw, robot_args, command_line(argc, argv));
+    if (merge->parsed()) return run_merge_command(mg, command_line(argc, argv));
     if (enumerate->parsed()) return run_enumerate_command(en, robot_args);
     if (optimise->parsed()) return run_optimise_command(op, robot_args);
-    if (correlate->parsed()) return run_correlate_command(co, robot_args);
+    if (correlate->parsed()) return run_correlate_command(co, robot_args, command_line(argc, argv));
     return mrms::kExitBadInput;
   });
 }

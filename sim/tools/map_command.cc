@@ -50,9 +50,9 @@ int run_map_part(const MapCommand& a, const collide::ExperimentConfig& cfg, cons
                  const DirectionMapConfig& mc, const studies::RatioRows& rr, const std::string& header,
                  const studies::SimMapOptions& so, const fs::path& out) {
   const fs::path part_path = out / shard_file_name({so.shard, so.shard_count});
-  refuse_existing_outputs(out, {part_path.filename().string()}, a.force);
+  refuse_existing_outputs(out, {part_path.filename().string()}, a.output.force);
   const report::SimMapPart part = report::simulate_map_part(cfg, robot, mc, rr, header, so);
-  write_output_files(out, {{part_path.filename().string(), part.csv}}, a.force);
+  write_output_files(out, {{part_path.filename().string(), part.csv}}, a.output.force);
   if (!a.quiet)
     std::printf("collide map: %zu directions x %zu rows simulated in %.1f s with %d threads -> %s\n", part.directions,
                 2 * rr.scenarios.size(), part.wall_s, so.threads, part_path.string().c_str());
@@ -76,14 +76,13 @@ void print_map_summary(const MapCommand& a, const report::DirectionMaps& maps, c
 
 int run_map_command(const MapCommand& a) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const collide::ExperimentConfig cfg =
-      studies::load_experiment(a.experiment.empty() ? default_experiment_path() : a.experiment);
+  const collide::ExperimentConfig cfg = studies::load_experiment(experiment_or_default(a.experiment));
   const DirectionMapConfig mc =
       studies::load_direction_map_config(a.map_config.empty() ? studies::default_direction_map_path() : a.map_config);
   const Robot robot(cfg.robot);
   for (const auto& p : mc.points) robot.point(p.point);  // validate every point before the long run
   const studies::SimMapOptions so = sim_map_options(a);
-  const fs::path out = a.out.empty() ? fs::path("results") / "map" : fs::path(a.out);
+  const fs::path out = a.output.out.empty() ? fs::path("results") / "map" : fs::path(a.output.out);
   const studies::RatioRows rr = studies::ratio_rows(cfg);
   const std::string header = map_header(cfg, mc, robot);
   if (so.shard_count > 1) return run_map_part(a, cfg, robot, mc, rr, header, so, out);
@@ -93,10 +92,11 @@ int run_map_command(const MapCommand& a) {
     const render::ToolStatus st = render::check_plotter_available();
     if (!st.available) throw InputError("collide map draws its maps with gnuplot: " + st.message + " (or pass --no-plots)");
   }
-  refuse_replacing_folder(out, a.force, "summary.json");
+  OutputFolder folder(out, a.output.force, {"summary.json"});
   const report::DirectionMaps maps = report::compute_direction_maps(cfg, robot, mc, rr, header, a.merge, !a.no_sim, so);
-  refuse_replacing_folder(out, a.force, "summary.json");
-  report::write_direction_map_folder(out, cfg, mc, maps, plots, a.command_line);
+  report::write_direction_map_folder(folder.dir(), cfg, mc, maps, plots, a.command_line);
+  commit_results(folder, "collide", a.command_line,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
   if (!a.quiet) print_map_summary(a, maps, rr, so, out, wall0);
   return 0;
 }

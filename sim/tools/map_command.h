@@ -7,18 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "sim/tools/tool_main.h"
+
 namespace mrms::tools {
 
 struct MapCommand {
   std::string experiment;    // experiment file (empty: the shipped table1.yaml)
   std::string map_config;    // map file (empty: the shipped direction_map.yaml)
-  std::string out;           // output folder (empty: results/map)
+  OutputArgs output;         // --out (empty: results/map), --force
   std::string shard;         // "K/N" or empty
   std::vector<std::string> merge;  // part files to merge instead of simulating
   int threads{0};            // 0: hardware concurrency
   bool no_sim{false};        // eq. (16) maps only
   bool no_plots{false};
-  bool force{false};
   bool quiet{false};
   std::string command_line;
 };

@@ -70,7 +70,7 @@ Eigen::VectorXd posture_of(const MrmArgs& a, std::string* source) {
     *source = "--q";
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
-  const std::string file = a.postures_file.empty() ? default_experiment_path() : a.postures_file;
+  const std::string file = experiment_or_default(a.postures_file);
   *source = a.posture + " (" + file + ")";
   return load_named_posture(file, a.posture);
 }

@@ -39,16 +39,23 @@ int main(int argc, char** argv) {
   add_robot_options(app, &a.robot);
   app.add_option("--trajectory", trajectory.trajectory, "check a joint trajectory (CSV: time,JOINT,...; or YAML) against the ISO/TS 15066 speed limits of --region (default all)");
   app.add_option("--save-mjcf", save_mjcf, "write the robot as a standalone MJCF file (every link a body, with its geoms; effort limits as force-limited motors) and exit");
-  app.add_option("--out", trajectory.out, "output folder of --trajectory (default results/trajectory)");
-  app.add_flag("--force", trajectory.force, "overwrite existing output files (--trajectory, --save-mjcf)");
+  add_output_options(&app, &trajectory.output, "output folder of --trajectory (default results/trajectory)");
   app.add_flag("--no-plots", trajectory.no_plots, "do not draw the speed plot (--trajectory)");
   app.add_flag("--quiet", trajectory.quiet, "print nothing on success (--trajectory)");
   return tool.run(argc, argv, [&] {
     if (!save_mjcf.empty()) {
+      // one job per run: a trajectory (or its output folder) given with --save-mjcf would be dropped unseen
+      const std::vector<std::pair<const char*, bool>> dropped = {
+          {"--trajectory", !trajectory.trajectory.empty()}, {"--out", !trajectory.output.out.empty()},
+          {"--q", !a.q_text.empty()},  {"--posture", !a.posture.empty()}, {"--direction", !a.direction_text.empty()},
+          {"--region", !a.region.empty()}, {"--velocity", !a.velocity_text.empty()}, {"--json", json_out},
+          {"--no-plots", trajectory.no_plots}, {"--quiet", trajectory.quiet}};
+      for (const auto& [flag, given] : dropped)
+        if (given)
+          throw mrms::InputError(std::string("--save-mjcf writes the robot and exits: ") + flag +
+                                 " would be ignored; run it separately");
       const mrms::Robot robot(robot_options(a.robot));
-      const std::filesystem::path p(save_mjcf);
-      mrms::write_output_files(p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path(),
-                         {{p.filename().string(), mrms::export_robot_mjcf(robot.mjcf())}}, trajectory.force);
+      mrms::write_output_file(save_mjcf, mrms::export_robot_mjcf(robot.mjcf()), trajectory.output.force);
       return 0;
     }
     if (!trajectory.trajectory.empty()) {
@@ -62,7 +69,7 @@ int main(int argc, char** argv) {
       t.allow_outside_limits = a.allow_outside_limits;
       return run_trajectory_command(t, robot, a.point, argc, argv);
     }
-    if (!trajectory.out.empty() || trajectory.force || trajectory.no_plots || trajectory.quiet)
+    if (!trajectory.output.out.empty() || trajectory.output.force || trajectory.no_plots || trajectory.quiet)
       throw mrms::InputError("--out, --force, --no-plots and --quiet belong to --trajectory (--force also to --save-mjcf)");
     const MrmResult r = compute_mrm(a);
     if (json_out) {

@@ -39,10 +39,9 @@ void add_common(CLI::App* c, SafetyArgs* a) {
   c->add_option("--direction", a->direction, "direction of motion x,y,z in the base frame (default: the experiment's)");
   c->add_option("--point", a->point, "striking point: tcp, flange, LINK or LINK:x,y,z (default: the experiment's)");
   c->add_flag("--clamped", a->clamped, "the region backed by a fixed wall (quasi-static case)");
-  c->add_option("--experiment", a->experiment, "experiment file (default: experiments/table1.yaml)");
-  c->add_option("--out", a->out, "output folder");
-  c->add_flag("--force", a->force, "overwrite existing output files");
-  c->add_option("--threads", a->threads, "threads for several regions (default 2)");
+  tools::add_experiment_option(c, &a->experiment);
+  tools::add_output_options(c, &a->output, "output folder (default results/COMMAND)");
+  c->add_option("--threads", a->threads, "threads for several regions (default 2)")->check(tools::integer_in(1, 256));
   c->add_flag("--quiet", a->quiet, "print nothing on success");
   tools::add_robot_options(*c, &a->robot);
 }
@@ -56,9 +55,8 @@ struct Prepared {
 
 Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_speed) {
   Prepared p;
-  if (a.threads < 1 || a.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(a.threads));
   p.regions = region_keys(a.region);
-  p.cfg = studies::load_experiment(a.experiment.empty() ? tools::default_experiment_path() : a.experiment);
+  p.cfg = studies::load_experiment(tools::experiment_or_default(a.experiment));
   if (!p.cfg.postures.count(a.posture)) {
     std::string names;
     for (const auto& [n, q] : p.cfg.postures) names += (names.empty() ? "" : ", ") + n;
@@ -78,7 +76,7 @@ Prepared prepare(const SafetyArgs& a, const std::string& command, bool with_spee
     p.cfg.strike.direction_W = u.normalized();
   }
   if (!a.point.empty()) p.cfg.strike.point = a.point;
-  p.out = a.out.empty() ? fs::path("results") / command : fs::path(a.out);
+  p.out = a.output.out.empty() ? fs::path("results") / command : fs::path(a.output.out);
   return p;
 }
 
@@ -114,17 +112,14 @@ CLI::App* add_vmax_command(CLI::App& app, SafetyArgs* a) {
 int run_check_command(const SafetyArgs& a, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const Prepared p = prepare(a, "check", true);
-  const std::vector<std::string> names = {"check.json", "check.csv", "check.md", "manifest.json"};
-  refuse_existing_outputs(p.out, names, a.force);
   const Robot robot(collide_robot_options(p.cfg, a.robot));
+  OutputFolder folder(p.out, a.output.force, {"check.json"});
   const auto rows = check_regions(p.cfg, robot, p.strike, p.regions, a.threads);
+  folder.write("check.json", check_json(rows, p.strike));
+  folder.write("check.csv", check_csv(rows, p.strike));
+  folder.write("check.md", check_md(rows, p.strike));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_output_files(p.out,
-                            {{"check.json", check_json(rows, p.strike)},
-                             {"check.csv", check_csv(rows, p.strike)},
-                             {"check.md", check_md(rows, p.strike)},
-                             {"manifest.json", tools::run_manifest_json("collide", argc, argv, wall)}},
-                            a.force);
+  tools::commit_results(folder, "collide", tools::command_line(argc, argv), wall);
   if (!a.quiet) {
     std::cout << check_text(rows, p.strike);
     for (const auto& k : rows)
@@ -139,32 +134,18 @@ int run_vmax_command(const SafetyArgs& a, int argc, char** argv) {
   const Prepared p = prepare(a, "vmax", false);
   VmaxOptions vo;
   vo.max_speed_mps = speed(a.max_speed, "--max-speed");
-  std::vector<std::string> names = {"vmax.json", "vmax.csv", "vmax.md", "manifest.json"};
   bool plots = !a.no_plots;
   std::string note;
   if (plots) {
     const auto st = render::check_plotter_available();
     if (!st.available) plots = false, note = "bar chart not drawn: " + st.message;
   }
-  if (plots) names.insert(names.end(), {"vmax_limits.png", "vmax_limits.svg"});
-  refuse_existing_outputs(p.out, names, a.force);
   const Robot robot(collide_robot_options(p.cfg, a.robot));
+  OutputFolder folder(p.out, a.output.force, {"vmax.json"});
   const auto rows = find_vmax_regions(p.cfg, robot, p.strike, p.regions, vo, a.threads);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_output_files(p.out,
-                            {{"vmax.json", vmax_json(rows, p.strike)},
-                             {"vmax.csv", vmax_csv(rows, p.strike)},
-                             {"vmax.md", vmax_md(rows, p.strike)},
-                             {"manifest.json", tools::run_manifest_json("collide", argc, argv, wall)}},
-                            a.force);
-  int replays = 0;
-  for (const auto& v : rows) replays += v.replays;
-  if (!a.quiet) {
-    std::cout << vmax_text(rows, p.strike);
-    std::printf("%d strikes on %d threads in %.2f s; results written to %s\n", replays, a.threads, wall,
-                p.out.string().c_str());
-    if (!note.empty()) std::printf("note: %s\n", note.c_str());
-  }
+  folder.write("vmax.json", vmax_json(rows, p.strike));
+  folder.write("vmax.csv", vmax_csv(rows, p.strike));
+  folder.write("vmax.md", vmax_md(rows, p.strike));
   const bool any_speed = std::any_of(rows.begin(), rows.end(), [](const VmaxResult& v) {
     return std::isfinite(v.v_sim_mps) || std::isfinite(v.v_eq16_mu_mps) || std::isfinite(v.v_eq16_mrm_mps);
   });
@@ -192,12 +173,18 @@ int run_vmax_command(const SafetyArgs& a, int argc, char** argv) {
     render::PlotOutputOptions po;
     po.png_width_px = 1600;
     po.svg_width = 1200;
-    try {
-      render::write_bar_chart(chart, p.out / "vmax_limits", po);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "collide: error: bar chart failed (results are written): %s\n", e.what());
-      return kExitExternalTool;
-    }
+    // a failed chart is an ExternalToolError: nothing is committed (exit 4)
+    render::write_bar_chart(chart, folder.dir() / "vmax_limits", po);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  tools::commit_results(folder, "collide", tools::command_line(argc, argv), wall);
+  int replays = 0;
+  for (const auto& v : rows) replays += v.replays;
+  if (!a.quiet) {
+    std::cout << vmax_text(rows, p.strike);
+    std::printf("%d strikes on %d threads in %.2f s; results written to %s\n", replays, a.threads, wall,
+                p.out.string().c_str());
+    if (!note.empty()) std::printf("note: %s\n", note.c_str());
   }
   return 0;
 }

@@ -10,12 +10,14 @@
 
 #include "sim/collide/experiment_config.h"
 #include "sim/tools/tool_common.h"
+#include "sim/tools/tool_main.h"
 
 namespace mrms::tools {
 
 struct SafetyArgs {
-  std::string experiment, out, region, posture{"q_min"}, velocity{"0.3"}, direction, point, max_speed{"2"};
-  bool clamped{false}, force{false}, quiet{false}, no_plots{false};
+  std::string experiment, region, posture{"q_min"}, velocity{"0.3"}, direction, point, max_speed{"2"};
+  OutputArgs output;  // --out (default results/check, results/vmax), --force
+  bool clamped{false}, quiet{false}, no_plots{false};
   int threads{2};
   tools::RobotArgs robot;
 };

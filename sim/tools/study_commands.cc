@@ -32,10 +32,6 @@ using namespace mrms::studies;
 
 
 
-std::string manifest(int argc, char** argv, double wall_s) { return tools::run_manifest_json("collide", argc, argv, wall_s); }
-
-std::string experiment_path(const std::string& e) { return e.empty() ? mrms::tools::default_experiment_path() : e; }
-
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   size_t a = 0;
@@ -52,9 +48,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
   CLI::App* s = app.add_subcommand("sensitivity", "vary every documented unknown: one-at-a-time and Morris elementary effects");
-  s->add_option("--experiment", a->experiment, "experiment file (default: experiments/table1.yaml)");
-  s->add_option("--out", a->out, "output directory (default results/sensitivity)");
-  s->add_flag("--force", a->force, "overwrite existing output files");
+  tools::add_experiment_option(s, &a->experiment);
+  tools::add_output_options(s, &a->output, "output directory (default results/sensitivity)");
   s->add_option("--params", a->params, "parameters to vary (default: every documented unknown)")->delimiter(',');
   s->add_option("--trajectories", a->trajectories, "Morris trajectories r (default 10): r (k + 1) model runs")->check(tools::integer_in(1, 1000));
   s->add_option("--levels", a->levels, "Morris grid levels p, even (default 4)")->check(tools::integer_in(2, 100));
@@ -69,7 +64,7 @@ CLI::App* add_sensitivity_command(CLI::App& app, SensitivityArgs* a) {
 
 int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ExperimentConfig cfg = studies::load_experiment(experiment_path(a.experiment));
+  const ExperimentConfig cfg = studies::load_experiment(experiment_or_default(a.experiment));
   SensitivityOptions o;
   o.params = a.params;
   o.oat = !a.no_oat;
@@ -79,46 +74,34 @@ int run_sensitivity_command(const SensitivityArgs& a, int argc, char** argv) {
   o.seed = static_cast<std::uint64_t>(parse_integer(a.seed, "--seed", 0, INT64_MAX));
   o.threads = a.threads;
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
-  const fs::path out = a.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.out);
-  const std::vector<std::string> names = {"sensitivity.json", "sensitivity_oat.csv", "sensitivity_morris.csv",
-                                          "sensitivity_runs.csv", "sensitivity.md", "report.md", "manifest.json"};
-  refuse_existing_outputs(out, names, a.force);
+  const fs::path out = a.output.out.empty() ? fs::path("results") / "sensitivity" : fs::path(a.output.out);
   bool plots = !a.no_plots && o.oat;
   std::string note;
   if (plots) {
     const auto st = render::check_plotter_available();
     if (!st.available) plots = false, note = "tornado charts not drawn: " + st.message;
   }
+  OutputFolder folder(out, a.output.force, {"sensitivity.json"});
   const SensitivityResult s = run_sensitivity(cfg, replay_peak_model(), o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<std::string> pngs;
-  int rc = 0;
-  if (plots) {
-    try {
-      pngs = report::write_tornado_charts(out, s);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "collide: error: tornado charts failed (results are written): %s\n", e.what());
-      rc = 4;
-    }
-  }
+  // a failed chart is an ExternalToolError: nothing is committed (exit 4)
+  const std::vector<std::string> pngs = plots ? report::write_tornado_charts(folder.dir(), s) : std::vector<std::string>{};
   std::string report = "# Sensitivity of the Table I replay to its unknowns\n\n" + report::sensitivity_report_part(s, pngs);
   if (!note.empty()) report += "Note: " + note + "\n";
-  write_output_files(out,
-            {{"sensitivity.json", sensitivity_json(s, cfg)},
-             {"sensitivity_oat.csv", sensitivity_oat_csv(s)},
-             {"sensitivity_morris.csv", sensitivity_morris_csv(s)},
-             {"sensitivity_runs.csv", sensitivity_runs_csv(s)},
-             {"sensitivity.md", sensitivity_md(s)},
-             {"report.md", report},
-             {"manifest.json", manifest(argc, argv, wall)}},
-            a.force);
+  folder.write("sensitivity.json", sensitivity_json(s, cfg));
+  folder.write("sensitivity_oat.csv", sensitivity_oat_csv(s));
+  folder.write("sensitivity_morris.csv", sensitivity_morris_csv(s));
+  folder.write("sensitivity_runs.csv", sensitivity_runs_csv(s));
+  folder.write("sensitivity.md", sensitivity_md(s));
+  folder.write("report.md", report);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  commit_results(folder, "collide", command_line(argc, argv), wall);
   if (!a.quiet) {
     std::cout << sensitivity_md(s);
     std::printf("\n%d model runs (all rows each) on %d threads: one-at-a-time %.1f s, Morris %.1f s, total %.1f s\n", s.runs,
                 o.threads, s.oat_wall_s, s.morris_wall_s, wall);
     std::printf("results written to %s\n", out.string().c_str());
   }
-  return rc;
+  return 0;
 }
 
 void add_identify_options(CLI::App* cal, IdentifyArgs* a) {
@@ -196,18 +179,16 @@ void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>
 
 }  // namespace
 
-int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out_arg, bool force,
+int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const OutputArgs& output,
                          const std::vector<std::string>& fit, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentConfig cfg = studies::load_experiment(experiment_path(experiment));
+  ExperimentConfig cfg = studies::load_experiment(experiment_or_default(experiment));
   if (cfg.unknowns.ranges.empty()) throw InputError(cfg.source + ": no `unknowns` section: nothing is documented to fit");
   const std::vector<ParameterSet> sets = parameter_sets(a, cfg);
   const std::vector<std::vector<RowSpec>> row_sets = fit_row_sets(cfg, fit, a.loo);
   const FitOptions o = identify_fit_options(a);
-  const fs::path out = out_arg.empty() ? fs::path("results") / "calibration" : fs::path(out_arg);
-  const std::vector<std::string> names = {"candidates.csv", "candidates.json", "candidates.md", "report.md",
-                                          "manifest.json"};
-  refuse_existing_outputs(out, names, force);
+  const fs::path out = output.out.empty() ? fs::path("results") / "calibration" : fs::path(output.out);
+  OutputFolder folder(out, output.force, {"candidates.csv"});
   const PeakModel model = replay_peak_model();
   std::string synthetic_note;
   if (!a.synthetic.empty()) {
@@ -226,15 +207,12 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string md = candidates_md(fits, cfg);
   if (!synthetic_note.empty()) md = synthetic_note + "\n\n" + md;
-  write_output_files(out,
-            {{"candidates.csv", candidates_csv(fits)},
-             {"candidates.json", candidates_json(fits, cfg, o)},
-             {"candidates.md", md},
-             {"report.md", "# Calibration candidates for Table I\n\n" +
-                               (synthetic_note.empty() ? "" : synthetic_note + "\n\n") +
-                               report::candidates_report_part(fits, cfg, o)},
-             {"manifest.json", manifest(argc, argv, wall)}},
-            force);
+  folder.write("candidates.csv", candidates_csv(fits));
+  folder.write("candidates.json", candidates_json(fits, cfg, o));
+  folder.write("candidates.md", md);
+  folder.write("report.md", "# Calibration candidates for Table I\n\n" + (synthetic_note.empty() ? "" : synthetic_note + "\n\n") +
+                                report::candidates_report_part(fits, cfg, o));
+  commit_results(folder, "collide", command_line(argc, argv), wall);
   std::cout << md;
   std::printf("\n%zu fits in %.1f s; results written to %s\n", fits.size(), wall, out.string().c_str());
   return 0;

@@ -8,11 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "sim/tools/tool_main.h"
+
 namespace mrms::tools {
 
 struct SensitivityArgs {
-  std::string experiment, out;
-  bool force{false}, no_plots{false}, no_oat{false}, no_morris{false}, quiet{false};
+  std::string experiment;
+  OutputArgs output;  // --out (default results/sensitivity), --force
+  bool no_plots{false}, no_oat{false}, no_morris{false}, quiet{false};
   std::vector<std::string> params;
   int trajectories{10}, levels{4}, threads{2};
   std::string seed{"1"};  // parsed strictly: "-1" must not wrap to 2^64 - 1
@@ -31,8 +34,8 @@ struct IdentifyArgs {
 };
 // Adds the registry route's options to the calibrate subcommand.
 void add_identify_options(CLI::App* calibrate, IdentifyArgs* a);
-// experiment/out/force/fit as the calibrate subcommand parsed them.
-int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const std::string& out, bool force,
+// experiment, --out/--force and --fit as the calibrate subcommand parsed them.
+int run_identify_command(const IdentifyArgs& a, const std::string& experiment, const OutputArgs& output,
                          const std::vector<std::string>& fit, int argc, char** argv);
 
 }  // namespace mrms::tools

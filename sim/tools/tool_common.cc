@@ -16,6 +16,7 @@
 #include "src/common/parse.h"
 #include "src/common/staged_output.h"
 #include "src/common/utf8.h"
+#include "src/io/result_manifest.h"
 #include "src/io/yaml_file.h"
 #include "src/robot/mujoco_adapter.h"
 
@@ -93,18 +94,23 @@ Eigen::VectorXd load_named_posture(const std::string& path, const std::string& n
   return q;
 }
 
-std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s) {
+std::string experiment_or_default(const std::string& given) { return given.empty() ? default_experiment_path() : given; }
+
+std::string command_line(int argc, char** argv) {
+  std::string cmd;
+  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+  return cmd;
+}
+
+void commit_results(OutputFolder& folder, const std::string& tool, const std::string& command, double wall_s) {
   char host[256] = "";
   gethostname(host, sizeof host - 1);
   const std::time_t now = std::time(nullptr);
   char when[64];
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::string cmd;
-  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-  nlohmann::json j = {{"tool", tool},  {"version", suite_version_number()}, {"mujoco", mj_versionString()},
-                      {"host", host},  {"time_utc", when},        {"command", cmd},
-                      {"wall_time_s", wall_s}};
-  return j.dump(2) + "\n";
+  const io::RunRecord run{tool, suite_version_number(), mj_versionString(), host, when, command, wall_s};
+  folder.write(io::kManifestName, io::result_manifest_json(run, folder.entries()));
+  folder.commit();
 }
 
 }  // namespace mrms::tools

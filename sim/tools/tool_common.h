@@ -1,7 +1,8 @@
 #pragma once
 // What the command-line tools share besides their shape (tool_main.h): robot options,
-// named postures and the run manifest (result files are written with
-// src/common/staged_output.h's write_output_files).
+// named postures, the experiment file's default, the command line, and the commit of a
+// result folder with its manifest (src/common/staged_output.h's OutputFolder,
+// src/io/result_manifest.h).
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -41,11 +42,19 @@ nlohmann::json robot_json(const Robot& robot);
 // experiments/table1.yaml of the data folder (src/common/data_path.h).
 using mrms::default_experiment_path;
 
+// The experiment file given (--experiment), else the default.
+std::string experiment_or_default(const std::string& given);
+
+// The command line as the manifest and the reports state it: the arguments joined by spaces.
+std::string command_line(int argc, char** argv);
+
 // Reads postures.NAME (a list of numbers) from a YAML file. Throws InputError naming the
 // file, the key and the valid posture names.
 Eigen::VectorXd load_named_posture(const std::string& yaml_path, const std::string& name);
 
-// manifest.json of a run: the only result file that holds time, host and command line.
-std::string run_manifest_json(const std::string& tool, int argc, char** argv, double wall_s);
+// Writes manifest.json (the run: tool, versions, host, time, command line, wall time; and
+// the folder's record: every file it holds, with its size) into the staged folder, then
+// commits it (the folder appears whole under its name). Throws OutputError.
+void commit_results(OutputFolder& folder, const std::string& tool, const std::string& command, double wall_s);
 
 }  // namespace mrms::tools

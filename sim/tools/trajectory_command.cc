@@ -53,43 +53,32 @@ void print_trajectory_check(const TrajectoryCheck& c, const std::string& point, 
 
 int run_trajectory_command(const TrajectoryArgs& a, const Robot& robot, const std::string& point, int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  check_utf8(a.out, "--out");
+  check_utf8(a.output.out, "--out");
   const std::vector<const BodyRegion*> regions = regions_option(a.region);
   const PointOfInterest poi = robot.point(point);
-  const fs::path out = a.out.empty() ? fs::path("results") / "trajectory" : fs::path(a.out);
-  std::vector<std::string> names = {"trajectory.csv", "trajectory.json", "manifest.json"};
+  const fs::path out = a.output.out.empty() ? fs::path("results") / "trajectory" : fs::path(a.output.out);
   bool plots = !a.no_plots;
   std::string note;
   if (plots) {
     const auto st = render::check_plotter_available();
     if (!st.available) plots = false, note = "plot not drawn: " + st.message;
   }
-  if (plots) names.insert(names.end(), {"trajectory_speed.png", "trajectory_speed.svg"});
-  for (const auto& n : names)
-    if (!a.force && fs::exists(out / n))
-      throw InputError("output file '" + (out / n).string() + "' exists; use --force to overwrite or choose --out");
+  OutputFolder folder(out, a.output.force, {"trajectory.csv"});
 
   const JointTrajectory traj = load_trajectory(a.trajectory, robot);
   const auto c0 = std::chrono::steady_clock::now();
   const TrajectoryCheck c = check_trajectory(robot, poi, traj, regions, a.allow_outside_limits);
   const double check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+  folder.write("trajectory.csv", trajectory_csv(c));
+  folder.write("trajectory.json", trajectory_json(c, a.trajectory, point));
+  // a failed plot is an ExternalToolError: nothing is committed (exit 4)
+  if (plots) render::write_force_time_plot(report::trajectory_speed_plot(c, point), folder.dir() / "trajectory_speed");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_output_files(out,
-                     {{"trajectory.csv", trajectory_csv(c)},
-                      {"trajectory.json", trajectory_json(c, a.trajectory, point)},
-                      {"manifest.json", run_manifest_json("mrm", argc, argv, wall)}},
-                     a.force);
+  commit_results(folder, "mrm", command_line(argc, argv), wall);
   if (!a.quiet) {
     print_trajectory_check(c, point, check_s);
     std::printf("results written to %s\n", out.string().c_str());
     if (!note.empty()) std::printf("note: %s\n", note.c_str());
-  }
-  if (!plots) return 0;
-  try {
-    render::write_force_time_plot(report::trajectory_speed_plot(c, point), out / "trajectory_speed");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mrm: error: plot failed (results are written): %s\n", e.what());
-    return kExitExternalTool;
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "sim/tools/tool_main.h"
 #include "src/robot/robot.h"
 
 namespace mrms::tools {
@@ -13,12 +14,12 @@ namespace mrms::tools {
 struct TrajectoryArgs {
   std::string trajectory;  // --trajectory FILE (.csv, .yaml)
   std::string region;      // --region KEY or all (default all)
-  std::string out;         // --out DIR (default results/trajectory)
-  bool force{false}, no_plots{false}, quiet{false}, allow_outside_limits{false};
+  OutputArgs output;        // --out DIR (default results/trajectory), --force
+  bool no_plots{false}, quiet{false}, allow_outside_limits{false};
 };
 
-// Runs the check for the point spec; returns the exit status (4: the plot failed after the
-// results were written).
+// Runs the check for the point spec and writes the result folder whole; returns the exit
+// status (the plot failing is an ExternalToolError: exit 4, nothing written).
 int run_trajectory_command(const TrajectoryArgs& a, const Robot& robot, const std::string& point, int argc, char** argv);
 
 }  // namespace mrms::tools

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/errors.h"
+#include "src/io/result_manifest.h"
 #include "src/common/number_format.h"
 #include "src/common/parse.h"
 #include "src/common/result_table.h"
@@ -296,6 +297,7 @@ std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResu
 }
 
 std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
+  io::check_result_file(path, "minima database");  // a sweep's result folder, complete
   std::istringstream in(read_text_file(path, "minima database"));
   std::vector<MinimaEntry> out;
   std::string line;

@@ -67,6 +67,8 @@ struct MinimaEntry {
   double mrm_kg{0};
 };
 std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResult>& rows);
+// Reads minima.csv of a cube sweep; its result folder must be complete (manifest.json
+// listing it: src/io/result_manifest.h). Throws InputError naming the file and line.
 std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path);
 
 }  // namespace mrms::workspace
