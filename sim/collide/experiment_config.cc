@@ -1,4 +1,5 @@
 #include "sim/collide/experiment_config.h"
+#include "sim/collide/experiment_ranges.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -24,13 +25,15 @@ using io::Section;
 // Value ranges of the experiment file (documented in experiment_config.h).
 constexpr size_t kMaxJoints = 64;
 constexpr double kMaxAngleRad = 4.0 * M_PI;    // two turns: beyond any revolute joint's range
-constexpr double kMinVelocityMps = 1e-3;        // 1 mm/s
-constexpr double kMaxVelocityMps = 2.0;         // above the Panda's 1.7 m/s Cartesian limit
+constexpr double kMinVelocityMps = key_ranges::kVelocity.lo;  // 1 mm/s
+constexpr double kMaxVelocityMps = key_ranges::kVelocity.hi;  // above the Panda's 1.7 m/s Cartesian limit
 constexpr double kMaxForceN = 1e4;
-constexpr double kMaxArmatureKgm2 = 10.0;
-constexpr double kMaxToolM = 1.0;               // the Panda's reach is 0.855 m
-constexpr double kMinMassKg = 1e-3;
-constexpr double kMaxRigMassKg = 50.0;
+constexpr double kMaxToolM = key_ranges::kTcpOffset.hi;  // the Panda's reach is 0.855 m
+constexpr double kMinMassKg = key_ranges::kMinMassKg;
+constexpr double kMaxRigMassKg = key_ranges::kMaxRigMassKg;
+
+// key (its last component, in section s) checked with its declared range
+double read_in(Section& s, const std::string& k, const KeyRange& r) { return s.in_range(k, r.lo, r.hi, r.unit); }
 constexpr double kMinTimestepS = 1e-6;
 constexpr double kMaxTimestepS = 1e-3;
 constexpr double kMaxPerturbRel = 0.5;
@@ -112,7 +115,7 @@ void read_paper_rows(Section& top, ExperimentConfig& c) {
 void read_robot(Section& top, ExperimentConfig& c) {
   Section s = top.sub("robot");
   c.robot.hand = s.boolean("hand");
-  c.robot.armature_kgm2 = s.in_range("armature_kgm2", 0.0, kMaxArmatureKgm2, "kg m^2");
+  c.robot.armature_kgm2 = read_in(s, "armature_kgm2", key_ranges::kArmature);
   const auto t = s.numbers("tcp_offset_m", 3);
   for (int i = 0; i < 3; ++i) s.check("tcp_offset_m[" + std::to_string(i) + "]", t[i], -kMaxToolM, kMaxToolM, "m");
   c.robot.tcp_offset_F = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -139,7 +142,7 @@ void read_strike(Section& top, ExperimentConfig& c) {
     c.strike.direction_mode = DirectionMode::kVector;
     c.strike.direction_W = u.normalized();
   }
-  c.strike.impactor_radius_m = s.in_range("impactor_radius_m", 1e-3, 0.1, "m");
+  c.strike.impactor_radius_m = read_in(s, "impactor_radius_m", key_ranges::kImpactorRadius);
   if (s.has("primitives")) {
     const YAML::Node l = s.take("primitives");
     if (!l.IsSequence()) s.fail(s.key("primitives"), "expected a list of {name, centre_m, radius_m}");
@@ -170,11 +173,11 @@ void read_cover(Section& rig, ExperimentConfig& c) {
   if (!(v.shore_a > 0.0 && v.shore_a < 100.0)) s.fail(s.key("shore_a"), "expected a hardness in (0, 100)");
   const std::string rel = s.choice("hardness_relation", {"gent", "qi", "ruess"});
   v.hardness_relation = rel == "gent" ? HardnessRelation::kGent : rel == "qi" ? HardnessRelation::kQi : HardnessRelation::kRuess;
-  v.thickness_m = s.in_range("thickness_m", 1e-4, 0.1, "m");
+  v.thickness_m = read_in(s, "thickness_m", key_ranges::kCoverThickness);
   c.pendulum.cover_density_kg_m3 = s.in_range("density_kg_m3", 10.0, 5000.0, "kg/m^3");
   v.layer_correction = s.boolean("layer_correction");
-  v.modulus_scale = s.in_range("modulus_scale", 0.01, 100.0, "");
-  v.damping_s_per_m = s.in_range("damping_s_per_m", 0.0, 10.0, "s/m");
+  v.modulus_scale = read_in(s, "modulus_scale", key_ranges::kModulusScale);
+  v.damping_s_per_m = read_in(s, "damping_s_per_m", key_ranges::kCoverDamping);
   if (s.has("k")) v.k_power = s.in_range("k", 1.0, 1e12, "N/m^exponent");
   if (s.has("exponent")) v.exponent = s.in_range("exponent", 1.0, 3.0, "");
   if (v.law != CoverLawKind::kHertzLayer && !s.has("k")) s.fail(s.key("k"), "missing (required by law " + law + ")");
@@ -192,18 +195,18 @@ void read_rig(Section& top, ExperimentConfig& c) {
   {
     Section s = rig.sub("pendulum");
     PendulumConfig& p = c.pendulum;
-    p.length_m = s.in_range("length_m", 0.05, 5.0, "m");
-    p.arm_mass_kg = s.in_range("arm_mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+    p.length_m = read_in(s, "length_m", key_ranges::kPendulumLength);
+    p.arm_mass_kg = read_in(s, "arm_mass_kg", key_ranges::kArmMass);
     p.load_mass_kg = s.in_range("load_mass_kg", 0.0, kMaxRigMassKg, "kg");
     p.load_radius_m = s.in_range("load_radius_m", 1e-3, 0.5, "m");
-    p.sensor_mass_kg = s.in_range("sensor_mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+    p.sensor_mass_kg = read_in(s, "sensor_mass_kg", key_ranges::kSensorMass);
     p.sensor_thickness_m = s.in_range("sensor_thickness_m", 1e-3, 0.5, "m");
     p.sensor_radius_m = s.in_range("sensor_radius_m", 1e-3, 0.5, "m");
     s.finish();
   }
   {
     Section s = rig.sub("plate");
-    c.pendulum.plate_mass_kg = s.in_range("mass_kg", kMinMassKg, kMaxRigMassKg, "kg");
+    c.pendulum.plate_mass_kg = read_in(s, "mass_kg", key_ranges::kPlateMass);
     c.pendulum.plate_side_m = s.in_range("side_m", 0.01, 1.0, "m");
     c.pendulum.plate_thickness_m = s.in_range("thickness_m", 1e-3, 0.1, "m");
     s.finish();
@@ -227,8 +230,9 @@ void read_controller(Section& top, ExperimentConfig& c) {
   if (c.controller.stiffness_Nm_per_rad.empty() || c.controller.stiffness_Nm_per_rad.size() > kMaxJoints)
     s.fail(s.key("stiffness_Nm_per_rad"), "expected one value per joint");
   for (size_t i = 0; i < c.controller.stiffness_Nm_per_rad.size(); ++i)
-    s.check("stiffness_Nm_per_rad[" + std::to_string(i) + "]", c.controller.stiffness_Nm_per_rad[i], 0.0, 1e5, "Nm/rad");
-  c.controller.damping_ratio = s.in_range("damping_ratio", 0.0, 10.0, "");
+    s.check("stiffness_Nm_per_rad[" + std::to_string(i) + "]", c.controller.stiffness_Nm_per_rad[i], key_ranges::kControllerStiffness.lo,
+            key_ranges::kControllerStiffness.hi, key_ranges::kControllerStiffness.unit);
+  c.controller.damping_ratio = read_in(s, "damping_ratio", key_ranges::kDampingRatio);
   c.controller.feedforward = s.boolean("feedforward");
   c.controller.clamp_torque = s.boolean("clamp_torque");
   s.finish();
@@ -466,6 +470,17 @@ CoverLawParams cover_law_params(const ExperimentConfig& cfg) {
   p.exponent = cfg.cover.exponent;
   p.damping_s_per_m = cfg.cover.damping_s_per_m;
   return p;
+}
+
+}  // namespace mrms::collide
+
+namespace mrms::collide {
+
+void check_key_range(const KeyRange& r, double x, const std::string& what) {
+  if (std::isfinite(x) && x >= r.lo && x <= r.hi) return;
+  throw InputError(what + " = " + io::Section::fmt(x) + ": expected a value in [" + io::Section::fmt(r.lo) + ", " +
+                   io::Section::fmt(r.hi) + "]" + (*r.unit ? std::string(" ") + r.unit : std::string()) +
+                   " (the range of " + r.key + " in the experiment file)");
 }
 
 }  // namespace mrms::collide

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -75,16 +76,25 @@ double nlopt_objective(unsigned n, const double* u, double* grad, void* data) {
 double FitResult::max_abs_held_out_error() const {
   double m = 0;
   for (size_t i = 0; i < rows.size(); ++i)
-    if (!fitted_row[i]) m = std::max(m, std::fabs(rel_error[i]));
+    if (!fitted_row[i]) {
+      // std::max drops a NaN: a row without a finite error makes the whole error unknown
+      if (!std::isfinite(rel_error[i])) return std::numeric_limits<double>::quiet_NaN();
+      m = std::max(m, std::fabs(rel_error[i]));
+    }
   return m;
 }
 double FitResult::max_abs_ratio_error() const {
   double m = 0;
-  for (size_t i = 0; i < ratio.size(); ++i) m = std::max(m, std::fabs(ratio[i] - ratio_paper[i]));
+  for (size_t i = 0; i < ratio.size(); ++i) {
+    const double e = ratio[i] - ratio_paper[i];
+    if (!std::isfinite(e)) return std::numeric_limits<double>::quiet_NaN();  // see max_abs_held_out_error
+    m = std::max(m, std::fabs(e));
+  }
   return m;
 }
 bool FitResult::any_at_bound() const { return std::count(at_bound.begin(), at_bound.end(), true) > 0; }
 bool FitResult::reproduces() const {
+  // a NaN error compares false: never "reproduces"
   return plausible() && !held_out_rows.empty() && max_abs_held_out_error() <= kHeldOutTolerance &&
          max_abs_ratio_error() <= kRatioTolerance;
 }
@@ -271,7 +281,13 @@ ExperimentConfig with_synthetic_rows(const ExperimentConfig& cfg, const std::vec
   ExperimentConfig c = cfg;
   const ExperimentConfig truth = apply_unknowns(cfg, names, values);
   const std::vector<double> peaks = model(truth, all_paper_rows(cfg));
-  for (size_t i = 0; i < c.paper.size(); ++i) c.paper[i].force_N = peaks[i];
+  for (size_t i = 0; i < c.paper.size(); ++i) {
+    // a synthetic row without a finite positive force cannot be fitted nor compared
+    if (!(std::isfinite(peaks[i]) && peaks[i] > 0.0))
+      throw InputError("--synthetic: the model gives no finite peak force for row " + c.paper[i].scenario + ":" +
+                       c.paper[i].configuration + " (got " + g(peaks[i]) + "); choose other values");
+    c.paper[i].force_N = peaks[i];
+  }
   return c;
 }
 

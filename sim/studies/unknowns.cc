@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "sim/collide/experiment_ranges.h"
 #include "src/common/errors.h"
 
 namespace mrms::studies {
@@ -12,6 +15,21 @@ namespace mrms::studies {
 using namespace collide;  // the rig, replay and Table I this runs
 
 namespace {
+
+// What set(c, x) put into c, checked with the experiment file's own ranges
+// (experiment_ranges.h; InputError naming `what`, the value and the key), per registry
+// name. A parameter without one is checked for finiteness only.
+using ValueCheck = std::function<void(const ExperimentConfig&, const std::string& what)>;
+std::map<std::string, ValueCheck>& value_checks() {
+  static std::map<std::string, ValueCheck> checks;
+  return checks;
+}
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
@@ -32,13 +50,23 @@ void set_direction(ExperimentConfig& c, double az_deg, double el_deg) {
   c.strike.direction_W = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
 }
 
-UnknownParam field(std::string name, std::string path, double& (*ref)(ExperimentConfig&)) {
+UnknownParam field(std::string name, std::string path, double& (*ref)(ExperimentConfig&), const KeyRange* range) {
   UnknownParam p;
   p.name = std::move(name);
   p.config_path = std::move(path);
   p.get = [ref](const ExperimentConfig& c) { return ref(const_cast<ExperimentConfig&>(c)); };
   p.set = [ref](ExperimentConfig& c, double x) { ref(c) = x; };
+  if (range) {
+    value_checks()[p.name] = [ref, range](const ExperimentConfig& c, const std::string& what) {
+      check_key_range(*range, ref(const_cast<ExperimentConfig&>(c)), what);
+    };
+  }
   return p;
+}
+
+// every element of a list checked with range (the list as it is after a factor)
+void check_elements(const std::vector<double>& v, const KeyRange& range, const std::string& what) {
+  for (size_t i = 0; i < v.size(); ++i) check_key_range(range, v[i], what + " -> element " + std::to_string(i));
 }
 
 // A switch of the config: 0 = false, 1 = true.
@@ -64,7 +92,8 @@ UnknownParam switched_value(std::string name, std::string path, double on_value,
 }
 
 // A factor on every element of a per-joint list (nominal 1 whatever the file says).
-UnknownParam scale(std::string name, std::string path, std::vector<double>& (*ref)(ExperimentConfig&)) {
+UnknownParam scale(std::string name, std::string path, std::vector<double>& (*ref)(ExperimentConfig&),
+                   const KeyRange* range = nullptr) {
   UnknownParam p;
   p.name = std::move(name);
   p.config_path = std::move(path);
@@ -73,12 +102,17 @@ UnknownParam scale(std::string name, std::string path, std::vector<double>& (*re
   p.set = [ref](ExperimentConfig& c, double x) {
     for (double& v : ref(c)) v *= x;
   };
+  if (range) {
+    value_checks()[p.name] = [ref, range](const ExperimentConfig& c, const std::string& what) {
+      check_elements(ref(const_cast<ExperimentConfig&>(c)), *range, what);
+    };
+  }
   return p;
 }
 
 // A plain double field of the config.
-#define MRMS_UNKNOWN_FIELD(NAME, MEMBER) \
-  field(NAME, #MEMBER, [](ExperimentConfig& c) -> double& { return c.MEMBER; })
+#define MRMS_UNKNOWN_FIELD(NAME, MEMBER, RANGE) \
+  field(NAME, #MEMBER, [](ExperimentConfig& c) -> double& { return c.MEMBER; }, RANGE)
 
 std::vector<UnknownParam> make_registry() {
   std::vector<UnknownParam> r;
@@ -102,31 +136,46 @@ std::vector<UnknownParam> make_registry() {
     p.config_path = "robot.tcp_offset_m[2]";
     p.get = [](const ExperimentConfig& c) { return c.robot.tcp_offset_F.z(); };
     p.set = [](ExperimentConfig& c, double x) { c.robot.tcp_offset_F.z() = x; };
+    value_checks()[p.name] = [](const ExperimentConfig& c, const std::string& what) {
+      check_key_range(key_ranges::kTcpOffset, c.robot.tcp_offset_F.z(), what);
+    };
     r.push_back(p);
   }
-  r.push_back(MRMS_UNKNOWN_FIELD("strike.impactor_radius_m", strike.impactor_radius_m));
-  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.length_m", pendulum.length_m));
-  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.arm_mass_kg", pendulum.arm_mass_kg));
-  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.sensor_mass_kg", pendulum.sensor_mass_kg));
-  r.push_back(MRMS_UNKNOWN_FIELD("plate.mass_kg", pendulum.plate_mass_kg));
-  r.push_back(MRMS_UNKNOWN_FIELD("cover.modulus_scale", cover.modulus_scale));
-  r.push_back(MRMS_UNKNOWN_FIELD("cover.thickness_m", cover.thickness_m));
-  r.push_back(MRMS_UNKNOWN_FIELD("cover.damping_s_per_m", cover.damping_s_per_m));
+  r.push_back(MRMS_UNKNOWN_FIELD("strike.impactor_radius_m", strike.impactor_radius_m, &key_ranges::kImpactorRadius));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.length_m", pendulum.length_m, &key_ranges::kPendulumLength));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.arm_mass_kg", pendulum.arm_mass_kg, &key_ranges::kArmMass));
+  r.push_back(MRMS_UNKNOWN_FIELD("pendulum.sensor_mass_kg", pendulum.sensor_mass_kg, &key_ranges::kSensorMass));
+  r.push_back(MRMS_UNKNOWN_FIELD("plate.mass_kg", pendulum.plate_mass_kg, &key_ranges::kPlateMass));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.modulus_scale", cover.modulus_scale, &key_ranges::kModulusScale));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.thickness_m", cover.thickness_m, &key_ranges::kCoverThickness));
+  r.push_back(MRMS_UNKNOWN_FIELD("cover.damping_s_per_m", cover.damping_s_per_m, &key_ranges::kCoverDamping));
   r.push_back(flag("cover.layer_correction", "rig.cover.layer_correction",
                    [](ExperimentConfig& c) -> bool& { return c.cover.layer_correction; }));
   r.push_back(scale("controller.stiffness_scale", "controller.stiffness_Nm_per_rad[*] x",
-                    [](ExperimentConfig& c) -> std::vector<double>& { return c.controller.stiffness_Nm_per_rad; }));
-  r.push_back(MRMS_UNKNOWN_FIELD("controller.damping_ratio", controller.damping_ratio));
+                    [](ExperimentConfig& c) -> std::vector<double>& { return c.controller.stiffness_Nm_per_rad; },
+                    &key_ranges::kControllerStiffness));
+  r.push_back(MRMS_UNKNOWN_FIELD("controller.damping_ratio", controller.damping_ratio, &key_ranges::kDampingRatio));
   r.push_back(flag("controller.feedforward", "controller.feedforward",
                    [](ExperimentConfig& c) -> bool& { return c.controller.feedforward; }));
-  r.push_back(MRMS_UNKNOWN_FIELD("robot.armature_kgm2", robot.armature_kgm2));
-  r.push_back(MRMS_UNKNOWN_FIELD("sensor.filter_cutoff_hz", sensor.filter_cutoff_hz));
+  r.push_back(MRMS_UNKNOWN_FIELD("robot.armature_kgm2", robot.armature_kgm2, &key_ranges::kArmature));
+  r.push_back(MRMS_UNKNOWN_FIELD("sensor.filter_cutoff_hz", sensor.filter_cutoff_hz, nullptr));
+  value_checks()[r.back().name] = [](const ExperimentConfig& c, const std::string& what) {
+    // rig.sensor.filter_cutoff_hz: [0, rate_hz / 2], a range that depends on the file's rate
+    const KeyRange nyquist{"rig.sensor.filter_cutoff_hz", 0.0, 0.5 * c.sensor.rate_hz, "Hz (at most rate_hz / 2)"};
+    check_key_range(nyquist, c.sensor.filter_cutoff_hz, what);
+  };
   {
     UnknownParam p;
     p.name = "sensor.phase_fraction";
     p.config_path = "rig.sensor.phase_s x rate_hz";
     p.get = [](const ExperimentConfig& c) { return c.sensor.phase_s * c.sensor.rate_hz; };
     p.set = [](ExperimentConfig& c, double x) { c.sensor.phase_s = x / c.sensor.rate_hz; };
+    value_checks()[p.name] = [](const ExperimentConfig& c, const std::string& what) {
+      // rig.sensor.phase_s: [0, 1 / rate_hz)
+      const double f = c.sensor.phase_s * c.sensor.rate_hz;
+      if (!(f >= 0.0 && f < 1.0))
+        throw InputError(what + " = " + fmt(f) + ": expected a fraction in [0, 1) (rig.sensor.phase_s is below one sample period)");
+    };
     r.push_back(p);
   }
   {
@@ -137,6 +186,9 @@ std::vector<UnknownParam> make_registry() {
     p.get = [](const ExperimentConfig&) { return 1.0; };
     p.set = [](ExperimentConfig& c, double x) {
       for (auto& [name, v] : c.scenario_velocity_mps) v *= x;
+    };
+    value_checks()[p.name] = [](const ExperimentConfig& c, const std::string& what) {
+      for (const auto& [name, v] : c.scenario_velocity_mps) check_key_range(key_ranges::kVelocity, v, what + " -> " + name);
     };
     r.push_back(p);
   }
@@ -177,12 +229,6 @@ std::string registry_names() {
   return s;
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 }  // namespace
 
 const std::vector<UnknownParam>& unknown_registry() {
@@ -217,6 +263,10 @@ double to_unit(const UnknownRange& r, double x) {
   return (x - r.low) / (r.high - r.low);
 }
 
+// Besides unknowns.h's errors: a value the experiment file would refuse in the key it sets
+// (NaN, inf, a negative mass or thickness, a factor <= 0, a switch other than 0 or 1) is an
+// InputError through the file's own ranges, so --synthetic plate.mass_kg=-1 is refused as
+// rig.plate.mass_kg: -1 is (and a fitted value never leaves them: check_range).
 ExperimentConfig apply_unknowns(const ExperimentConfig& base, const std::vector<std::string>& names,
                                 const std::vector<double>& values) {
   if (names.size() != values.size())
@@ -225,7 +275,18 @@ ExperimentConfig apply_unknowns(const ExperimentConfig& base, const std::vector<
   ExperimentConfig c = base;
   for (size_t i = 0; i < names.size(); ++i) {
     const UnknownParam& p = find_unknown(names[i]);
-    if (p.get(c) != values[i]) p.set(c, values[i]);
+    const double x = values[i];
+    const std::string what = names[i];
+    if (!std::isfinite(x)) throw InputError(what + " = " + fmt(x) + ": expected a finite value");
+    if (p.boolean && x != 0.0 && x != 1.0)
+      throw InputError(what + " = " + fmt(x) + ": expected 0 (off) or 1 (on): the parameter is a switch");
+    if (p.relative && !(x > 0.0)) throw InputError(what + " = " + fmt(x) + ": expected a factor > 0 on the file's values");
+    if (p.get(c) != x) {
+      p.set(c, x);
+      unknown_registry();  // fills value_checks
+      const auto check = value_checks().find(p.name);
+      if (check != value_checks().end()) check->second(c, what);
+    }
   }
   return c;
 }
@@ -252,6 +313,15 @@ void check_range(const ExperimentConfig& cfg, const UnknownRange& r) {
   if (!(nominal >= r.low && nominal <= r.high))
     fail(cfg, key, "the file's value " + fmt(nominal) + " (" + param->config_path + ") lies outside [" + fmt(r.low) + ", " +
                        fmt(r.high) + "]");
+  // a study samples the whole range: both ends must give a config the file's key ranges accept
+  if (param->boolean) return;
+  for (const double end : {r.low, r.high}) {
+    try {
+      apply_unknowns(cfg, {r.name}, {end});
+    } catch (const InputError& e) {
+      fail(cfg, key, std::string("the range's end leaves the experiment file's own range: ") + e.what());
+    }
+  }
 }
 
 // A list of parameters to fit (unknowns.free, a candidate): each documented and continuous.

@@ -129,9 +129,17 @@ std::vector<ParameterSet> parameter_sets(const IdentifyArgs& a, const Experiment
     const size_t eq = fs_text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == fs_text.size())
       throw InputError("--free-set: expected NAME=a,b,..., got '" + fs_text + "'");
-    sets.push_back({fs_text.substr(0, eq), split(fs_text.substr(eq + 1), ',')});
+    const std::string name = fs_text.substr(0, eq);
+    // the candidates' rows and files are told apart by name: a second one would be lost
+    for (const auto& [other, params] : sets)
+      if (other == name)
+        throw InputError("--free-set: the name '" + name + "' is given twice" +
+                         (name == "free" ? " (--free is the set named free)" : "") + "; give each set its own name");
+    sets.push_back({name, split(fs_text.substr(eq + 1), ',')});
   }
   if (a.global || sets.empty()) {
+    for (const auto& [other, params] : sets)
+      if (other == "unknowns.free") throw InputError("--free-set: the name 'unknowns.free' is --global's; choose another");
     if (cfg.unknowns.free.empty())
       throw InputError(cfg.source + ": unknowns.free is empty; name the parameters with --free or --free-set");
     sets.push_back({"unknowns.free", cfg.unknowns.free});
@@ -174,6 +182,13 @@ void parse_synthetic(const ExperimentConfig& cfg, const std::vector<std::string>
     names->push_back(kv.substr(0, eq));
     values->push_back(parse_number(kv.substr(eq + 1), "--synthetic " + kv.substr(0, eq)));
     unknown_range(cfg, names->back());
+    // the experiment file's own range of the key it sets (a negative mass would abort the
+    // rig's build, a negative thickness give NaN forces)
+    try {
+      apply_unknowns(cfg, {names->back()}, {values->back()});
+    } catch (const InputError& e) {
+      throw InputError(std::string("--synthetic ") + e.what());
+    }
   }
 }
 
@@ -187,14 +202,14 @@ int run_identify_command(const IdentifyArgs& a, const std::string& experiment, c
   const std::vector<ParameterSet> sets = parameter_sets(a, cfg);
   const std::vector<std::vector<RowSpec>> row_sets = fit_row_sets(cfg, fit, a.loo);
   const FitOptions o = identify_fit_options(a);
+  std::vector<std::string> sn;
+  std::vector<double> sv;
+  parse_synthetic(cfg, a.synthetic, &sn, &sv);  // every value checked before any work
   const fs::path out = output.out.empty() ? fs::path("results") / "calibration" : fs::path(output.out);
   OutputFolder folder(out, output.force, {"candidates.csv"});
   const PeakModel model = replay_peak_model();
   std::string synthetic_note;
   if (!a.synthetic.empty()) {
-    std::vector<std::string> sn;
-    std::vector<double> sv;
-    parse_synthetic(cfg, a.synthetic, &sn, &sv);
     cfg = with_synthetic_rows(cfg, sn, sv, model);
     synthetic_note = "SYNTHETIC rows: the paper's forces are replaced by the model's at";
     for (const auto& kv : a.synthetic) synthetic_note += " " + kv;

@@ -189,6 +189,26 @@ TEST(collide_Cli, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
           {"calibrate --free cover.thickness_m --synthetic cover.thickness_m --out {out}/c", 2,
            "--synthetic: expected name=value, got 'cover.thickness_m'"},
           {"calibrate --free cover.thickness_m --starts 0 --out {out}/c", 2, "--starts"},
+          // issue 22: --synthetic values through the experiment file's own key ranges (before:
+          // NaN forces judged "reproduces: yes", and SIGABRT for a negative plate mass)
+          {"calibrate --free cover.thickness_m --synthetic cover.thickness_m=-0.01 --out {out}/c", 2,
+           "--synthetic cover.thickness_m = -0.01: expected a value in [0.0001, 0.1] m (the range of rig.cover.thickness_m "
+           "in the experiment file)"},
+          {"calibrate --free cover.thickness_m --synthetic plate.mass_kg=-1 --out {out}/c", 2,
+           "--synthetic plate.mass_kg = -1: expected a value in [0.001, 50] kg (the range of rig.plate.mass_kg"},
+          {"calibrate --free cover.thickness_m --synthetic controller.stiffness_scale=1e9 --out {out}/c", 2,
+           "--synthetic controller.stiffness_scale -> element 0 = "},
+          {"calibrate --free cover.thickness_m --synthetic controller.stiffness_scale=-1 --out {out}/c", 2,
+           "--synthetic controller.stiffness_scale = -1: expected a factor > 0"},
+          {"calibrate --free cover.thickness_m --synthetic controller.feedforward=0.5 --out {out}/c", 2,
+           "--synthetic controller.feedforward = 0.5: expected 0 (off) or 1 (on)"},
+          {"calibrate --free cover.thickness_m --synthetic sensor.phase_fraction=1 --out {out}/c", 2,
+           "--synthetic sensor.phase_fraction = 1: expected a fraction in [0, 1)"},
+          // two candidates of one name: the second's rows would overwrite the first's
+          {"calibrate --free-set a=cover.thickness_m --free-set a=plate.mass_kg --out {out}/c", 2,
+           "--free-set: the name 'a' is given twice"},
+          {"calibrate --free cover.thickness_m --free-set free=plate.mass_kg --out {out}/c", 2,
+           "--free-set: the name 'free' is given twice (--free is the set named free)"},
       },
       out);
   fs::remove_all(out);
