@@ -115,6 +115,17 @@ JointTrajectory parse_trajectory_csv(const std::string& text, const std::string&
 }
 
 JointTrajectory parse_trajectory_yaml(const std::string& text, const std::string& source, const Robot& robot) {
+  // yaml-cpp builds a node per number (~500 bytes each): a long YAML trajectory is refused before
+  // parsing. Every scalar follows one of these characters, so their count bounds the nodes.
+  size_t separators = 0;
+  for (const char ch : text) separators += ch == ',' || ch == '\n' || ch == '[' || ch == '{' || ch == '-' || ch == ':';
+  if (text.size() > kMaxYamlTrajectoryBytes || separators > kMaxYamlTrajectoryValues) {
+    throw InputError(source + ": a YAML trajectory is limited to " + std::to_string(kMaxYamlTrajectoryBytes >> 20) +
+                     " MiB and " + std::to_string(kMaxYamlTrajectoryValues) + " values (50 000 to 100 000 samples of a 7-joint arm); this one has " +
+                     std::to_string(text.size()) + " bytes and up to " + std::to_string(separators) +
+                     " values: give it as CSV (a header TIME,JOINT,... then one line per sample), which is read "
+                     "without that limit");
+  }
   const YAML::Node root = io::parse_yaml_text(text, source);
   io::Section top(root, "", source);  // a mapping with exactly joints and samples
   const std::vector<std::string> names = top.strings("joints");

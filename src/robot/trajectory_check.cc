@@ -1,5 +1,6 @@
 #include "src/robot/trajectory_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -21,10 +22,30 @@ void check_times(const JointTrajectory& traj, int dof) {
   }
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(traj.t_s[i])) throw InputError("trajectory: time of sample " + std::to_string(i + 1) + " is not finite");
+    if (!(std::fabs(traj.t_s[i]) <= kMaxTrajectoryTimeS)) {
+      std::ostringstream s;
+      s << "trajectory: time of sample " << i + 1 << " is " << traj.t_s[i] << " s; expected |t| <= " << kMaxTrajectoryTimeS
+        << " s";
+      throw InputError(s.str());
+    }
     if (i > 0 && !(traj.t_s[i] > traj.t_s[i - 1])) {
       std::ostringstream s;
       s << "trajectory: times must increase strictly; sample " << i + 1 << " (t = " << traj.t_s[i]
         << " s) is not after sample " << i << " (t = " << traj.t_s[i - 1] << " s)";
+      throw InputError(s.str());
+    }
+  }
+  // steps far below the span are rounding, not sampling: the finite differences would
+  // divide by them (1e-200 s steps give infinite velocities)
+  const double span = traj.t_s[n - 1] - traj.t_s[0];
+  const double min_step = std::max(kMinTrajectoryStepS, kMinTrajectoryStepRel * span);
+  for (size_t i = 1; i < n; ++i) {
+    const double step = traj.t_s[i] - traj.t_s[i - 1];
+    if (!(step >= min_step)) {
+      std::ostringstream s;
+      s << "trajectory: step from sample " << i << " to " << i + 1 << " is " << step << " s; expected steps of at least "
+        << min_step << " s (" << kMinTrajectoryStepS << " s, and " << kMinTrajectoryStepRel << " of the span " << span
+        << " s)";
       throw InputError(s.str());
     }
   }
@@ -83,6 +104,14 @@ TrajectoryCheck check_trajectory(const Robot& robot, const PointOfInterest& poi,
     // J_v is still in the workspace's buffers after posture_metrics
     const Eigen::Vector3d v_W = kin.jacobian_v() * qd.col(static_cast<Eigen::Index>(i));
     const double speed = v_W.norm();
+    // the time and step ranges keep velocities finite; a robot or posture that still
+    // gives a non-finite speed must not pass for a slow motion (NaN > limit is false)
+    if (!std::isfinite(speed)) {
+      std::ostringstream s;
+      s << "trajectory sample " << i + 1 << " (t = " << traj.t_s[i]
+        << " s): the point's speed is not finite (joint velocities from the steps around it overflow)";
+      throw InputError(s.str());
+    }
     out.mrm_kg[i] = pm.mrm_kg;
     out.speed_mps[i] = speed;
     // at rest the direction of a strike is unknown: the limit then uses the MRM

@@ -16,6 +16,14 @@
 
 namespace mrms {
 
+// The times a trajectory may have: |t| <= 1e9 s (31 years; beyond it the finite differences
+// overflow: 1e300 s), and steps of at least 1e-9 s and 1e-9 of the span (a 1 kHz
+// controller's 1 ms is far above both; smaller steps are rounding, and 1e-200 s steps
+// would make the velocities infinite).
+inline constexpr double kMaxTrajectoryTimeS = 1e9;
+inline constexpr double kMinTrajectoryStepS = 1e-9;
+inline constexpr double kMinTrajectoryStepRel = 1e-9;
+
 // Samples of a joint trajectory: times strictly increasing, q one column per sample.
 struct JointTrajectory {
   std::vector<double> t_s;
@@ -47,8 +55,9 @@ struct TrajectoryCheck {
 Eigen::MatrixXd joint_velocities(const JointTrajectory& traj);
 
 // Evaluates the trajectory at the point for the regions. Throws InputError for fewer than
-// 2 samples, times not finite or not strictly increasing, a row count other than dof(),
-// or a posture Robot::check_posture rejects (naming the sample).
+// 2 samples, times not finite, outside +-kMaxTrajectoryTimeS or not strictly increasing,
+// a step below the minimum above, a row count other than dof(), a posture
+// Robot::check_posture rejects, or a sample whose speed is not finite (naming the sample).
 TrajectoryCheck check_trajectory(const Robot& robot, const PointOfInterest& poi, const JointTrajectory& traj,
                                  const std::vector<const BodyRegion*>& regions, bool allow_outside_limits = false);
 

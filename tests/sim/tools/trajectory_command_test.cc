@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 
 namespace {
@@ -92,6 +93,54 @@ TEST(MrmTrajectoryCli, BadInputExits2AndWritesNothing) {
   const ToolRun again = run("--trajectory " + (d / "ok.csv").string() + " --no-plots" + out);
   EXPECT_EQ(again.status, 2);
   EXPECT_NE(again.err.find("exists; use --force"), std::string::npos);
+}
+
+// Trajectories a planner's bug or an attacker could write: exit 2 naming the sample or
+// the limit, nothing written (issue 22). Before: -nan speeds with exit 0 (times of 1e300 s),
+// an internal error (1e-200 s steps), a YAML file of 1e6 samples read for 38 s and 4.3 GB
+// then refused as "aliases expanding?", and --save-mjcf dropping the trajectory unseen.
+TEST(MrmTrajectoryCli, HostileTrajectoriesExit2NamingTheSample) {
+  const fs::path out = mrms::testing::fresh_temp_dir("mrm_traj_hostile");
+  const fs::path in = mrms::testing::fresh_temp_dir("mrm_traj_hostile_in");
+  fs::create_directories(out / "previous");
+  std::ofstream(out / "previous" / "trajectory.csv") << "an earlier result\n";
+  fs::create_directories(in);
+  const std::string head = "time,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6,panda_joint7\n";
+  const std::string q = ",1.81,-1.76,-0.75,-2.43,-2.35,1.86,-2.27\n", q2 = ",1.71,-1.76,-0.75,-2.43,-2.35,1.86,-2.27\n";
+  std::ofstream(in / "huge_times.csv") << head << "0" << q << "1e300" << q2 << "1.5e300" << q;
+  std::ofstream(in / "tiny_steps.csv") << head << "0" << q << "1e-200" << q2 << "2e-200" << q;
+  // steps of 1e-12 s within a 1 s span: rounding, not sampling
+  std::ofstream(in / "rounding_step.csv") << head << "0" << q << "1e-12" << q2 << "1" << q;
+  {
+    // 1.1 million values in 2.2 MB: refused before yaml-cpp builds a node per number
+    std::ofstream y(in / "long.yaml");
+    y << "joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]\n"
+      << "samples: [";
+    for (int i = 0; i < 137500; ++i) y << (i ? "," : "") << "[" << i << ",1,1,1,1,1,1,1]";
+    y << "]\n";
+  }
+  std::ofstream(in / "ok.csv") << csv(1.0, 11);
+  const std::string dest = " --no-plots --out {out}/t";
+  mrms::testing::expect_hostile_cases(
+      "mrm",
+      {
+          {"--trajectory " + (in / "huge_times.csv").string() + dest, 2,
+           "trajectory: time of sample 2 is 1e+300 s; expected |t| <= 1e+09 s"},
+          {"--trajectory " + (in / "tiny_steps.csv").string() + dest, 2,
+           "trajectory: step from sample 1 to 2 is 1e-200 s; expected steps of at least 1e-09 s"},
+          {"--trajectory " + (in / "rounding_step.csv").string() + dest, 2, "step from sample 1 to 2 is 1e-12 s"},
+          {"--trajectory " + (in / "long.yaml").string() + dest, 2,
+           "long.yaml: a YAML trajectory is limited to 8 MiB and 1000000 values"},
+          {"--trajectory " + (in / "long.yaml").string() + dest, 2, "give it as CSV"},
+          {"--trajectory " + (in / "ok.csv").string() + " --save-mjcf {out}/robot.xml", 2,
+           "--save-mjcf writes the robot and exits: --trajectory would be ignored"},
+          {"--save-mjcf {out}/robot.xml --out {out}/t", 2, "--out would be ignored"},
+          {"--trajectory " + (in / "ok.csv").string() + " --no-plots --out {out}/previous", 2,
+           "output '{out}/previous' exists; use --force"},
+      },
+      out);
+  fs::remove_all(out);
+  fs::remove_all(in);
 }
 
 }  // namespace
