@@ -68,7 +68,11 @@ std::string shape_text(const py::array& a) {
 
 // str or os.PathLike -> the path as text
 std::string fspath(const py::object& path) {
-  return py::module_::import("os").attr("fsdecode")(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  const std::string p =
+      py::module_::import("os").attr("fsdecode")(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  // the C file functions would stop at the NUL and open another file: refused as open() does
+  if (p.find('\0') != std::string::npos) throw py::value_error("embedded null byte in path '" + std::string(p.c_str()) + "...'");
+  return p;
 }
 
 void check_readable_file(const std::string& path, const std::string& what) {

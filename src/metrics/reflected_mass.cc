@@ -96,13 +96,43 @@ double reflected_mass(const Eigen::Matrix3d& Lambda_v_inv, const Eigen::Vector3d
   return q > 0.0 ? 1.0 / q : kInf;
 }
 
+// The masses divided by a power of two near the largest (exact: only the exponent
+// changes), so that m1 m2 m3 and the sums inside R_F neither overflow (masses of 1e300)
+// nor underflow (1e-300). The largest scaled mass lies in [1, 4).
+namespace {
+Eigen::Vector3d scaled_masses(double m1, double m2, double m3, int* even_exponent, const char* who) {
+  const double big = std::max({m1, m2, m3});
+  *even_exponent = 2 * static_cast<int>(std::floor(std::ilogb(big) / 2.0));
+  const Eigen::Vector3d a(std::ldexp(m1, -*even_exponent), std::ldexp(m2, -*even_exponent),
+                          std::ldexp(m3, -*even_exponent));
+  // a ratio beyond the double range (1e300 kg and 1e-300 kg) leaves a scaled mass without
+  // its digits or at 0, where R_F diverges: refused rather than answered wrong
+  if (a.minCoeff() < std::numeric_limits<double>::min()) {
+    throw std::domain_error(std::string(who) + ": principal masses differing by more than a factor of 1e307 (got " +
+                            std::to_string(std::min({m1, m2, m3})) + " and " + std::to_string(big) +
+                            "): beyond the double range of the closed form");
+  }
+  return a;
+}
+}  // namespace
+
+// (reflected_mass.h) Evaluated on the masses scaled by a power of two: exact over the whole
+// double range (1e300 kg three times gives 1e300 kg, 1e-300 kg gives 1e-300 kg); masses
+// whose ratio exceeds 1e307 are refused with std::domain_error.
 double mrm_closed_form(double m1, double m2, double m3) {
   check_masses(m1, m2, m3, "mrm_closed_form");
-  return std::sqrt(m1 * m2 * m3) * carlson_rf(m1, m2, m3);
+  // MRM is homogeneous of degree 1 in the masses: MRM(m) = 2^e MRM(m / 2^e)
+  int e = 0;
+  const Eigen::Vector3d a = scaled_masses(m1, m2, m3, &e, "mrm_closed_form");
+  // each root taken alone: the product of three scaled masses may underflow (ratios above 1e150)
+  return std::ldexp(std::sqrt(a[0]) * std::sqrt(a[1]) * std::sqrt(a[2]) * carlson_rf(a[0], a[1], a[2]), e);
 }
 
-Eigen::Vector3d mrm_closed_form_gradient(const Eigen::Vector3d& m) {
-  check_masses(m[0], m[1], m[2], "mrm_closed_form_gradient");
+Eigen::Vector3d mrm_closed_form_gradient(const Eigen::Vector3d& m_in) {
+  check_masses(m_in[0], m_in[1], m_in[2], "mrm_closed_form_gradient");
+  // the gradient is homogeneous of degree 0: that of the scaled masses
+  int e = 0;
+  const Eigen::Vector3d m = scaled_masses(m_in[0], m_in[1], m_in[2], &e, "mrm_closed_form_gradient");
   // MRM = sqrt(m1 m2 m3) R_F(m1, m2, m3) and dR_F/dz = -R_D(x, y, z) / 6
   const double root = std::sqrt(m[0] * m[1] * m[2]);
   const double mrm = root * carlson_rf(m[0], m[1], m[2]);

@@ -33,6 +33,16 @@ class BadInput(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, os.path.basename(f.name)):
                 mrms.Robot.from_urdf(f.name)
 
+    def test_paths_with_nul_are_refused_as_open_refuses_them(self):
+        # the C file functions stop at the NUL: "p.xml\0junk" would load p.xml (issue 22)
+        urdf = os.path.join(os.path.dirname(__file__), "../../../models/panda/panda.urdf")
+        with self.assertRaises(ValueError):
+            open(urdf + "\0junk")  # Python's own rule
+        for load in (mrms.Robot.from_urdf, mrms.Robot.from_mjcf, mrms.postures, mrms.replay):
+            with self.subTest(load=load.__name__):
+                with self.assertRaisesRegex(ValueError, "embedded null byte"):
+                    load(urdf + "\0junk")
+
     def test_each_loader_refuses_the_other_format(self):
         urdf = os.path.join(os.path.dirname(__file__), "../../../models/panda/panda.urdf")
         with self.assertRaisesRegex(ValueError, "not an MJCF file.*Robot.from_urdf"):

@@ -157,6 +157,25 @@ class MrmFromMasses(unittest.TestCase):
         for m in (1e-3, 1.0, 7.5, 1e3):
             self.assertAlmostEqual(mrms.mrm_from_masses(m, m, m), m, delta=4 * np.finfo(float).eps * m)
 
+    def test_exact_over_the_whole_double_range(self):
+        # MRM is homogeneous of degree 1: scaled masses give the scaled MRM, from the
+        # smallest normal double to the largest (before: inf at 1e300, 0.0 at 1e-300)
+        for m in (1e300, 1e-300, 1.7e308, 2.3e-308, 5e-324):
+            with self.subTest(m=m):
+                self.assertAlmostEqual(mrms.mrm_from_masses(m, m, m), m, delta=4 * np.finfo(float).eps * m)
+        base = mrms.mrm_from_masses(1.0, 2.0, 3.0)
+        for s in (1e300, 1e-300, 2.0**1000, 2.0**-1000):
+            with self.subTest(s=s):
+                self.assertAlmostEqual(mrms.mrm_from_masses(s, 2 * s, 3 * s) / s, base, delta=8 * np.finfo(float).eps * base)
+        # masses 1e150 apart: finite, positive, between the smallest and the largest
+        v = mrms.mrm_from_masses(1e150, 1e-150, 1.0)
+        self.assertTrue(1e-150 < v < 1e150 and math.isfinite(v), v)
+        # a ratio beyond the double range is refused, not answered 0 or nan
+        for masses in ((1e300, 1e-300, 1.0), (1e-300, 1e-300, 1e300)):
+            with self.subTest(masses=masses):
+                with self.assertRaisesRegex(ValueError, "beyond the double range"):
+                    mrms.mrm_from_masses(*masses)
+
     def test_against_quadrature_over_the_sphere(self):
         # mean of m_u = 1 / sum(u_i^2 / m_i) over the unit sphere: Gauss-Legendre in cos(theta)
         # times the trapezoid rule in phi (spectrally accurate for this smooth periodic
