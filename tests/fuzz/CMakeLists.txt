@@ -2,17 +2,19 @@
 # regression test per target that feeds it the committed seeds and crash inputs.
 # TARGET -> library it exercises, and a shipped file the target must accept (proves the
 # harness gets past the parser's first check).
-set(MRMS_FUZZ_TARGETS experiment_config cube_config urdf_to_mjcf cube_merge mjcf_robot)
+set(MRMS_FUZZ_TARGETS experiment_config cube_config urdf_to_mjcf cube_merge mjcf_robot trajectory)
 set(MRMS_FUZZ_LIB_experiment_config mrms_studies)
 set(MRMS_FUZZ_LIB_cube_config mrms_workspace)
 set(MRMS_FUZZ_LIB_urdf_to_mjcf mrms_robot)
 set(MRMS_FUZZ_LIB_cube_merge mrms_workspace)
 set(MRMS_FUZZ_LIB_mjcf_robot mrms_robot)
+set(MRMS_FUZZ_LIB_trajectory mrms_tool_common)
 set(MRMS_FUZZ_ACCEPT_experiment_config experiments/table1.yaml)
 set(MRMS_FUZZ_ACCEPT_cube_config experiments/cube.yaml)
 set(MRMS_FUZZ_ACCEPT_urdf_to_mjcf models/panda/panda.urdf)
 set(MRMS_FUZZ_ACCEPT_cube_merge tests/fuzz/corpus/cube_merge/two_shards.txt)
 set(MRMS_FUZZ_ACCEPT_mjcf_robot tests/fuzz/corpus/mjcf_robot/panda.xml)
+set(MRMS_FUZZ_ACCEPT_trajectory tests/fuzz/corpus/trajectory/csv_three.txt)
 
 foreach(t ${MRMS_FUZZ_TARGETS})
   if(MRMS_BUILD_FUZZERS)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs one libFuzzer target for a given time:
 #   tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
-# TARGET: experiment_config | cube_config | urdf_to_mjcf | cube_merge | mjcf_robot.
+# TARGET: experiment_config | cube_config | urdf_to_mjcf | cube_merge | mjcf_robot | trajectory.
 # Builds into build-fuzz/ (clang, -DMRMS_BUILD_FUZZERS=ON), starts from the committed seeds
 # (tests/fuzz/corpus/TARGET, read only) and a working corpus build-fuzz/fuzz/corpus-TARGET
 # that grows across runs. Runs in fork mode and goes on after a crash, so one known bug
@@ -10,7 +10,7 @@
 # list of artifacts. Exit status 0 if the run found nothing, 1 otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-targets="experiment_config cube_config urdf_to_mjcf cube_merge mjcf_robot"
+targets="experiment_config cube_config urdf_to_mjcf cube_merge mjcf_robot trajectory"
 if [ $# -lt 2 ] || [[ " $targets " != *" $1 "* ]] || ! [[ "$2" =~ ^[0-9]+$ ]]; then
   echo "usage: tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]; TARGET: $targets" >&2
   exit 2
