@@ -2,6 +2,8 @@
 // byte, the optimiser's JSON, and the bad-input cases (exit 2, message, nothing written).
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 #include <sys/wait.h>
 
 #include <array>
@@ -53,6 +55,32 @@ TEST(CubeCliTest, MergedShardsEqualTheSingleRun) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(incomplete));
+  // a complete sweep's cube.csv is read from its folder, which must be whole (issue 22: a
+  // folder killed half-made, or cut short by hand, cannot pass for a finished one)
+  const fs::path again = fresh_dir("cube_cli_from_single");
+  EXPECT_EQ(run("merge --no-plots --out " + again.string() + " " + (single / "cube.csv").string()).status, 0);
+  EXPECT_EQ(slurp(again / "minima.csv"), slurp(single / "minima.csv"));
+  fs::remove(single / "minima.csv");
+  const fs::path refused = fresh_dir("cube_cli_from_incomplete");
+  const ToolRun cut = run("merge --no-plots --out " + refused.string() + " " + (single / "cube.csv").string());
+  EXPECT_EQ(cut.status, 2);
+  EXPECT_NE(cut.err.find("'" + single.string() + "' is not a complete result folder: 'minima.csv' is missing"),
+            std::string::npos)
+      << cut.err;
+  EXPECT_FALSE(fs::exists(refused));
+  fs::remove(single / "manifest.json");  // e.g. a folder written by a version that committed file by file
+  const ToolRun unrecorded = run("merge --no-plots --out " + refused.string() + " " + (single / "cube.csv").string());
+  EXPECT_EQ(unrecorded.status, 2);
+  EXPECT_NE(unrecorded.err.find("it has no manifest.json"), std::string::npos) << unrecorded.err;
+}
+
+// The output folder is checked before the sweep: an unwritable place fails at once, not
+// after computing everything (before issue 22 it was found only at the end).
+TEST(CubeCliTest, UnwritableOutputFailsBeforeTheSweep) {
+  // 64000 postures x 2000 samples would run for many minutes: the refusal comes first
+  const ToolRun r = run("sweep --grid 40 --q7-samples 2000 --no-plots --out /proc/mrms_no_such_place/cube");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot create output folder '/proc/mrms_no_such_place'"), std::string::npos) << r.err;
 }
 
 TEST(CubeCliTest, PlotsAreWritten) {
