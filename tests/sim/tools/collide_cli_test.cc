@@ -1,6 +1,10 @@
 // Tests the collide tool: bad input exits 2 with a clear message and writes nothing;
 // results are byte-identical across runs; existing output is not overwritten.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +13,9 @@
 #include <sstream>
 #include <string>
 
+#include "src/common/errors.h"
+#include "src/common/staged_output.h"
+#include "src/io/result_manifest.h"
 #include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 #include "tests/support/yaml_edit.h"
@@ -231,6 +238,73 @@ TEST(collide_Cli, ReportExplainsTheRatiosUnlessAskedNotTo) {
     EXPECT_EQ(mrms::testing::read_file(a / f), mrms::testing::read_file(b / f)) << f;
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+}  // namespace
+
+// ---- a results folder is whole or absent (issue 22) ----
+
+namespace {
+
+// Absent, or complete: its manifest lists every file with its size (what cube merge and the
+// other readers check) and the Table I result is there.
+void expect_absent_or_complete(const fs::path& out, const std::string& when) {
+  if (!fs::exists(out)) return;
+  try {
+    mrms::io::check_result_folder(out);
+  } catch (const mrms::InputError& e) {
+    ADD_FAILURE() << when << ": " << e.what();
+  }
+  EXPECT_TRUE(fs::is_regular_file(out / "table1.json")) << when;
+}
+
+// Runs collide with the commit-step hook (it stops itself at each step of its commit) and
+// checks the folder at every stop; kills it at stop number kill_at (-1: never). Returns
+// the number of stops seen.
+int run_collide_stopping(const std::string& args, const fs::path& out, int kill_at) {
+  const std::string cmd = "exec " + mrms::testing::bin_dir() + "/collide " + args + " >/dev/null 2>&1";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::setenv(mrms::OutputFolder::kStopAtCommitStepsEnv, "1", 1);
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0, stops = 0;
+  while (::waitpid(child, &status, WUNTRACED) == child && WIFSTOPPED(status)) {
+    expect_absent_or_complete(out, args + ": stopped at commit step " + std::to_string(stops));
+    ::kill(child, stops++ == kill_at ? SIGKILL : SIGCONT);
+  }
+  if (kill_at < 0 || kill_at >= stops) {
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
+  } else {
+    EXPECT_TRUE(WIFSIGNALED(status)) << args;
+  }
+  expect_absent_or_complete(out, args + (kill_at >= 0 ? ": killed at step " + std::to_string(kill_at) : ": done"));
+  return stops;
+}
+
+TEST(CollideCliTest, KillDuringTheCommitLeavesTheFolderAbsentOrComplete) {
+  const fs::path root = fresh_dir("kill_commit");
+  fs::create_directories(root);
+  const fs::path out = root / "r";
+  const std::string args = "--scenario I --no-plots --explain none --quiet --out " + out.string();
+  // a new folder: absent until the rename, then complete (staged, synced, replaced, ...)
+  const int steps = run_collide_stopping(args, out, -1);
+  EXPECT_GE(steps, 5);
+  ASSERT_TRUE(fs::exists(out / "manifest.json"));
+  const std::string first = mrms::testing::read_file(out / "manifest.json");
+  // --force over it, killed just after the exchange and just before it: the old or the new
+  // result, whole; the lock died with the writer, so the next run goes ahead and leaves
+  // nothing beside the folder
+  run_collide_stopping("--force " + args, out, 2);
+  const std::string second = mrms::testing::read_file(out / "manifest.json");
+  EXPECT_NE(second, first) << "killed after the exchange: the new result";
+  run_collide_stopping("--force " + args, out, 1);
+  EXPECT_EQ(mrms::testing::read_file(out / "manifest.json"), second) << "killed before the exchange: the old result";
+  run_collide_stopping("--force " + args, out, -1);
+  EXPECT_NE(mrms::testing::read_file(out / "manifest.json"), second);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1) << "leftovers beside the folder";
+  fs::remove_all(root);
 }
 
 }  // namespace
