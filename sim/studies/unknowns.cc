@@ -160,9 +160,11 @@ std::vector<UnknownParam> make_registry() {
   r.push_back(MRMS_UNKNOWN_FIELD("robot.armature_kgm2", robot.armature_kgm2, &key_ranges::kArmature));
   r.push_back(MRMS_UNKNOWN_FIELD("sensor.filter_cutoff_hz", sensor.filter_cutoff_hz, nullptr));
   value_checks()[r.back().name] = [](const ExperimentConfig& c, const std::string& what) {
-    // rig.sensor.filter_cutoff_hz: [0, rate_hz / 2], a range that depends on the file's rate
-    const KeyRange nyquist{"rig.sensor.filter_cutoff_hz", 0.0, 0.5 * c.sensor.rate_hz, "Hz (at most rate_hz / 2)"};
-    check_key_range(nyquist, c.sensor.filter_cutoff_hz, what);
+    // the file caps rig.sensor.filter_cutoff_hz at the output's Nyquist rate (above it the
+    // filter is none); the study deliberately samples cut-offs above it (the firmware's
+    // setting is unknown), so only a cut-off >= 0 is required here
+    const double f = c.sensor.filter_cutoff_hz;
+    if (!(f >= 0.0 && std::isfinite(f))) throw InputError(what + " = " + fmt(f) + ": expected a cut-off >= 0 Hz (0: none)");
   };
   {
     UnknownParam p;
