@@ -88,6 +88,16 @@ TEST(UnknownsTest, StrictSectionNamesTheKey) {
   EXPECT_NE(error_of(edited("  free: []                   # what", "  free: [cover.hardness]  # what"))
                 .find("unknowns.free[0]: 'cover.hardness' is not a documented unknown"),
             std::string::npos);
+  // a documented range must stay inside the file's own range of the key (issue 22): a study
+  // sampling it would otherwise build a rig the file itself refuses
+  EXPECT_NE(error_of(edited("plate.mass_kg: {low: 0.1, high: 0.8,", "plate.mass_kg: {low: 0.1, high: 80,"))
+                .find("unknowns.ranges.plate.mass_kg: the range's end leaves the experiment file's own range: plate.mass_kg "
+                      "= 80: expected a value in [0.001, 50] kg (the range of rig.plate.mass_kg in the experiment file)"),
+            std::string::npos)
+      << error_of(edited("plate.mass_kg: {low: 0.1, high: 0.8,", "plate.mass_kg: {low: 0.1, high: 80,"));
+  EXPECT_NE(error_of(edited("{low: 0.1, high: 1.5, scale: log", "{low: 0.1, high: 1e3, scale: log"))
+                .find("controller.stiffness_scale -> element 0 = 3e+06: expected a value in [0, 100000] Nm/rad"),
+            std::string::npos);
   EXPECT_NE(error_of(edited("source: \"pivot to plate centre of the CSM device (Kirschner et al. 2021), geometry not published: bench-top devices of 0.3-1 m\"", "source: \" \""))
                 .find("pendulum.length_m.source: expected a non-empty source"),
             std::string::npos);
@@ -115,6 +125,35 @@ TEST(UnknownsTest, ApplySetsExactlyTheNamedFields) {
   EXPECT_NEAR(f.strike.direction_W.z(), 0.5, 1e-15);
   EXPECT_THROW(apply_unknowns(base, {"nope"}, {1.0}), InputError);
   EXPECT_THROW(apply_unknowns(base, {"pendulum.length_m"}, {}), InputError);
+}
+
+// Values the experiment file would refuse are refused here too, through the same ranges
+// (issue 22: a negative plate mass aborted the rig's build, a negative cover thickness gave
+// NaN forces that a fit judged "reproduces").
+TEST(UnknownsTest, ApplyRefusesWhatTheFileWouldRefuse) {
+  const ExperimentConfig base = parse_experiment(shipped_text(), "table1.yaml");
+  const auto error = [&](const std::string& name, double x) {
+    try {
+      apply_unknowns(base, {name}, {x});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("plate.mass_kg", -1.0),
+            "plate.mass_kg = -1: expected a value in [0.001, 50] kg (the range of rig.plate.mass_kg in the experiment file)");
+  EXPECT_EQ(error("cover.thickness_m", -0.01),
+            "cover.thickness_m = -0.01: expected a value in [0.0001, 0.1] m (the range of rig.cover.thickness_m in the "
+            "experiment file)");
+  EXPECT_NE(error("pendulum.length_m", std::nan("")).find("expected a finite value"), std::string::npos);
+  EXPECT_NE(error("strike.azimuth_deg", INFINITY).find("expected a finite value"), std::string::npos);
+  EXPECT_NE(error("controller.stiffness_scale", 0.0).find("expected a factor > 0"), std::string::npos);
+  EXPECT_NE(error("controller.feedforward", 0.5).find("expected 0 (off) or 1 (on)"), std::string::npos);
+  EXPECT_NE(error("sensor.phase_fraction", 1.0).find("expected a fraction in [0, 1)"), std::string::npos);
+  EXPECT_NE(error("scenarios.velocity_scale", 100.0).find("scenarios.velocity_scale -> I = "), std::string::npos);
+  // the file's own limits themselves pass
+  EXPECT_EQ(error("plate.mass_kg", 50.0), "");
+  EXPECT_EQ(error("cover.thickness_m", 1e-4), "");
 }
 
 TEST(UnknownsTest, UnitMappingRoundTripsLinearAndLog) {
