@@ -472,10 +472,6 @@ CoverLawParams cover_law_params(const ExperimentConfig& cfg) {
   return p;
 }
 
-}  // namespace mrms::collide
-
-namespace mrms::collide {
-
 void check_key_range(const KeyRange& r, double x, const std::string& what) {
   if (std::isfinite(x) && x >= r.lo && x <= r.hi) return;
   throw InputError(what + " = " + io::Section::fmt(x) + ": expected a value in [" + io::Section::fmt(r.lo) + ", " +
