@@ -114,6 +114,14 @@ Eigen::Vector3d scaled_masses(double m1, double m2, double m3, int* even_exponen
   }
   return a;
 }
+
+// Masses whose product and R_F's sums stay far inside the double range: evaluated as they
+// are (so every result of a robot's masses is the same to the last bit as before scaling)
+bool plain_range(double m1, double m2, double m3) {
+  for (const double m : {m1, m2, m3})
+    if (!(m >= 1e-90 && m <= 1e90)) return false;
+  return true;
+}
 }  // namespace
 
 // (reflected_mass.h) Evaluated on the masses scaled by a power of two: exact over the whole
@@ -121,6 +129,7 @@ Eigen::Vector3d scaled_masses(double m1, double m2, double m3, int* even_exponen
 // whose ratio exceeds 1e307 are refused with std::domain_error.
 double mrm_closed_form(double m1, double m2, double m3) {
   check_masses(m1, m2, m3, "mrm_closed_form");
+  if (plain_range(m1, m2, m3)) return std::sqrt(m1 * m2 * m3) * carlson_rf(m1, m2, m3);
   // MRM is homogeneous of degree 1 in the masses: MRM(m) = 2^e MRM(m / 2^e)
   int e = 0;
   const Eigen::Vector3d a = scaled_masses(m1, m2, m3, &e, "mrm_closed_form");
@@ -132,7 +141,9 @@ Eigen::Vector3d mrm_closed_form_gradient(const Eigen::Vector3d& m_in) {
   check_masses(m_in[0], m_in[1], m_in[2], "mrm_closed_form_gradient");
   // the gradient is homogeneous of degree 0: that of the scaled masses
   int e = 0;
-  const Eigen::Vector3d m = scaled_masses(m_in[0], m_in[1], m_in[2], &e, "mrm_closed_form_gradient");
+  const Eigen::Vector3d m = plain_range(m_in[0], m_in[1], m_in[2])
+                                ? m_in
+                                : scaled_masses(m_in[0], m_in[1], m_in[2], &e, "mrm_closed_form_gradient");
   // MRM = sqrt(m1 m2 m3) R_F(m1, m2, m3) and dR_F/dz = -R_D(x, y, z) / 6
   const double root = std::sqrt(m[0] * m[1] * m[2]);
   const double mrm = root * carlson_rf(m[0], m[1], m[2]);
