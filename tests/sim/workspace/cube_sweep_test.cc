@@ -13,6 +13,7 @@
 
 #include "sim/workspace/cube_results.h"
 #include "src/common/errors.h"
+#include "src/io/result_manifest.h"
 #include "src/metrics/collision_force.h"
 #include "src/robot/posture_metrics.h"
 
@@ -137,6 +138,12 @@ TEST(CubeSweepTest, CsvRoundTripIsExact) {
   // the minima database carries the minimisers
   const auto db_path = path.parent_path() / "minima.csv";
   std::ofstream(db_path) << minima_csv(c, rows);
+  // the database is read from a complete result folder only (issue 22): without its
+  // manifest, or not listed in it, it is refused
+  EXPECT_THROW(read_minima_csv(db_path), mrms::InputError);
+  std::ofstream(path.parent_path() / mrms::io::kManifestName)
+      << mrms::io::result_manifest_json({}, {{"cube.csv", std::filesystem::file_size(path)},
+                                            {"minima.csv", std::filesystem::file_size(db_path)}});
   const auto db = read_minima_csv(db_path);
   ASSERT_FALSE(db.empty());
   EXPECT_EQ(db[0].q, rows[0].q_mrm_min);
