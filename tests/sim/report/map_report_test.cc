@@ -84,8 +84,13 @@ TEST(report_MapFolder, MergedPartsEqualTheSingleRunAndTheFolderHoldsItsLayout) {
   EXPECT_EQ(eq16_only.eq16.size(), 2u);
 
   // the folder, without plots: the layout of map_report.h and nothing else
+  // (into the staged folder of a whole-or-absent result, as collide map writes it)
   const fs::path out = dir / "map";
-  write_direction_map_folder(out, shipped(), mc, single, false, "collide map (test)");
+  {
+    OutputFolder folder(out, false, {"summary.json"});
+    write_direction_map_folder(folder.dir(), shipped(), mc, single, false, "collide map (test)");
+    folder.commit();
+  }
   std::set<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.is_regular_file()) files.insert(fs::relative(e.path(), out).string());
