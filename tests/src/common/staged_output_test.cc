@@ -200,7 +200,9 @@ void expect_old_or_new(const fs::path& target, const std::map<std::string, std::
 TEST(StagedOutputTest, KillAtEveryCommitStepLeavesTheOldOrTheNewFolderWhole) {
   const fs::path root = mrms::testing::fresh_temp_dir("staged_kill");
   const fs::path target = root / "out";
-  const std::map<std::string, std::string> new_state = {{"a.txt", "new a"}, {"sub/b.txt", "new b, longer"}};
+  // (snapshot lists folders as "<dir>")
+  const std::map<std::string, std::string> new_state = {
+      {"a.txt", "new a"}, {"sub", "<dir>"}, {"sub/b.txt", "new b, longer"}};
   // the steps of commit(), in order (old_aside only where the file system cannot exchange)
   int steps = 0;
   for (int kill_at = 0;; ++kill_at) {
