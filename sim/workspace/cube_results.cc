@@ -297,8 +297,10 @@ std::string minima_csv(const CubeConfig& config, const std::vector<CubePointResu
 }
 
 std::vector<MinimaEntry> read_minima_csv(const std::filesystem::path& path) {
-  io::check_result_file(path, "minima database");  // a sweep's result folder, complete
-  std::istringstream in(read_text_file(path, "minima database"));
+  const std::string text = read_text_file(path, "minima database");
+  if (text.rfind("x_m,y_m,z_m,R_WF_00", 0) != 0) throw InputError(path.string() + ": not a minima database");
+  io::check_result_file(path, "minima database");  // a minima.csv, then its sweep's folder complete
+  std::istringstream in(text);
   std::vector<MinimaEntry> out;
   std::string line;
   int line_no = 0;

@@ -48,7 +48,7 @@ TEST(collide_SafetyCommands, BadInputExits2NamingTheFlagAndWritesNothing) {
       {"check --region hand --direction 1,0", "--direction: expected 3 comma-separated numbers"},
       {"check --region hand --direction 0,0,0", "--direction: expected a finite non-zero vector"},
       {"check --region hand --point elbow", "unknown point 'elbow'"},
-      {"check --region hand --threads 0", "--threads: expected 1..256"},
+      {"check --region hand --threads 0", "--threads: expected an integer in [1, 256], got '0'"},
       {"check --region hand --armature -1", "--armature"},
       {"check --region hand --robot /nonexistent.urdf", "/nonexistent.urdf"},
       {"check --region hand --experiment /nonexistent.yaml", "/nonexistent.yaml"},
