@@ -46,6 +46,6 @@ struct CalibrateArgs {
 };
 // The cover fit with the identification's fitter and its options (--starts, --max-evals,
 // --seed, --threads of the calibrate subcommand).
-int run_calibrate_command(const CalibrateArgs& a, const studies::FitOptions& fit_options);
+int run_calibrate_command(const CalibrateArgs& a, const studies::FitOptions& fit_options, int argc, char** argv);
 
 }  // namespace mrms::tools

@@ -1,6 +1,10 @@
 // Tests the collide tool: bad input exits 2 with a clear message and writes nothing;
 // results are byte-identical across runs; existing output is not overwritten.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +13,9 @@
 #include <sstream>
 #include <string>
 
+#include "src/common/errors.h"
+#include "src/common/staged_output.h"
+#include "src/io/result_manifest.h"
 #include "tests/support/hostile_cases.h"
 #include "tests/support/tool_run.h"
 #include "tests/support/yaml_edit.h"
@@ -189,6 +196,26 @@ TEST(CollideCliTest, StudyCommandsRefuseBadValuesExit2NamingTheOption) {
           {"calibrate --free cover.thickness_m --synthetic cover.thickness_m --out {out}/c", 2,
            "--synthetic: expected name=value, got 'cover.thickness_m'"},
           {"calibrate --free cover.thickness_m --starts 0 --out {out}/c", 2, "--starts"},
+          // issue 22: --synthetic values through the experiment file's own key ranges (before:
+          // NaN forces judged "reproduces: yes", and SIGABRT for a negative plate mass)
+          {"calibrate --free cover.thickness_m --synthetic cover.thickness_m=-0.01 --out {out}/c", 2,
+           "--synthetic cover.thickness_m = -0.01: expected a value in [0.0001, 0.1] m (the range of rig.cover.thickness_m "
+           "in the experiment file)"},
+          {"calibrate --free cover.thickness_m --synthetic plate.mass_kg=-1 --out {out}/c", 2,
+           "--synthetic plate.mass_kg = -1: expected a value in [0.001, 50] kg (the range of rig.plate.mass_kg"},
+          {"calibrate --free cover.thickness_m --synthetic controller.stiffness_scale=1e9 --out {out}/c", 2,
+           "--synthetic controller.stiffness_scale -> element 0 = "},
+          {"calibrate --free cover.thickness_m --synthetic controller.stiffness_scale=-1 --out {out}/c", 2,
+           "--synthetic controller.stiffness_scale = -1: expected a factor > 0"},
+          {"calibrate --free cover.thickness_m --synthetic controller.feedforward=0.5 --out {out}/c", 2,
+           "--synthetic controller.feedforward = 0.5: expected 0 (off) or 1 (on)"},
+          {"calibrate --free cover.thickness_m --synthetic sensor.phase_fraction=1 --out {out}/c", 2,
+           "--synthetic sensor.phase_fraction = 1: expected a fraction in [0, 1)"},
+          // two candidates of one name: the second's rows would overwrite the first's
+          {"calibrate --free-set a=cover.thickness_m --free-set a=plate.mass_kg --out {out}/c", 2,
+           "--free-set: the name 'a' is given twice"},
+          {"calibrate --free cover.thickness_m --free-set free=plate.mass_kg --out {out}/c", 2,
+           "--free-set: the name 'free' is given twice (--free is the set named free)"},
       },
       out);
   fs::remove_all(out);
@@ -211,6 +238,73 @@ TEST(CollideCliTest, ReportExplainsTheRatiosUnlessAskedNotTo) {
     EXPECT_EQ(mrms::testing::read_file(a / f), mrms::testing::read_file(b / f)) << f;
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+}  // namespace
+
+// ---- a results folder is whole or absent (issue 22) ----
+
+namespace {
+
+// Absent, or complete: its manifest lists every file with its size (what cube merge and the
+// other readers check) and the Table I result is there.
+void expect_absent_or_complete(const fs::path& out, const std::string& when) {
+  if (!fs::exists(out)) return;
+  try {
+    mrms::io::check_result_folder(out);
+  } catch (const mrms::InputError& e) {
+    ADD_FAILURE() << when << ": " << e.what();
+  }
+  EXPECT_TRUE(fs::is_regular_file(out / "table1.json")) << when;
+}
+
+// Runs collide with the commit-step hook (it stops itself at each step of its commit) and
+// checks the folder at every stop; kills it at stop number kill_at (-1: never). Returns
+// the number of stops seen.
+int run_collide_stopping(const std::string& args, const fs::path& out, int kill_at) {
+  const std::string cmd = "exec " + mrms::testing::bin_dir() + "/collide " + args + " >/dev/null 2>&1";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::setenv(mrms::OutputFolder::kStopAtCommitStepsEnv, "1", 1);
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0, stops = 0;
+  while (::waitpid(child, &status, WUNTRACED) == child && WIFSTOPPED(status)) {
+    expect_absent_or_complete(out, args + ": stopped at commit step " + std::to_string(stops));
+    ::kill(child, stops++ == kill_at ? SIGKILL : SIGCONT);
+  }
+  if (kill_at < 0 || kill_at >= stops) {
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
+  } else {
+    EXPECT_TRUE(WIFSIGNALED(status)) << args;
+  }
+  expect_absent_or_complete(out, args + (kill_at >= 0 ? ": killed at step " + std::to_string(kill_at) : ": done"));
+  return stops;
+}
+
+TEST(CollideCliTest, KillDuringTheCommitLeavesTheFolderAbsentOrComplete) {
+  const fs::path root = fresh_dir("kill_commit");
+  fs::create_directories(root);
+  const fs::path out = root / "r";
+  const std::string args = "--scenario I --no-plots --explain none --quiet --out " + out.string();
+  // a new folder: absent until the rename, then complete (staged, synced, replaced, ...)
+  const int steps = run_collide_stopping(args, out, -1);
+  EXPECT_GE(steps, 5);
+  ASSERT_TRUE(fs::exists(out / "manifest.json"));
+  const std::string first = mrms::testing::read_file(out / "manifest.json");
+  // --force over it, killed just after the exchange and just before it: the old or the new
+  // result, whole; the lock died with the writer, so the next run goes ahead and leaves
+  // nothing beside the folder
+  run_collide_stopping("--force " + args, out, 2);
+  const std::string second = mrms::testing::read_file(out / "manifest.json");
+  EXPECT_NE(second, first) << "killed after the exchange: the new result";
+  run_collide_stopping("--force " + args, out, 1);
+  EXPECT_EQ(mrms::testing::read_file(out / "manifest.json"), second) << "killed before the exchange: the old result";
+  run_collide_stopping("--force " + args, out, -1);
+  EXPECT_NE(mrms::testing::read_file(out / "manifest.json"), second);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1) << "leftovers beside the folder";
+  fs::remove_all(root);
 }
 
 }  // namespace
