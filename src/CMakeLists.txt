@@ -44,6 +44,7 @@ add_library(mrms_metrics STATIC
   metrics/symmetric_eigen3.cc
   metrics/brent.cc
   metrics/mass_properties.cc
+  metrics/path_parametrisation.cc
 )
 # Headers are included as "src/metrics/reflected_mass.h": the source root in the build
 # tree, include/mrm_suite in the installed one.
