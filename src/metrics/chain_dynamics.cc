@@ -93,4 +93,63 @@ Eigen::MatrixXd chain_mass_matrix_derivative(const ChainSnapshot& c, int k) {
   return dM;
 }
 
+namespace {
+
+// velocity of a point p that dof j's parent frame carries (moved by j's strict ancestors),
+// for joint velocities v
+Eigen::Vector3d carried_velocity(const ChainSnapshot& c, int j, const Eigen::Vector3d& p, const Eigen::VectorXd& v) {
+  Eigen::Vector3d vel = Eigen::Vector3d::Zero();
+  for (int k = c.dofs[j].parent; k >= 0; k = c.dofs[k].parent) vel += v[k] * point_rate(c, k, p);
+  return vel;
+}
+
+// angular velocity of dof j's parent frame for joint velocities v
+Eigen::Vector3d carried_rotation(const ChainSnapshot& c, int j, const Eigen::VectorXd& v) {
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  for (int k = c.dofs[j].parent; k >= 0; k = c.dofs[k].parent)
+    if (!c.dofs[k].prismatic) w += v[k] * c.dofs[k].axis_W;
+  return w;
+}
+
+}  // namespace
+
+void chain_point_jacobian_directional_derivative(const ChainSnapshot& c, int last_dof, const Eigen::Vector3d& p_W,
+                                                 const Eigen::VectorXd& v, Matrix3Xd* dJ_v, Matrix3Xd* dJ_w) {
+  const int n = static_cast<int>(c.dofs.size());
+  dJ_v->setZero(3, n);
+  dJ_w->setZero(3, n);
+  if (last_dof < 0) return;
+  // the point's own velocity: every dof from last_dof to the root moves it
+  Eigen::Vector3d dp = Eigen::Vector3d::Zero();
+  for (int k = last_dof; k >= 0; k = c.dofs[k].parent) dp += v[k] * point_rate(c, k, p_W);
+  for (int j = last_dof; j >= 0; j = c.dofs[j].parent) {
+    const auto& dj = c.dofs[j];
+    const Eigen::Vector3d dz = carried_rotation(c, j, v).cross(dj.axis_W);
+    if (dj.prismatic) {
+      dJ_v->col(j) = dz;
+    } else {
+      const Eigen::Vector3d danchor = carried_velocity(c, j, dj.anchor_W, v);
+      dJ_v->col(j) = dz.cross(p_W - dj.anchor_W) + dj.axis_W.cross(dp - danchor);
+      dJ_w->col(j) = dz;
+    }
+  }
+}
+
+Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v) {
+  const int n = static_cast<int>(c.dofs.size());
+  Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(n, n);
+  Matrix3Xd Jc, Jw, dJc, dJw;
+  for (const auto& b : c.bodies) {
+    if (b.last_dof < 0) continue;
+    chain_point_jacobian(c, b.last_dof, b.com_W, &Jc, &Jw);
+    chain_point_jacobian_directional_derivative(c, b.last_dof, b.com_W, v, &dJc, &dJw);
+    const Eigen::MatrixXd t = b.mass_kg * dJc.transpose() * Jc + dJw.transpose() * b.inertia_W * Jw;
+    dM += t + t.transpose();
+    // the body turns with omega = J_w v: d(R I R^T) = [omega]x I - I [omega]x
+    const Eigen::Matrix3d S = skew(Jw * v);
+    dM += Jw.transpose() * (S * b.inertia_W - b.inertia_W * S) * Jw;
+  }
+  return dM;
+}
+
 }  // namespace mrms

@@ -54,4 +54,12 @@ Eigen::MatrixXd chain_mass_matrix(const ChainSnapshot& c);
 // d M / d q_k (n x n).
 Eigen::MatrixXd chain_mass_matrix_derivative(const ChainSnapshot& c, int k);
 
+// Directional derivatives along a joint-space direction v (n values): sum_k v_k d/dq_k, i.e.
+// the time derivatives Jdot and Mdot for qdot = v, in one pass instead of n (each joint
+// axis turns with its parent frame's angular velocity omega: dz_j = omega x z_j; the anchor
+// and the point move with their frames' velocities).
+void chain_point_jacobian_directional_derivative(const ChainSnapshot& c, int last_dof, const Eigen::Vector3d& p_W,
+                                                 const Eigen::VectorXd& v, Matrix3Xd* dJ_v, Matrix3Xd* dJ_w);
+Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v);
+
 }  // namespace mrms

@@ -253,6 +253,21 @@ PathScalingResult solve_path_scaling(const PathScalingProblem& p) {
   return r;
 }
 
+std::vector<double> second_order_limit_curve(const PathScalingProblem& p) {
+  check_problem(p);
+  std::vector<double> out(p.s.size(), kInf);
+  std::vector<HalfPlane> hp;
+  for (size_t k = 0; k < p.s.size(); ++k) {
+    hp.clear();
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    for (Eigen::Index j = 0; j < p.a.cols(); ++j) add_row(&hp, p.a(i, j), p.b(i, j), p.lo(i, j), p.hi(i, j));
+    add_row(&hp, 0.0, 1.0, 0.0, kInf);
+    double lo = 0.0, hi = 0.0;
+    out[k] = x_interval(hp, &lo, &hi) ? hi : 0.0;
+  }
+  return out;
+}
+
 PathState path_state_at(const PathScalingProblem& p, const PathScalingResult& r, double t) {
   PathState st;
   if (r.t.size() < 2) return st;

@@ -91,6 +91,11 @@ inline constexpr double kPathBindingTol = 1e-6;
 // before it becomes a problem). An infeasible problem is a status, not an exception.
 PathScalingResult solve_path_scaling(const PathScalingProblem& p);
 
+// The limit curve of the second-order rows alone: at each grid point the largest x for
+// which some u satisfies that point's rows (the maximum-velocity curve of the acceleration
+// constraints, Bobrow's limit curve), +inf where they do not bound x. For plots and reports.
+std::vector<double> second_order_limit_curve(const PathScalingProblem& p);
+
 // The state on the parametrised path at time t: s, sdot, sddot (t clamped to [0, duration]).
 struct PathState {
   double s{0.0}, sd{0.0}, sdd{0.0};

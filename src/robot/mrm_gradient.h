@@ -21,4 +21,12 @@ struct MrmGradient {
 // Metrics and gradient at q (sets the posture in kin). Joints must be hinges or slides.
 MrmGradient mrm_gradient(RobotKinematics& kin, const Eigen::VectorXd& q, const PointOfInterest& poi);
 
+// dMRM/dq . v for each column v of V (n x d), the same analytic derivative along d
+// directions only, with dM and dJ_v differentiated along each direction in one pass
+// (chain_dynamics.h) instead of along every joint: what a null-space descent needs (V a
+// basis of the null space; d = 1 for a 7-joint arm on a 6-D task) at a fraction of
+// mrm_gradient's cost. Empty unless the status is kOk/kNearSingular (sets the posture).
+Eigen::VectorXd mrm_directional_derivatives(RobotKinematics& kin, const Eigen::VectorXd& q, const PointOfInterest& poi,
+                                            const Eigen::MatrixXd& V, PostureMetrics* metrics = nullptr);
+
 }  // namespace mrms

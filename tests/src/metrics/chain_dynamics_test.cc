@@ -78,5 +78,38 @@ TEST(ChainDynamicsTest, DerivativesMatchCentralDifferences) {
   }
 }
 
+TEST(ChainDynamicsTest, DirectionalDerivativesAreTheSumsOfThePartials) {
+  // sum_k v_k d/dq_k by the per-joint routes (themselves checked against central
+  // differences above) against the one-pass directional route: the same terms summed in
+  // another order, ~1e-15 relative
+  RobotOptions o;
+  o.armature_kgm2 = 0.1;
+  const Robot robot(o);
+  RobotKinematics kin(robot);
+  const PointOfInterest tcp = robot.point("tcp");
+  const int last = robot.last_dof(tcp.body_id);
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = random_posture(robot, rng);
+    Eigen::VectorXd v(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) v[i] = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+    kin.set_posture(q);
+    const ChainSnapshot c = kin.chain_snapshot();
+    const Eigen::Vector3d p = kin.point_position_W(tcp);
+    Eigen::MatrixXd dM_sum = Eigen::MatrixXd::Zero(robot.dof(), robot.dof());
+    Matrix3Xd dJv_sum = Matrix3Xd::Zero(3, robot.dof()), dJw_sum = Matrix3Xd::Zero(3, robot.dof()), dJv, dJw;
+    for (int k = 0; k < robot.dof(); ++k) {
+      dM_sum += v[k] * chain_mass_matrix_derivative(c, k);
+      chain_point_jacobian_derivative(c, last, p, k, &dJv, &dJw);
+      dJv_sum += v[k] * dJv;
+      dJw_sum += v[k] * dJw;
+    }
+    chain_point_jacobian_directional_derivative(c, last, p, v, &dJv, &dJw);
+    EXPECT_LT((dJv - dJv_sum).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((dJw - dJw_sum).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((chain_mass_matrix_directional_derivative(c, v) - dM_sum).cwiseAbs().maxCoeff(), 1e-13);
+  }
+}
+
 }  // namespace
 }  // namespace mrms

@@ -262,6 +262,23 @@ TEST(PathParametrisationTest, StateAtTimeFollowsTheSteps) {
   EXPECT_EQ(path_state_at(p, r, -1.0).s, 0.0);
 }
 
+TEST(PathParametrisationTest, SecondOrderLimitCurveOfTheRowsAlone) {
+  // rows |u + x| <= 1 and |u - x| <= 1 at every point: |u| + |x| <= 1, so x <= 1 (at u = 0)
+  PathScalingProblem p = uniform_problem(1.0, 4, 2);
+  p.a.setOnes();
+  p.b.col(0).setOnes();
+  p.b.col(1).setConstant(-1.0);
+  p.lo.setConstant(-1.0);
+  p.hi.setConstant(1.0);
+  for (const double x : second_order_limit_curve(p)) EXPECT_NEAR(x, 1.0, 1e-15);
+  // a row with a u term alone bounds nothing (u cancels any x); one without bounds x
+  p = speed_and_acceleration(1.0, 4, 0.5, 2.0);
+  for (const double x : second_order_limit_curve(p)) EXPECT_EQ(x, kInf);
+  p.a(2, 0) = 0.0;
+  p.b(2, 0) = 4.0;  // 4 x <= 2, to the elimination's round-off allowance (1e-12 relative)
+  EXPECT_NEAR(second_order_limit_curve(p)[2], 0.5, 1e-12);
+}
+
 TEST(PathParametrisationTest, InfeasibleProblemsAreAStatus) {
   // a row that needs x >= 1 everywhere (e.g. a torque bound gravity alone violates at rest):
   // the rest start cannot satisfy it
