@@ -10,7 +10,14 @@ add_library(mrms_motion STATIC
   speed_scaling.cc
   motion_planner.cc
   motion_execution.cc
+  motion_strikes.cc
+  motion_clip.cc
+  motion_report.cc
   ${PROJECT_SOURCE_DIR}/sim/report/report_document.cc)
 target_include_directories(mrms_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrms_motion PUBLIC mrms_workspace mrms_collide mrms_render mrms_io yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE mrms_options)
+
+# the tool (its target moves to sim/tools/CMakeLists.txt after the test-folder split)
+add_executable(motion ${PROJECT_SOURCE_DIR}/sim/tools/motion_main.cc ${PROJECT_SOURCE_DIR}/sim/tools/motion_commands.cc)
+target_link_libraries(motion PRIVATE mrms_motion mrms_tool_common mrms_options)

@@ -30,12 +30,12 @@ if(MRMS_SANITIZE OR MRMS_BUILD_FUZZERS)
 endif()
 
 # the static libraries linked into a shared module must be position-independent
-set_property(TARGET mrms_metrics mrms_mujoco mrms_robot mrms_collide mrms_tool_common PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET mrms_common mrms_metrics mrms_mujoco mrms_robot mrms_collide mrms_tool_common mrms_motion mrms_workspace mrms_render PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 set(MRMS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mrms)
 # NO_EXTRAS: no LTO or stripping (the libraries are not LTO objects; symbols help debugging)
 pybind11_add_module(mrms_python MODULE NO_EXTRAS module.cc batch_metrics.cc mujoco_errors.cc)
-target_link_libraries(mrms_python PRIVATE mrms_collide mrms_tool_common mrms_options Threads::Threads)
+target_link_libraries(mrms_python PRIVATE mrms_collide mrms_motion mrms_tool_common mrms_options Threads::Threads)
 target_include_directories(mrms_python PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(mrms_python PROPERTIES
   OUTPUT_NAME _core

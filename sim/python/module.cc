@@ -28,6 +28,8 @@
 
 #include "sim/collide/experiment_config.h"
 #include "sim/collide/table1.h"
+#include "sim/motion/motion_planner.h"
+#include "sim/motion/motion_report.h"
 #include "sim/python/batch_metrics.h"
 #include "sim/python/mujoco_errors.h"
 #include "sim/tools/tool_common.h"
@@ -309,6 +311,104 @@ py::dict replay(const py::object& experiment, const std::string& scenario) {
   }
   result["runs"] = runs;
   return result;
+}
+
+// A motion task planned by the three strategies: what `motion plan --task FILE` computes
+// (motion_planner.h), nothing written; the per-sample tracks as arrays.
+py::dict plan_motion(const py::object& task, const py::object& strategies, const py::object& region,
+                     const py::object& mass, PyRobot* robot) {
+  const std::string path = fspath(task);
+  check_readable_file(path, "task file");
+  motion::PlanOptions po;
+  if (!strategies.is_none()) {
+    po.strategies.clear();
+    for (const py::handle h : strategies) {
+      const std::string key = h.cast<std::string>();
+      bool found = false;
+      for (const motion::Strategy s : motion::kAllStrategies)
+        if (key == motion::to_string(s)) po.strategies.push_back(s), found = true;
+      if (!found) throw InputError("strategies: unknown strategy '" + key + "'; expected baseline, local, database");
+    }
+  }
+  if (!region.is_none()) po.regions = region.cast<std::string>();
+  if (!mass.is_none()) po.mass = motion::parse_mass_mode(mass.cast<std::string>(), "mass");
+  std::unique_ptr<Robot> own;
+  std::optional<motion::MotionPlan> plan;
+  std::vector<std::string> warnings;
+  {
+    py::gil_scoped_release release;
+    try {
+      if (!robot) own = std::make_unique<Robot>(RobotOptions{});
+      const motion::MotionTask t = motion::load_motion_task(path);
+      plan.emplace(motion::plan_motion(robot ? robot->robot() : *own, t, po));
+    } catch (...) {
+      take_mujoco_warnings();
+      throw;
+    }
+    warnings = take_mujoco_warnings();
+  }
+  reissue_warnings(warnings);
+  const Robot& rb = robot ? robot->robot() : *own;
+  const auto row_major = [](const Eigen::MatrixXd& m) {  // (samples, rows) from rows x samples
+    py::array_t<double> a({m.cols(), m.rows()});
+    double* p = a.mutable_data();
+    for (Eigen::Index k = 0; k < m.cols(); ++k)
+      for (Eigen::Index j = 0; j < m.rows(); ++j) p[k * m.rows() + j] = m(j, k);
+    return a;
+  };
+  const auto vec = [](const std::vector<double>& v) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), a.mutable_data());
+    return a;
+  };
+  py::dict out;
+  out["task"] = plan->task.name;
+  out["path_length_m"] = plan->path.length_m();
+  out["points"] = plan->point_labels;
+  std::vector<std::string> regions;
+  for (const BodyRegion* r : plan->limits.regions) regions.emplace_back(r->key);
+  out["regions"] = regions;
+  out["mass"] = std::string(motion::to_string(plan->limits.mass));
+  out["human_speed_mps"] = plan->limits.human_speed_mps;
+  py::dict strategies_out;
+  for (const motion::StrategyPlan& sp : plan->strategies) {
+    py::dict d;
+    d["ok"] = sp.ok();
+    d["message"] = sp.failure();
+    d["notes"] = sp.resolved.notes;
+    if (sp.ok()) {
+      const motion::TimedMotion& tm = sp.timed;
+      d["cycle_time_s"] = tm.cycle_time_s();
+      d["reduction_vs_baseline"] = motion::cycle_time_reduction(*plan, sp);
+      d["mean_mrm_kg"] = sp.mean_mrm_kg;
+      d["max_mrm_kg"] = sp.max_mrm_kg;
+      d["mean_mass_kg"] = sp.mean_mass_kg;
+      d["worst_margin_mps"] = sp.worst.margin_mps;
+      d["t_s"] = vec(tm.t_s);
+      d["s_m"] = vec(tm.s_m);
+      d["sdot_mps"] = vec(tm.sd);
+      d["q_rad"] = row_major(tm.q);
+      d["qd_rad_s"] = row_major(tm.qd);
+      d["qdd_rad_s2"] = row_major(tm.qdd);
+      const auto per_point = [&](std::vector<double> motion::PointTrack::*member) {
+        Eigen::MatrixXd m(static_cast<Eigen::Index>(tm.t_s.size()), static_cast<Eigen::Index>(tm.points.size()));
+        for (size_t p = 0; p < tm.points.size(); ++p)
+          for (size_t k = 0; k < tm.t_s.size(); ++k) m(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(p)) = (tm.points[p].*member)[k];
+        return row_major(m.transpose());  // (samples, points)
+      };
+      d["speed_mps"] = per_point(&motion::PointTrack::speed_mps);
+      d["limit_mps"] = per_point(&motion::PointTrack::limit_mps);
+      d["mass_kg"] = per_point(&motion::PointTrack::mass_kg);
+      d["m_u_kg"] = per_point(&motion::PointTrack::m_u_kg);
+      d["mrm_kg"] = per_point(&motion::PointTrack::mrm_kg);
+      std::vector<std::string> binding;
+      for (const motion::SampleBinding& b : tm.binding) binding.push_back(motion::binding_label(b, plan->limits, rb, plan->point_labels));
+      d["binding"] = binding;
+    }
+    strategies_out[motion::to_string(sp.strategy)] = d;
+  }
+  out["strategies"] = strategies_out;
+  return out;
 }
 
 // The self-motion of posture q (Panda kinematics): what `cube enumerate` lists.
@@ -681,6 +781,22 @@ PYBIND11_MODULE(_core, m) {
       "striking_point_speed_mps, plate_speed_mps, commanded_speed_mps [m/s]), 'sensor_300hz'\n"
       "(time_s, sensor_force_300hz_N), 'warnings').\n"
       "Raises OSError if the file cannot be read, ValueError for a bad file or scenario.");
+  m.def(
+      "plan_motion", &plan_motion, py::arg("task"), py::arg("strategies") = py::none(), py::arg("region") = py::none(),
+      py::arg("mass") = py::none(), py::arg("robot") = nullptr,
+      "Plans a motion task (what `motion plan --task FILE` computes; nothing is written): the\n"
+      "baseline, local and database redundancy strategies, each time-scaled to the ISO/TS 15066\n"
+      "speed limits and the joint limits. Releases the GIL while it plans.\n\n"
+      "task: a task file (experiments/motions/*.yaml; str or path-like).\n"
+      "strategies: names to plan (default all three); region: replaces the task's regions ('all',\n"
+      "a key or keys joined by ','); mass: 'directional', 'mrm' or 'max'; robot: an mrms.Robot\n"
+      "(default the shipped Panda).\n"
+      "Returns a dict: 'task', 'path_length_m', 'points', 'regions', 'mass', 'human_speed_mps',\n"
+      "'strategies' ({name: {'ok', 'message', 'notes', and when ok 'cycle_time_s' [s],\n"
+      "'reduction_vs_baseline', 'mean_mrm_kg', 'max_mrm_kg', 'mean_mass_kg', 'worst_margin_mps',\n"
+      "arrays 't_s', 's_m', 'sdot_mps' (N,), 'q_rad', 'qd_rad_s', 'qdd_rad_s2' (N, dof),\n"
+      "'speed_mps', 'limit_mps', 'mass_kg', 'm_u_kg', 'mrm_kg' (N, points), 'binding' (N labels)}}).\n"
+      "Raises OSError if the file cannot be read, ValueError for a bad task (naming the key).");
   m.def(
       "postures",
       [](const py::object& experiment) {
