@@ -14,9 +14,11 @@ void knot_minima(RobotKinematics& kin, const PandaSelfMotion& sm, const PointOfI
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Two interval ends are one branch end when their postures agree to this [rad]: the roots
-// merge there as the square root of the q7 distance, so the ends refined to ~1e-14 rad in
-// q7 (self_motion.h) are ~1e-7 rad apart in the other joints.
+// Two interval ends of different branches are one point of the manifold when their
+// postures agree to this [rad]: at a branch end the roots merge as the square root of the q7
+// distance, so ends refined to ~1e-14 rad in q7 (self_motion.h) are ~1e-7 rad apart; where q2
+// passes through 0 the shoulder's two solutions swap labels (the IK drops postures within
+// ~1e-9 of the crossing), ~1e-8 rad apart.
 constexpr double kJoinTol_rad = 1e-4;
 // The robot's posture is on IK branch b when the branch's solution at its q7 is this close
 // [rad]: the continuation holds the pose to 1e-11, so a real match is ~1e-10 away and the
@@ -47,9 +49,7 @@ void components(AttractorKnot* k) {
       const SelfMotionInterval& ib = k->intervals[static_cast<size_t>(b)];
       for (int sa = 0; sa < 2; ++sa) {
         for (int sb = 0; sb < 2; ++sb) {
-          if ((sa ? ia.hi_end : ia.lo_end) != IntervalEnd::kBranchEnd ||
-              (sb ? ib.hi_end : ib.lo_end) != IntervalEnd::kBranchEnd)
-            continue;
+          if (ia.branch == ib.branch) continue;
           if (posture_distance(sa ? ia.q_hi : ia.q_lo, sb ? ib.q_hi : ib.q_lo) <= kJoinTol_rad)
             parent[static_cast<size_t>(find(parent, a))] = find(parent, b);
         }

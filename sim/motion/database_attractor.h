@@ -6,9 +6,10 @@
 // the Panda's self-motion manifold as q7 intervals per IK branch and the MRM minimum of each.
 //
 // Continuity rule. The robot can reach by self-motion only the connected component of the
-// manifold it is on: an interval joined to the next through a branch end (where two IK
-// branches' roots merge, the manifold continues smoothly on the twin branch), but not across
-// a joint limit or the q7 range. So the attractor is a minimum of the component that holds
+// manifold it is on: an interval joined to another branch's where their ends are one posture
+// (a branch end, where two IK branches' roots merge, or q2 passing through 0, where the
+// shoulder's two solutions swap labels: the manifold continues smoothly on the other
+// branch), but not across a joint limit or the q7 range. So the attractor is a minimum of the component that holds
 // the robot's posture (its IK branch and q7 identify the interval), never one that only a
 // branch switch (a jump) could reach. Among that component's local MRM minima the attractor
 // follows the one it followed at the knot before (the nearest in joint space), and moves to

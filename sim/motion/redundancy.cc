@@ -252,7 +252,8 @@ ResolvedPath resolve_path(RobotKinematics& kin, const ResolutionSetup& su, Strat
     const double jump = (q_next - q).cwiseAbs().maxCoeff();
     if (jump > kMaxJointStep_rad)
       return stop(k, "a joint would move " + fmt("%.3g", jump) + " rad in one sample at " + where +
-                         ": the continuation jumps (an IK branch switch); the path forces it there");
+                         ": the joint path turns faster than the samples resolve (an IK branch switch or the approach "
+                         "to a singularity); the path forces it there");
     for (int i = 0; i < n; ++i) {
       if (q_next[i] < su.lower_rad[i] || q_next[i] > su.upper_rad[i]) {
         const JointInfo& j = su.robot->joints()[static_cast<size_t>(i)];

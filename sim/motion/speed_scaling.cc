@@ -119,6 +119,7 @@ TimedMotion scale_speed(RobotKinematics& kin, const ResolvedPath& path, const Tc
         if (!(g > kNotMoving)) continue;
         row.m_u = reflected_mass(pm.Lambda_v_inv, v / g);
         row.mass = set.mass == MassMode::kDirectional ? row.m_u : set.mass == MassMode::kMrm ? row.mrm : row.max_mass;
+        if (nr == 0) continue;  // no region: the joints' limits alone
         int strictest = -1;
         for (size_t r = 0; r < nr; ++r) {
           row.region[r] = *transient_speed_limit_mps(*set.regions[r], row.mass);
