@@ -19,6 +19,7 @@
 #include "sim/tools/trajectory_file.h"
 #include "src/common/build_info.h"
 #include "src/common/errors.h"
+#include "src/common/parse.h"
 #include "src/common/staged_output.h"
 #include "src/common/utf8.h"
 #include "src/robot/trajectory_check.h"
@@ -123,6 +124,7 @@ void add_motion_options(CLI::App* cmd, MotionArgs* a, MotionJob job) {
   if (job == MotionJob::kPlan) return;
   add_experiment_option(cmd, &a->experiment);
   cmd->add_flag("--no-clip", a->no_clip, "do not render the clips of the executed motions");
+  cmd->add_option("--clip-size", a->clip_size, "clip size WIDTHxHEIGHT, even, up to 1280x960 (default 640x480)");
   if (job == MotionJob::kExecute) return;
   cmd->add_option("--tightest", a->tightest, "strikes at the tightest margins per strategy (default 3)")
       ->check(CLI::Range(0, 50));
@@ -150,6 +152,18 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
   if (clips) {
     const render::ToolStatus st = render::VideoEncoder::check_encoder_available();
     if (!st.available) clips = false, notes.push_back("clips not rendered: " + st.message);
+  }
+  MotionClipOptions clip_options;
+  if (!a.clip_size.empty()) {
+    const size_t x = a.clip_size.find('x');
+    try {
+      if (x == std::string::npos) throw InputError("");
+      clip_options.width_px = static_cast<int>(parse_integer(a.clip_size.substr(0, x), "--clip-size", 2, 1280));
+      clip_options.height_px = static_cast<int>(parse_integer(a.clip_size.substr(x + 1), "--clip-size", 2, 960));
+      if (clip_options.width_px % 2 || clip_options.height_px % 2) throw InputError("");
+    } catch (const InputError&) {
+      throw InputError("--clip-size: expected an even WIDTHxHEIGHT up to 1280x960, got '" + a.clip_size + "'");
+    }
   }
   collide::ExperimentConfig cfg;
   if (job != MotionJob::kPlan) cfg = collide::load_experiment(a.experiment.empty() ? default_experiment_path() : a.experiment);
@@ -189,7 +203,8 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
       if (!checks[i].executed) continue;
       const std::string d = to_string(plan.strategies[i].strategy);
       try {
-        render_motion_clip(plan, plan.strategies[i], checks[i].execution, dir.file(d + "/clip.mp4"), dir.file(d + "/still.png"));
+        render_motion_clip(plan, plan.strategies[i], checks[i].execution, dir.file(d + "/clip.mp4"), dir.file(d + "/still.png"),
+                           clip_options);
       } catch (const std::runtime_error& e) {
         throw ExternalToolError(std::string("the clip of ") + d + " failed (nothing written): " + e.what());
       }

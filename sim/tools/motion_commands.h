@@ -23,6 +23,7 @@ struct MotionArgs {
   std::string strategies;    // --strategies baseline,local,database (default all three)
   std::string experiment;    // --experiment: the controller and strike rig (default table1.yaml)
   bool no_plots{false}, no_clip{false}, quiet{false};
+  std::string clip_size;     // --clip-size WIDTHxHEIGHT (default 640x480)
   int tightest{3}, evenly{3};  // strike: instants
   bool no_vmax{false};         // strike: no bisection for findings
 };
