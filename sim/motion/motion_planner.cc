@@ -161,22 +161,23 @@ const StrategyPlan* MotionPlan::find(Strategy s) const {
   return nullptr;
 }
 
-MotionPlan plan_motion(const Robot& robot, const MotionTask& task_in, const PlanOptions& options) {
+PlanContext prepare_plan(const Robot& robot, const MotionTask& task_in, const PlanOptions& options) {
   MotionTask task = task_in;
   if (options.regions) {
     task.regions = parse_region_set(*options.regions, "--region");
     task.regions_spec = *options.regions;
   }
   if (options.mass) task.mass = *options.mass;
-  MotionPlan plan{task, TcpPath(task), PathGrid{}, SpeedLimitSettings{}, {}, false, {}};
+  PlanContext ctx{MotionPlan{task, TcpPath(task), PathGrid{}, SpeedLimitSettings{}, {}, false, {}}, {}, {}, nullptr};
+  MotionPlan& plan = ctx.plan;
   plan.grid = make_path_grid(plan.path, task.samples);
 
   // ---- checks before planning ----
   check_limits(robot, task.limits, task.source);
   const int n = robot.dof();
-  ResolutionSetup su;
+  ResolutionSetup& su = ctx.setup;
   su.robot = &robot;
-  su.path = &plan.path;
+  su.path = &plan.path;  // for the checks below; plan_strategy sets it again
   su.grid = plan.grid;
   su.tcp = robot.point("tcp");
   su.lower_rad = task.limits.lower_rad;
@@ -197,14 +198,14 @@ MotionPlan plan_motion(const Robot& robot, const MotionTask& task_in, const Plan
   plan.limits.velocity_rad_s = task.limits.velocity_rad_s;
   plan.limits.acceleration_rad_s2 = task.limits.acceleration_rad_s2;
 
-  std::unique_ptr<PandaSelfMotion> sm;
   if (n == 7) {
     try {
-      sm = std::make_unique<PandaSelfMotion>(robot);
+      ctx.self_motion = std::make_shared<const PandaSelfMotion>(robot);
     } catch (const InputError&) {
-      sm.reset();  // not the Panda's kinematics: numerical continuation only
+      ctx.self_motion.reset();  // not the Panda's kinematics: numerical continuation only
     }
   }
+  const PandaSelfMotion* sm = ctx.self_motion.get();
   plan.panda = sm != nullptr;
   RobotKinematics kin(robot);
   if (sm) {
@@ -225,7 +226,7 @@ MotionPlan plan_motion(const Robot& robot, const MotionTask& task_in, const Plan
                          ")");
     }
   }
-  Eigen::VectorXd q_base;
+  Eigen::VectorXd& q_base = ctx.q_base;
   if (task.start_posture) {
     q_base = *task.start_posture;
     if (q_base.size() != n)
@@ -246,58 +247,77 @@ MotionPlan plan_motion(const Robot& robot, const MotionTask& task_in, const Plan
     throw InputError(task.source + ": start_posture: required for a robot without the Panda's closed-form inverse "
                                    "kinematics (the numerical continuation starts from it)");
   }
+  return ctx;
+}
 
-  // ---- the strategies ----
-  for (const Strategy strategy : options.strategies) {
-    StrategyPlan sp;
-    sp.strategy = strategy;
-    const auto t0 = std::chrono::steady_clock::now();
-    Eigen::VectorXd q_start = q_base;
-    std::unique_ptr<DatabaseAttractor> attractor;
-    if (strategy != Strategy::kBaseline && n < 7) {
+StrategyPlan plan_strategy(RobotKinematics& kin, const PlanContext& ctx, Strategy strategy) {
+  const MotionPlan& plan = ctx.plan;
+  const MotionTask& task = plan.task;
+  ResolutionSetup su = ctx.setup;
+  su.path = &plan.path;
+  const Robot& robot = *su.robot;
+  const int n = robot.dof();
+  const PandaSelfMotion* sm = ctx.self_motion.get();
+  StrategyPlan sp;
+  sp.strategy = strategy;
+  const auto t0 = std::chrono::steady_clock::now();
+  Eigen::VectorXd q_start = ctx.q_base;
+  std::unique_ptr<DatabaseAttractor> attractor;
+  if (strategy != Strategy::kBaseline && n < 7) {
+    sp.run = false;
+    sp.not_run = "the robot has no self-motion (" + std::to_string(n) + " joints for a " +
+                 (task.orientation == OrientationMode::kFixed ? "6" : "5") + "-D task)";
+  } else if (strategy == Strategy::kLocal) {
+    const workspace::PostureOptimiser opt(robot, su.primary);
+    const workspace::OptimiserResult res = task.orientation == OrientationMode::kFixed
+                                               ? opt.descend(kin, ctx.q_base, pose_at(plan.path, 0.0))
+                                               : opt.from_posture(kin, ctx.q_base);
+    bool inside = res.status != workspace::OptimiserStatus::kLostPose;
+    for (int i = 0; i < n && inside; ++i) inside = res.q[i] >= su.lower_rad[i] && res.q[i] <= su.upper_rad[i];
+    if (inside) {
+      q_start = res.q;
+    } else {
+      sp.resolved.notes.push_back("local: the descent at the start left the task's limits; started from the baseline's posture");
+    }
+  } else if (strategy == Strategy::kDatabase) {
+    if (!sm) {
       sp.run = false;
-      sp.not_run = "the robot has no self-motion (" + std::to_string(n) + " joints for a " +
-                   (task.orientation == OrientationMode::kFixed ? "6" : "5") + "-D task)";
-    } else if (strategy == Strategy::kLocal) {
-      const workspace::PostureOptimiser opt(robot, su.primary);
-      const workspace::OptimiserResult res =
-          task.orientation == OrientationMode::kFixed ? opt.descend(kin, q_base, pose_at(plan.path, 0.0))
-                                                      : opt.from_posture(kin, q_base);
-      bool inside = res.status != workspace::OptimiserStatus::kLostPose;
-      for (int i = 0; i < n && inside; ++i) inside = res.q[i] >= su.lower_rad[i] && res.q[i] <= su.upper_rad[i];
-      if (inside) q_start = res.q;
-      else sp.resolved.notes.push_back("local: the descent at the start left the task's limits; started from the baseline's posture");
-    } else if (strategy == Strategy::kDatabase) {
-      if (!sm) {
+      sp.not_run = "needs the Panda's closed-form self-motion (the exact manifold minimiser of sim/workspace)";
+    } else if (task.orientation != OrientationMode::kFixed) {
+      sp.run = false;
+      sp.not_run = "needs a task that holds the full tool orientation (its minima are of 1-D self-motions)";
+    } else {
+      attractor = std::make_unique<DatabaseAttractor>(kin, *sm, su);
+      if (attractor->start().branch < 0) {
         sp.run = false;
-        sp.not_run = "needs the Panda's closed-form self-motion (the exact manifold minimiser of sim/workspace)";
-      } else if (task.orientation != OrientationMode::kFixed) {
-        sp.run = false;
-        sp.not_run = "needs a task that holds the full tool orientation (its minima are of 1-D self-motions)";
+        sp.not_run = "the first pose has no in-limit minimum";
       } else {
-        attractor = std::make_unique<DatabaseAttractor>(kin, *sm, su);
-        if (attractor->start().branch < 0) {
-          sp.run = false;
-          sp.not_run = "the first pose has no in-limit minimum";
-        } else {
-          q_start = attractor->start().q;
-        }
+        q_start = attractor->start().q;
       }
     }
-    if (sp.run) {
-      std::vector<std::string> notes = sp.resolved.notes;
-      sp.resolved = resolve_path(kin, su, strategy, q_start, attractor.get());
-      sp.resolved.notes.insert(sp.resolved.notes.begin(), notes.begin(), notes.end());
-      if (sp.resolved.complete) {
-        sp.timed = scale_speed(kin, sp.resolved, plan.path, plan.limits);
-        if (sp.timed.feasible) summarise(&sp);
-      }
-      if (attractor) sp.attractor_mrm_kg = attractor->attractor_mrm_kg();
-    }
-    sp.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    plan.strategies.push_back(std::move(sp));
   }
-  return plan;
+  if (sp.run) {
+    std::vector<std::string> notes = sp.resolved.notes;
+    sp.resolved = resolve_path(kin, su, strategy, q_start, attractor.get());
+    sp.resolved.notes.insert(sp.resolved.notes.begin(), notes.begin(), notes.end());
+    if (sp.resolved.complete) {
+      sp.timed = scale_speed(kin, sp.resolved, plan.path, plan.limits);
+      if (sp.timed.feasible) summarise(&sp);
+    }
+    if (attractor) sp.attractor_mrm_kg = attractor->attractor_mrm_kg();
+  }
+  sp.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sp;
+}
+
+MotionPlan plan_motion(const Robot& robot, const MotionTask& task, const PlanOptions& options) {
+  PlanContext ctx = prepare_plan(robot, task, options);
+  RobotKinematics kin(robot);
+  for (const Strategy strategy : options.strategies) {
+    StrategyPlan sp = plan_strategy(kin, ctx, strategy);
+    ctx.plan.strategies.push_back(std::move(sp));
+  }
+  return std::move(ctx.plan);
 }
 
 }  // namespace mrms::motion

@@ -21,6 +21,7 @@
 // self-motion to use).
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@
 #include "sim/motion/speed_scaling.h"
 #include "sim/motion/tcp_path.h"
 #include "src/robot/robot.h"
+#include "src/robot/self_motion.h"
 
 namespace mrms::motion {
 
@@ -87,5 +89,17 @@ struct MotionPlan {
 // Throws InputError for a bad task; a strategy that stops (a forced branch switch, a limit)
 // or cannot be scaled is a status in its StrategyPlan.
 MotionPlan plan_motion(const Robot& robot, const MotionTask& task, const PlanOptions& options = {});
+
+// plan_motion in its two parts, for callers that plan strategies one at a time (the
+// benchmark times the second alone): the checks and what every strategy shares, then one
+// strategy (its start posture, resolution and time scaling).
+struct PlanContext {
+  MotionPlan plan;               // the task, path, grid and limits; no strategies yet
+  ResolutionSetup setup;         // its path pointer is set by plan_strategy
+  Eigen::VectorXd q_base;        // the baseline's start posture
+  std::shared_ptr<const PandaSelfMotion> self_motion;  // null without the closed form
+};
+PlanContext prepare_plan(const Robot& robot, const MotionTask& task, const PlanOptions& options = {});
+StrategyPlan plan_strategy(RobotKinematics& kin, const PlanContext& context, Strategy strategy);
 
 }  // namespace mrms::motion

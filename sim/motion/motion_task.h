@@ -90,7 +90,7 @@ struct RedundancyOptions {
   // minimum is its rate dq*/ds over k, ~2 cm at k = 50
   double database_gain_per_m{50.0};
   // exact minima at knots this far apart along the path, interpolated between [m]
-  double database_knot_spacing_m{0.02};
+  double database_knot_spacing_m{0.04};
   // the attractor leaves the minimum it follows for a lower one of the same component only
   // when that is lower by this fraction of the MRM (database_attractor.h)
   double database_switch_fraction{0.02};

@@ -41,7 +41,7 @@ struct Task {
   Matrix3Xd J_v, J_w;
 
   void evaluate(RobotKinematics& kin, const ResolutionSetup& su, const PathPoint& pt, const Eigen::VectorXd& q) {
-    kin.set_posture(q);
+    kin.set_posture_kinematics(q);  // poses and Jacobians only
     const Eigen::Vector3d p = kin.point_position_W(su.tcp);
     const Eigen::Matrix3d R = kin.link_pose_W(su.tcp).linear();
     kin.point_jacobian(su.tcp, &J_v, &J_w);
@@ -91,7 +91,10 @@ Eigen::MatrixXd null_basis(const Eigen::MatrixXd& J) {
 }
 
 double sigma_min(const Eigen::MatrixXd& J) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(J * J.transpose(), Eigen::EigenvaluesOnly);
+  // the task has at most 6 rows: fixed-capacity storage, no allocation per sample
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  const Small JJt = J * J.transpose();
+  const Eigen::SelfAdjointEigenSolver<Small> es(JJt, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(0.0, es.eigenvalues()[0]));
 }
 
@@ -204,9 +207,9 @@ ResolvedPath resolve_path(RobotKinematics& kin, const ResolutionSetup& su, Strat
     return r;
   };
   r.q.col(0) = q;
+  bool evaluated = false;  // task holds q's evaluation (Newton's last, at the next pose)
   for (int k = 0; k < N; ++k) {
-    const PathPoint pt = su.path->at(s[static_cast<size_t>(k)]);
-    task.evaluate(kin, su, pt, q);
+    if (!evaluated) task.evaluate(kin, su, su.path->at(s[static_cast<size_t>(k)]), q);
     const double sigma = sigma_min(task.J);
     r.min_sigma = std::min(r.min_sigma, sigma);
     if (sigma < kSingularSigma)
@@ -237,7 +240,7 @@ ResolvedPath resolve_path(RobotKinematics& kin, const ResolutionSetup& su, Strat
     for (int it = 0; it < kNewtonSteps; ++it) {
       task.evaluate(kin, su, next, q_next);
       if (task.error_m() <= kNewtonTol && task.error_rad() <= kNewtonTol) {
-        converged = true;
+        converged = evaluated = true;
         break;
       }
       pinv.factor(task.J);

@@ -137,17 +137,25 @@ void chain_point_jacobian_directional_derivative(const ChainSnapshot& c, int las
 
 Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v) {
   const int n = static_cast<int>(c.dofs.size());
-  Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(n, n);
+  return chain_mass_matrix_directional_derivative(c, v, Eigen::MatrixXd::Identity(n, n));
+}
+
+Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v,
+                                                         const Eigen::MatrixXd& P) {
+  const Eigen::Index k = P.cols();
+  Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(k, k);
   Matrix3Xd Jc, Jw, dJc, dJw;
   for (const auto& b : c.bodies) {
     if (b.last_dof < 0) continue;
     chain_point_jacobian(c, b.last_dof, b.com_W, &Jc, &Jw);
     chain_point_jacobian_directional_derivative(c, b.last_dof, b.com_W, v, &dJc, &dJw);
-    const Eigen::MatrixXd t = b.mass_kg * dJc.transpose() * Jc + dJw.transpose() * b.inertia_W * Jw;
+    // M = sum m Jc^T Jc + Jw^T I Jw, seen through P: A = Jc P, B = Jw P (3 x k each)
+    const Eigen::Matrix3Xd A = Jc * P, dA = dJc * P, B = Jw * P, dB = dJw * P;
+    const Eigen::MatrixXd t = b.mass_kg * dA.transpose() * A + dB.transpose() * b.inertia_W * B;
     dM += t + t.transpose();
     // the body turns with omega = J_w v: d(R I R^T) = [omega]x I - I [omega]x
     const Eigen::Matrix3d S = skew(Jw * v);
-    dM += Jw.transpose() * (S * b.inertia_W - b.inertia_W * S) * Jw;
+    dM += B.transpose() * (S * b.inertia_W - b.inertia_W * S) * B;
   }
   return dM;
 }

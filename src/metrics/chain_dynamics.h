@@ -61,5 +61,9 @@ Eigen::MatrixXd chain_mass_matrix_derivative(const ChainSnapshot& c, int k);
 void chain_point_jacobian_directional_derivative(const ChainSnapshot& c, int last_dof, const Eigen::Vector3d& p_W,
                                                  const Eigen::VectorXd& v, Matrix3Xd* dJ_v, Matrix3Xd* dJ_w);
 Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v);
+// P^T dM[v] P (k x k) for P (n x k), summed body by body without forming the n x n matrix:
+// the MRM's derivative needs W^T dM W with W = M^-1 J_v^T (n x 3).
+Eigen::MatrixXd chain_mass_matrix_directional_derivative(const ChainSnapshot& c, const Eigen::VectorXd& v,
+                                                         const Eigen::MatrixXd& P);
 
 }  // namespace mrms

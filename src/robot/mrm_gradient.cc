@@ -35,6 +35,10 @@ struct MrmDerivativeParts {
   double along(const Matrix3Xd& dJ_v, const Eigen::MatrixXd& dM) const {
     return 2.0 * (G * dJ_v * W).trace() - (GWt * dM * W).trace();
   }
+  // the same with W^T dM W (3 x 3) given
+  double along_projected(const Matrix3Xd& dJ_v, const Eigen::Matrix3d& WtdMW) const {
+    return 2.0 * (G * dJ_v * W).trace() - (G * WtdMW).trace();
+  }
 };
 
 }  // namespace
@@ -65,7 +69,7 @@ Eigen::VectorXd mrm_directional_derivatives(RobotKinematics& kin, const Eigen::V
   for (Eigen::Index c = 0; c < V.cols(); ++c) {
     const Eigen::VectorXd v = V.col(c);
     chain_point_jacobian_directional_derivative(d.chain, d.last, m.p_W, v, &dJ_v, &dJ_w);
-    out[c] = d.along(dJ_v, chain_mass_matrix_directional_derivative(d.chain, v));
+    out[c] = d.along_projected(dJ_v, chain_mass_matrix_directional_derivative(d.chain, v, d.W));
   }
   return out;
 }

@@ -145,6 +145,13 @@ void set_posture_and_factor_inertia(const mjModel* m, mjData* d, const Eigen::Ve
   mj_factorM(m, d);
 }
 
+void set_posture_kinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& q) {
+  MRMS_CHECK(q.size() == m->nq, "posture size does not match the model");
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = q[i];
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+}
+
 Eigen::MatrixXd dense_mass_matrix(const mjModel* m, const mjData* d) {
   Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(m->nv, m->nv);
   mj_fullM(m, M.data(), d->qM);

@@ -52,6 +52,10 @@ int last_dof(const mjModel* m, int b);
 // and its factorisation M = L^T D L (mj_factorM).
 void set_posture_and_factor_inertia(const mjModel* m, mjData* d, const Eigen::VectorXd& q);
 
+// Sets qpos = q and computes positions only (mj_kinematics, mj_comPos): what poses and point
+// Jacobians need, without the inertia (about a third of set_posture_and_factor_inertia's cost).
+void set_posture_kinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& q);
+
 // Dense M(q) (nv x nv) [kg m^2, kg], armature included, after set_posture_and_factor_inertia.
 Eigen::MatrixXd dense_mass_matrix(const mjModel* m, const mjData* d);
 

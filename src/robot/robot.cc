@@ -162,6 +162,10 @@ void RobotKinematics::set_posture(const Eigen::VectorXd& q) {
   set_posture_and_factor_inertia(robot_->model_.get(), data_.get(), q);
 }
 
+void RobotKinematics::set_posture_kinematics(const Eigen::VectorXd& q) {
+  mrms::set_posture_kinematics(robot_->model_.get(), data_.get(), q);
+}
+
 Eigen::MatrixXd RobotKinematics::mass_matrix() const { return dense_mass_matrix(robot_->model_.get(), data_.get()); }
 
 void RobotKinematics::point_jacobian(const PointOfInterest& poi, Matrix3Xd* J_v, Matrix3Xd* J_w) const {

@@ -135,6 +135,9 @@ class RobotKinematics {
   // Position kinematics and the factorised inertia at q (mj_kinematics, mj_comPos, mj_crb,
   // mj_factorM). q must have dof() entries (checked: MRMS_CHECK).
   void set_posture(const Eigen::VectorXd& q);
+  // Positions only (poses, point Jacobians), no inertia: mass_matrix() and the half solve are
+  // stale after it until the next set_posture.
+  void set_posture_kinematics(const Eigen::VectorXd& q);
 
   // Dense joint-space inertia M(q) (n x n) [kg m^2, kg], armature included.
   Eigen::MatrixXd mass_matrix() const;

@@ -108,6 +108,10 @@ TEST(ChainDynamicsTest, DirectionalDerivativesAreTheSumsOfThePartials) {
     EXPECT_LT((dJv - dJv_sum).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_LT((dJw - dJw_sum).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_LT((chain_mass_matrix_directional_derivative(c, v) - dM_sum).cwiseAbs().maxCoeff(), 1e-13);
+    // seen through a projection: P^T dM P without the n x n matrix
+    Eigen::MatrixXd P(robot.dof(), 3);
+    for (int i = 0; i < P.size(); ++i) P(i % robot.dof(), i / robot.dof()) = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+    EXPECT_LT((chain_mass_matrix_directional_derivative(c, v, P) - P.transpose() * dM_sum * P).cwiseAbs().maxCoeff(), 1e-13);
   }
 }
 
