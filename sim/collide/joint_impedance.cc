@@ -1,8 +1,28 @@
 #include "sim/collide/joint_impedance.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "src/common/errors.h"
 
 namespace mrms::collide {
+
+JointImpedanceParams rigid_impedance_params(const ControllerConfig& c, const Robot& robot, const Eigen::MatrixXd& M) {
+  const int n = robot.dof();
+  if (static_cast<int>(c.stiffness_Nm_per_rad.size()) != n)
+    throw InputError("controller.stiffness_Nm_per_rad: expected " + std::to_string(n) + " values (one per joint), got " +
+                     std::to_string(c.stiffness_Nm_per_rad.size()));
+  JointImpedanceParams jp;
+  jp.K_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(c.stiffness_Nm_per_rad.data(), n);
+  jp.D_Nms_per_rad.resize(n);
+  jp.tau_max_Nm = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    jp.D_Nms_per_rad[i] = 2.0 * c.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * M(i, i));
+    if (c.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[static_cast<size_t>(i)].effort_limit;
+  }
+  jp.feedforward = c.feedforward;
+  return jp;
+}
 
 bool JointImpedance::compute(const mjModel* m, const mjData* d, const JointReference& ref, Eigen::VectorXd* tau_Nm) {
   const int n = static_cast<int>(p_.K_Nm_per_rad.size());

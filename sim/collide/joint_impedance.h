@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "sim/collide/approach_trajectory.h"
+#include "sim/collide/experiment_config.h"
+#include "src/robot/robot.h"
 
 namespace mrms::collide {
 
@@ -37,6 +39,12 @@ struct JointImpedanceParams {
   Eigen::VectorXd joint_stiffness_Nm_per_rad;  // n
   Eigen::VectorXd rotor_inertia_kgm2;          // n
 };
+
+// The rigid law of a controller config (experiment_config.h `controller`): K from it,
+// D_i = 2 zeta sqrt(K_i M_ii) on the robot's inertia M (n x n) at the posture the caller
+// chose, torques clamped at the robot file's effort limits when clamp_torque. Throws
+// InputError unless the config has one stiffness per joint.
+JointImpedanceParams rigid_impedance_params(const ControllerConfig& c, const Robot& robot, const Eigen::MatrixXd& M);
 
 class JointImpedance {
  public:

@@ -46,15 +46,7 @@ void check_replay_inputs(const ExperimentConfig& cfg, const Robot& robot, const 
 JointImpedanceParams impedance_params(const ExperimentConfig& cfg, const Robot& robot, const Rig& rig, const Eigen::MatrixXd& M,
                                       double dt) {
   const int n = robot.dof();
-  JointImpedanceParams jp;
-  jp.K_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(cfg.controller.stiffness_Nm_per_rad.data(), n);
-  jp.D_Nms_per_rad.resize(n);
-  jp.tau_max_Nm = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) {
-    jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * M(i, i));
-    if (cfg.controller.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[i].effort_limit;
-  }
-  jp.feedforward = cfg.controller.feedforward;
+  JointImpedanceParams jp = rigid_impedance_params(cfg.controller, robot, M);
   if (!cfg.physics.elasticity.enabled) return jp;
   const JointElasticityConfig& e = cfg.physics.elasticity;
   if (static_cast<int>(e.stiffness_Nm_per_rad.size()) != n || static_cast<int>(e.rotor_inertia_kgm2.size()) != n ||
@@ -261,6 +253,17 @@ void add_checks_and_warnings(double v_r, ReplayResult* result) {
 }
 
 }  // namespace
+
+StrikeOutcome strike_outcome(const ReplayResult& r) {
+  const auto no = [](const char* why) { return StrikeOutcome{false, why}; };
+  if (!r.contact || !(r.peak_sensor_300hz_N > 0.0)) return no("no contact with the target");
+  if (r.mujoco_instabilities > 0) return no("unstable simulation (MuJoCo reset the state)");
+  if (r.mujoco_contact_steps > 0) return no("robot geometry touched the rig outside the target's surface");
+  if (!r.velocity_ok) return no("contact speed off the commanded speed");
+  if (!r.posture_ok) return no("contact posture off the commanded posture");
+  if (!r.separated) return no("the first contact did not end within the simulated time");
+  return {true, ""};
+}
 
 Eq16Prediction predict_eq16(const CoverLaw& law, double m_robot_kg, double m_struck_kg, double v_mps) {
   Eq16Prediction p;

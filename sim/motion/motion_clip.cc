@@ -18,15 +18,6 @@
 namespace mrms::motion {
 namespace {
 
-// robot links are near-white in the MJCF, which vanishes against the light background: mid
-// grey survives greyscale printing (as the replay clips, sim/report/replay_clip.cc)
-constexpr float kRobotLinkRgba[4] = {0.62f, 0.65f, 0.70f, 1.0f};
-constexpr int kRobotGeomGroup = 1;  // urdf_to_mjcf puts the robot's geoms in group 1
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-
 std::string fmt(const char* f, double x) {
   char b[64];
   std::snprintf(b, sizeof b, f, x);
@@ -42,7 +33,7 @@ render::FreeCamera motion_camera(const mjModel* m, mjData* d, const ExecutionRes
     std::copy(ex.qpos[k].begin(), ex.qpos[k].end(), d->qpos);
     mj_kinematics(m, d);
     for (int b = 1; b < m->nbody; ++b)
-      if (d->xpos[3 * b + 2] > -1.0) p_W.push_back({d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]});
+      p_W.push_back({d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]});
   }
   // the direction of travel: first to last end-effector body position, horizontally
   const int ee = m->nbody - 1;
@@ -69,12 +60,8 @@ MotionClipStats render_motion_clip(const MotionPlan& plan, const StrategyPlan& s
                                    const MotionClipOptions& o) {
   MRMS_CHECK(!ex.t_s.empty(), "render_motion_clip: nothing executed");
   const MjModelPtr scene = load_model_from_xml(ex.scene_mjcf);
-  std::unique_ptr<mjModel, ModelDeleter> model(mj_copyModel(nullptr, scene.get()));
+  const render::ModelCopy model = render::report_palette_copy(scene.get());
   mjModel* m = model.get();
-  for (int g = 0; g < m->ngeom; ++g) {
-    float* rgba = m->geom_rgba + 4 * g;
-    if (m->geom_group[g] == kRobotGeomGroup && rgba[0] > 0.8f) std::copy(kRobotLinkRgba, kRobotLinkRgba + 4, rgba);
-  }
   MjDataPtr data = make_data(m);
   mjData* d = data.get();
   MotionClipStats stats;

@@ -27,10 +27,7 @@ std::string motion_scene_mjcf(const Robot& robot, const collide::ExperimentConfi
   parts.timestep_s = cfg.sim.timestep_s;
   parts.floor = true;
   parts.robot_bodies = collide::robot_body_elements(robot.mjcf());
-  // the rig scene's F/T sensor needs its site: an empty marker far below the floor
-  parts.target.push_back(collide::scene_element(
-      "body", {{"name", "sensor_anchor"}, {"pos", "0 0 -2"}},
-      {collide::scene_element("site", {{"name", "ft_site"}, {"size", "0.001"}, {"group", "5"}})}));
+  parts.ft_sensor = false;  // no target
   return collide::rig_scene_mjcf(parts);
 }
 
@@ -43,9 +40,6 @@ ExecutionResult execute_motion(const Robot& robot, const collide::ExperimentConf
     throw InputError(cfg.source + ": robot_physics: the motion is executed by the rigid robot with the controller "
                                   "evaluated every step; turn its options off for `motion execute`");
   const int n = robot.dof();
-  if (static_cast<int>(cfg.controller.stiffness_Nm_per_rad.size()) != n)
-    throw InputError(cfg.source + ": controller.stiffness_Nm_per_rad: expected " + std::to_string(n) +
-                     " values (one per joint)");
   const TimedMotion& tm = sp.timed;
   ExecutionResult r;
   r.scene_mjcf = motion_scene_mjcf(robot, cfg);
@@ -61,15 +55,7 @@ ExecutionResult execute_motion(const Robot& robot, const collide::ExperimentConf
   const Eigen::VectorXd q0 = tm.q.col(0);
   kin.set_posture(q0);
   const Eigen::MatrixXd M0 = kin.mass_matrix();
-  collide::JointImpedanceParams jp;
-  jp.K_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(cfg.controller.stiffness_Nm_per_rad.data(), n);
-  jp.D_Nms_per_rad.resize(n);
-  jp.tau_max_Nm = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) {
-    jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * M0(i, i));
-    if (cfg.controller.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[static_cast<size_t>(i)].effort_limit;
-  }
-  jp.feedforward = cfg.controller.feedforward;
+  const collide::JointImpedanceParams jp = collide::rigid_impedance_params(cfg.controller, robot, M0);
   collide::JointImpedance controller(jp);
 
   // at rest on the start posture

@@ -92,14 +92,14 @@ std::vector<MotionStrike> strike_motion(const collide::ExperimentConfig& cfg, co
     rig.strike.direction_W = st.u_W;
     rig.target.kind = collide::TargetKind::kBodyRegion;
     rig.target.region = std::string(region.key);
-    collide::StrikeCase sc;
+    safety::StrikeCase sc;
     char label[32];
     std::snprintf(label, sizeof label, "t=%.3fs", st.t_s);
     sc.posture = label;
     sc.q_contact = st.q;
     sc.v_mps = st.strike_speed_mps;
     try {
-      st.check = collide::check_region(rig, robot, sc, std::string(region.key));
+      st.check = safety::check_region(rig, robot, sc, std::string(region.key));
       st.struck = true;
     } catch (const InputError& e) {
       st.skipped = e.what();  // e.g. the straight approach to this posture leaves the limits
@@ -111,9 +111,9 @@ std::vector<MotionStrike> strike_motion(const collide::ExperimentConfig& cfg, co
     st.finding = st.eq16_safe && !st.check.pass;
     if (st.finding && sel.vmax_for_findings) {
       try {
-        collide::VmaxOptions vo;
+        safety::VmaxOptions vo;
         vo.max_speed_mps = std::max(2.0 * st.strike_speed_mps, 0.1);
-        st.vmax = collide::find_vmax(rig, robot, sc, std::string(region.key), vo);
+        st.vmax = safety::find_vmax(rig, robot, sc, std::string(region.key), vo);
         st.have_vmax = true;
         const double v_eq16 = *transient_speed_limit_mps(region, m_u);
         st.needed_fraction = st.vmax.v_sim_mps / v_eq16;

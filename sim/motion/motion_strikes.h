@@ -2,7 +2,7 @@
 // Closing the loop, route 3: the executed motion (motion_execution.h) struck. At sampled
 // instants - the tightest margins of executed speed to limit, and instants evenly spaced in
 // time - the ISO/TS 15066 body-region rig of `collide check` (sim/collide/body_region_rig.h,
-// the strike check of sim/collide/safety_check.h: the Table I replay's controller, approach
+// the strike check of sim/safety/strike_check.h: the Table I replay's controller, approach
 // and robot physics) is struck at that instant's posture, along that point's executed
 // direction of motion, at its executed speed plus the human's speed (the relative speed of
 // ISO/TS 15066), in the region whose limit is the strictest there. The simulated peak is set
@@ -20,7 +20,8 @@
 #include <vector>
 
 #include "sim/collide/experiment_config.h"
-#include "sim/collide/safety_check.h"
+#include "sim/safety/strike_check.h"
+#include "sim/safety/vmax_search.h"
 #include "sim/motion/motion_execution.h"
 #include "sim/motion/motion_planner.h"
 
@@ -45,11 +46,11 @@ struct MotionStrike {
   double plan_limit_mps{0.0};    // the plan's limit there (robot speed, human speed subtracted)
   bool struck{false};
   std::string skipped;           // !struck: why (e.g. the rig's approach leaves the joint limits)
-  collide::RegionCheck check;    // struck: the simulated strike
+  safety::RegionCheck check;    // struck: the simulated strike
   bool eq16_safe{false};         // eq. (16) with m_u within the limit at strike_speed
   bool finding{false};           // eq16_safe and the simulation fails
   bool have_vmax{false};
-  collide::VmaxResult vmax;      // findings: the simulated largest safe speed
+  safety::VmaxResult vmax;      // findings: the simulated largest safe speed
   double needed_fraction{1.0};   // findings: v_sim / v_eq16(m_u): the fraction of eq. (16)'s limit that is safe
 };
 

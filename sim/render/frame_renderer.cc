@@ -1,11 +1,24 @@
 #include "sim/render/frame_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
 
 namespace mrms::render {
+
+ModelCopy report_palette_copy(const mjModel* m) {
+  constexpr float kRobotLinkRgba[4] = {0.62f, 0.65f, 0.70f, 1.0f};
+  constexpr int kRobotGeomGroup = 1;
+  ModelCopy copy(mj_copyModel(nullptr, m));
+  if (!copy) throw std::runtime_error("mj_copyModel failed");
+  for (int g = 0; g < copy->ngeom; ++g) {
+    float* rgba = copy->geom_rgba + 4 * g;
+    if (copy->geom_group[g] == kRobotGeomGroup && rgba[0] > 0.8f) std::copy(kRobotLinkRgba, kRobotLinkRgba + 4, rgba);
+  }
+  return copy;
+}
 
 namespace {
 

@@ -21,18 +21,11 @@ using collide::Rig;
 // The rig's offscreen buffer (pendulum_rig.cc: <global offwidth="1280" offheight="960">).
 constexpr int kMaxWidthPx = 1280;
 constexpr int kMaxHeightPx = 960;
-// robot links are near-white (0.90) in the MJCF, which vanishes against a light report
-// background; the clip draws them mid-grey so the silhouette survives greyscale printing
-constexpr float kRobotLinkRgba[4] = {0.62f, 0.65f, 0.70f, 1.0f};
-constexpr int kRobotGeomGroup = 1;  // urdf_to_mjcf puts the robot's geoms in group 1
 // seen from the side, 15 deg from above, turned 20 deg towards the robot's front so the
 // arm's depth reads; the motion still runs left to right
 constexpr double kElevationDeg = -15.0;
 constexpr double kAzimuthTurnDeg = -20.0;
 
-struct ModelCopyDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
@@ -41,18 +34,6 @@ std::string fmt(const char* format, double x) {
   char b[64];
   std::snprintf(b, sizeof b, format, x);
   return b;
-}
-
-// Model with the report palette; physics untouched (only geom_rgba differs).
-std::unique_ptr<mjModel, ModelCopyDeleter> render_model(const mjModel* m) {
-  std::unique_ptr<mjModel, ModelCopyDeleter> copy(mj_copyModel(nullptr, m));
-  MRMS_CHECK(copy != nullptr, "mj_copyModel failed");
-  for (int g = 0; g < copy->ngeom; ++g) {
-    float* rgba = copy->geom_rgba + 4 * g;
-    // only the light links; the dark hand keeps its colour
-    if (copy->geom_group[g] == kRobotGeomGroup && rgba[0] > 0.8f) std::copy(kRobotLinkRgba, kRobotLinkRgba + 4, rgba);
-  }
-  return copy;
 }
 
 bool only_hinge_or_slide(const mjModel* m) {
@@ -178,7 +159,7 @@ ClipStats render_replay_clip(const Rig& rig, const ReplayResult& r, const ClipCa
   for (const auto& f : frames) t_frame.push_back(f.t_sim_s);
   const std::vector<render::LoggedSampleLookup> lookups = render::lookup_logged_samples(t_log, t_frame);
 
-  const auto model = render_model(rig.model.get());
+  const render::ModelCopy model = render::report_palette_copy(rig.model.get());
   const mjModel* m = model.get();
   MRMS_CHECK(static_cast<int>(r.states.front().qpos.size()) == m->nq, "state log does not match the rig");
   const bool blend = only_hinge_or_slide(m);

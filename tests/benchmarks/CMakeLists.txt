@@ -12,3 +12,7 @@ endif()
 add_executable(trajectory_benchmark trajectory_benchmark.cc)
 target_include_directories(trajectory_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(trajectory_benchmark PRIVATE mrms_robot benchmark::benchmark)
+
+add_executable(motion_benchmark motion_benchmark.cc)
+target_include_directories(motion_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(motion_benchmark PRIVATE mrms_motion benchmark::benchmark)

@@ -11,7 +11,8 @@
 #include <cmath>
 #include <string>
 
-#include "sim/collide/safety_check.h"
+#include "sim/safety/strike_check.h"
+#include "sim/safety/vmax_search.h"
 #include "sim/motion/motion_strikes.h"
 #include "src/common/data_path.h"
 #include "src/robot/posture_metrics.h"
@@ -117,11 +118,11 @@ TEST(MotionExecutionTest, StrikesAreTakenAtTheExecutedInstants) {
   collide::ExperimentConfig rig = experiment();
   rig.strike.direction_mode = collide::DirectionMode::kVector;
   rig.strike.direction_W = tight->u_W;
-  collide::StrikeCase sc;
+  safety::StrikeCase sc;
   sc.posture = "by hand";
   sc.q_contact = tight->q;
   sc.v_mps = tight->strike_speed_mps;
-  const collide::RegionCheck by_hand = collide::check_region(rig, panda(), sc, tight->check.region_key);
+  const safety::RegionCheck by_hand = safety::check_region(rig, panda(), sc, tight->check.region_key);
   EXPECT_EQ(by_hand.peak_force_N, tight->check.peak_force_N);
   EXPECT_EQ(by_hand.pass, tight->check.pass);
 }

@@ -9,7 +9,7 @@ set(mrms_python_env
   "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin"
   "PYTHONDONTWRITEBYTECODE=1"
   "MPLBACKEND=Agg")
-foreach(name metrics batch errors iso15066 replay gil refcount)
+foreach(name metrics batch errors iso15066 replay gil refcount motion)
   add_test(NAME python_${name}_test
     COMMAND ${MRMS_PYTHON_EXECUTABLE} -m unittest -v ${name}_test
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
