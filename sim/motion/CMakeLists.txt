@@ -6,7 +6,6 @@ add_library(mrms_motion STATIC
   tcp_path.cc
   redundancy.cc
   database_attractor.cc
-  knot_minima_prelim.cc
   speed_scaling.cc
   motion_planner.cc
   motion_execution.cc

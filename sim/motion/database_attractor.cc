@@ -10,7 +10,6 @@
 #include "src/robot/panda_inverse_kinematics.h"
 
 namespace mrms::motion {
-void knot_minima(RobotKinematics& kin, const PandaSelfMotion& sm, const PointOfInterest& poi, AttractorKnot* k);
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -76,13 +75,20 @@ DatabaseAttractor::DatabaseAttractor(RobotKinematics& kin, const PandaSelfMotion
                      "its database holds the 1-D self-motions of full poses");
   const double L = su.path->length_m();
   const int spans = std::max(1, static_cast<int>(std::ceil(L / su.options.database_knot_spacing_m - 1e-9)));
+  workspace::ManifoldMinimaOptions mo;
+  mo.force = false;        // the MRM alone: the mean force's quadrature is most of the cost
+  mo.local_minima = true;  // every local minimum, for the continuity rule
   for (int j = 0; j <= spans; ++j) {
     AttractorKnot k;
     k.s_m = L * j / spans;
     const PathPoint pt = su.path->at(k.s_m);
     k.pose.p_tcp_W = pt.p_W;
     k.pose.R_WF = pt.R_WF;
-    knot_minima(kin, sm, su.primary, &k);
+    const workspace::ManifoldMinima mm = workspace::manifold_minima(kin, sm, k.pose, su.primary, mo);
+    k.intervals = mm.intervals;
+    k.minima = mm.mrm_local_minima;
+    k.minimum_interval = mm.mrm_local_minimum_interval;
+    k.global_min = mm.mrm_min;
     components(&k);
     knots_.push_back(std::move(k));
   }

@@ -70,7 +70,7 @@ struct Candidate {
 
 // a discrete local minimum of the samples: (a, c) brackets a minimum, sampled value at x0
 struct Bracket {
-  int branch{-1};
+  int branch{-1}, interval{-1};
   double a{0.0}, c{0.0}, x0{0.0}, value{kInf};
   bool x0_known{false};  // value is f(x0)
 };
@@ -86,7 +86,13 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
   Candidate best[3];
   std::vector<Bracket> brackets[3];
   const int n_grid = sm.options().q7_samples;
-  for (const SelfMotionInterval& iv : r.intervals) {
+  // a local minimum of the MRM for options.local_minima
+  const auto add_local_minimum = [&](const ManifoldPoint& p, int interval) {
+    r.mrm_local_minima.push_back(p);
+    r.mrm_local_minimum_interval.push_back(interval);
+  };
+  for (size_t ii = 0; ii < r.intervals.size(); ++ii) {
+    const SelfMotionInterval& iv = r.intervals[ii];
     // bracketing samples: the ends and the grid values inside (at least one inner point)
     std::vector<double> ts{iv.q7_lo_rad};
     for (int i = 0; i < n_grid; ++i) {
@@ -101,7 +107,7 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
     std::vector<bool> ok(ts.size(), false);
     for (size_t k = 0; k < ts.size(); ++k) {
       bool singular = false;
-      ok[k] = ev.at(iv.branch, ts[k], true, &pts[k], &singular);
+      ok[k] = ev.at(iv.branch, ts[k], o.force, &pts[k], &singular);
       if (!ok[k]) continue;  // an inner gap narrower than the feasibility search resolves
       ev.record_pose_error(&r);
       ++r.samples;
@@ -114,6 +120,8 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
     }
     const size_t n = ts.size();
     for (int m = 0; m < 3; ++m) {
+      if (m == kForce && !o.force) continue;
+      const bool list = m == kMrm && o.local_minima;
       const auto value = [&](size_t k) { return ok[k] ? metric_of(pts[k], m) : kInf; };
       for (size_t k = 0; k < n; ++k) {
         const double v = value(k);
@@ -122,9 +130,13 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
         const double vl = k > 0 ? value(k - 1) : v, vr = k + 1 < n ? value(k + 1) : v;
         if (vl < v || vr < v) continue;  // not a discrete minimum
         const double a = ts[k > 0 ? k - 1 : 0], c = ts[k + 1 < n ? k + 1 : n - 1];
-        if (!(c > a)) continue;
+        if (!(c > a)) {  // a single-point interval: its point
+          if (list) add_local_minimum(pts[k], static_cast<int>(ii));
+          continue;
+        }
         Bracket br;
         br.branch = iv.branch;
+        br.interval = static_cast<int>(ii);
         br.a = a;
         br.c = c;
         br.x0_known = k != 0 && k != n - 1;
@@ -137,7 +149,10 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
           const double t_in = k == 0 ? ts[0] + 1e-6 * (c - a) : ts[n - 1] - 1e-6 * (c - a);
           ManifoldPoint p;
           bool singular = false;
-          if (!ev.at(iv.branch, t_in, m == kForce, &p, &singular) || metric_of(p, m) >= v) continue;
+          if (!ev.at(iv.branch, t_in, m == kForce, &p, &singular) || metric_of(p, m) >= v) {
+            if (list) add_local_minimum(pts[k], static_cast<int>(ii));  // the end is the minimum
+            continue;
+          }
         }
         brackets[m].push_back(br);
       }
@@ -145,6 +160,7 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
   }
   // refine every bracket
   for (int m = 0; m < 3; ++m) {
+    if (m == kForce && !o.force) continue;
     for (const Bracket& br : brackets[m]) {
       const BrentMinimum bm = brent_minimise(
           [&](double t) {
@@ -154,6 +170,11 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
           },
           br.a, br.c, br.x0, kQ7Tol, kBrentEvaluations, 0.0, br.x0_known ? br.value : kNaN);
       if (bm.f < best[m].value) best[m] = {br.branch, bm.x, bm.f};
+      if (m == kMrm && o.local_minima) {
+        ManifoldPoint p;
+        bool singular = false;
+        if (ev.at(br.branch, bm.x, false, &p, &singular) && !singular) add_local_minimum(p, br.interval);
+      }
     }
   }
   // the minimisers with all their metrics
@@ -161,10 +182,11 @@ ManifoldMinima manifold_minima(RobotKinematics& kin, const PandaSelfMotion& sm, 
   for (int m = 0; m < 3; ++m) {
     if (best[m].branch < 0) continue;
     bool singular = false;
-    ev.at(best[m].branch, best[m].q7, true, out[m], &singular);
+    ev.at(best[m].branch, best[m].q7, o.force, out[m], &singular);
     ev.record_pose_error(&r);
   }
   if (r.mrm_min.branch < 0) r.mrm_max_kg = r.force_max_N = kInf;
+  if (!o.force) r.force_max_N = 0.0;
   return r;
 }
 

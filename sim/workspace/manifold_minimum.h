@@ -42,6 +42,12 @@ struct ManifoldMinima {
   ManifoldPoint mrm_min, gim_min, force_min;  // each metric's minimiser (branch -1: none)
   double mrm_max_kg{0.0}, force_max_N{0.0};   // largest sampled values
   double pose_error_max_m{0.0}, pose_error_max_rad{0.0};  // worst evaluated posture vs. the pose (MuJoCo FK)
+  // options.local_minima (fixed yaw only): every local minimum of the MRM on the manifold -
+  // each refined bracket and each interval end lower than its neighbours - with the index of
+  // its interval in `intervals` (what the motion planner's database strategy follows along a
+  // path: sim/motion/database_attractor.h)
+  std::vector<ManifoldPoint> mrm_local_minima;
+  std::vector<int> mrm_local_minimum_interval;
 };
 
 // Settings: the metrics' body model and the bracketing grid (self_motion's q7 grid).
@@ -49,6 +55,11 @@ struct ManifoldMinimaOptions {
   StruckBody body;
   double velocity_mps{1.0};
   double force_rel_tol{1e-8};
+  // false: the mean collision force is not evaluated (force_min stays branch -1, force_max_N
+  // 0): for callers of the MRM alone, since the force's quadrature is most of the cost
+  bool force{true};
+  // true: also list every local MRM minimum (ManifoldMinima::mrm_local_minima)
+  bool local_minima{false};
 };
 
 // Minima at a full pose (TCP position and flange orientation).

@@ -133,6 +133,10 @@ TEST(MotionPlannerTest, MrmStrategiesLowerTheMrmWhereTheDatabaseApplies) {
 }
 
 TEST(MotionPlannerTest, DatabaseKnotsAreTheExactManifoldMinima) {
+  // The knots come from the cube sweep's minimiser (manifold_minimum.h, the MRM alone, every
+  // local minimum listed); checked here by routes it does not use: its minimum is the full
+  // minimiser's (force evaluated), no posture of a dense brute-force q7 scan of every IK
+  // branch is lower, and every listed minimum holds the pose by the DH forward kinematics.
   const MotionTask t = shipped("vertical_lift");
   const MotionPlan plan = plan_motion(panda(), t, PlanOptions{{Strategy::kBaseline}, std::nullopt, std::nullopt});
   ResolutionSetup su;
@@ -147,14 +151,27 @@ TEST(MotionPlannerTest, DatabaseKnotsAreTheExactManifoldMinima) {
   RobotKinematics kin(panda());
   const PandaSelfMotion sm(panda());
   const DatabaseAttractor att(kin, sm, su);
-  ASSERT_EQ(att.knots().size(), 21u);  // 0.4 m at 0.02 m
+  ASSERT_EQ(att.knots().size(), 11u);  // 0.4 m at the default 0.04 m
   workspace::ManifoldMinimaOptions mo;
+  constexpr int kScan = 4000;  // q7 step 1.5 mrad over [-2.8973, 2.8973]
   for (size_t j = 0; j < att.knots().size(); j += 5) {
     const AttractorKnot& k = att.knots()[j];
     const workspace::ManifoldMinima exact = workspace::manifold_minima(kin, sm, k.pose, su.primary, mo);
     ASSERT_GE(exact.mrm_min.branch, 0);
-    EXPECT_NEAR(k.global_min.mrm_kg, exact.mrm_min.mrm_kg, 1e-9 * exact.mrm_min.mrm_kg) << "knot " << j;
-    // every local minimum is on the manifold: the pose by DH forward kinematics
+    EXPECT_EQ(k.global_min.mrm_kg, exact.mrm_min.mrm_kg) << "knot " << j;
+    const Eigen::Isometry3d T_WF = sm.flange_pose_W(k.pose);
+    double scan_min = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < 8; ++b)
+      for (int i = 0; i <= kScan; ++i) {
+        const double q7 = t.limits.lower_rad[6] + (t.limits.upper_rad[6] - t.limits.lower_rad[6]) * i / kScan;
+        Vector7d q;
+        if (sm.branch_feasibility(T_WF, b, q7, &q) < 0.0) continue;
+        const PostureMetrics pm = posture_metrics(kin, q, su.primary);
+        if (pm.status != MetricsStatus::kSingular) scan_min = std::min(scan_min, pm.mrm_kg);
+      }
+    ASSERT_TRUE(std::isfinite(scan_min)) << "knot " << j;
+    EXPECT_LE(k.global_min.mrm_kg, scan_min * (1.0 + 1e-12)) << "knot " << j;
+    ASSERT_FALSE(k.minima.empty());
     for (const workspace::ManifoldPoint& p : k.minima) {
       const Eigen::Isometry3d T = panda_flange_pose_W(sm.dh(), p.q);
       EXPECT_LT((T * Eigen::Vector3d(0, 0, 0.1034) - k.pose.p_tcp_W).norm(), 1e-9);

@@ -250,5 +250,45 @@ TEST_F(ManifoldMinimumTest, RandomRestartIkNeverBeatsTheExactMinimum) {
               poses.size(), solutions, worst_gap, grid_misses);
 }
 
+TEST_F(ManifoldMinimumTest, LocalMinimaAreMinimaOfTheirIntervalsAndHoldTheGlobalOne) {
+  // the local minima the motion planner's database follows: without the force (its
+  // quadrature skipped) the MRM minimum is the same; every listed minimum lies on its
+  // interval and is no higher than its neighbours a hair away along q7; the global minimum
+  // is one of them
+  const CubeConfig cube;
+  ManifoldMinimaOptions lo_opts = mo;
+  lo_opts.force = false;
+  lo_opts.local_minima = true;
+  for (const int index : {0, 40, 364, 500, 728}) {
+    const EndEffectorPose pose{grid_point_W(cube, index), tool_orientation_W(cube.tool_yaw_rad)};
+    const ManifoldMinima full = manifold_minima(kin, sm, pose, tcp, mo);
+    const ManifoldMinima m = manifold_minima(kin, sm, pose, tcp, lo_opts);
+    if (full.mrm_min.branch < 0) continue;
+    EXPECT_EQ(m.mrm_min.mrm_kg, full.mrm_min.mrm_kg) << index;
+    EXPECT_EQ(m.force_min.branch, -1);
+    ASSERT_EQ(m.mrm_local_minima.size(), m.mrm_local_minimum_interval.size());
+    ASSERT_FALSE(m.mrm_local_minima.empty());
+    bool has_global = false;
+    const Eigen::Isometry3d T_WF = sm.flange_pose_W(pose);
+    for (size_t i = 0; i < m.mrm_local_minima.size(); ++i) {
+      const ManifoldPoint& p = m.mrm_local_minima[i];
+      const SelfMotionInterval& iv = m.intervals[static_cast<size_t>(m.mrm_local_minimum_interval[i])];
+      EXPECT_EQ(p.branch, iv.branch);
+      EXPECT_GE(p.q[6], iv.q7_lo_rad - 1e-12);
+      EXPECT_LE(p.q[6], iv.q7_hi_rad + 1e-12);
+      EXPECT_GE(p.mrm_kg, m.mrm_min.mrm_kg * (1.0 - 1e-12));
+      has_global = has_global || p.mrm_kg == m.mrm_min.mrm_kg;
+      // Brent stops at 1e-7 rad in q7: a step of 1e-4 rad either way cannot go lower by more
+      // than the value's round-off
+      for (const double d : {-1e-4, 1e-4}) {
+        Vector7d q;
+        if (sm.branch_feasibility(T_WF, p.branch, p.q[6] + d, &q) < 0.0) continue;
+        EXPECT_GE(mrm(q), p.mrm_kg * (1.0 - 1e-12)) << index << " minimum " << i << " step " << d;
+      }
+    }
+    EXPECT_TRUE(has_global) << index;
+  }
+}
+
 }  // namespace
 }  // namespace mrms::workspace
