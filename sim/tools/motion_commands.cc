@@ -104,7 +104,7 @@ void print_summary(const MotionPlan& plan, const std::vector<StrategyChecks>& ch
     }
     const double red = cycle_time_reduction(plan, sp);
     std::printf("  %-9s %12.4f %11s%% %10.3f %12.4f  %s\n", to_string(sp.strategy), sp.timed.cycle_time_s(),
-                std::isfinite(red) ? fixed(-100.0 * red, 1).c_str() : "-", sp.mean_mrm_kg, sp.worst.margin_mps, ck.c_str());
+                std::isfinite(red) ? fixed(0.0 - 100.0 * red, 1).c_str() : "-", sp.mean_mrm_kg, sp.worst.margin_mps, ck.c_str());
   }
   std::printf("results written to %s\n", out.string().c_str());
 }
