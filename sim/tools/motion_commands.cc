@@ -14,6 +14,7 @@
 #include "sim/motion/motion_planner.h"
 #include "sim/motion/motion_report.h"
 #include "sim/motion/motion_strikes.h"
+#include "sim/render/offscreen_context.h"
 #include "sim/render/plot.h"
 #include "sim/render/video_encoder.h"
 #include "sim/tools/trajectory_file.h"
@@ -149,6 +150,8 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
     if (!st.available) plots = false, notes.push_back("plots not drawn: " + st.message);
   }
   bool clips = job != MotionJob::kPlan && !a.no_clip;
+  if (clips && !render::offscreen_rendering_built())
+    clips = false, notes.push_back("clips not rendered: this build has no off-screen renderer (-DMRMS_WITH_RENDERING=OFF)");
   if (clips) {
     const render::ToolStatus st = render::VideoEncoder::check_encoder_available();
     if (!st.available) clips = false, notes.push_back("clips not rendered: " + st.message);

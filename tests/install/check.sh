@@ -25,7 +25,7 @@ tar -C "$src" --exclude='./build*' --exclude=./results --exclude=./.git -cf - . 
 # installed and imported by the main build's python_installed_import test)
 cmake -S "$work/src" -B "$work/src/build" -DCMAKE_BUILD_TYPE=Release -DMRMS_BUILD_TESTS=OFF \
   -DMRMS_BUILD_EXAMPLES=OFF -DMRMS_WITH_RENDERING=OFF -DMRMS_BUILD_PYTHON=OFF ${MRMS_CMAKE_ARGS:-} >/dev/null
-cmake --build "$work/src/build" -j"$(nproc)" --target mrm collide cube >/dev/null
+cmake --build "$work/src/build" -j"$(nproc)" --target mrm collide cube motion >/dev/null
 cmake --install "$work/src/build" --prefix "$prefix" >/dev/null
 rm -rf "$work/src"
 [ ! -e "$work/src" ] || fail "the source copy is still there"
