@@ -115,7 +115,7 @@ add_subdirectory(src)
 add_subdirectory(sim)
 # every library but mrms_common (standard library only) compiles with the library PCH
 foreach(t mrms_io mrms_metrics mrms_mujoco mrms_robot mrms_render mrms_collide mrms_studies mrms_safety mrms_report
-          mrms_workspace mrms_tool_common)
+          mrms_workspace mrms_tool_common mrms_motion)
   mrms_precompile_headers(${t})
 endforeach()
 # the tools' own sources: executables compile position-independent for an executable
@@ -123,14 +123,14 @@ endforeach()
 # same headers once for the others
 if(MRMS_PRECOMPILED_HEADERS)
   target_precompile_headers(mrm PRIVATE ${MRMS_PCH_HEADERS})
-  foreach(t collide cube)
+  foreach(t collide cube motion)
     target_precompile_headers(${t} REUSE_FROM mrm)
   endforeach()
 endif()
 
 # install: the tools, the shipped data, and the metrics core as a CMake package
 # (src/CMakeLists.txt: find_package(mrm_suite) gives mrms::metrics and mrms::robot)
-install(TARGETS mrm collide cube RUNTIME DESTINATION ${MRMS_BIN_INSTALL_DIR})
+install(TARGETS mrm collide cube motion RUNTIME DESTINATION ${MRMS_BIN_INSTALL_DIR})
 install(DIRECTORY models experiments DESTINATION ${MRMS_DATA_INSTALL_DIR})
 
 if(MRMS_BUILD_TESTS)

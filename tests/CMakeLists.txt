@@ -50,7 +50,7 @@ function(mrms_add_test name)
     PROPERTIES ENVIRONMENT "MRMS_BIN_DIR=${PROJECT_BINARY_DIR}/bin" LABELS ${label})
 endfunction()
 
-foreach(dir src sim/tools sim/render sim/collide sim/studies sim/safety sim/report sim/workspace sim/python)
+foreach(dir src sim/tools sim/render sim/collide sim/studies sim/safety sim/report sim/workspace sim/motion sim/python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -41,15 +41,7 @@ void check_replay_inputs(const ExperimentConfig& cfg, const Robot& robot, const 
 JointImpedanceParams impedance_params(const ExperimentConfig& cfg, const Robot& robot, const Rig& rig, const Eigen::MatrixXd& M,
                                       double dt) {
   const int n = robot.dof();
-  JointImpedanceParams jp;
-  jp.K_Nm_per_rad = Eigen::Map<const Eigen::VectorXd>(cfg.controller.stiffness_Nm_per_rad.data(), n);
-  jp.D_Nms_per_rad.resize(n);
-  jp.tau_max_Nm = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) {
-    jp.D_Nms_per_rad[i] = 2.0 * cfg.controller.damping_ratio * std::sqrt(jp.K_Nm_per_rad[i] * M(i, i));
-    if (cfg.controller.clamp_torque) jp.tau_max_Nm[i] = robot.joints()[i].effort_limit;
-  }
-  jp.feedforward = cfg.controller.feedforward;
+  JointImpedanceParams jp = rigid_impedance_params(cfg.controller, robot, M);
   if (!cfg.physics.elasticity.enabled) return jp;
   const JointElasticityConfig& e = cfg.physics.elasticity;
   if (static_cast<int>(e.stiffness_Nm_per_rad.size()) != n || static_cast<int>(e.rotor_inertia_kgm2.size()) != n ||

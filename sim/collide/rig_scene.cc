@@ -45,8 +45,9 @@ MjcfElement rig_scene(const RigSceneParts& p) {
   world.children.insert(world.children.end(), p.rotors.begin(), p.rotors.end());
   doc.children.push_back(std::move(world));
   doc.children.insert(doc.children.end(), p.after_worldbody.begin(), p.after_worldbody.end());
-  doc.children.push_back(scene_element("sensor", {}, {scene_element("force", {{"name", "ft_force"}, {"site", "ft_site"}}),
-                                                scene_element("torque", {{"name", "ft_torque"}, {"site", "ft_site"}})}));
+  if (p.ft_sensor)
+    doc.children.push_back(scene_element("sensor", {}, {scene_element("force", {{"name", "ft_force"}, {"site", "ft_site"}}),
+                                                  scene_element("torque", {{"name", "ft_torque"}, {"site", "ft_site"}})}));
   return doc;
 }
 

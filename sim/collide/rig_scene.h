@@ -28,6 +28,9 @@ struct RigSceneParts {
   std::vector<MjcfElement> target;         // worldbody elements of the struck target
   std::vector<MjcfElement> rotors;         // elastic_rotor_bodies()
   std::vector<MjcfElement> after_worldbody;  // elements between </worldbody> and <sensor>
+  // the F/T sensor at the target's site "ft_site" (false: a scene without a target, e.g. the
+  // robot alone executing a motion, sim/motion/motion_execution.h)
+  bool ft_sensor{true};
 };
 
 // An element of a scene: tag, attributes in writing order, children.

@@ -84,6 +84,16 @@ struct RenderStyle {
   int font_scale{mjFONTSCALE_150};  // mjtFontScale; 150 reads well at 640x480
 };
 
+// A copy of a model in the report palette: the robot's near-white links (geom group 1, where
+// urdf_to_mjcf puts the robot's geoms) drawn mid grey, which survives the light background
+// and greyscale printing; the dark hand keeps its colour and the physics is untouched (only
+// geom_rgba differs).
+struct ModelCopyDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using ModelCopy = std::unique_ptr<mjModel, ModelCopyDeleter>;
+ModelCopy report_palette_copy(const mjModel* m);
+
 // Renders states of one model into images of a fixed, even size. Owns its OpenGL
 // context, so the threading rules of OffscreenContext apply: one renderer per thread.
 class FrameRenderer {

@@ -4,6 +4,7 @@ add_library(mrms_report STATIC
   clip_frame.cc
   replay_clip.cc
   replay_plots.cc
+  report_document.cc
   report_writer.cc
   run_report.cc
   map_report.cc

@@ -5,19 +5,14 @@
 #include <sstream>
 
 #include "sim/render/subprocess.h"
-#include "src/common/xml_escape.h"
+#include "sim/report/report_document.h"
 
 namespace mrms::report {
 namespace {
 
-// The report as a list of blocks, rendered to Markdown or HTML from the same list, so the
-// two files cannot drift apart.
-struct Block {
-  enum class Kind { kHeading, kParagraph, kTable, kImage, kLinks, kCode, kSubheading, kVideo } kind;
-  std::string text;                                       // heading, paragraph, code; image alt
-  std::vector<std::vector<std::string>> rows;             // table (first row: header)
-  std::vector<std::pair<std::string, std::string>> refs;  // links/image: label, path; video: clip, poster
-};
+// The report as a list of blocks (report_document.h), rendered to Markdown or HTML from the
+// same list, so the two files cannot drift apart.
+using Block = ReportBlock;
 
 // A video block's rows: one row of width, height, frame count and frame rate as encoded.
 std::vector<std::vector<std::string>> video_facts(const ReportRun& r) {
@@ -131,114 +126,19 @@ std::vector<Block> build(const ReportInputs& in) {
   return b;
 }
 
-// Markdown table cells: '|' would end the cell
-std::string md_cell(const std::string& s) {
-  std::string o;
-  for (char c : s) o += (c == '|') ? std::string("\\|") : std::string(1, c);
-  return o;
+ReportDocument document(const ReportInputs& in) {
+  ReportDocument doc;
+  doc.title = in.title;
+  doc.blocks = build(in);
+  return doc;
 }
-
-std::string html_escape(const std::string& s) { return xml_escape(s); }
 
 }  // namespace
 
-std::string report_markdown(const ReportInputs& in) {
-  std::ostringstream s;
-  s << "# " << in.title << "\n";
-  for (const Block& b : build(in)) {
-    s << "\n";
-    switch (b.kind) {
-      case Block::Kind::kHeading: s << "## " << b.text << "\n"; break;
-      case Block::Kind::kSubheading: s << "### " << b.text << "\n"; break;
-      case Block::Kind::kParagraph: s << b.text << "\n"; break;
-      case Block::Kind::kCode: s << "```\n" << b.text << "\n```\n"; break;
-      case Block::Kind::kImage: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
-      case Block::Kind::kVideo: s << "![" << b.text << "](" << b.refs.front().second << ")\n"; break;
-      case Block::Kind::kLinks:
-        for (const auto& r : b.refs) s << "- [" << r.first << "](" << r.second << ")\n";
-        break;
-      case Block::Kind::kTable:
-        for (std::size_t i = 0; i < b.rows.size(); ++i) {
-          s << "|";
-          for (const auto& c : b.rows[i]) s << " " << md_cell(c) << " |";
-          s << "\n";
-          if (i == 0) {
-            s << "|";
-            for (std::size_t k = 0; k < b.rows[i].size(); ++k) s << "---|";
-            s << "\n";
-          }
-        }
-        break;
-    }
-  }
-  return s.str();
-}
+std::string report_markdown(const ReportInputs& in) { return document_markdown(document(in)); }
 
-std::string report_html(const ReportInputs& in) {
-  const std::vector<Block> blocks = build(in);
-  // the video rule only on pages with clips: a report without clips stays as it was
-  const bool has_video =
-      std::any_of(blocks.begin(), blocks.end(), [](const Block& b) { return b.kind == Block::Kind::kVideo; });
-  std::ostringstream s;
-  s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(in.title)
-    << "</title>\n<style>\n"
-    << "body { font-family: sans-serif; max-width: 70em; margin: 2em auto; padding: 0 1em; color: #222; }\n"
-    << "table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.9em; }\n"
-    << "th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; }\n"
-    << "th { background: #eee; }\n"
-    << "img { max-width: 100%; border: 1px solid #ddd; margin: 0.5em 0; }\n"
-    << (has_video ? "video { max-width: 100%; height: auto; border: 1px solid #ddd; margin: 0.5em 0; }\n" : "")
-    << "pre { background: #f4f4f4; padding: 0.5em; overflow-x: auto; }\n"
-    << "</style>\n</head>\n<body>\n<h1>" << html_escape(in.title) << "</h1>\n";
-  for (const Block& b : blocks) {
-    switch (b.kind) {
-      case Block::Kind::kHeading: s << "<h2>" << html_escape(b.text) << "</h2>\n"; break;
-      case Block::Kind::kSubheading: s << "<h3>" << html_escape(b.text) << "</h3>\n"; break;
-      case Block::Kind::kParagraph: s << "<p>" << html_escape(b.text) << "</p>\n"; break;
-      case Block::Kind::kCode: s << "<pre>" << html_escape(b.text) << "</pre>\n"; break;
-      case Block::Kind::kImage:
-        s << "<p><img src=\"" << html_escape(b.refs.front().second) << "\" alt=\"" << html_escape(b.text)
-          << "\"></p>\n";
-        break;
-      case Block::Kind::kVideo: {
-        const std::vector<std::string>& v = b.rows.front();  // video_facts
-        s << "<p><video controls muted playsinline preload=\"metadata\" poster=\"" << html_escape(b.refs.front().second)
-          << "\" width=\"" << v[0] << "\" height=\"" << v[1] << "\" data-frames=\"" << v[2] << "\" data-fps=\""
-          << v[3] << "\">"
-          << "<source src=\"" << html_escape(b.refs.front().first) << "\" type=\"video/mp4\">"
-          << "<a href=\"" << html_escape(b.refs.front().first) << "\">" << html_escape(b.text) << " (MP4)</a>"
-          << "</video></p>\n";
-        break;
-      }
-      case Block::Kind::kLinks:
-        s << "<ul>\n";
-        for (const auto& r : b.refs)
-          s << "<li><a href=\"" << html_escape(r.second) << "\">" << html_escape(r.first) << "</a></li>\n";
-        s << "</ul>\n";
-        break;
-      case Block::Kind::kTable:
-        s << "<table>\n";
-        for (std::size_t i = 0; i < b.rows.size(); ++i) {
-          s << "<tr>";
-          for (const auto& c : b.rows[i]) s << (i == 0 ? "<th>" : "<td>") << html_escape(c) << (i == 0 ? "</th>" : "</td>");
-          s << "</tr>\n";
-        }
-        s << "</table>\n";
-        break;
-    }
-  }
-  s << "</body>\n</html>\n";
-  return s.str();
-}
+std::string report_html(const ReportInputs& in) { return document_html(document(in)); }
 
-std::vector<std::string> report_links(const ReportInputs& in) {
-  std::vector<std::string> out;
-  for (const Block& b : build(in)) {
-    if (b.kind == Block::Kind::kImage || b.kind == Block::Kind::kLinks)
-      for (const auto& r : b.refs) out.push_back(r.second);
-    if (b.kind == Block::Kind::kVideo) out.push_back(b.refs.front().second);  // the still (the clip is linked too)
-  }
-  return out;
-}
+std::vector<std::string> report_links(const ReportInputs& in) { return document_links(document(in)); }
 
 }  // namespace mrms::report

@@ -15,3 +15,6 @@ target_link_libraries(collide PRIVATE mrms_collide mrms_studies mrms_safety mrms
 
 add_executable(cube cube_main.cc cube_commands.cc)
 target_link_libraries(cube PRIVATE mrms_workspace mrms_studies mrms_tool_common mrms_options)
+
+add_executable(motion motion_main.cc motion_commands.cc)
+target_link_libraries(motion PRIVATE mrms_motion mrms_tool_common mrms_options)

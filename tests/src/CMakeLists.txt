@@ -31,6 +31,7 @@ mrms_add_test(metrics_tests
   metrics/collision_force_test.cc
   metrics/iso15066_test.cc
   metrics/chain_dynamics_test.cc
+  metrics/path_parametrisation_test.cc
   LIBS mrms_robot)
 
 set(mrms_robot_test_sources
