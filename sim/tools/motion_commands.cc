@@ -142,7 +142,8 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
   if (!a.mass.empty()) po.mass = parse_mass_mode(a.mass, "--mass");
   const MotionTask task = load_motion_task(a.task);
   const fs::path out = a.output.out.empty() ? fs::path("results") / "motion" / task.name : fs::path(a.output.out);
-  refuse_replacing_folder(out, a.output.force, "motion.json");
+  // the folder: locked and staged before the work, committed whole at the end (or nothing)
+  OutputFolder dir(out, a.output.force, {"motion.json"});
   std::vector<std::string> notes;
   bool plots = !a.no_plots;
   if (plots) {
@@ -196,9 +197,7 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
     checks[i].struck = true;
   }
 
-  // the folder, all files or none
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-  StagedFolder dir(out);
+  // the folder's files, all or none
   for (const StrategyPlan& sp : plan.strategies) fs::create_directories(dir.file(to_string(sp.strategy)));
   fs::create_directories(dir.file("plots"));
   if (clips) {
@@ -225,15 +224,13 @@ int run_motion_command(const MotionArgs& a, const RobotArgs& robot_args, MotionJ
       }
     }
   }
-  std::string cmd;
-  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+  const std::string cmd = command_line(argc, argv);
   ReportContext ctx{cmd, suite_version(), mj_versionString(), notes, plots};
   const report::ReportDocument doc = motion_report(plan, robot, checks, ctx);
   dir.write("report.md", report::document_markdown(doc));
   dir.write("report.html", report::document_html(doc));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  dir.write("manifest.json", run_manifest_json("motion", argc, argv, wall));
-  dir.commit();
+  commit_results(dir, "motion", cmd, wall);
   if (!a.quiet) {
     print_summary(plan, checks, out);
     for (const std::string& n : notes) std::printf("note: %s\n", n.c_str());

@@ -366,6 +366,8 @@ TEST(MotionPlannerTest, AnotherSevenJointRobotGetsTheNumericalRoute) {
   std::ofstream(dir / "arm.urdf") << text;
   RobotOptions o;
   o.urdf_path = (dir / "arm.urdf").string();
+  o.flange_link = "panda_link8";  // another robot: its flange and TCP named (no Panda default)
+  o.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);
   const Robot arm(o);
   // a start posture and its pose as the first waypoint
   Eigen::VectorXd q0 = kPandaReadyPosture;

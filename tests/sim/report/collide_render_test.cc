@@ -295,13 +295,14 @@ void ExistingOutputRefusedBeforeSimulating(const RenderRun& R) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.stderr_text.find("exists; use --force"), std::string::npos) << again.stderr_text;
   EXPECT_EQ(read(R.out / "report.md"), before);
-  // a lone clip from an earlier run is enough to refuse, and nothing else gets written
+  // a folder holding only a clip of an earlier run is refused as a whole (a results folder
+  // is replaced whole or not at all: --force), and nothing else gets written
   const fs::path d = fresh_dir("lone_clip");
   fs::create_directories(d / "clips");
   std::ofstream(d / "clips/I_q_max.mp4") << "old";
   const ProcessExit lone = collide({}, {"--scenario", "I", "--render", "--out", d.string()});
   EXPECT_EQ(lone.exit_code, 2);
-  EXPECT_NE(lone.stderr_text.find("clips/I_q_max.mp4' exists"), std::string::npos) << lone.stderr_text;
+  EXPECT_NE(lone.stderr_text.find("output '" + d.string() + "' exists; use --force"), std::string::npos) << lone.stderr_text;
   EXPECT_FALSE(fs::exists(d / "table1.json"));
   EXPECT_EQ(read(d / "clips/I_q_max.mp4"), "old");
   fs::remove_all(d);
