@@ -22,12 +22,10 @@ function(mrms_add_test name)
   # The test code itself at -O1 (the libraries it tests keep the build type's flags): it
   # compiles about twice as fast as at -O3, and the time of a test is spent in the libraries.
   target_compile_options(${name} PRIVATE -O1)
-  # In a sanitizer build the test code itself is not instrumented (it links the sanitizer
-  # runtime all the same): the sanitizers watch the libraries and tools the tests drive,
-  # and the tests' own sources - half of the build - compile a quarter faster.
-  if(MRMS_SANITIZE)
-    target_compile_options(${name} PRIVATE -fno-sanitize=all)
-  endif()
+  # (The test code stays instrumented in a sanitizer build: uninstrumented test objects
+  # linked with instrumented libraries break Eigen's aligned allocation, whose malloc/free
+  # pairing depends on whether ASan is on in the translation unit - a bad-free in every
+  # test that passes a matrix across.)
   # one PCH for every test executable (the library PCH's headers and GoogleTest), built by
   # the first test target and reused by the others: they share flags and definitions
   if(MRMS_PRECOMPILED_HEADERS)

@@ -14,15 +14,10 @@
 #include "sim/render/video_encoder.h"
 #include "src/common/errors.h"
 #include "src/common/staged_output.h"
+#include "src/common/number_format.h"
 
 namespace mrms::motion {
 namespace {
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 // the camera: across the TCP's main horizontal direction of travel, framing the robot over
 // the whole motion
@@ -87,16 +82,16 @@ MotionClipStats render_motion_clip(const MotionPlan& plan, const StrategyPlan& s
     const double limit = p0.limit_mps[k];
     const std::string region =
         p0.region[k] >= 0 ? std::string(plan.limits.regions[static_cast<size_t>(p0.region[k])]->name) : "-";
-    ov[0].rows = {{"t", fmt("%.3f s", t)},
+    ov[0].rows = {{"t", formatted("%.3f s", t)},
                   {"playback", playback},
-                  {label0 + " speed", fmt("%.0f mm/s", 1e3 * p0.speed_mps[k])},
-                  {"limit", std::isfinite(limit) ? fmt("%.0f mm/s", 1e3 * limit) : std::string("- (at rest)")},
+                  {label0 + " speed", formatted("%.0f mm/s", 1e3 * p0.speed_mps[k])},
+                  {"limit", std::isfinite(limit) ? formatted("%.0f mm/s", 1e3 * limit) : std::string("- (at rest)")},
                   {"set by", region}};
     ov[1].corner = render::OverlayCorner::kBottomRight;
     ov[1].rows = {{"task", plan.task.name},
                   {"strategy", to_string(sp.strategy)},
                   {"mass", to_string(plan.limits.mass)},
-                  {"cycle time", fmt("%.3f s", sp.timed.cycle_time_s())}};
+                  {"cycle time", formatted("%.3f s", sp.timed.cycle_time_s())}};
     return ov;
   };
   render::FrameRenderer renderer(m, o.width_px, o.height_px);
@@ -114,7 +109,7 @@ MotionClipStats render_motion_clip(const MotionPlan& plan, const StrategyPlan& s
   for (size_t i = 0; i < frames.size(); ++i) {
     const size_t k = at[i].nearest();
     show(k);
-    renderer.render_into(d, stats.camera, overlays(k, ex.t_s[k], fmt("%gx slow motion", o.slow_motion)), image);
+    renderer.render_into(d, stats.camera, overlays(k, ex.t_s[k], formatted("%gx slow motion", o.slow_motion)), image);
     clip.write_frame(image);
   }
   clip.finish();

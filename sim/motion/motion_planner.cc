@@ -12,6 +12,7 @@
 #include "src/common/errors.h"
 #include "src/robot/panda_inverse_kinematics.h"
 #include "src/robot/self_motion.h"
+#include "src/common/number_format.h"
 
 namespace mrms::motion {
 namespace {
@@ -20,14 +21,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string wp(int k) { return "waypoints[" + std::to_string(k) + "]"; }
 
-std::string fmt3(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
-}
 
 std::string position_text(const Eigen::Vector3d& p) {
-  return "(" + fmt3(p.x()) + ", " + fmt3(p.y()) + ", " + fmt3(p.z()) + ") m";
+  return "(" + significant(p.x(), 4) + ", " + significant(p.y(), 4) + ", " + significant(p.z(), 4) + ") m";
 }
 
 // the limits against the robot: same joints, none wider than the robot file's
@@ -45,11 +41,11 @@ void check_limits(const Robot& robot, const JointLimits& l, const std::string& s
                        l.joints[i] + "' (the limits list the robot's joints in its order)");
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     if (j.limited && (l.lower_rad[k] < j.lower - 1e-12 || l.upper_rad[k] > j.upper + 1e-12))
-      throw InputError(key + "position_rad: " + j.name + " [" + fmt3(l.lower_rad[k]) + ", " + fmt3(l.upper_rad[k]) +
-                       "] is wider than the robot file's [" + fmt3(j.lower) + ", " + fmt3(j.upper) + "]");
+      throw InputError(key + "position_rad: " + j.name + " [" + significant(l.lower_rad[k], 4) + ", " + significant(l.upper_rad[k], 4) +
+                       "] is wider than the robot file's [" + significant(j.lower, 4) + ", " + significant(j.upper, 4) + "]");
     if (j.velocity_limit > 0.0 && l.velocity_rad_s[k] > j.velocity_limit * (1.0 + 1e-12))
-      throw InputError(key + "velocity_rad_s: " + j.name + " " + fmt3(l.velocity_rad_s[k]) +
-                       " rad/s exceeds the robot file's limit " + fmt3(j.velocity_limit) + " rad/s");
+      throw InputError(key + "velocity_rad_s: " + j.name + " " + significant(l.velocity_rad_s[k], 4) +
+                       " rad/s exceeds the robot file's limit " + significant(j.velocity_limit, 4) + " rad/s");
   }
 }
 
@@ -222,7 +218,7 @@ PlanContext prepare_plan(const Robot& robot, const MotionTask& task_in, const Pl
       for (const Vector7d& q : qs) best = std::max(best, task_sigma_min(kin, su, s, q));
       if (best < kSingularSigma)
         throw InputError(task.source + ": a path through a singularity at " + plan.path.where(s) +
-                         ": every posture there loses the task's rank (largest smallest singular value " + fmt3(best) +
+                         ": every posture there loses the task's rank (largest smallest singular value " + significant(best, 4) +
                          ")");
     }
   }
@@ -234,8 +230,8 @@ PlanContext prepare_plan(const Robot& robot, const MotionTask& task_in, const Pl
                        std::to_string(q_base.size()));
     for (int i = 0; i < n; ++i)
       if (q_base[i] < su.lower_rad[i] || q_base[i] > su.upper_rad[i])
-        throw InputError(task.source + ": start_posture[" + std::to_string(i) + "]: " + fmt3(q_base[i]) +
-                         " rad is outside the limits [" + fmt3(su.lower_rad[i]) + ", " + fmt3(su.upper_rad[i]) + "]");
+        throw InputError(task.source + ": start_posture[" + std::to_string(i) + "]: " + significant(q_base[i], 4) +
+                         " rad is outside the limits [" + significant(su.lower_rad[i], 4) + ", " + significant(su.upper_rad[i], 4) + "]");
     Eigen::VectorXd q = q_base;
     if (!project_to_path(kin, su, 0.0, &q) || (q - q_base).cwiseAbs().maxCoeff() > 1e-3)
       throw InputError(task.source + ": start_posture: not at the first waypoint's pose (its TCP pose must be " +

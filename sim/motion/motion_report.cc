@@ -15,18 +15,13 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 std::string fixed(double x, int decimals) {
   if (!std::isfinite(x)) return "-";
   char f[16];
   std::snprintf(f, sizeof f, "%%.%df", decimals);
-  return fmt(f, x);
+  return formatted(f, x);
 }
-std::string percent(double fraction) { return std::isfinite(fraction) ? fmt("%+.1f %%", 100.0 * fraction) : "-"; }
+std::string percent(double fraction) { return std::isfinite(fraction) ? formatted("%+.1f %%", 100.0 * fraction) : "-"; }
 double finite_or_nan(double x) { return std::isfinite(x) ? x : kNaN; }
 
 const char* status_of(const StrategyPlan& sp) {
@@ -544,8 +539,8 @@ report::ReportDocument motion_report(const MotionPlan& plan, const Robot& robot,
                {"mean / max MRM", fixed(sp.mean_mrm_kg, 3) + " / " + fixed(sp.max_mrm_kg, 3) + " kg"},
                {"worst margin", fixed(sp.worst.margin_mps, 4) + " m/s (speed " + fixed(100.0 * sp.worst.ratio, 2) +
                                     " % of the limit) at s = " + fixed(sp.worst.s_m, 3) + " m, t = " + fixed(sp.worst.t_s, 3) + " s"},
-               {"pose error of the joint path", fmt("%.1e m", sp.resolved.max_pose_error_m) + ", " +
-                                                    fmt("%.1e rad", sp.resolved.max_pose_error_rad)},
+               {"pose error of the joint path", formatted("%.1e m", sp.resolved.max_pose_error_m) + ", " +
+                                                    formatted("%.1e rad", sp.resolved.max_pose_error_rad)},
                {"smallest singular value of the task Jacobian", fixed(sp.resolved.min_sigma, 3)}});
     for (const std::string& n : sp.resolved.notes) doc.paragraph(n);
     std::vector<std::vector<std::string>> shares{{"what binds", "share of the cycle time"}};
@@ -582,7 +577,7 @@ report::ReportDocument motion_report(const MotionPlan& plan, const Robot& robot,
     for (size_t i = 0; i < checks.size(); ++i)
       if (checks[i].file.run)
         rows.push_back({to_string(plan.strategies[i].strategy), std::to_string(checks[i].file.violations),
-                        fixed(checks[i].file.worst_ratio, 5), fmt("%.2e", checks[i].file.max_speed_difference)});
+                        fixed(checks[i].file.worst_ratio, 5), formatted("%.2e", checks[i].file.max_speed_difference)});
     doc.table(rows);
   }
   if (any([](const StrategyChecks& c) { return c.executed; })) {
@@ -597,8 +592,8 @@ report::ReportDocument motion_report(const MotionPlan& plan, const Robot& robot,
     for (size_t i = 0; i < checks.size(); ++i) {
       if (!checks[i].executed) continue;
       const ExecutionResult& e = checks[i].execution;
-      rows.push_back({to_string(plan.strategies[i].strategy), fmt("%.2e", e.max_joint_error_rad), fmt("%.2e", e.rms_joint_error_rad),
-                      fmt("%.3f", 1e3 * e.max_tcp_error_m), fixed(e.worst_ratio, 5) + " at t = " + fixed(e.worst_t_s, 3) + " s",
+      rows.push_back({to_string(plan.strategies[i].strategy), formatted("%.2e", e.max_joint_error_rad), formatted("%.2e", e.rms_joint_error_rad),
+                      fixed(1e3 * e.max_tcp_error_m, 3), fixed(e.worst_ratio, 5) + " at t = " + fixed(e.worst_t_s, 3) + " s",
                       fixed(e.plan_worst_ratio, 5), std::to_string(e.torque_clamped_steps) + " of " + std::to_string(e.steps)});
     }
     doc.table(rows);

@@ -10,6 +10,7 @@
 #include "sim/motion/database_attractor.h"
 #include "src/common/errors.h"
 #include "src/robot/mrm_gradient.h"
+#include "src/common/number_format.h"
 
 namespace mrms::motion {
 namespace {
@@ -19,12 +20,6 @@ namespace {
 // finite differences of q (step ~0.4 mm) a relative error below 1e-7
 constexpr double kNewtonTol = 1e-11;
 constexpr int kNewtonSteps = 8;
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 // an orthonormal pair across the unit axis z (for the tool-axis task rows)
 void across(const Eigen::Vector3d& z, Eigen::Vector3d* b1, Eigen::Vector3d* b2) {
@@ -214,7 +209,7 @@ ResolvedPath resolve_path(RobotKinematics& kin, const ResolutionSetup& su, Strat
     r.min_sigma = std::min(r.min_sigma, sigma);
     if (sigma < kSingularSigma)
       return stop(k, "the path meets a singularity at " + su.path->where(s[static_cast<size_t>(k)]) +
-                         " (smallest singular value of the task Jacobian " + fmt("%.2g", sigma) + ")");
+                         " (smallest singular value of the task Jacobian " + significant(sigma, 2) + ")");
     pinv.factor(task.J);
     // the strategy's pull
     Eigen::VectorXd z = limit_push(su, q);
@@ -254,7 +249,7 @@ ResolvedPath resolve_path(RobotKinematics& kin, const ResolutionSetup& su, Strat
     r.max_pose_error_rad = std::max(r.max_pose_error_rad, task.error_rad());
     const double jump = (q_next - q).cwiseAbs().maxCoeff();
     if (jump > kMaxJointStep_rad)
-      return stop(k, "a joint would move " + fmt("%.3g", jump) + " rad in one sample at " + where +
+      return stop(k, "a joint would move " + significant(jump, 3) + " rad in one sample at " + where +
                          ": the joint path turns faster than the samples resolve (an IK branch switch or the approach "
                          "to a singularity); the path forces it there");
     for (int i = 0; i < n; ++i) {

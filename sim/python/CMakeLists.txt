@@ -35,7 +35,8 @@ endif()
 set(MRMS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mrms)
 # NO_EXTRAS: no LTO or stripping (the libraries are not LTO objects; symbols help debugging)
 pybind11_add_module(mrms_python MODULE NO_EXTRAS module.cc batch_metrics.cc mujoco_errors.cc)
-target_link_libraries(mrms_python PRIVATE mrms_collide mrms_studies mrms_motion mrms_tool_common mrms_options Threads::Threads)
+# the libraries only: the tools (sim/tools) are not a layer the module builds on
+target_link_libraries(mrms_python PRIVATE mrms_collide mrms_studies mrms_motion mrms_options Threads::Threads)
 target_include_directories(mrms_python PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(mrms_python PROPERTIES
   OUTPUT_NAME _core

@@ -34,7 +34,7 @@
 #include "sim/motion/motion_report.h"
 #include "sim/python/batch_metrics.h"
 #include "sim/python/mujoco_errors.h"
-#include "sim/tools/tool_common.h"
+#include "src/common/data_path.h"
 #include "src/common/errors.h"
 #include "src/common/parallel_for.h"
 #include "src/common/text_file.h"
@@ -247,7 +247,7 @@ const BodyRegion& region_of(const py::object& region) {
 py::object parse_json(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 std::string experiment_path(const py::object& experiment) {
-  const std::string path = experiment.is_none() ? tools::default_experiment_path() : fspath(experiment);
+  const std::string path = experiment.is_none() ? mrms::default_experiment_path() : fspath(experiment);
   check_readable_file(path, "experiment file");
   return path;
 }

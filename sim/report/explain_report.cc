@@ -14,6 +14,7 @@
 #include "sim/report/map_report.h"
 #include "src/common/errors.h"
 #include "src/common/staged_output.h"
+#include "src/common/number_format.h"
 
 namespace mrms::report {
 namespace {
@@ -26,12 +27,6 @@ using studies::FitResult;
 using studies::RatioRows;
 using studies::SensitivityResult;
 
-std::string f(double x, const char* fmt = "%.3f") {
-  if (!std::isfinite(x)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, x);
-  return b;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -84,9 +79,9 @@ std::string sensitivity_intro(const SensitivityResult& s) {
            "design, where the switches vary too.";
   if (s.runs_without_contact > 0)
     intro += " " + std::to_string(s.runs_without_contact) +
-             " runs had a row without a valid peak (no cover contact, the hand reaching the pendulum elsewhere, an "
-             "unstable simulation, or a combination the replay refuses, such as a joint mode the timestep cannot "
-             "resolve); their outputs are missing.";
+             " runs had a row that did not strike as the experiment says (no cover contact, contact off the commanded "
+             "speed or posture, the hand reaching the pendulum elsewhere, an unstable simulation, or a combination the "
+             "replay refuses, such as a joint mode the timestep cannot resolve); their outputs are missing.";
   return intro;
 }
 
@@ -98,7 +93,7 @@ ReportTable reach_table(const SensitivityResult& s) {
   for (size_t j = 0; j < s.outputs.size(); ++j) {
     const bool ratio = s.outputs[j].rfind("ratio", 0) == 0;
     const char* fmt = ratio ? "%.3f" : "%.1f N";
-    reach.rows.push_back({s.outputs[j], f(s.y_paper[j], fmt), f(s.y_nominal[j], fmt), f(s.y_min[j], fmt), f(s.y_max[j], fmt)});
+    reach.rows.push_back({s.outputs[j], formatted(fmt, s.y_paper[j], NonFinite::kNotAvailable), formatted(fmt, s.y_nominal[j], NonFinite::kNotAvailable), formatted(fmt, s.y_min[j], NonFinite::kNotAvailable), formatted(fmt, s.y_max[j], NonFinite::kNotAvailable)});
   }
   return reach;
 }
@@ -131,8 +126,8 @@ ReportTable oat_table(const SensitivityResult& s) {
   for (size_t j : ratio_j) head.push_back(s.outputs[j] + " low / high");
   t.rows.push_back(head);
   for (size_t i : idx) {
-    std::vector<std::string> row{s.oat[i].param, f(s.oat[i].low, "%.4g") + " .. " + f(s.oat[i].high, "%.4g")};
-    for (size_t j : ratio_j) row.push_back(f(s.oat[i].y_low[j]) + " / " + f(s.oat[i].y_high[j]));
+    std::vector<std::string> row{s.oat[i].param, significant(s.oat[i].low, 4, NonFinite::kNotAvailable) + " .. " + significant(s.oat[i].high, 4, NonFinite::kNotAvailable)};
+    for (size_t j : ratio_j) row.push_back(fixed(s.oat[i].y_low[j], 3, NonFinite::kNotAvailable) + " / " + fixed(s.oat[i].y_high[j], 3, NonFinite::kNotAvailable));
     t.rows.push_back(row);
   }
   return t;
@@ -159,8 +154,8 @@ ReportTable morris_table(const SensitivityResult& s) {
     const auto& m = s.morris[idx[k]];
     std::vector<std::string> row{m.param};
     for (size_t j : ratio_j) {
-      row.push_back(f(m.mu_star[j], "%.4f"));
-      row.push_back(f(m.sigma[j], "%.4f"));
+      row.push_back(fixed(m.mu_star[j], 4, NonFinite::kNotAvailable));
+      row.push_back(fixed(m.sigma[j], 4, NonFinite::kNotAvailable));
     }
     t.rows.push_back(row);
   }
@@ -189,7 +184,7 @@ ExplanationPart sensitivity_part(const SensitivityResult& s, const std::vector<s
   return p;
 }
 
-std::string from_unit_text(const collide::UnknownRange& r, double u) { return f(studies::from_unit(r, u), "%.4g"); }
+std::string from_unit_text(const collide::UnknownRange& r, double u) { return significant(studies::from_unit(r, u), 4, NonFinite::kNotAvailable); }
 
 // Morris runs whose ratios all lie within tol of the paper's; rows_ok: and every row within
 // kHeldOutTolerance of the paper's force
@@ -224,7 +219,7 @@ std::string run_values_text(const SensitivityResult& s, size_t run, const Experi
     if (studies::find_unknown(s.params[p]).boolean) {
       if (v >= 0.5) on += (on.empty() ? "" : ", ") + s.params[p];
     } else if (v != studies::unknown_nominal(cfg, s.params[p])) {
-      values += (values.empty() ? "" : ", ") + s.params[p] + " = " + f(v, "%.4g");
+      values += (values.empty() ? "" : ", ") + s.params[p] + " = " + significant(v, 4, NonFinite::kNotAvailable);
     }
   }
   return "switches on: " + (on.empty() ? std::string("none") : on) + "; " + values;
@@ -237,8 +232,8 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
   for (const auto& r : m) full += r.row_error <= studies::kHeldOutTolerance;
   std::string text = "Of the " + std::to_string(s.morris_runs.size()) + " Morris runs (each a combination of every "
                      "unknown within its range), " + std::to_string(m.size()) + " give both ratios within " +
-                     f(tol, "%.2f") + " of the paper's, and " + std::to_string(full) + " of those also every row's force "
-                     "within " + f(100 * studies::kHeldOutTolerance, "%.0f") + " % (all runs: why/sensitivity_runs.csv).";
+                     fixed(tol, 2, NonFinite::kNotAvailable) + " of the paper's, and " + std::to_string(full) + " of those also every row's force "
+                     "within " + fixed(100 * studies::kHeldOutTolerance, 0, NonFinite::kNotAvailable) + " % (all runs: why/sensitivity_runs.csv).";
   if (!m.empty())
     text += " These are single samples judged on all four rows, not fits with held-out rows: leads to examine, not "
             "explanations.";
@@ -254,8 +249,8 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
   for (size_t k = 0; k < m.size() && k < 5; ++k) {
     std::vector<std::string> row{std::to_string(m[k].run)};
     for (size_t j = 0; j < s.outputs.size(); ++j)
-      row.push_back(f(s.morris_runs[m[k].run].y[j], s.outputs[j].rfind("ratio", 0) == 0 ? "%.3f" : "%.1f"));
-    row.push_back(f(100 * m[k].row_error, "%.1f %%"));
+      row.push_back(formatted(s.outputs[j].rfind("ratio", 0) == 0 ? "%.3f" : "%.1f", s.morris_runs[m[k].run].y[j], NonFinite::kNotAvailable));
+    row.push_back(formatted("%.1f %%", 100 * m[k].row_error, NonFinite::kNotAvailable));
     row.push_back(run_values_text(s, m[k].run, cfg));
     t.rows.push_back(row);
   }
@@ -275,7 +270,7 @@ void add_matching_runs(ExplanationPart* p, const SensitivityResult& s, const Exp
     on /= u.size();
     if (r.scale == "boolean") {
       if (on >= 0.75 || on <= 0.25) common += (common.empty() ? "" : "; ") + s.params[q] + (on >= 0.75 ? " on" : " off") +
-                                                  " in " + f(100 * on, "%.0f") + " %";
+                                                  " in " + fixed(100 * on, 0, NonFinite::kNotAvailable) + " %";
     } else if (med >= 0.75 || med <= 0.25) {
       common += (common.empty() ? "" : "; ") + s.params[q] + " near its " + (med >= 0.75 ? "high" : "low") +
                 " end (median " + from_unit_text(r, med) + ")";
@@ -297,10 +292,10 @@ ExplanationPart candidates_part(const std::vector<FitResult>& fits, const studie
       "number below is judged on the row it was fitted on. Optimiser: multi-start Nelder-Mead (NLopt LN_NELDERMEAD), " +
       std::to_string(fo.starts) + " starts (the file's values and seeded uniform ones, seed " + std::to_string(fo.seed) +
       ") of at most " + std::to_string(fo.max_evals_per_start) +
-      " evaluations each, objective sum log(F_sim_300Hz / F_paper)^2 over the fit rows; " + f(wall_s, "%.0f") +
+      " evaluations each, objective sum log(F_sim_300Hz / F_paper)^2 over the fit rows; " + fixed(wall_s, 0, NonFinite::kNotAvailable) +
       " s in all. A value within 1 % of its range's end is AT BOUND: the search wanted to leave the documented "
       "range, so the candidate is not plausible. \"Reproduces\" means plausible, the held-out row within " +
-      f(100 * studies::kHeldOutTolerance, "%.0f") + " % and both ratios within " + f(studies::kRatioTolerance, "%.2f") +
+      fixed(100 * studies::kHeldOutTolerance, 0, NonFinite::kNotAvailable) + " % and both ratios within " + fixed(studies::kRatioTolerance, 2, NonFinite::kNotAvailable) +
       " of the paper's.");
   ReportTable t;
   t.caption = "Candidates (prior: the file's values, fitted on nothing):";
@@ -313,12 +308,12 @@ ExplanationPart candidates_part(const std::vector<FitResult>& fits, const studie
   for (const auto& fr : fits) {
     std::string values;
     for (size_t i = 0; i < fr.free.size(); ++i)
-      values += (i ? ", " : "") + fr.free[i] + " = " + f(fr.values[i], "%.4g") + (fr.at_bound[i] ? " (AT BOUND)" : "");
+      values += (i ? ", " : "") + fr.free[i] + " = " + significant(fr.values[i], 4, NonFinite::kNotAvailable) + (fr.at_bound[i] ? " (AT BOUND)" : "");
     std::string held;
     for (const auto& r : fr.held_out_rows) held += (held.empty() ? "" : ", ") + r.name();
     std::vector<std::string> row{fr.set_name, values.empty() ? "-" : values, fr.free.empty() ? "all" : held,
-                                 f(100 * fr.max_abs_held_out_error(), "%.1f %%")};
-    for (size_t s = 0; s < fr.ratio.size(); ++s) row.push_back(f(fr.ratio[s]) + " (paper " + f(fr.ratio_paper[s]) + ")");
+                                 formatted("%.1f %%", 100 * fr.max_abs_held_out_error(), NonFinite::kNotAvailable)};
+    for (size_t s = 0; s < fr.ratio.size(); ++s) row.push_back(fixed(fr.ratio[s], 3, NonFinite::kNotAvailable) + " (paper " + fixed(fr.ratio_paper[s], 3, NonFinite::kNotAvailable) + ")");
     row.push_back(fr.plausible() ? "yes" : "no");
     row.push_back(fr.reproduces() ? "yes" : "no");
     t.rows.push_back(row);
@@ -413,7 +408,7 @@ std::vector<Eq16Map> explain_eq16_maps(StagedFiles* staged, const ExperimentConf
     ex->data_files.push_back(name);
   }
   ex->timings.push_back("eq. (16) map: " + std::to_string(points.size()) + " point(s) x " + std::to_string(fine.size()) +
-                        " directions in " + f(seconds_since(t0), "%.2f") + " s");
+                        " directions in " + fixed(seconds_since(t0), 2, NonFinite::kNotAvailable) + " s");
   return eq16;
 }
 
@@ -432,7 +427,7 @@ studies::SimMapCsv explain_sim_map(StagedFiles* staged, const ExperimentConfig& 
   staged->write("why/map_sim.csv", text);
   ex->data_files.push_back("why/map_sim.csv");
   ex->timings.push_back("simulated map: " + std::to_string(sim_dirs.size()) + " directions x " +
-                        std::to_string(2 * rr.scenarios.size()) + " rows in " + f(seconds_since(t0), "%.1f") + " s on " +
+                        std::to_string(2 * rr.scenarios.size()) + " rows in " + fixed(seconds_since(t0), 1, NonFinite::kNotAvailable) + " s on " +
                         std::to_string(o.threads) + " threads");
   return sim;
 }
@@ -510,7 +505,7 @@ void explain_sensitivity(StagedFiles* staged, const ExperimentConfig& cfg, const
   ex->section.sensitivity = sensitivity_part(s, pngs);
   add_matching_runs(&ex->section.sensitivity, s, cfg, mc.match_tolerance);
   add_sensitivity_evidence(ev, s, rr, mc.match_tolerance);
-  ex->timings.push_back("sensitivity: " + std::to_string(s.runs) + " model runs in " + f(seconds_since(t0), "%.1f") +
+  ex->timings.push_back("sensitivity: " + std::to_string(s.runs) + " model runs in " + fixed(seconds_since(t0), 1, NonFinite::kNotAvailable) +
                         " s on " + std::to_string(o.threads) + " threads");
 }
 
@@ -553,7 +548,7 @@ void explain_candidates(StagedFiles* staged, const ExperimentConfig& cfg, const 
   ex->data_files.push_back("why/candidates.csv");
   ex->data_files.push_back("why/candidates.json");
   ex->section.candidates = candidates_part(fits, fo, wall);
-  ex->timings.push_back("candidates: " + std::to_string(fits.size() - 1) + " fits in " + f(wall, "%.1f") + " s on " +
+  ex->timings.push_back("candidates: " + std::to_string(fits.size() - 1) + " fits in " + fixed(wall, 1, NonFinite::kNotAvailable) + " s on " +
                         std::to_string(o.threads) + " threads");
   add_candidate_evidence(ev, fits);
 }
@@ -630,7 +625,7 @@ namespace {
 std::string scenario_list(const ExplanationEvidence& e, const std::vector<double>& v) {
   const size_t n = e.scenarios.size();
   std::string s;
-  for (size_t i = 0; i < n && i < v.size(); ++i) s += (i ? ", " : "") + e.scenarios[i] + " " + f(v[i]);
+  for (size_t i = 0; i < n && i < v.size(); ++i) s += (i ? ", " : "") + e.scenarios[i] + " " + fixed(v[i], 3, NonFinite::kNotAvailable);
   return s;
 }
 
@@ -659,7 +654,7 @@ std::string ratios_paragraph(const ExplanationEvidence& e) {
   if (e.sensitivity_ran) s += ", and over every sensitivity run";
   s += "). ";
   if (e.direction_match)
-    s += "Some striking directions reproduce both measured ratios within " + f(e.ratio_tolerance, "%.2f") +
+    s += "Some striking directions reproduce both measured ratios within " + fixed(e.ratio_tolerance, 2, NonFinite::kNotAvailable) +
          ": the paper does not state its direction, so that is a candidate explanation, not a finding.";
   else if (all_short && e.sensitivity_ran)
     s += "None reaches the paper's: within the documented ranges, neither the striking direction and point nor any "
@@ -676,7 +671,7 @@ std::string ratios_paragraph(const ExplanationEvidence& e) {
 std::string morris_paragraph(const ExplanationEvidence& e) {
   std::string m = std::to_string(e.sensitivity_ratio_matches) + " of " + std::to_string(e.sensitivity_samples) +
                   " Morris runs, each a combination of every unknown within its range, give both ratios within " +
-                  f(e.ratio_tolerance, "%.2f") + " of the paper's";
+                  fixed(e.ratio_tolerance, 2, NonFinite::kNotAvailable) + " of the paper's";
   if (e.sensitivity_ratio_matches > 0)
     m += ", and " + std::to_string(e.sensitivity_full_matches) + " of them also every row within 10 %: the unknowns "
          "together can make the postures differ as measured where none does alone. Those runs are samples judged on "
@@ -705,7 +700,7 @@ std::string candidates_paragraph(const ExplanationEvidence& e) {
 std::string missing_effect_paragraph(const ExplanationEvidence& e) {
   const double paper_gap = std::fabs(e.paper_ratio[1] - e.paper_ratio[0]);
   return "What would have to be true of the real experiment: the measured ratios of the two scenarios differ by " +
-         f(paper_gap) + ", but a change of direction, point or mass acts alike at both speeds: with a "
+         fixed(paper_gap, 3, NonFinite::kNotAvailable) + ", but a change of direction, point or mass acts alike at both speeds: with a "
          "rate-independent cover whose force grows as a power of the compression, the force ratio between two "
          "struck masses is the same at every speed (eq. (16) and its power-law form). So the posture effect in Table I needs something that "
          "depends on the speed and differs between the postures - the real controller's or collision reaction's "

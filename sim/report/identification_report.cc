@@ -6,6 +6,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace mrms::report {
 
 std::string tornado_stem(const studies::SensitivityResult& s, size_t j) {
@@ -51,11 +53,6 @@ std::vector<std::string> write_tornado_charts(const std::filesystem::path& out, 
 }
 
 namespace {
-std::string fx(double x, int d) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", d, x);
-  return b;
-}
 }  // namespace
 
 std::string sensitivity_report_part(const studies::SensitivityResult& s, const std::vector<std::string>& tornado_pngs) {
@@ -64,10 +61,10 @@ std::string sensitivity_report_part(const studies::SensitivityResult& s, const s
     << "Outputs: the emulated 300 Hz sensor peak of each Table I row and the " << s.ratio_label << " ratio per scenario. "
     << "Each documented unknown varies over its range (experiment file, `unknowns.ranges`, with sources). "
     << s.runs << " model runs (each all " << (s.outputs.size() - (s.outputs.size() > 4 ? 2 : 0))
-    << " rows); one-at-a-time " << fx(s.oat_wall_s, 1) << " s";
+    << " rows); one-at-a-time " << fixed(s.oat_wall_s, 1) << " s";
   if (!s.morris.empty())
     o << ", Morris (r = " << s.morris_trajectories << ", p = " << s.morris_levels << ", seed " << s.seed << ", "
-      << s.morris_trajectories * (s.params.size() + 1) << " runs) " << fx(s.morris_wall_s, 1) << " s";
+      << s.morris_trajectories * (s.params.size() + 1) << " runs) " << fixed(s.morris_wall_s, 1) << " s";
   o << ".\n\n" << studies::sensitivity_md(s) << "\n";
   for (size_t j = 0; j < tornado_pngs.size(); ++j) o << "![tornado " << s.outputs[j] << "](" << tornado_pngs[j] << ")\n\n";
   return o.str();

@@ -17,6 +17,7 @@
 #include "src/common/parse.h"
 #include "src/common/sharded_table.h"
 #include "src/common/staged_output.h"
+#include "src/common/number_format.h"
 
 namespace mrms::report {
 namespace {
@@ -28,16 +29,10 @@ using studies::MapDirection;
 using studies::MapVerdict;
 using studies::SimMapCsv;
 
-std::string f(double x, const char* fmt = "%.3f") {
-  if (std::isnan(x)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, x);
-  return b;
-}
 std::string where(const MapDirection& d) {
-  return "lat " + f(d.lat_deg, "%.0f") + " deg, lon " + f(d.lon_deg, "%.0f") + " deg (u = [" + f(d.u_W.x(), "%.2f") +
-         ", " + f(d.u_W.y(), "%.2f") + ", " + f(d.u_W.z(), "%.2f") + "], " +
-         f(std::acos(std::clamp(d.u_W.x(), -1.0, 1.0)) * 180.0 / M_PI, "%.0f") + " deg from +x0)";
+  return "lat " + fixed(d.lat_deg, 0, NonFinite::kNotAvailable) + " deg, lon " + fixed(d.lon_deg, 0, NonFinite::kNotAvailable) + " deg (u = [" + fixed(d.u_W.x(), 2, NonFinite::kNotAvailable) +
+         ", " + fixed(d.u_W.y(), 2, NonFinite::kNotAvailable) + ", " + fixed(d.u_W.z(), 2, NonFinite::kNotAvailable) + "], " +
+         fixed(std::acos(std::clamp(d.u_W.x(), -1.0, 1.0)) * 180.0 / M_PI, 0, NonFinite::kNotAvailable) + " deg from +x0)";
 }
 
 
@@ -86,8 +81,8 @@ namespace {
 std::vector<std::string> verdict_row(const MapVerdict& v, const studies::RatioRows& rr) {
   std::vector<std::string> r{v.what, std::to_string(v.directions)};
   for (size_t s = 0; s < rr.scenarios.size(); ++s) {
-    r.push_back(f(v.ratio_at_x0[s]));
-    r.push_back(f(v.max_ratio[s]) + (std::isnan(v.max_ratio[s]) ? "" : " at " + where(v.argmax[s])));
+    r.push_back(fixed(v.ratio_at_x0[s], 3, NonFinite::kNotAvailable));
+    r.push_back(fixed(v.max_ratio[s], 3, NonFinite::kNotAvailable) + (std::isnan(v.max_ratio[s]) ? "" : " at " + where(v.argmax[s])));
   }
   r.push_back(v.matches.empty() ? "none" : std::to_string(v.matches.size()) + ", e.g. " + where(v.matches.front()));
   return r;
@@ -120,7 +115,7 @@ namespace {
 std::string paper_ratios_text(const studies::RatioRows& rr) {
   std::string paper;
   for (size_t s = 0; s < rr.scenarios.size(); ++s)
-    paper += (s ? ", " : "") + rr.scenarios[s] + " " + f(rr.paper_ratio[s]);
+    paper += (s ? ", " : "") + rr.scenarios[s] + " " + fixed(rr.paper_ratio[s], 3, NonFinite::kNotAvailable);
   return paper;
 }
 
@@ -139,10 +134,10 @@ std::string rig_paragraph(const DirectionMapConfig& mc) {
       "stays horizontal and perpendicular to the horizontal part of u, its plate normal follows u (the cover faces "
       "the approaching point), and the pivot is placed so that the pendulum hangs at rest with the cover centre "
       "touching the striking point at the contact posture. A direction is physically possible when (rig) it is "
-      "within " + f(mc.max_elevation_deg, "%.0f") +
+      "within " + fixed(mc.max_elevation_deg, 0, NonFinite::kNotAvailable) +
       " deg of horizontal (a pendulum on a horizontal hinge cannot be struck from above or below), (leading) the "
       "named point is what touches the cover first - no other part of the robot's collision geometry in the plate's "
-      "footprint lies more than " + f(1e3 * mc.leading_tolerance_m, "%.0f") +
+      "footprint lies more than " + fixed(1e3 * mc.leading_tolerance_m, 0, NonFinite::kNotAvailable) +
       " mm further along u - and, for the simulated map, (approach) the straight approach is reachable within the "
       "joint limits and the replay's contact checks pass. Faded cells fail a check.";
 }
@@ -166,14 +161,14 @@ std::string reflected_mass_paragraph(const Eq16Map& tcp_map) {
   }
   std::string s = "Reflected mass at point " + tcp->point.name + ": ";
   if (x0)
-    s += "along +x0 m_u is " + f(x0->m_u_min_kg, "%.2f") + " kg at " + tcp->rows.low + " and " + f(x0->m_u_max_kg, "%.2f") +
-         " kg at " + tcp->rows.high + " (ratio " + f(x0->m_u_max_kg / x0->m_u_min_kg) + "), so even against an infinitely heavy target a "
-         "linear cover's force ratio would be at most sqrt of that, " + f(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg)) + ". ";
+    s += "along +x0 m_u is " + fixed(x0->m_u_min_kg, 2, NonFinite::kNotAvailable) + " kg at " + tcp->rows.low + " and " + fixed(x0->m_u_max_kg, 2, NonFinite::kNotAvailable) +
+         " kg at " + tcp->rows.high + " (ratio " + fixed(x0->m_u_max_kg / x0->m_u_min_kg, 3, NonFinite::kNotAvailable) + "), so even against an infinitely heavy target a "
+         "linear cover's force ratio would be at most sqrt of that, " + fixed(std::sqrt(x0->m_u_max_kg / x0->m_u_min_kg), 3, NonFinite::kNotAvailable) + ". ";
   s += "Over the whole sphere the m_u ratio between the postures reaches " +
-       f(best_mu->m_u_max_kg / best_mu->m_u_min_kg) + " at " + where(best_mu->dir) + ": " +
-       f(best_mu->m_u_min_kg, "%.2f") + " vs " + f(best_mu->m_u_max_kg, "%.2f") + " kg. With the pendulum's effective "
-       "mass held at its +x0 value (" + f(tcp->m_pendulum_x0_kg, "%.2f") + " kg) a linear cover's force ratio "
-       "sqrt(mu_max / mu_min) stays at or below " + f(best_lin->linear_ratio_fixed) + " in every direction (largest at " +
+       fixed(best_mu->m_u_max_kg / best_mu->m_u_min_kg, 3, NonFinite::kNotAvailable) + " at " + where(best_mu->dir) + ": " +
+       fixed(best_mu->m_u_min_kg, 2, NonFinite::kNotAvailable) + " vs " + fixed(best_mu->m_u_max_kg, 2, NonFinite::kNotAvailable) + " kg. With the pendulum's effective "
+       "mass held at its +x0 value (" + fixed(tcp->m_pendulum_x0_kg, 2, NonFinite::kNotAvailable) + " kg) a linear cover's force ratio "
+       "sqrt(mu_max / mu_min) stays at or below " + fixed(best_lin->linear_ratio_fixed, 3, NonFinite::kNotAvailable) + " in every direction (largest at " +
        where(best_lin->dir) + "): the struck mass caps the ratio.";
   return s;
 }
@@ -194,7 +189,7 @@ ReportTable verdict_table(const DirectionMapConfig& mc, const std::vector<Eq16Ma
     head.push_back("ratio " + sc + " at +x0");
     head.push_back("max ratio " + sc + " (where)");
   }
-  head.push_back("directions reproducing both paper ratios within " + f(mc.match_tolerance, "%.2f"));
+  head.push_back("directions reproducing both paper ratios within " + fixed(mc.match_tolerance, 2, NonFinite::kNotAvailable));
   ReportTable t;
   t.caption = "Verdict of each map (ratio = " + rr.label() + " peak force; paper: " + paper + "):";
   t.rows.push_back(head);
@@ -237,8 +232,8 @@ std::string sim_against_eq16_paragraph(const SimMapCsv& sim, const std::vector<M
   if (!n) return {};
   return "The simulation against eq. (16), direction by direction: over the " + std::to_string(n) +
          " replays that passed their checks, the full-rate cover peak differs from eq. (16) with m_u "
-         "and the pendulum's effective mass by " + f(100 * sum / n, "%.1f") + " % on average and at most " +
-         f(100 * worst, "%.1f") + " %" +
+         "and the pendulum's effective mass by " + fixed(100 * sum / n, 1, NonFinite::kNotAvailable) + " % on average and at most " +
+         fixed(100 * worst, 1, NonFinite::kNotAvailable) + " %" +
          (sum / n <= 0.05 && worst <= 0.15
               ? ", so the fast map is a faithful guide to the slow one."
               : ": the fast map shows where the ratio is large, but not the simulated forces to "
@@ -254,12 +249,12 @@ std::string map_conclusion(const DirectionMapConfig& mc, const Eq16Map& tcp_map,
   std::string c;
   if (!any_match && !sim_match)
     c = "No striking direction the rig allows, at any of the mapped points of the hand and flange, reproduces both "
-        "measured ratios: with the pendulum as modelled (" + f(tcp->m_pendulum_x0_kg, "%.2f") +
+        "measured ratios: with the pendulum as modelled (" + fixed(tcp->m_pendulum_x0_kg, 2, NonFinite::kNotAvailable) +
         " kg effective at the plate) the largest ratios stay well below the paper's. The direction alone does not "
         "explain Table I; the struck mass, the cover's rate behaviour and the robot's own reaction are the remaining "
         "suspects (sensitivity and candidates below).";
   else
-    c = "Some directions reproduce both measured ratios within " + f(mc.match_tolerance, "%.2f") +
+    c = "Some directions reproduce both measured ratios within " + fixed(mc.match_tolerance, 2, NonFinite::kNotAvailable) +
         " (see the table); whether the real experiment struck that way is not stated by the paper, so this is a "
         "candidate explanation, not a finding.";
   if (!any_match && any_match_rig)
@@ -321,7 +316,7 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
                                        m.point.name + " (faded: not possible)",
                                    rr.label() + " peak force", dirs, v, dim);
       h.contour_levels = {rr.paper_ratio[s]};
-      h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+      h.contour_labels = {"paper's ratio " + fixed(rr.paper_ratio[s], 3, NonFinite::kNotAvailable)};
       draw(h, "plots/map_eq16_" + m.point.name + "_" + rr.scenarios[s],
            "Eq. (16) force ratio, scenario " + rr.scenarios[s] + ", point " + m.point.name);
     }
@@ -346,7 +341,7 @@ std::vector<ReportFigure> draw_map_figures(const fs::path& root, const Direction
                                        mc.sim_point + " (blank: no valid replay; faded: point not leading)",
                                    rr.label() + " peak force", sim_dirs, v, dim);
       h.contour_levels = {rr.paper_ratio[s]};
-      h.contour_labels = {"paper's ratio " + f(rr.paper_ratio[s])};
+      h.contour_labels = {"paper's ratio " + fixed(rr.paper_ratio[s], 3, NonFinite::kNotAvailable)};
       draw(h, "plots/map_sim_" + rr.scenarios[s], "Simulated force ratio (300 Hz), scenario " + rr.scenarios[s]);
     }
   }
@@ -417,7 +412,7 @@ std::vector<std::pair<std::string, std::string>> map_parameters(const collide::E
       {"eq. (16) grid", std::to_string(mc.eq16_latitudes) + " latitudes x " + std::to_string(mc.eq16_longitudes) +
                             " longitudes = " + std::to_string(eq16_directions) + " directions"},
       {"simulated grid", std::to_string(mc.sim_latitudes) + " x " + std::to_string(mc.sim_longitudes) + " = " +
-                             std::to_string(sim_directions) + " directions in |lat| <= " + f(mc.max_elevation_deg, "%.0f") +
+                             std::to_string(sim_directions) + " directions in |lat| <= " + fixed(mc.max_elevation_deg, 0, NonFinite::kNotAvailable) +
                              " deg, x " + std::to_string(2 * rr.scenarios.size()) + " Table I rows"}};
   for (const auto& pt : mc.points) p.push_back({"point " + pt.name, pt.point + ": " + pt.note});
   return p;

@@ -13,6 +13,7 @@
 #include "sim/render/video_encoder.h"
 #include "src/common/errors.h"
 #include "src/common/parallel_for.h"
+#include "src/common/number_format.h"
 
 namespace mrms::report {
 namespace {
@@ -41,12 +42,6 @@ struct ModelCopyDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
 using RenderModel = std::unique_ptr<mjModel, ModelCopyDeleter>;
-
-std::string fmt(const char* format, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, x);
-  return b;
-}
 
 // The model as the clip draws it; physics untouched (only visual fields differ): the report
 // palette, the floor's coarser grid, an offscreen buffer of the frame's size without
@@ -173,9 +168,9 @@ void check_clip_options(const ClipOptions& o) {
                      std::to_string(kMinHeightPx) + " to " + std::to_string(kMaxWidthPx) + "x" +
                      std::to_string(kMaxHeightPx) + ", got " + std::to_string(o.width_px) + "x" +
                      std::to_string(o.height_px));
-  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw InputError("--fps: expected a frame rate in (0, 240], got " + fmt("%g", o.fps));
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw InputError("--fps: expected a frame rate in (0, 240], got " + significant(o.fps, 6));
   if (!(o.slow_motion_factor >= 1.0 && o.slow_motion_factor <= 1000.0))
-    throw InputError("--slow-motion: expected a factor in [1, 1000], got " + fmt("%g", o.slow_motion_factor));
+    throw InputError("--slow-motion: expected a factor in [1, 1000], got " + significant(o.slow_motion_factor, 6));
 }
 
 std::optional<render::ContactWindow> contact_window(const ReplayResult& r) {

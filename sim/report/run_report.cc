@@ -14,6 +14,7 @@
 #include "sim/report/report_writer.h"
 #include "src/common/build_info.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 
 namespace mrms::report {
 namespace {
@@ -22,15 +23,9 @@ namespace fs = std::filesystem;
 using collide::ReplayResult;
 using collide::RowSpec;
 
-std::string g(double x, const char* format = "%.4g") {
-  char b[64];
-  std::snprintf(b, sizeof b, format, x);
-  return b;
-}
-
 std::string list(const std::vector<double>& v, const char* format = "%.4g") {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + g(v[i], format);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + formatted(format, v[i]);
   return s;
 }
 
@@ -49,63 +44,63 @@ std::vector<std::pair<std::string, std::string>> parameters(const collide::Exper
       p.push_back({"posture " + r.configuration + " [rad]", list(std::vector<double>(q.data(), q.data() + q.size()))});
     }
   }
-  for (const auto& [sc, v] : cfg.scenario_velocity_mps) p.push_back({"v_r scenario " + sc, g(1e3 * v, "%.0f") + " mm/s"});
+  for (const auto& [sc, v] : cfg.scenario_velocity_mps) p.push_back({"v_r scenario " + sc, fixed(1e3 * v, 0) + " mm/s"});
   p.push_back({"robot", d.robot_json});
   p.push_back({"striking point", cfg.strike.point + ", direction " + to_string(cfg.strike.direction_mode) + ", impactor R = " +
-                                     g(1e3 * cfg.strike.impactor_radius_m) + " mm"});
+                                     significant(1e3 * cfg.strike.impactor_radius_m, 4) + " mm"});
   const auto& pc = cfg.pendulum;
-  p.push_back({"pendulum", "L = " + g(pc.length_m) + " m; arm " + g(pc.arm_mass_kg) + " kg, load " +
-                               g(pc.load_mass_kg) + " kg, sensor " + g(pc.sensor_mass_kg) + " kg, plate " +
-                               g(pc.plate_mass_kg) + " kg (" + g(1e3 * pc.plate_side_m) + " mm square)"});
+  p.push_back({"pendulum", "L = " + significant(pc.length_m, 4) + " m; arm " + significant(pc.arm_mass_kg, 4) + " kg, load " +
+                               significant(pc.load_mass_kg, 4) + " kg, sensor " + significant(pc.sensor_mass_kg, 4) + " kg, plate " +
+                               significant(pc.plate_mass_kg, 4) + " kg (" + significant(1e3 * pc.plate_side_m, 4) + " mm square)"});
   p.push_back({"cover", t.cover_summary});
   p.push_back({"cover fitted on", cfg.cover.fitted_on.empty() ? std::string("none (not fitted)") : [&] {
                  std::string s;
                  for (const auto& f : cfg.cover.fitted_on) s += (s.empty() ? "" : ", ") + f;
                  return s;
                }()});
-  p.push_back({"F/T sensor", g(cfg.sensor.rate_hz) + " Hz, Butterworth cut-off " + g(cfg.sensor.filter_cutoff_hz) +
-                                 " Hz, phase " + g(cfg.sensor.phase_s) + " s"});
+  p.push_back({"F/T sensor", significant(cfg.sensor.rate_hz, 4) + " Hz, Butterworth cut-off " + significant(cfg.sensor.filter_cutoff_hz, 4) +
+                                 " Hz, phase " + significant(cfg.sensor.phase_s, 4) + " s"});
   p.push_back({"controller", "joint impedance K = [" + list(cfg.controller.stiffness_Nm_per_rad) +
-                                 "] Nm/rad, damping ratio " + g(cfg.controller.damping_ratio) +
+                                 "] Nm/rad, damping ratio " + significant(cfg.controller.damping_ratio, 4) +
                                  (cfg.controller.feedforward ? ", feed-forward" : "") +
                                  (cfg.controller.clamp_torque ? ", torques clamped" : "")});
-  p.push_back({"approach", "ramp " + g(cfg.approach.acceleration_time_s) + " s, cruise " +
-                               g(cfg.approach.cruise_time_s) + " s, after contact " +
-                               g(cfg.approach.after_contact_s) + " s"});
-  p.push_back({"simulation", "time step " + g(cfg.sim.timestep_s) + " s, state log every " +
-                                 g(cfg.sim.state_log_interval_s) + " s (every step within 1 mm of contact)"});
+  p.push_back({"approach", "ramp " + significant(cfg.approach.acceleration_time_s, 4) + " s, cruise " +
+                               significant(cfg.approach.cruise_time_s, 4) + " s, after contact " +
+                               significant(cfg.approach.after_contact_s, 4) + " s"});
+  p.push_back({"simulation", "time step " + significant(cfg.sim.timestep_s, 4) + " s, state log every " +
+                                 significant(cfg.sim.state_log_interval_s, 4) + " s (every step within 1 mm of contact)"});
   p.push_back({"repetitions", std::to_string(d.run_options.repeat) +
                                   (d.run_options.perturb ? ", perturbed, seed " + std::to_string(d.run_options.seed)
                                                          : ", nominal")});
   if (o.clips)
     p.push_back({"clips", std::to_string(o.clip.width_px) + "x" + std::to_string(o.clip.height_px) + ", " +
-                              g(o.clip.fps) + " fps, " + g(o.clip.slow_motion_factor) + "x slow motion from " +
-                              g(1e3 * o.clip.contact_margin_s) + " ms before to " + g(1e3 * o.clip.contact_margin_s) +
+                              significant(o.clip.fps, 4) + " fps, " + significant(o.clip.slow_motion_factor, 4) + "x slow motion from " +
+                              significant(1e3 * o.clip.contact_margin_s, 4) + " ms before to " + significant(1e3 * o.clip.contact_margin_s, 4) +
                               " ms after contact; wide view, close-up of the contact, force trace"});
   return p;
 }
 
 std::vector<std::pair<std::string, std::string>> facts(const ReplayResult& r) {
-  return {{"MRM at the striking point", g(r.mrm_kg, "%.3f") + " kg"},
-          {"m_u along the motion", g(r.reflected_mass_normal_kg, "%.3f") + " kg"},
-          {"pendulum effective mass", g(r.pendulum_effective_mass_kg, "%.3f") + " kg"},
-          {"TCP speed at first contact", g(1e3 * r.v_contact_mps, "%.1f") + " mm/s"},
-          {"first contact", g(1e3 * r.t_contact_s, "%.1f") + " ms after start"},
-          {"peak force, cover, full rate", g(r.peak_force_N, "%.1f") + " N at " +
-                                               g(1e3 * (r.t_peak_s - r.t_contact_s), "%+.2f") + " ms"},
-          {"peak force, F/T sensor, full rate", g(r.peak_sensor_N, "%.1f") + " N"},
-          {"peak force, F/T sensor, 300 Hz", g(r.peak_sensor_300hz_N, "%.1f") + " N"},
-          {"impact duration (first contact)", g(1e3 * r.impact_duration_s, "%.2f") + " ms"},
-          {"max cover compression", g(1e3 * r.max_penetration_m, "%.2f") + " mm"},
-          {"plate speed at the end", g(1e3 * r.pendulum_speed_after_mps, "%.0f") + " mm/s"}};
+  return {{"MRM at the striking point", fixed(r.mrm_kg, 3) + " kg"},
+          {"m_u along the motion", fixed(r.reflected_mass_normal_kg, 3) + " kg"},
+          {"pendulum effective mass", fixed(r.pendulum_effective_mass_kg, 3) + " kg"},
+          {"TCP speed at first contact", fixed(1e3 * r.v_contact_mps, 1) + " mm/s"},
+          {"first contact", fixed(1e3 * r.t_contact_s, 1) + " ms after start"},
+          {"peak force, cover, full rate", fixed(r.peak_force_N, 1) + " N at " +
+                                               formatted("%+.2f", 1e3 * (r.t_peak_s - r.t_contact_s)) + " ms"},
+          {"peak force, F/T sensor, full rate", fixed(r.peak_sensor_N, 1) + " N"},
+          {"peak force, F/T sensor, 300 Hz", fixed(r.peak_sensor_300hz_N, 1) + " N"},
+          {"impact duration (first contact)", fixed(1e3 * r.impact_duration_s, 2) + " ms"},
+          {"max cover compression", fixed(1e3 * r.max_penetration_m, 2) + " mm"},
+          {"plate speed at the end", fixed(1e3 * r.pendulum_speed_after_mps, 0) + " mm/s"}};
 }
 
 // The paper's own reading of its Table I, next to the ratios its numbers give.
 std::vector<std::string> paper_text_paragraphs(const collide::Table1& t) {
   std::string ratios;
   for (const auto& r : t.ratios)
-    ratios += (ratios.empty() ? "" : ", ") + r.scenario + ": " + r.high + "/" + r.low + " = " + g(r.paper, "%.3f") +
-              ", i.e. " + r.low + " " + g(100.0 * (1.0 - 1.0 / r.paper), "%.0f") + " % lower";
+    ratios += (ratios.empty() ? "" : ", ") + r.scenario + ": " + r.high + "/" + r.low + " = " + fixed(r.paper, 3) +
+              ", i.e. " + r.low + " " + fixed(100.0 * (1.0 - 1.0 / r.paper), 0) + " % lower";
   if (ratios.empty()) return {};
   return {"The paper's text (Sec. V) calls the force differences between the postures \"approximately 20 % in (I) "
           "and 30 % in (II)\"; its Table I means give " + ratios + "."};
@@ -195,7 +190,7 @@ std::vector<ClipTiming> write_run_report(const fs::path& out, const collide::Exp
       j.run = &runs[i];
       j.caption.scenario = "scenario " + rows[i].scenario;
       j.caption.posture = rows[i].configuration;
-      j.caption.speed = g(1e3 * runs[i].v_r_mps, "%.0f") + " mm/s";
+      j.caption.speed = fixed(1e3 * runs[i].v_r_mps, 0) + " mm/s";
       const collide::TableRow& t = table.rows[i];
       if (std::isfinite(t.paper_force_N) && t.paper_force_N > 0.0) j.paper = PaperForce{t.paper_force_N, t.paper_sd_N};
       j.mp4 = out / clip_path(rows[i]);

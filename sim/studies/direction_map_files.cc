@@ -18,13 +18,6 @@ namespace {
 constexpr const char* kSimFormat = "mrms-collide-sim-map-1";
 
 // "nan" without a sign: the reader takes it as "no value"
-std::string g17(double x) { return std::isnan(x) ? std::string("nan") : exact_number(x); }
-std::string g9(double x) {
-  if (std::isnan(x)) return "nan";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
 
 }  // namespace
 
@@ -38,12 +31,12 @@ std::string eq16_map_csv(const Eq16Map& map) {
   for (const auto& sc : map.rows.scenarios) s << ",eq16_ratio_" << sc;
   s << "\n";
   for (const Eq16MapRow& c : map.cells) {
-    s << c.dir.index << "," << g9(c.dir.lat_deg) << "," << g9(c.dir.lon_deg) << "," << g9(c.dir.u_W.x()) << ","
-      << g9(c.dir.u_W.y()) << "," << g9(c.dir.u_W.z()) << "," << c.rig_ok << "," << c.lead_min.ok << "," << c.lead_max.ok
-      << "," << g9(c.lead_min.lead_gap_m) << "," << g9(c.lead_max.lead_gap_m) << "," << g9(c.lead_min.lead_offset_m) << ","
-      << g9(c.lead_max.lead_offset_m) << "," << g9(c.m_u_min_kg) << "," << g9(c.m_u_max_kg) << ","
-      << g9(c.m_u_max_kg / c.m_u_min_kg) << "," << g9(c.m_pendulum_kg) << "," << g9(c.linear_ratio_fixed);
-    for (double r : c.ratio) s << "," << g9(r);
+    s << c.dir.index << "," << significant(c.dir.lat_deg, 9) << "," << significant(c.dir.lon_deg, 9) << "," << significant(c.dir.u_W.x(), 9) << ","
+      << significant(c.dir.u_W.y(), 9) << "," << significant(c.dir.u_W.z(), 9) << "," << c.rig_ok << "," << c.lead_min.ok << "," << c.lead_max.ok
+      << "," << significant(c.lead_min.lead_gap_m, 9) << "," << significant(c.lead_max.lead_gap_m, 9) << "," << significant(c.lead_min.lead_offset_m, 9) << ","
+      << significant(c.lead_max.lead_offset_m, 9) << "," << significant(c.m_u_min_kg, 9) << "," << significant(c.m_u_max_kg, 9) << ","
+      << significant(c.m_u_max_kg / c.m_u_min_kg, 9) << "," << significant(c.m_pendulum_kg, 9) << "," << significant(c.linear_ratio_fixed, 9);
+    for (double r : c.ratio) s << "," << significant(r, 9);
     s << "\n";
   }
   return s.str();
@@ -81,14 +74,14 @@ std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr,
   csv.shard_count = shard_count;
   csv.columns = sim_columns(rr);
   for (const SimMapRow& r : rows) {
-    std::vector<std::string> f{std::to_string(r.dir.index), g17(r.dir.lat_deg), g17(r.dir.lon_deg), g17(r.dir.u_W.x()),
-                               g17(r.dir.u_W.y()), g17(r.dir.u_W.z()), r.rig_ok ? "1" : "0", r.lead_min.ok ? "1" : "0",
-                               r.lead_max.ok ? "1" : "0", g17(r.lead_min.lead_gap_m), g17(r.lead_max.lead_gap_m)};
+    std::vector<std::string> f{std::to_string(r.dir.index), exact_number(r.dir.lat_deg), exact_number(r.dir.lon_deg), exact_number(r.dir.u_W.x()),
+                               exact_number(r.dir.u_W.y()), exact_number(r.dir.u_W.z()), r.rig_ok ? "1" : "0", r.lead_min.ok ? "1" : "0",
+                               r.lead_max.ok ? "1" : "0", exact_number(r.lead_min.lead_gap_m), exact_number(r.lead_max.lead_gap_m)};
     std::string status;
     for (size_t s = 0; s < rr.scenarios.size(); ++s) {
       for (const SimCell* c : {&r.q_min[s], &r.q_max[s]}) {
         f.push_back(c->ok ? "1" : "0");
-        for (double x : {c->peak_300hz_N, c->peak_full_N, c->predicted_mu_N, c->m_u_kg, c->m_pendulum_kg}) f.push_back(g17(x));
+        for (double x : {c->peak_300hz_N, c->peak_full_N, c->predicted_mu_N, c->m_u_kg, c->m_pendulum_kg}) f.push_back(exact_number(x));
         if (!c->ok && status.empty()) status = c->status;
       }
       // a ratio exists only where both replays ran and the q_min force is positive (a run
@@ -96,7 +89,7 @@ std::string sim_map_csv(const std::vector<SimMapRow>& rows, const RatioRows& rr,
       const SimCell &lo = r.q_min[s], &hi = r.q_max[s];
       const auto ratio = [&](double a, double b) {
         const double x = a / b;
-        return lo.ran && hi.ran && b > 0.0 && std::isfinite(x) ? g17(x) : std::string("nan");
+        return lo.ran && hi.ran && b > 0.0 && std::isfinite(x) ? exact_number(x) : std::string("nan");
       };
       f.push_back(ratio(hi.peak_300hz_N, lo.peak_300hz_N));
       f.push_back(ratio(hi.peak_full_N, lo.peak_full_N));

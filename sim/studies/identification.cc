@@ -16,6 +16,7 @@
 #include "src/common/parallel_for.h"
 #include "src/common/splitmix.h"
 #include "src/metrics/brent.h"
+#include "src/common/number_format.h"
 
 namespace mrms::studies {
 
@@ -24,11 +25,6 @@ using namespace collide;  // the rig, replay and Table I this runs
 namespace {
 
 
-std::string g(double x, int digits = 9) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
 
 struct StartState {
   const ExperimentConfig* cfg;
@@ -300,7 +296,7 @@ ExperimentConfig with_synthetic_rows(const ExperimentConfig& cfg, const std::vec
     // a synthetic row without a finite positive force cannot be fitted nor compared
     if (!(std::isfinite(peaks[i]) && peaks[i] > 0.0))
       throw InputError("--synthetic: the model gives no finite peak force for row " + c.paper[i].scenario + ":" +
-                       c.paper[i].configuration + " (got " + g(peaks[i]) + "); choose other values");
+                       c.paper[i].configuration + " (got " + significant(peaks[i], 9) + "); choose other values");
     c.paper[i].force_N = peaks[i];
   }
   return c;
@@ -332,13 +328,8 @@ std::string values_text(const FitResult& f, const char* sep) {
   if (f.free.empty()) return "-";
   std::string s;
   for (size_t i = 0; i < f.free.size(); ++i)
-    s += (i ? sep : "") + f.free[i] + "=" + g(f.values[i], 4) + (f.at_bound[i] ? " (AT BOUND)" : "");
+    s += (i ? sep : "") + f.free[i] + "=" + significant(f.values[i], 4) + (f.at_bound[i] ? " (AT BOUND)" : "");
   return s;
-}
-std::string pct(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.1f%%", 100 * x);
-  return b;
 }
 }  // namespace
 
@@ -354,12 +345,12 @@ std::string candidates_csv(const std::vector<FitResult>& fits) {
     std::string fr;
     for (const auto& p : f.free) fr += (fr.empty() ? "" : ";") + p;
     o << f.set_name << "," << (fr.empty() ? "-" : fr) << "," << join_rows(f.fit_rows, ";") << "," << values_text(f, ";")
-      << "," << (f.any_at_bound() ? "true" : "false") << "," << g(f.objective) << "," << f.evaluations << ","
-      << g(f.wall_s, 4);
+      << "," << (f.any_at_bound() ? "true" : "false") << "," << significant(f.objective, 9) << "," << f.evaluations << ","
+      << significant(f.wall_s, 4);
     for (size_t i = 0; i < f.rows.size(); ++i)
-      o << "," << g(f.peak_N[i]) << "," << g(f.rel_error[i]) << "," << (f.fitted_row[i] ? "false" : "true");
-    for (size_t i = 0; i < f.ratio.size(); ++i) o << "," << g(f.ratio[i]) << "," << g(f.ratio_paper[i]);
-    o << "," << g(f.max_abs_held_out_error()) << "," << g(f.max_abs_ratio_error()) << ","
+      o << "," << significant(f.peak_N[i], 9) << "," << significant(f.rel_error[i], 9) << "," << (f.fitted_row[i] ? "false" : "true");
+    for (size_t i = 0; i < f.ratio.size(); ++i) o << "," << significant(f.ratio[i], 9) << "," << significant(f.ratio_paper[i], 9);
+    o << "," << significant(f.max_abs_held_out_error(), 9) << "," << significant(f.max_abs_ratio_error(), 9) << ","
       << (f.plausible() ? "true" : "false") << "," << (f.reproduces() ? "true" : "false") << "\n";
   }
   return o.str();
@@ -412,14 +403,14 @@ std::string candidates_md(const std::vector<FitResult>& fits, const ExperimentCo
   std::ostringstream o;
   o << "| set | fitted on | fitted values | held-out errors | ratios (paper";
   if (!fits.empty())
-    for (size_t i = 0; i < fits[0].ratio_paper.size(); ++i) o << (i ? " / " : " ") << g(fits[0].ratio_paper[i], 3);
+    for (size_t i = 0; i < fits[0].ratio_paper.size(); ++i) o << (i ? " / " : " ") << significant(fits[0].ratio_paper[i], 3);
   o << ") | plausible | reproduces |\n|---|---|---|---|---|---|---|\n";
   for (const auto& f : fits) {
     std::string held;
     for (size_t i = 0; i < f.rows.size(); ++i)
-      if (!f.fitted_row[i]) held += (held.empty() ? "" : ", ") + f.rows[i].name() + " " + pct(f.rel_error[i]);
+      if (!f.fitted_row[i]) held += (held.empty() ? "" : ", ") + f.rows[i].name() + " " + signed_percent(f.rel_error[i]);
     std::string ratios;
-    for (size_t i = 0; i < f.ratio.size(); ++i) ratios += (i ? " / " : "") + g(f.ratio[i], 3);
+    for (size_t i = 0; i < f.ratio.size(); ++i) ratios += (i ? " / " : "") + significant(f.ratio[i], 3);
     o << "| " << f.set_name << " | " << join_rows(f.fit_rows, ", ") << " | " << values_text(f, ", ") << " | "
       << (held.empty() ? "- (nothing held out)" : held) << " | " << ratios << " | " << (f.plausible() ? "yes" : "no (at a bound)")
       << " | " << (f.reproduces() ? "**yes**" : "no") << " |\n";

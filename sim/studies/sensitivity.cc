@@ -14,6 +14,8 @@
 #include "src/common/parallel_for.h"
 #include "src/common/splitmix.h"
 
+#include "src/common/number_format.h"
+
 namespace mrms::studies {
 
 using namespace collide;  // the rig, replay and Table I this runs
@@ -22,11 +24,6 @@ namespace {
 
 int below(std::uint64_t* s, int n) { return static_cast<int>(splitmix(s) % static_cast<std::uint64_t>(n)); }
 
-std::string g(double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -236,8 +233,8 @@ std::string sensitivity_oat_csv(const SensitivityResult& s) {
   o << "parameter,nominal,low,high,output,y_nominal,y_low,y_high,span\n";
   for (const auto& e : s.oat)
     for (size_t j = 0; j < s.outputs.size(); ++j)
-      o << e.param << "," << g(e.nominal) << "," << g(e.low) << "," << g(e.high) << "," << s.outputs[j] << ","
-        << g(s.y_nominal[j]) << "," << g(e.y_low[j]) << "," << g(e.y_high[j]) << "," << g(std::fabs(e.y_high[j] - e.y_low[j]))
+      o << e.param << "," << significant(e.nominal, 9) << "," << significant(e.low, 9) << "," << significant(e.high, 9) << "," << s.outputs[j] << ","
+        << significant(s.y_nominal[j], 9) << "," << significant(e.y_low[j], 9) << "," << significant(e.y_high[j], 9) << "," << significant(std::fabs(e.y_high[j] - e.y_low[j]), 9)
         << "\n";
   return o.str();
 }
@@ -250,8 +247,8 @@ std::string sensitivity_runs_csv(const SensitivityResult& s) {
   o << "\n";
   for (size_t i = 0; i < s.morris_runs.size(); ++i) {
     o << i;
-    for (double v : s.morris_runs[i].values) o << "," << g(v);
-    for (double y : s.morris_runs[i].y) o << "," << g(y);
+    for (double v : s.morris_runs[i].values) o << "," << significant(v, 9);
+    for (double y : s.morris_runs[i].y) o << "," << significant(y, 9);
     o << "\n";
   }
   return o.str();
@@ -262,7 +259,7 @@ std::string sensitivity_morris_csv(const SensitivityResult& s) {
   o << "parameter,output,mu,mu_star,sigma\n";
   for (const auto& m : s.morris)
     for (size_t j = 0; j < s.outputs.size(); ++j)
-      o << m.param << "," << s.outputs[j] << "," << g(m.mu[j]) << "," << g(m.mu_star[j]) << "," << g(m.sigma[j]) << "\n";
+      o << m.param << "," << s.outputs[j] << "," << significant(m.mu[j], 9) << "," << significant(m.mu_star[j], 9) << "," << significant(m.sigma[j], 9) << "\n";
   return o.str();
 }
 
@@ -306,11 +303,6 @@ std::string sensitivity_json(const SensitivityResult& s, const ExperimentConfig&
 }
 
 namespace {
-std::string fx(double x, int d) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", d, x);
-  return b;
-}
 int digits(const std::string& output) { return output.rfind("ratio", 0) == 0 ? 3 : 1; }
 }  // namespace
 
@@ -318,12 +310,14 @@ std::string sensitivity_md(const SensitivityResult& s) {
   std::ostringstream o;
   const size_t n = s.outputs.size();
   o << s.runs << " model runs, " << s.runs_without_contact
-    << " of them with a row without cover contact (no peak; left out of the effects).\n\n";
+    << " of them with a row that did not strike as the experiment says (no contact, contact off the commanded speed "
+       "or posture, other robot geometry touching the rig, an unstable simulation: collide::strike_outcome; no peak, "
+       "left out of the effects).\n\n";
   o << "| output | paper | nominal | min over runs | max over runs |\n|---|---|---|---|---|\n";
   for (size_t j = 0; j < n; ++j) {
     const int d = digits(s.outputs[j]);
-    o << "| " << s.outputs[j] << " | " << fx(s.y_paper[j], d) << " | " << fx(s.y_nominal[j], d) << " | "
-      << fx(s.y_min[j], d) << " | " << fx(s.y_max[j], d) << " |\n";
+    o << "| " << s.outputs[j] << " | " << fixed(s.y_paper[j], d) << " | " << fixed(s.y_nominal[j], d) << " | "
+      << fixed(s.y_min[j], d) << " | " << fixed(s.y_max[j], d) << " |\n";
   }
   if (!s.oat.empty()) {
     o << "\nOne at a time (output at the parameter's low / high end, others nominal):\n\n| parameter | range |";
@@ -332,10 +326,10 @@ std::string sensitivity_md(const SensitivityResult& s) {
     for (size_t j = 0; j < n; ++j) o << "---|";
     o << "\n";
     for (const auto& e : s.oat) {
-      o << "| " << e.param << " | " << g(e.low) << " .. " << g(e.high) << " |";
+      o << "| " << e.param << " | " << significant(e.low, 9) << " .. " << significant(e.high, 9) << " |";
       for (size_t j = 0; j < n; ++j) {
         const int d = digits(s.outputs[j]);
-        o << " " << fx(e.y_low[j], d) << " / " << fx(e.y_high[j], d) << " |";
+        o << " " << fixed(e.y_low[j], d) << " / " << fixed(e.y_high[j], d) << " |";
       }
       o << "\n";
     }
@@ -357,7 +351,7 @@ std::string sensitivity_md(const SensitivityResult& s) {
       o << "| " << m.param << " |";
       for (size_t j = 0; j < n; ++j) {
         const int d = digits(s.outputs[j]) + 1;
-        o << " " << fx(m.mu_star[j], d) << " (" << fx(m.sigma[j], d) << ") |";
+        o << " " << fixed(m.mu_star[j], d) << " (" << fixed(m.sigma[j], d) << ") |";
       }
       o << "\n";
     }

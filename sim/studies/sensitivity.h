@@ -56,7 +56,8 @@ struct SensitivityResult {
   std::vector<Sample> morris_runs;
   std::vector<double> y_min, y_max;  // over every run (OAT and Morris)
   int runs{0};                       // model evaluations (each = all paper rows)
-  int runs_without_contact{0};       // of which some row had no cover contact (NaN outputs)
+  int runs_without_contact{0};       // of which some row did not strike as the experiment says (NaN outputs;
+                                     // collide::strike_outcome; the name is the JSON key's)
   double oat_wall_s{0}, morris_wall_s{0};
   std::uint64_t seed{0};
 };

@@ -9,6 +9,7 @@
 
 #include "sim/collide/experiment_ranges.h"
 #include "src/common/errors.h"
+#include "src/common/number_format.h"
 
 namespace mrms::studies {
 
@@ -25,11 +26,6 @@ std::map<std::string, ValueCheck>& value_checks() {
   return checks;
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
@@ -165,7 +161,7 @@ std::vector<UnknownParam> make_registry() {
     // filter is none); the study deliberately samples cut-offs above it (the firmware's
     // setting is unknown), so only a cut-off >= 0 is required here
     const double f = c.sensor.filter_cutoff_hz;
-    if (!(f >= 0.0 && std::isfinite(f))) throw InputError(what + " = " + fmt(f) + ": expected a cut-off >= 0 Hz (0: none)");
+    if (!(f >= 0.0 && std::isfinite(f))) throw InputError(what + " = " + significant(f, 6) + ": expected a cut-off >= 0 Hz (0: none)");
   };
   {
     UnknownParam p;
@@ -177,7 +173,7 @@ std::vector<UnknownParam> make_registry() {
       // rig.sensor.phase_s: [0, 1 / rate_hz)
       const double f = c.sensor.phase_s * c.sensor.rate_hz;
       if (!(f >= 0.0 && f < 1.0))
-        throw InputError(what + " = " + fmt(f) + ": expected a fraction in [0, 1) (rig.sensor.phase_s is below one sample period)");
+        throw InputError(what + " = " + significant(f, 6) + ": expected a fraction in [0, 1) (rig.sensor.phase_s is below one sample period)");
     };
     r.push_back(p);
   }
@@ -280,10 +276,10 @@ ExperimentConfig apply_unknowns(const ExperimentConfig& base, const std::vector<
     const UnknownParam& p = find_unknown(names[i]);
     const double x = values[i];
     const std::string what = names[i];
-    if (!std::isfinite(x)) throw InputError(what + " = " + fmt(x) + ": expected a finite value");
+    if (!std::isfinite(x)) throw InputError(what + " = " + significant(x, 6) + ": expected a finite value");
     if (p.boolean && x != 0.0 && x != 1.0)
-      throw InputError(what + " = " + fmt(x) + ": expected 0 (off) or 1 (on): the parameter is a switch");
-    if (p.relative && !(x > 0.0)) throw InputError(what + " = " + fmt(x) + ": expected a factor > 0 on the file's values");
+      throw InputError(what + " = " + significant(x, 6) + ": expected 0 (off) or 1 (on): the parameter is a switch");
+    if (p.relative && !(x > 0.0)) throw InputError(what + " = " + significant(x, 6) + ": expected a factor > 0 on the file's values");
     if (p.get(c) != x) {
       p.set(c, x);
       unknown_registry();  // fills value_checks
@@ -314,8 +310,8 @@ void check_range(const ExperimentConfig& cfg, const UnknownRange& r) {
                                             : "expected linear or log (the parameter is continuous)");
   const double nominal = param->get(cfg);
   if (!(nominal >= r.low && nominal <= r.high))
-    fail(cfg, key, "the file's value " + fmt(nominal) + " (" + param->config_path + ") lies outside [" + fmt(r.low) + ", " +
-                       fmt(r.high) + "]");
+    fail(cfg, key, "the file's value " + significant(nominal, 6) + " (" + param->config_path + ") lies outside [" + significant(r.low, 6) + ", " +
+                       significant(r.high, 6) + "]");
   // a study samples the whole range: both ends must give a config the file's key ranges accept
   if (param->boolean) return;
   for (const double end : {r.low, r.high}) {

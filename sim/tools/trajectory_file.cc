@@ -12,6 +12,7 @@
 #include "src/common/errors.h"
 #include "src/common/text_file.h"
 #include "src/common/utf8.h"
+#include "src/common/number_format.h"
 
 namespace mrms::tools {
 namespace {
@@ -74,11 +75,6 @@ double number(std::string_view field, const std::string& where) {
   return x;
 }
 
-std::string g17(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
 nlohmann::json num_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 }  // namespace
@@ -184,18 +180,18 @@ std::string trajectory_csv(const TrajectoryCheck& c) {
   for (const auto& r : c.regions) s += ",limit_" + std::string(r.region->key) + "_mps,violation_" + std::string(r.region->key);
   s += "\n";
   s.reserve(c.t_s.size() * (80 + 30 * c.regions.size()));
-  auto opt = [](double x) { return std::isfinite(x) ? g17(x) : std::string(); };
+  auto opt = [](double x) { return std::isfinite(x) ? exact_number(x) : std::string(); };
   for (size_t i = 0; i < c.t_s.size(); ++i) {
     // appended piece by piece: GCC 12 warns (-Wrestrict, a false positive of its inlined
     // std::string operator+) on the chained form
-    for (const std::string& f : {g17(c.t_s[i]), opt(c.mrm_kg[i]), g17(c.speed_mps[i])}) {
+    for (const std::string& f : {exact_number(c.t_s[i]), opt(c.mrm_kg[i]), exact_number(c.speed_mps[i])}) {
       s += f;
       s += ',';
     }
     s += opt(c.m_v_kg[i]);
     for (const auto& r : c.regions) {
       s += ',';
-      s += g17(r.limit_mps[i]);
+      s += exact_number(r.limit_mps[i]);
       s += r.violation[i] ? ",1" : ",0";
     }
     s += '\n';

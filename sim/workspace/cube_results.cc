@@ -22,7 +22,6 @@ namespace {
 
 constexpr const char* kFormat = "mrms-cube-sweep-1";
 
-std::string g17(double x) { return exact_number(x); }
 
 // the row as numbers, in column order (one definition for writer and reader)
 std::vector<std::string> column_names() {
@@ -113,7 +112,7 @@ ShardedTable cube_table(const SweepHeader& h, const std::vector<CubePointResult>
     std::vector<std::string> fields;
     // integral columns (index, counts) as integers
     for (size_t i = 0; i < v.size(); ++i)
-      fields.push_back(integral_column(i) ? std::to_string(static_cast<long long>(v[i])) : g17(v[i]));
+      fields.push_back(integral_column(i) ? std::to_string(static_cast<long long>(v[i])) : exact_number(v[i]));
     t.rows.push_back(std::move(fields));
   }
   return t;
@@ -184,8 +183,8 @@ std::vector<RadialBin> radial_averages(const std::vector<CubePointResult>& rows,
     if (!reachable(r)) continue;
     const double bin = std::floor(r.radius_m / bin_m);
     if (!(std::abs(bin) < 1e15)) {
-      throw InputError("point " + std::to_string(r.index) + ": radius " + g17(r.radius_m) + " m is out of range of bins of " +
-                       g17(bin_m) + " m");
+      throw InputError("point " + std::to_string(r.index) + ": radius " + exact_number(r.radius_m) + " m is out of range of bins of " +
+                       exact_number(bin_m) + " m");
     }
     RadialBin& b = bins[static_cast<long>(bin)];
     ++b.points;

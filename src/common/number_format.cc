@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace mrms {
 
@@ -30,6 +31,29 @@ std::string significant(double x, int digits, NonFinite nf) {
 
 std::string fixed(double x, int digits, NonFinite nf) {
   return std::isfinite(x) ? printed("%.*f", digits, x) : non_finite(x, nf);
+}
+
+std::string formatted(const char* format, double x, NonFinite nf) {
+  if (std::isfinite(x)) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, format, x);
+    return buf;
+  }
+  // the text with the one conversion replaced by the spelling ("%%" is a percent sign)
+  std::string out;
+  for (const char* p = format; *p; ++p) {
+    if (*p != '%') {
+      out += *p;
+    } else if (p[1] == '%') {
+      out += '%';
+      ++p;
+    } else {
+      while (p[1] && !std::strchr("aAeEfFgG", p[1])) ++p;  // flags, width, precision
+      if (p[1]) ++p;
+      out += non_finite(x, nf);
+    }
+  }
+  return out;
 }
 
 std::string signed_percent(double x, int digits, NonFinite nf) {

@@ -30,4 +30,9 @@ std::string fixed(double x, int digits, NonFinite nf = NonFinite::kAsNumber);
 // 100 x with a sign and `digits` digits after the point, then "%" ("+12.5%").
 std::string signed_percent(double x, int digits = 1, NonFinite nf = NonFinite::kAsNumber);
 
+// x in a printf format with one floating-point conversion and any text around it
+// ("%.2e", "%.0f mm/s", "%+.1f %%"), for the forms above do not cover; a value that is not
+// finite takes the policy's spelling in the conversion's place, the text around it kept.
+std::string formatted(const char* format, double x, NonFinite nf = NonFinite::kAsNumber);
+
 }  // namespace mrms

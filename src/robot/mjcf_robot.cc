@@ -16,7 +16,6 @@
 namespace mrms {
 namespace {
 
-std::string num(double x) { return exact_number(x); }
 
 // Compiled values, space-separated, each exactly (number_format.h)
 template <class T, std::size_t N>
@@ -24,14 +23,9 @@ std::string nums(const std::array<T, N>& x) {
   std::string s;
   for (std::size_t i = 0; i < N; ++i) {
     if (i) s += ' ';
-    s += num(static_cast<double>(x[i]));
+    s += exact_number(static_cast<double>(x[i]));
   }
   return s;
-}
-std::string msg_num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
 }
 
 // The compiled tree (mujoco_adapter.h: MuJoCo's values as plain data) checked as an arm
@@ -63,16 +57,16 @@ void check_model(const CompiledTree& t) {
     body_names.insert(body.name);
     const Eigen::Map<const Eigen::Vector3d> p(body.pos.data());
     if (!p.allFinite() || p.norm() > kMaxLength_m)
-      throw InputError(what + ": pos is not within " + msg_num(kMaxLength_m) + " m of its parent");
+      throw InputError(what + ": pos is not within " + significant(kMaxLength_m, 6) + " m of its parent");
     const double mass = body.mass;
     if (!std::isfinite(mass) || mass < 0.0 || mass > kMaxLinkMass_kg)
-      throw InputError(what + ": mass " + msg_num(mass) + " kg; expected a finite value in [0, " + msg_num(kMaxLinkMass_kg) + "]");
+      throw InputError(what + ": mass " + significant(mass, 6) + " kg; expected a finite value in [0, " + significant(kMaxLinkMass_kg, 6) + "]");
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(body.inertia[k]) || body.inertia[k] < 0.0)
         throw InputError(what + ": inertia is not finite and non-negative");
     const Eigen::Map<const Eigen::Vector3d> ipos(body.ipos.data());
     if (!ipos.allFinite() || ipos.norm() > kMaxLength_m)
-      throw InputError(what + ": centre of mass is not within " + msg_num(kMaxLength_m) + " m of the body");
+      throw InputError(what + ": centre of mass is not within " + significant(kMaxLength_m, 6) + " m of the body");
   }
   for (std::size_t j = 0; j < t.joints.size(); ++j) {
     const CompiledJoint& joint = t.joints[j];
@@ -82,13 +76,13 @@ void check_model(const CompiledTree& t) {
     if (joint.name.empty()) throw InputError(what + " has no name; expected every joint named (trajectories name joints)");
     check_utf8(joint.name, what + " name");
     if (joint.limited && !(joint.range[0] < joint.range[1]))
-      throw InputError(what + ": range " + msg_num(joint.range[0]) + " " + msg_num(joint.range[1]) + "; expected lower < upper");
+      throw InputError(what + ": range " + significant(joint.range[0], 6) + " " + significant(joint.range[1], 6) + "; expected lower < upper");
     for (int k = 0; k < 2; ++k)
       if (!std::isfinite(joint.range[k])) throw InputError(what + ": range is not finite");
     if (!(joint.armature >= 0.0 && joint.armature <= kMaxArmature))
-      throw InputError(what + ": armature is not finite in [0, " + msg_num(kMaxArmature) + "]");
+      throw InputError(what + ": armature is not finite in [0, " + significant(kMaxArmature, 6) + "]");
     if (!std::isfinite(joint.qpos0) || std::abs(joint.qpos0) > kMaxJointValue)
-      throw InputError(what + ": ref is not within +-" + msg_num(kMaxJointValue));
+      throw InputError(what + ": ref is not within +-" + significant(kMaxJointValue, 6));
   }
   for (const CompiledSite& s : t.sites) {
     if (s.name.empty()) continue;  // unnamed sites name no point
@@ -168,8 +162,8 @@ class Writer {
     }
     q.normalize();
     MjcfElement e{"body", {{"name", body.name}}, {}};
-    e.set("pos", num(p.x()) + " " + num(p.y()) + " " + num(p.z()))
-        .set("quat", num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z()));
+    e.set("pos", exact_number(p.x()) + " " + exact_number(p.y()) + " " + exact_number(p.z()))
+        .set("quat", exact_number(q.w()) + " " + exact_number(q.x()) + " " + exact_number(q.y()) + " " + exact_number(q.z()));
     // every body that carries anything keeps it: a mass, or an inertia (of a welded body,
     // which MuJoCo compiles with zero mass)
     const bool inertia = body.inertia[0] != 0.0 || body.inertia[1] != 0.0 || body.inertia[2] != 0.0;
@@ -177,7 +171,7 @@ class Writer {
       e.children.push_back(MjcfElement{"inertial", {}, {}}
                                .set("pos", nums(body.ipos))
                                .set("quat", nums(body.iquat))
-                               .set("mass", num(body.mass))
+                               .set("mass", exact_number(body.mass))
                                .set("diaginertia", nums(body.inertia)));
     }
     for (MjcfElement& j : joints) e.children.push_back(std::move(j));
@@ -223,10 +217,10 @@ class Writer {
     out_->joints.push_back(info);
     MjcfElement e{"joint", {{"name", info.name}, {"type", info.prismatic ? "slide" : "hinge"}}, {}};
     e.set("pos", nums(joint.pos)).set("axis", nums(joint.axis)).set("limited", info.limited ? "true" : "false");
-    if (info.limited) e.set("range", num(info.lower) + " " + num(info.upper));
+    if (info.limited) e.set("range", exact_number(info.lower) + " " + exact_number(info.upper));
     // the file's zero: qpos = ref puts the body where the file draws it
-    if (joint.qpos0 != 0.0) e.set("ref", num(joint.qpos0));
-    e.set("armature", num(joint.armature + o_.armature)).set("damping", "0");
+    if (joint.qpos0 != 0.0) e.set("ref", exact_number(joint.qpos0));
+    e.set("armature", exact_number(joint.armature + o_.armature)).set("damping", "0");
     return e;
   }
 
@@ -327,7 +321,7 @@ std::string export_robot_mjcf(const RobotMjcf& robot) {
       motors.push_back(MjcfElement{"motor", {}, {}}
                            .set("joint", j.name)
                            .set("forcelimited", "true")
-                           .set("forcerange", num(-j.effort_limit) + " " + num(j.effort_limit)));
+                           .set("forcerange", exact_number(-j.effort_limit) + " " + exact_number(j.effort_limit)));
   if (motors.empty()) return doc;
   const auto end = doc.rfind("</mujoco>");
   MRMS_CHECK(end != std::string::npos, "standalone_mjcf ends with </mujoco>");

@@ -24,12 +24,11 @@
 namespace mrms {
 namespace {
 
-std::string num(double x) { return exact_number(x); }
 
-std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
+std::string vec3(double x, double y, double z) { return exact_number(x) + " " + exact_number(y) + " " + exact_number(z); }
 
 // MJCF quat is (w x y z); urdfdom stores (x y z w)
-std::string quat(const urdf::Rotation& r) { return num(r.w) + " " + num(r.x) + " " + num(r.y) + " " + num(r.z); }
+std::string quat(const urdf::Rotation& r) { return exact_number(r.w) + " " + exact_number(r.x) + " " + exact_number(r.y) + " " + exact_number(r.z); }
 
 void set_pose(MjcfElement* e, const urdf::Pose& p) {
   e->set("pos", vec3(p.position.x, p.position.y, p.position.z)).set("quat", quat(p.rotation));
@@ -112,13 +111,7 @@ struct ModelReleaser {
 
 // ---- checks of the model urdfdom returns ----
 
-// numbers in messages: 10 digits tell typed values apart without round-off noise
-std::string msg_num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-std::string msg_vec3(double x, double y, double z) { return msg_num(x) + " " + msg_num(y) + " " + msg_num(z); }
+std::string msg_vec3(double x, double y, double z) { return significant(x, 10) + " " + significant(y, 10) + " " + significant(z, 10); }
 
 std::string link_what(const urdf::Link& link) { return "URDF link '" + link.name + "'"; }
 std::string joint_what(const urdf::Joint& joint) { return "URDF joint '" + joint.name + "'"; }
@@ -127,7 +120,7 @@ bool finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite
 
 void check_vector(const urdf::Vector3& v, double max_abs, const std::string& what, const char* unit) {
   if (!finite(v) || std::abs(v.x) > max_abs || std::abs(v.y) > max_abs || std::abs(v.z) > max_abs) {
-    throw InputError(what + ": expected finite values within +-" + msg_num(max_abs) + " " + unit + ", got " +
+    throw InputError(what + ": expected finite values within +-" + significant(max_abs, 10) + " " + unit + ", got " +
                      msg_vec3(v.x, v.y, v.z));
   }
 }
@@ -157,8 +150,8 @@ void check_inertial(const urdf::Link& link) {
   const urdf::Inertial& in = *link.inertial;
   const std::string what = link_what(link) + " <inertial>";
   if (!std::isfinite(in.mass) || !(in.mass > 0.0) || in.mass > kMaxLinkMass_kg) {
-    throw InputError(what + " mass: expected a finite value in (0, " + msg_num(kMaxLinkMass_kg) + "] kg, got " +
-                     msg_num(in.mass) + " (a massless link has no <inertial> element)");
+    throw InputError(what + " mass: expected a finite value in (0, " + significant(kMaxLinkMass_kg, 10) + "] kg, got " +
+                     significant(in.mass, 10) + " (a massless link has no <inertial> element)");
   }
   check_pose(in.origin, what + " <origin>");
   const double v[6] = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
@@ -166,9 +159,9 @@ void check_inertial(const urdf::Link& link) {
   const double max_inertia = kMaxLinkMass_kg * kMaxLength_m * kMaxLength_m;
   for (const double x : v) {
     if (!std::isfinite(x) || std::abs(x) > max_inertia) {
-      throw InputError(what + " <inertia>: expected finite values within +-" + msg_num(max_inertia) +
-                       " kg m^2, got ixx=" + msg_num(in.ixx) + " iyy=" + msg_num(in.iyy) + " izz=" + msg_num(in.izz) +
-                       " ixy=" + msg_num(in.ixy) + " ixz=" + msg_num(in.ixz) + " iyz=" + msg_num(in.iyz));
+      throw InputError(what + " <inertia>: expected finite values within +-" + significant(max_inertia, 10) +
+                       " kg m^2, got ixx=" + significant(in.ixx, 10) + " iyy=" + significant(in.iyy, 10) + " izz=" + significant(in.izz, 10) +
+                       " ixy=" + significant(in.ixy, 10) + " ixz=" + significant(in.ixz, 10) + " iyz=" + significant(in.iyz, 10));
     }
   }
   // six values: symmetric by construction; what is left is its principal moments
@@ -178,7 +171,7 @@ void check_inertial(const urdf::Link& link) {
   if (!is_body_inertia(m, kInertiaTolerance)) {
     throw InputError(what + " <inertia>: not the inertia of a body: principal moments " + msg_vec3(m[0], m[1], m[2]) +
                      " kg m^2 must be >= 0 and satisfy the triangle inequality I1 + I2 >= I3 (to " +
-                     msg_num(kInertiaTolerance) + " of their sum)");
+                     significant(kInertiaTolerance, 10) + " of their sum)");
   }
 }
 
@@ -188,7 +181,7 @@ void check_geometry(const urdf::Link& link) {
     if (!g) return;
     auto size = [&](double x, const char* attr) {
       if (!std::isfinite(x) || !(x > 0.0) || x > kMaxLength_m) {
-        throw InputError(what + " " + attr + ": expected a finite value in (0, " + msg_num(kMaxLength_m) + "] m, got " + msg_num(x));
+        throw InputError(what + " " + attr + ": expected a finite value in (0, " + significant(kMaxLength_m, 10) + "] m, got " + significant(x, 10));
       }
     };
     switch (g->type) {
@@ -232,18 +225,18 @@ void check_joint(const urdf::Joint& j) {
   }
   const urdf::JointLimits& l = *j.limits;
   if (!std::isfinite(l.effort) || l.effort < 0.0) {
-    throw InputError(what + " <limit> effort: expected a finite value >= 0, got " + msg_num(l.effort));
+    throw InputError(what + " <limit> effort: expected a finite value >= 0, got " + significant(l.effort, 10));
   }
   if (!std::isfinite(l.velocity) || l.velocity < 0.0) {
-    throw InputError(what + " <limit> velocity: expected a finite value >= 0, got " + msg_num(l.velocity));
+    throw InputError(what + " <limit> velocity: expected a finite value >= 0, got " + significant(l.velocity, 10));
   }
   if (j.type == urdf::Joint::CONTINUOUS) return;  // lower and upper do not apply
   if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
-    throw InputError(what + " <limit>: expected finite lower and upper, got " + msg_num(l.lower) + ", " + msg_num(l.upper));
+    throw InputError(what + " <limit>: expected finite lower and upper, got " + significant(l.lower, 10) + ", " + significant(l.upper, 10));
   }
   if (!(l.lower < l.upper)) {
-    throw InputError(what + " <limit>: expected lower < upper, got lower = " + msg_num(l.lower) + ", upper = " +
-                     msg_num(l.upper) + " (an unlimited revolute joint is type=\"continuous\"; one that cannot move is "
+    throw InputError(what + " <limit>: expected lower < upper, got lower = " + significant(l.lower, 10) + ", upper = " +
+                     significant(l.upper, 10) + " (an unlimited revolute joint is type=\"continuous\"; one that cannot move is "
                      "type=\"fixed\")");
   }
 }
@@ -412,7 +405,7 @@ class Writer {
     MjcfElement b{"body", {{"name", n.name}}, {}};
     if (n.joint) {
       b.set("pos", vec3(n.pos.x(), n.pos.y(), n.pos.z()))
-          .set("quat", num(n.quat.w()) + " " + num(n.quat.x()) + " " + num(n.quat.y()) + " " + num(n.quat.z()));
+          .set("quat", exact_number(n.quat.w()) + " " + exact_number(n.quat.x()) + " " + exact_number(n.quat.y()) + " " + exact_number(n.quat.z()));
     }
     if (n.joint) joint(*n.joint, &b);
     if (!n.parts.empty()) inertial(n.parts, &b);
@@ -465,12 +458,12 @@ class Writer {
     MjcfElement e{"joint", {{"name", info.name}, {"type", info.prismatic ? "slide" : "hinge"}}, {}};
     e.set("axis", vec3(axis.x(), axis.y(), axis.z()));
     if (info.limited) {
-      e.set("limited", "true").set("range", num(info.lower) + " " + num(info.upper));
+      e.set("limited", "true").set("range", exact_number(info.lower) + " " + exact_number(info.upper));
     } else {
       e.set("limited", "false");
     }
     info.armature_added = opt_.armature;  // a URDF joint has no rotor inertia of its own
-    e.set("armature", num(opt_.armature)).set("damping", "0").set("frictionloss", "0");
+    e.set("armature", exact_number(opt_.armature)).set("damping", "0").set("frictionloss", "0");
     b->children.push_back(e);
     out_->joints.push_back(info);
   }
@@ -492,9 +485,9 @@ class Writer {
     const Eigen::Quaterniond q_axes(V);
     b->children.push_back(MjcfElement{"inertial", {}, {}}
                               .set("pos", vec3(com.x(), com.y(), com.z()))
-                              .set("quat", num(q_axes.w()) + " " + num(q_axes.x()) + " " + num(q_axes.y()) + " " +
-                                               num(q_axes.z()))
-                              .set("mass", num(mass))
+                              .set("quat", exact_number(q_axes.w()) + " " + exact_number(q_axes.x()) + " " + exact_number(q_axes.y()) + " " +
+                                               exact_number(q_axes.z()))
+                              .set("mass", exact_number(mass))
                               .set("diaginertia", vec3(moments[0], moments[1], moments[2])));
   }
 
@@ -506,7 +499,7 @@ class Writer {
       switch (g->type) {
         case urdf::Geometry::SPHERE: {
           type = "sphere";
-          size = num(static_cast<const urdf::Sphere&>(*g).radius);
+          size = exact_number(static_cast<const urdf::Sphere&>(*g).radius);
           break;
         }
         case urdf::Geometry::BOX: {
@@ -518,7 +511,7 @@ class Writer {
         case urdf::Geometry::CYLINDER: {
           const auto& c = static_cast<const urdf::Cylinder&>(*g);
           type = "cylinder";
-          size = num(c.radius) + " " + num(0.5 * c.length);
+          size = exact_number(c.radius) + " " + exact_number(0.5 * c.length);
           break;
         }
         default:
@@ -562,8 +555,8 @@ void collect_subtree(const urdf::Link& link, std::set<std::string>* names) {
 
 void check_armature(double armature, const std::string& what) {
   if (!std::isfinite(armature) || !(armature >= 0.0) || armature > kMaxArmature)
-    throw InputError(what + ": expected a rotor inertia in [0, " + msg_num(kMaxArmature) + "] kg m^2, got " +
-                     msg_num(armature));
+    throw InputError(what + ": expected a rotor inertia in [0, " + significant(kMaxArmature, 10) + "] kg m^2, got " +
+                     significant(armature, 10));
 }
 
 void check_joint_locks(const std::vector<JointLock>& locks, const std::vector<JointInfo>& joints) {
@@ -579,10 +572,10 @@ void check_joint_locks(const std::vector<JointLock>& locks, const std::vector<Jo
     if (!seen.insert(l.joint).second) throw InputError(what + " is locked twice");
     const char* unit = j->prismatic ? " m" : " rad";
     if (!std::isfinite(l.value) || std::abs(l.value) > kMaxJointValue)
-      throw InputError(what + " = " + msg_num(l.value) + ": expected a finite value within +-" + msg_num(kMaxJointValue) + unit);
+      throw InputError(what + " = " + significant(l.value, 10) + ": expected a finite value within +-" + significant(kMaxJointValue, 10) + unit);
     if (j->limited && (l.value < j->lower || l.value > j->upper))
-      throw InputError(what + " = " + msg_num(l.value) + ": outside its limits [" + msg_num(j->lower) + ", " +
-                       msg_num(j->upper) + "]" + unit);
+      throw InputError(what + " = " + significant(l.value, 10) + ": outside its limits [" + significant(j->lower, 10) + ", " +
+                       significant(j->upper, 10) + "]" + unit);
   }
 }
 
@@ -657,7 +650,7 @@ RobotMjcf urdf_to_mjcf(const std::string& urdf_text, const MjcfOptions& options)
   for (const auto& [name, joint] : model->joints_) {
     if (!joint->mimic || !moves(*joint) || gone.count(joint->child_link_name)) continue;
     mimics += (mimics.empty() ? "" : "; ") + name + " mimics " + joint->mimic->joint_name + " (" +
-              msg_num(joint->mimic->multiplier) + " x + " + msg_num(joint->mimic->offset) + ")";
+              significant(joint->mimic->multiplier, 10) + " x + " + significant(joint->mimic->offset, 10) + ")";
   }
   if (!mimics.empty())
     out.warnings.push_back("URDF: joints coupled by <mimic> move independently in the metrics: " + mimics +
@@ -683,7 +676,7 @@ std::string robot_compiler_xml() { return write_mjcf(robot_compiler_element(), 1
 std::string standalone_mjcf(const RobotMjcf& robot, double timestep_s) {
   std::ostringstream s;
   s << "<mujoco model=\"" << xml_escape(robot.robot_name) << "\">\n"
-    << robot_compiler_xml() << "  <option timestep=\"" << num(timestep_s) << "\"/>\n"
+    << robot_compiler_xml() << "  <option timestep=\"" << exact_number(timestep_s) << "\"/>\n"
     << "  <worldbody>\n"
     << robot.worldbody_xml << "  </worldbody>\n</mujoco>\n";
   return s.str();

@@ -13,6 +13,10 @@ int main() {
   try {
     mrms::RobotOptions options;
     options.urdf_path = CONSUMER_DATA_DIR "/models/panda/panda.urdf";
+    // a robot file given by path names its flange and TCP (the suite assumes no Panda
+    // frame on a file it cannot tell is its own): panda_link8, 0.1034 m along its z axis
+    options.flange_link = "panda_link8";
+    options.tcp_offset_F = Eigen::Vector3d(0.0, 0.0, 0.1034);
     const mrms::Robot robot(options);
     mrms::RobotKinematics kin(robot);
     Eigen::VectorXd q(7);

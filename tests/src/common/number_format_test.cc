@@ -35,6 +35,9 @@ TEST(NumberFormatTest, DigitsAsPrintfCountsThem) {
   EXPECT_EQ(fixed(1e308, 0).size(), 309u);  // not cut short
   EXPECT_EQ(signed_percent(0.125), "+12.5%");
   EXPECT_EQ(signed_percent(-0.0421, 2), "-4.21%");
+  EXPECT_EQ(formatted("%.2e", 12345.0), "1.23e+04");
+  EXPECT_EQ(formatted("%.0f mm/s", 149.6), "150 mm/s");
+  EXPECT_EQ(formatted("%+.1f %%", 0.25), "+0.2 %");  // 0.25 is exact: round half to even
 }
 
 TEST(NumberFormatTest, OneSpellingOfValuesThatAreNotFinite) {
@@ -50,6 +53,8 @@ TEST(NumberFormatTest, OneSpellingOfValuesThatAreNotFinite) {
   EXPECT_EQ(fixed(-inf, 3), "-inf");
   EXPECT_EQ(signed_percent(inf), "inf");
   EXPECT_EQ(significant(-inf, 9, NonFinite::kNotAvailable), "n/a");
+  EXPECT_EQ(formatted("%.0f mm/s", -nan), "nan mm/s");  // the text around the number kept
+  EXPECT_EQ(formatted("%+8.3e %% of it", inf, NonFinite::kNotAvailable), "n/a % of it");
   // what it writes reads back: strtod takes every spelling
   EXPECT_TRUE(std::isnan(std::strtod(exact_number(-nan).c_str(), nullptr)));
   EXPECT_EQ(std::strtod(exact_number(-inf).c_str(), nullptr), -inf);
